@@ -1,0 +1,12 @@
+//! The single-wheel robot of Fateh and Keighobadi: its equations of motion (as printed in the
+//! paper, and a physically consistent variant), its two DC motors, an embedded Runge-Kutta
+//! integrator and the paper's two control laws. Plain safe Rust: no FMI types here.
+#![forbid(unsafe_code)]
+
+pub mod consistent;
+pub mod control;
+pub mod integrator;
+pub mod params;
+pub mod plant;
+pub mod printed;
+pub mod robot;

@@ -1,0 +1,72 @@
+//! Physical parameters of the robot (paper Table 1) and of its DC motors (paper Table 2).
+#![allow(non_snake_case)] // the paper's symbols (M, m, m_s, I_Bz, ...) read better than long names
+
+use serde::{Deserialize, Serialize};
+
+/// Robot parameters, SI units, named as in shared/spec/model.md.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RobotParams {
+    pub M: f64,
+    pub m: f64,
+    pub m_s: f64,
+    pub R: f64,
+    pub r: f64,
+    pub L: f64,
+    pub I_Bz: f64,
+    pub I_Bx: f64,
+    pub I_wx: f64,
+    pub I_wz: f64,
+    pub I_Sx: f64,
+    pub I_Sz: f64,
+    pub g: f64,
+}
+
+impl Default for RobotParams {
+    fn default() -> Self {
+        Self {
+            M: 15.02,
+            m: 0.1,
+            m_s: 17.87,
+            R: 0.25,
+            r: 0.015,
+            L: 0.28,
+            I_Bz: 0.15,
+            I_Bx: 0.13,
+            I_wx: 1.76,
+            I_wz: 1.74,
+            I_Sx: 0.000125,
+            I_Sz: 0.000625,
+            g: 9.81,
+        }
+    }
+}
+
+/// Parameters of each of the two identical permanent-magnet DC motors.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MotorParams {
+    /// Torque constant [N.m/A].
+    pub k_m: f64,
+    /// Back-EMF constant [V.s/rad].
+    pub k_b: f64,
+    /// Viscous friction [N.m.s/rad].
+    pub B_m: f64,
+    /// Rotor inertia [kg.m2].
+    pub J_m: f64,
+    /// Armature resistance [Ohm].
+    pub R_a: f64,
+    /// Gear ratio (the paper's r).
+    pub n_gear: f64,
+}
+
+impl Default for MotorParams {
+    fn default() -> Self {
+        Self {
+            k_m: 0.26,
+            k_b: 0.01,
+            B_m: 0.001,
+            J_m: 2e-5,
+            R_a: 1.6,
+            n_gear: 0.26,
+        }
+    }
+}
