@@ -1,1 +1,52 @@
-//! FMI 2.0 co-simulation runtime.
+//! The FMI 2.0 co-simulation runtime shared by every FMU of the project. A model implements the
+//! safe [`Model`] trait and declares its variables once (see `model_description`); the
+//! [`export_fmi2!`] macro then exports every fmi2 function of the standard under its plain name.
+//! All unsafe code of the project lives in this crate: the C types ([`abi`]), the pointer checks and
+//! panic guards of the exported functions ([`shims`]) and the dynamic loader used by the packer
+//! and the tests ([`loader`]).
+
+pub mod abi;
+mod engine;
+mod export;
+pub mod loader;
+mod logger;
+pub mod resource;
+pub mod shims;
+mod snapshot;
+
+pub use engine::{Instance, Phase};
+pub use logger::{Category, Logger};
+pub use model_description::{documentation_html, Description, ModelInfo};
+
+use serde::{de::DeserializeOwned, Serialize};
+
+/// The log categories every FMU of the project declares (name, description).
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    ("logStatusError", "Errors: illegal calls, refused values, failed computations (always logged)"),
+    ("logStatusDiscard", "Discarded steps: a fall, a singular system, a non-finite state (always logged)"),
+    ("logEvents", "Initialization and step summaries: initial state, integrator statistics"),
+    ("logCalls", "Every fmi2 function call with its arguments (very verbose; enable explicitly)"),
+];
+
+/// How a communication step ended, as far as the model is concerned.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepOutcome {
+    /// The step reached t + h.
+    Completed,
+    /// The model cannot continue (the robot fell, the system became singular): outputs keep their
+    /// last finite values; `reached` is the last time for which they are valid.
+    Discarded { reached: f64, reason: String },
+}
+
+/// A model behind an FMU: plain safe Rust, no FMI types.
+pub trait Model: Clone + Send + Sync + Serialize + DeserializeOwned + 'static {
+    /// The variables and model information (built once per loaded library).
+    fn description() -> Description<Self>;
+
+    /// Called in fmi2ExitInitializationMode (and to answer getters during initialization):
+    /// check the parameters as a whole and compute the initial outputs.
+    fn initialize(&mut self, start_time: f64, log: &Logger) -> Result<(), String>;
+
+    /// Advance from `time` to `time + step` with the inputs set before the call.
+    fn do_step(&mut self, time: f64, step: f64, log: &Logger) -> Result<StepOutcome, String>;
+}

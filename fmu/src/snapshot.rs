@@ -1,0 +1,108 @@
+//! FMU states: fmi2GetFMUstate copies the instance's [`Core`] into a box the importer holds as an
+//! opaque pointer; serialization writes it in a versioned, checksummed binary format:
+//!
+//! `"UCFMUSTA"` | format version (u32 LE) | GUID length (u32 LE) | GUID | payload length (u64 LE)
+//! | payload (bincode of the core) | FNV-1a 64 of everything before (u64 LE).
+//!
+//! A buffer from another FMU (other GUID), from another format version, truncated or altered is
+//! refused with a message.
+
+use crate::engine::{Core, Instance, Result};
+use crate::Model;
+
+pub(crate) const STATE_MAGIC: u64 = 0x5543_4653_5441_5445; // "UCFSTATE"
+const FILE_MAGIC: &[u8; 8] = b"UCFMUSTA";
+const FORMAT_VERSION: u32 = 1;
+
+/// What an fmi2FMUstate points to.
+pub(crate) struct StateBox<M> {
+    pub magic: u64,
+    pub guid: &'static str,
+    pub core: Core<M>,
+}
+
+fn fnv1a64(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
+impl<M: Model> Instance<M> {
+    pub(crate) fn snapshot(&self) -> StateBox<M> {
+        StateBox {
+            magic: STATE_MAGIC,
+            guid: &self.description.guid,
+            core: self.core.clone(),
+        }
+    }
+
+    pub(crate) fn restore(&mut self, state: &StateBox<M>) -> Result<()> {
+        if state.magic != STATE_MAGIC || state.guid != self.description.guid {
+            return Err("fmi2SetFMUstate: the state does not belong to this FMU".into());
+        }
+        self.core = state.core.clone();
+        Ok(())
+    }
+
+    pub(crate) fn serialize(&self, state: &StateBox<M>) -> Result<Vec<u8>> {
+        if state.magic != STATE_MAGIC || state.guid != self.description.guid {
+            return Err("fmi2SerializeFMUstate: the state does not belong to this FMU".into());
+        }
+        let payload = bincode::serialize(&state.core).map_err(|e| format!("cannot serialize the FMU state: {e}"))?;
+        let guid = self.description.guid.as_bytes();
+        let mut out = Vec::with_capacity(32 + guid.len() + payload.len());
+        out.extend_from_slice(FILE_MAGIC);
+        out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+        out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
+        out.extend_from_slice(guid);
+        out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+        out.extend_from_slice(&payload);
+        let sum = fnv1a64(&out);
+        out.extend_from_slice(&sum.to_le_bytes());
+        Ok(out)
+    }
+
+    pub(crate) fn deserialize(&self, bytes: &[u8]) -> Result<StateBox<M>> {
+        let bad = |why: &str| Err(format!("fmi2DeSerializeFMUstate: {why}"));
+        if bytes.len() < FILE_MAGIC.len() + 24 || &bytes[..8] != FILE_MAGIC {
+            return bad("not a serialized FMU state of this project");
+        }
+        let (body, sum) = bytes.split_at(bytes.len() - 8);
+        if fnv1a64(body) != u64::from_le_bytes(sum.try_into().expect("8 bytes")) {
+            return bad("checksum mismatch: the buffer is truncated or corrupt");
+        }
+        let mut rest = &body[8..];
+        let mut take = |n: usize| -> Result<&[u8]> {
+            if rest.len() < n {
+                return Err("fmi2DeSerializeFMUstate: buffer too short".to_string());
+            }
+            let (head, tail) = rest.split_at(n);
+            rest = tail;
+            Ok(head)
+        };
+        let version = u32::from_le_bytes(take(4)?.try_into().expect("4 bytes"));
+        if version != FORMAT_VERSION {
+            return bad(&format!("format version {version}, this FMU reads version {FORMAT_VERSION}"));
+        }
+        let guid_len = u32::from_le_bytes(take(4)?.try_into().expect("4 bytes")) as usize;
+        let guid = take(guid_len)?;
+        if guid != self.description.guid.as_bytes() {
+            return bad(&format!(
+                "the state was saved by another FMU (GUID {}, this one is {})",
+                String::from_utf8_lossy(guid),
+                self.description.guid
+            ));
+        }
+        let len = u64::from_le_bytes(take(8)?.try_into().expect("8 bytes")) as usize;
+        let payload = take(len)?;
+        if !rest.is_empty() {
+            return bad("trailing bytes after the payload");
+        }
+        let core: Core<M> = bincode::deserialize(payload).map_err(|e| format!("fmi2DeSerializeFMUstate: {e}"))?;
+        Ok(StateBox {
+            magic: STATE_MAGIC,
+            guid: &self.description.guid,
+            core,
+        })
+    }
+}

@@ -1,0 +1,261 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="UnicyclePlant" guid="{c110754e-f113-86a4-79b3-2c61f45412bd}" description="Electrical single-wheel robot (Fateh and Keighobadi): 4-DOF omni-wheel unicycle with two DC motors, torque or voltage strategy" version="0.1.0" generationTool="unicycle-fmu model-description" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="UnicyclePlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="A">
+      <BaseUnit A="1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N.m/A">
+      <BaseUnit kg="1" m="2" s="-2" A="-1"/>
+    </Unit>
+    <Unit name="Ohm">
+      <BaseUnit kg="1" m="2" s="-3" A="-2"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="V.s/rad">
+      <BaseUnit kg="1" m="2" s="-2" A="-1" rad="-1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: illegal calls, refused values, failed computations (always logged)"/>
+    <Category name="logStatusDiscard" description="Discarded steps: a fall, a singular system, a non-finite state (always logged)"/>
+    <Category name="logEvents" description="Initialization and step summaries: initial state, integrator statistics"/>
+    <Category name="logCalls" description="Every fmi2 function call with its arguments (very verbose; enable explicitly)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" tolerance="0.00000001" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="M" valueReference="0" description="Big wheel mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="15.02" min="0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="m" valueReference="1" description="Mass of one of the 32 small wheels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="0.1" min="0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="m_s" valueReference="2" description="Seat plus rider mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="17.87" min="0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="R" valueReference="3" description="Big wheel radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.25" min="0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="r" valueReference="4" description="Small wheel radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.015" min="0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="L" valueReference="5" description="Distance from the wheel centre to the seat&apos;s centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.28" min="0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="I_Bz" valueReference="6" description="Big wheel inertia about z (paper I_WBigz)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.15" min="0"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="I_Bx" valueReference="7" description="Big wheel inertia about x (paper I_WBigx)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.13" min="0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="I_wx" valueReference="8" description="Small wheel inertia about x (paper I_Wsmallx, as printed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="1.76" min="0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="I_wz" valueReference="9" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="1.74" min="0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="I_Sx" valueReference="10" description="Seat inertia about x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.000125" min="0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="I_Sz" valueReference="11" description="Seat inertia about z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.000625" min="0"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="g" valueReference="12" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="9.81" min="0"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="k_m" valueReference="13" description="Motor torque constant (both motors)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/A" start="0.26" min="0"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="k_b" valueReference="14" description="Motor back-EMF constant" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V.s/rad" start="0.01" min="0"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="B_m" valueReference="15" description="Motor viscous friction" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="0.001" min="0"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="J_m" valueReference="16" description="Motor rotor inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.00002" min="0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="R_a" valueReference="17" description="Motor armature resistance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Ohm" start="1.6" min="0"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="n_gear" valueReference="18" description="Gear ratio n (the paper&apos;s r): wheel rate = -n x motor shaft speed" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.26" min="0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="actuation" valueReference="19" description="1 = torque strategy (inputs T_theta, T_psi); 2 = voltage strategy (inputs v1, v2 drive the DC motors)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="2"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="model" valueReference="20" description="1 = equations of motion as printed in the paper; 2 = physically consistent variant (motors act on relative angles)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="2"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="d_amplitude" valueReference="21" description="Amplitude of the built-in disturbance voltage d_amplitude*sin(d_omega*t) on both motors (voltage strategy)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" start="0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="d_omega" valueReference="22" description="Angular frequency of the built-in disturbance voltage" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="fall_angle" valueReference="23" description="The robot has fallen when |beta| or |xi| exceeds this: fmi2DoStep returns fmi2Discard" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.5707963267948966" min="0.000001" max="3.141592653589793"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="rtol" valueReference="24" description="Relative tolerance of the Dormand-Prince 5(4) integrator" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.00000001" min="0.00000000000001" max="1"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="atol" valueReference="25" description="Absolute tolerance of the integrator (rad, rad/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0000000001" min="0.0000000000000001" max="1"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="h_max" valueReference="26" description="Largest internal integrator step; 0 = limited only by the communication step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="T_theta" valueReference="27" description="Torque on the big wheel (torque strategy)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="T_psi" valueReference="28" description="Torque on the small wheels (torque strategy)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="v1" valueReference="29" description="Voltage of motor 1, which drives the small wheels (roll actuator; voltage strategy)" causality="input" variability="continuous">
+      <Real unit="V" start="0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="v2" valueReference="30" description="Voltage of motor 2, which drives the big wheel (pitch actuator; voltage strategy)" causality="input" variability="continuous">
+      <Real unit="V" start="0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="d1" valueReference="31" description="Disturbance voltage on motor 1, added to the built-in one" causality="input" variability="continuous">
+      <Real unit="V" start="0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="d2" valueReference="32" description="Disturbance voltage on motor 2, added to the built-in one" causality="input" variability="continuous">
+      <Real unit="V" start="0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="theta" valueReference="33" description="Rotation angle of the big wheel" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="psi" valueReference="34" description="Rotation angle of the small wheels" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="beta" valueReference="35" description="Roll: left-right lean" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="xi" valueReference="36" description="Pitch: forward-back lean" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="theta_dot" valueReference="37" description="Rate of theta" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="psi_dot" valueReference="38" description="Rate of psi" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="beta_dot" valueReference="39" description="Roll rate" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="xi_dot" valueReference="40" description="Pitch rate" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="T_theta_applied" valueReference="41" description="Torque actually applied to the big wheel (the input, or the motor&apos;s torque through the gear)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="T_psi_applied" valueReference="42" description="Torque actually applied to the small wheels" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="i1" valueReference="43" description="Armature current of motor 1 (0 in the torque strategy)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="i2" valueReference="44" description="Armature current of motor 2 (0 in the torque strategy)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies="28 29 30 31 32 33"/>
+      <Unknown index="43" dependencies="28 29 30 31 32 33"/>
+      <Unknown index="44" dependencies="28 29 30 31 32 33"/>
+      <Unknown index="45" dependencies="28 29 30 31 32 33"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,321 @@
+//! The declaration of one FMU variable.
+
+/// FMI 2.0 causality.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+}
+
+/// FMI 2.0 variability.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// FMI 2.0 `initial` attribute.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ValueType {
+    Real,
+    Integer,
+    Boolean,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+/// How the runtime reads and writes the variable in the model's state `S`.
+pub enum Access<S> {
+    Real {
+        get: fn(&S) -> f64,
+        set: fn(&mut S, f64),
+    },
+    Integer {
+        get: fn(&S) -> i32,
+        set: fn(&mut S, i32),
+    },
+    Boolean {
+        get: fn(&S) -> bool,
+        set: fn(&mut S, bool),
+    },
+}
+
+/// Accessors of a Real field of the state type: `real!(MyState: params.mass)`.
+#[macro_export]
+macro_rules! real {
+    ($state:ty : $($field:ident).+) => {
+        $crate::Access::Real {
+            get: |s: &$state| s.$($field).+,
+            set: |s: &mut $state, v: f64| s.$($field).+ = v,
+        }
+    };
+}
+
+/// Accessors of an Integer field.
+#[macro_export]
+macro_rules! integer {
+    ($state:ty : $($field:ident).+) => {
+        $crate::Access::Integer {
+            get: |s: &$state| s.$($field).+,
+            set: |s: &mut $state, v: i32| s.$($field).+ = v,
+        }
+    };
+}
+
+/// Accessors of a Boolean field.
+#[macro_export]
+macro_rules! boolean {
+    ($state:ty : $($field:ident).+) => {
+        $crate::Access::Boolean {
+            get: |s: &$state| s.$($field).+,
+            set: |s: &mut $state, v: bool| s.$($field).+ = v,
+        }
+    };
+}
+
+/// Which values a master may set.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Check {
+    /// Any finite number.
+    Finite,
+    /// Finite and > 0 (masses, lengths, resistances).
+    Positive,
+    /// Finite and >= 0.
+    NonNegative,
+    /// Finite and within [min, max].
+    Range(f64, f64),
+    /// An Integer within [min, max].
+    IntRange(i32, i32),
+    /// Any value of the type (Booleans).
+    Any,
+}
+
+pub struct Var<S> {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    pub unit: Option<&'static str>,
+    pub display_unit: Option<&'static str>,
+    pub check: Check,
+    pub access: Access<S>,
+    /// For outputs: the inputs (by name) the value depends on; empty means none.
+    pub dependencies: Vec<&'static str>,
+}
+
+impl<S> Var<S> {
+    fn new(name: &'static str, unit: &'static str, description: &'static str, access: Access<S>) -> Self {
+        let discrete = !matches!(access, Access::Real { .. });
+        Self {
+            name,
+            description,
+            causality: Causality::Local,
+            variability: if discrete { Variability::Discrete } else { Variability::Continuous },
+            initial: None,
+            unit: (!unit.is_empty() && !discrete).then_some(unit),
+            display_unit: None,
+            check: if discrete { Check::Any } else { Check::Finite },
+            access,
+            dependencies: Vec::new(),
+        }
+    }
+
+    /// A fixed parameter (set before initialization ends).
+    pub fn parameter(name: &'static str, unit: &'static str, description: &'static str, access: Access<S>) -> Self {
+        Self {
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            ..Self::new(name, unit, description, access)
+        }
+    }
+
+    /// An input, held constant over each communication step.
+    pub fn input(name: &'static str, unit: &'static str, description: &'static str, access: Access<S>) -> Self {
+        Self {
+            causality: Causality::Input,
+            ..Self::new(name, unit, description, access)
+        }
+    }
+
+    /// An output whose start value a master may set before initialization (a state).
+    pub fn state_output(name: &'static str, unit: &'static str, description: &'static str, access: Access<S>) -> Self {
+        Self {
+            causality: Causality::Output,
+            initial: Some(Initial::Exact),
+            ..Self::new(name, unit, description, access)
+        }
+    }
+
+    /// An output computed by the model.
+    pub fn output(name: &'static str, unit: &'static str, description: &'static str, access: Access<S>) -> Self {
+        Self {
+            causality: Causality::Output,
+            initial: Some(Initial::Calculated),
+            ..Self::new(name, unit, description, access)
+        }
+    }
+
+    pub fn check(mut self, check: Check) -> Self {
+        self.check = check;
+        self
+    }
+
+    pub fn display_unit(mut self, unit: &'static str) -> Self {
+        self.display_unit = Some(unit);
+        self
+    }
+
+    pub fn tunable(mut self) -> Self {
+        self.variability = Variability::Tunable;
+        self
+    }
+
+    pub fn depends_on(mut self, inputs: &[&'static str]) -> Self {
+        self.dependencies = inputs.to_vec();
+        self
+    }
+
+    pub fn value_type(&self) -> ValueType {
+        match self.access {
+            Access::Real { .. } => ValueType::Real,
+            Access::Integer { .. } => ValueType::Integer,
+            Access::Boolean { .. } => ValueType::Boolean,
+        }
+    }
+
+    pub fn get(&self, state: &S) -> Value {
+        match self.access {
+            Access::Real { get, .. } => Value::Real(get(state)),
+            Access::Integer { get, .. } => Value::Integer(get(state)),
+            Access::Boolean { get, .. } => Value::Boolean(get(state)),
+        }
+    }
+
+    /// Writes `value` after checking its type and range; the state is untouched on error.
+    pub fn set(&self, state: &mut S, value: Value) -> Result<(), String> {
+        self.validate(value)?;
+        match (&self.access, value) {
+            (Access::Real { set, .. }, Value::Real(x)) => set(state, x),
+            (Access::Integer { set, .. }, Value::Integer(x)) => set(state, x),
+            (Access::Boolean { set, .. }, Value::Boolean(x)) => set(state, x),
+            _ => unreachable!("validate checked the type"),
+        }
+        Ok(())
+    }
+
+    /// Whether `value` is admissible for this variable, with the reason if not.
+    pub fn validate(&self, value: Value) -> Result<(), String> {
+        let refuse = |why: &str| Err(format!("{} = {} refused: {why}", self.name, show(value)));
+        match (self.value_type(), value) {
+            (ValueType::Real, Value::Real(_))
+            | (ValueType::Integer, Value::Integer(_))
+            | (ValueType::Boolean, Value::Boolean(_)) => {}
+            (t, _) => return Err(format!("{} is a {t:?} variable", self.name)),
+        }
+        if let Value::Real(x) = value {
+            if !x.is_finite() {
+                return refuse("not a finite number");
+            }
+        }
+        match (self.check, value) {
+            (Check::Positive, Value::Real(x)) if x <= 0.0 => refuse("must be > 0"),
+            (Check::NonNegative, Value::Real(x)) if x < 0.0 => refuse("must be >= 0"),
+            (Check::Range(lo, hi), Value::Real(x)) if !(lo..=hi).contains(&x) => {
+                refuse(&format!("must lie in [{lo}, {hi}]"))
+            }
+            (Check::IntRange(lo, hi), Value::Integer(x)) if !(lo..=hi).contains(&x) => {
+                refuse(&format!("must lie in [{lo}, {hi}]"))
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// Minimum and maximum for the XML, as far as an inclusive bound can say it.
+    pub fn bounds(&self) -> (Option<f64>, Option<f64>) {
+        match self.check {
+            Check::Positive | Check::NonNegative => (Some(0.0), None),
+            Check::Range(lo, hi) => (Some(lo), Some(hi)),
+            Check::IntRange(lo, hi) => (Some(f64::from(lo)), Some(f64::from(hi))),
+            Check::Finite | Check::Any => (None, None),
+        }
+    }
+
+    /// Whether the XML carries a start value (FMI 2.0: not for initial = calculated).
+    pub fn has_start(&self) -> bool {
+        self.initial != Some(Initial::Calculated)
+    }
+
+    /// The FMI 2.0 rules on causality, variability and initial (spec table, also applied by
+    /// fmpy's validation and FMIL).
+    pub(crate) fn check_declaration(&self) -> Result<(), String> {
+        use Causality as C;
+        use Variability as V;
+        let ok = match self.causality {
+            C::Parameter => {
+                matches!(self.variability, V::Fixed | V::Tunable) && self.initial == Some(Initial::Exact)
+            }
+            C::CalculatedParameter => {
+                matches!(self.variability, V::Fixed | V::Tunable)
+                    && matches!(self.initial, Some(Initial::Calculated | Initial::Approx))
+            }
+            C::Input => matches!(self.variability, V::Discrete | V::Continuous) && self.initial.is_none(),
+            C::Output => matches!(self.variability, V::Discrete | V::Continuous) && self.initial.is_some(),
+            C::Local => self.variability != V::Constant,
+        };
+        let real = self.value_type() == ValueType::Real;
+        if !ok || (!real && self.variability == V::Continuous) {
+            return Err(format!("variable {}: illegal causality/variability/initial combination", self.name));
+        }
+        if self.description.is_empty() {
+            return Err(format!("variable {} has no description", self.name));
+        }
+        if !self.dependencies.is_empty() && self.causality != C::Output {
+            return Err(format!("variable {}: only outputs have dependencies", self.name));
+        }
+        Ok(())
+    }
+
+    /// Whether a master may set this variable in a given phase (FMI 2.0.4 CS state table).
+    pub fn settable_before_initialization(&self) -> bool {
+        self.variability != Variability::Constant
+            && (matches!(self.initial, Some(Initial::Exact | Initial::Approx)) || self.causality == Causality::Input)
+    }
+
+    pub fn settable_in_initialization(&self) -> bool {
+        self.variability != Variability::Constant
+            && (self.initial == Some(Initial::Exact) || self.causality == Causality::Input)
+    }
+
+    pub fn settable_while_stepping(&self) -> bool {
+        self.causality == Causality::Input
+            || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
+    }
+}
+
+fn show(v: Value) -> String {
+    match v {
+        Value::Real(x) => format!("{x}"),
+        Value::Integer(x) => format!("{x}"),
+        Value::Boolean(x) => format!("{x}"),
+    }
+}
