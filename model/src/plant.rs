@@ -2,11 +2,11 @@
 //! voltages (voltage strategy, shared/spec/model.md section 2), as a first-order ODE in
 //! x = (q, q̇) = (θ, ψ, β, ξ, θ̇, ψ̇, β̇, ξ̇).
 
-use nalgebra::{SVector, Vector2, Vector4};
+use nalgebra::{Matrix2x4, SVector, Vector2, Vector4};
 use serde::{Deserialize, Serialize};
 
 use crate::params::MotorParams;
-use crate::robot::{DynamicsError, Robot};
+use crate::robot::{solve_accelerations, DynamicsError, Robot};
 
 pub type State = SVector<f64, 8>;
 
@@ -39,9 +39,57 @@ pub struct Plant {
 impl Plant {
     /// Solve the mechanics (and, in voltage mode, the motor equations together with them as one
     /// linear system, since the motor torque depends on q̈ through J_m).
+    ///
+    /// Voltage mode (shared/spec/model.md section 2), with W the robot's
+    /// [`Robot::motor_rate_map`] and P the swap of the two motors:
+    /// ω = −W q̇ / n, i_k = (v_k − k_b ω_k − d_k) / R_a and k_m i_k = J_m ω̇_k + B_m ω_k + n U_k
+    /// give U = U0 + (J_m/n²) W q̈ with U0_k = (k_m i_k − B_m ω_k) / n; the wheel torques are
+    /// T = (T_θ, T_ψ) = (−U_2, −U_1) = −P U, so that
+    /// (M + (J_m/n²) B P W) q̈ = −B P U0 − h is solved for q̈.
     pub fn respond(&self, x: &State, actuation: &Actuation) -> Result<Response, DynamicsError> {
-        let _ = (x, actuation);
-        todo!()
+        let q: Vector4<f64> = x.fixed_rows::<4>(0).into_owned();
+        let qd: Vector4<f64> = x.fixed_rows::<4>(4).into_owned();
+        match actuation {
+            Actuation::Torque(torque) => Ok(Response {
+                qdd: self.robot.accelerations(&q, &qd, torque)?,
+                wheel_torque: *torque,
+                current: Vector2::zeros(),
+            }),
+            Actuation::Voltage { v, d } => {
+                let mp = &self.motors;
+                let n = mp.n_gear;
+                let w = self.robot.motor_rate_map();
+                let omega = -(w * qd) / n;
+                let current = (v - omega * mp.k_b - d) / mp.R_a;
+                if !current.iter().all(|c| c.is_finite()) {
+                    return Err(DynamicsError::NonFinite("armature current"));
+                }
+                let u0 = (current * mp.k_m - omega * mp.B_m) / n;
+                // T0 = −P U0 and P W (rows of W swapped: motor 2's rate first).
+                let t0 = Vector2::new(-u0[1], -u0[0]);
+                let pw = Matrix2x4::from_rows(&[w.row(1), w.row(0)]);
+                let j = mp.J_m / (n * n);
+                let b = self.robot.torque_matrix();
+                let (m, h) = self.robot.mass_matrix_and_bias(&q, &qd);
+                let a = m + b * pw * j;
+                let qdd = solve_accelerations(&a, &(b * t0 - h))?;
+                let wheel_torque = t0 - pw * qdd * j;
+                if !wheel_torque.iter().all(|t| t.is_finite()) {
+                    return Err(DynamicsError::NonFinite("wheel torque"));
+                }
+                Ok(Response {
+                    qdd,
+                    wheel_torque,
+                    current,
+                })
+            }
+        }
+    }
+
+    /// Motor shaft speeds ω = −W q̇ / n (motor 1, motor 2) [rad/s] at state x.
+    pub fn motor_speeds(&self, x: &State) -> Vector2<f64> {
+        let qd: Vector4<f64> = x.fixed_rows::<4>(4).into_owned();
+        -(self.robot.motor_rate_map() * qd) / self.motors.n_gear
     }
 
     /// ẋ = (q̇, q̈).

@@ -9,6 +9,7 @@ use nalgebra::{Matrix2x4, Matrix4, Matrix4x2, Vector2, Vector4};
 use serde::{Deserialize, Serialize};
 
 use crate::params::RobotParams;
+use crate::{consistent, printed};
 
 /// Index of each coordinate in q.
 pub const THETA: usize = 0;
@@ -40,25 +41,53 @@ impl Robot {
 
     /// Mass matrix M(q) (rows: equations of θ, ψ, β, ξ; columns: θ̈, ψ̈, β̈, ξ̈).
     pub fn mass_matrix(&self, q: &Vector4<f64>) -> Matrix4<f64> {
-        let _ = q;
-        todo!()
+        match self.variant {
+            Variant::Printed => printed::mass_matrix(&self.params, q),
+            Variant::Consistent => consistent::mass_matrix(&self.params, q),
+        }
     }
 
     /// Velocity and gravity terms h(q, q̇).
     pub fn bias(&self, q: &Vector4<f64>, qd: &Vector4<f64>) -> Vector4<f64> {
-        let _ = (q, qd);
-        todo!()
+        match self.variant {
+            Variant::Printed => printed::bias(&self.params, q, qd),
+            Variant::Consistent => consistent::bias(&self.params, q, qd),
+        }
+    }
+
+    /// M(q) and h(q, q̇) together (the trigonometry is computed once).
+    pub fn mass_matrix_and_bias(
+        &self,
+        q: &Vector4<f64>,
+        qd: &Vector4<f64>,
+    ) -> (Matrix4<f64>, Vector4<f64>) {
+        match self.variant {
+            Variant::Printed => printed::mass_matrix_and_bias(&self.params, q, qd),
+            Variant::Consistent => consistent::mass_matrix_and_bias(&self.params, q, qd),
+        }
     }
 
     /// B with τ = B (T_θ, T_ψ): (T_θ, T_ψ, −T_ψ, −T_θ) in both variants.
     pub fn torque_matrix(&self) -> Matrix4x2<f64> {
-        todo!()
+        let mut b = Matrix4x2::zeros();
+        b[(THETA, 0)] = 1.0;
+        b[(PSI, 1)] = 1.0;
+        b[(BETA, 1)] = -1.0;
+        b[(XI, 0)] = -1.0;
+        b
     }
 
     /// W with the rates the two motors turn, (motor 1, motor 2) = W q̇, before the gear:
     /// printed (ψ̇, θ̇); consistent (ψ̇ − β̇, θ̇ − ξ̇). Motor shaft speeds are ω = −W q̇ / n.
     pub fn motor_rate_map(&self) -> Matrix2x4<f64> {
-        todo!()
+        let mut w = Matrix2x4::zeros();
+        w[(0, PSI)] = 1.0;
+        w[(1, THETA)] = 1.0;
+        if self.variant == Variant::Consistent {
+            w[(0, BETA)] = -1.0;
+            w[(1, XI)] = -1.0;
+        }
+        w
     }
 
     /// q̈ for given wheel torques (T_θ, T_ψ); `Err` when M(q) is singular or the result is not finite.
@@ -68,8 +97,49 @@ impl Robot {
         qd: &Vector4<f64>,
         torque: &Vector2<f64>,
     ) -> Result<Vector4<f64>, DynamicsError> {
-        let _ = (q, qd, torque);
-        todo!()
+        let (m, h) = self.mass_matrix_and_bias(q, qd);
+        let rhs = self.torque_matrix() * torque - h;
+        solve_accelerations(&m, &rhs)
+    }
+
+    /// Diagonal entries of the mass matrix for β and ξ at q = 0 (printed: A22 and A33;
+    /// consistent: M_ββ and M_ξξ): the nominal A_2 = diag(·,·) of the adaptive controller's
+    /// g_i = R_a k_m⁻¹ n A_2,ii.
+    pub fn nominal_roll_pitch_inertia(&self) -> (f64, f64) {
+        let m = self.mass_matrix(&Vector4::zeros());
+        (m[(BETA, BETA)], m[(XI, XI)])
+    }
+}
+
+/// Relative size of an LU pivot (against the largest entry) below which the matrix counts as
+/// singular.
+pub const SINGULAR_PIVOT: f64 = 1e-12;
+
+/// Solve `a q̈ = rhs` by LU with partial pivoting (stack only). `Err(SingularMassMatrix)` when
+/// a pivot of its LU factorization is below [`SINGULAR_PIVOT`] times its largest entry, `Err(NonFinite)` when `a`, `rhs` or the solution is NaN or infinite.
+pub fn solve_accelerations(
+    a: &Matrix4<f64>,
+    rhs: &Vector4<f64>,
+) -> Result<Vector4<f64>, DynamicsError> {
+    if !a.iter().all(|v| v.is_finite()) {
+        return Err(DynamicsError::NonFinite("mass matrix"));
+    }
+    if !rhs.iter().all(|v| v.is_finite()) {
+        return Err(DynamicsError::NonFinite("generalized forces"));
+    }
+    let lu = a.lu();
+    // A pivot that is zero relative to the matrix's scale (or an all-zero matrix) means a
+    // numerically singular matrix.
+    let scale = a.amax();
+    let u = lu.lu_internal();
+    if (0..4).any(|i| u[(i, i)].abs() <= SINGULAR_PIVOT * scale) {
+        return Err(DynamicsError::SingularMassMatrix);
+    }
+    let qdd = lu.solve(rhs).ok_or(DynamicsError::SingularMassMatrix)?;
+    if qdd.iter().all(|v| v.is_finite()) {
+        Ok(qdd)
+    } else {
+        Err(DynamicsError::NonFinite("accelerations"))
     }
 }
 

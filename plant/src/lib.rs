@@ -14,6 +14,7 @@ use unicycle_model::integrator::Dopri5;
 use unicycle_model::params::{MotorParams, RobotParams};
 use unicycle_model::plant::{Actuation, Plant, State};
 use unicycle_model::robot::{Robot, Variant};
+use robot_variables::{Coordinates, HasCoordinates, HasMotors, HasRobot};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
@@ -23,47 +24,6 @@ pub struct Inputs {
     pub v2: f64,
     pub d1: f64,
     pub d2: f64,
-}
-
-/// The state in the paper's order, with the FMU's variable names.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct Coordinates {
-    pub theta: f64,
-    pub psi: f64,
-    pub beta: f64,
-    pub xi: f64,
-    pub theta_dot: f64,
-    pub psi_dot: f64,
-    pub beta_dot: f64,
-    pub xi_dot: f64,
-}
-
-impl Coordinates {
-    pub fn to_state(self) -> State {
-        State::from([
-            self.theta,
-            self.psi,
-            self.beta,
-            self.xi,
-            self.theta_dot,
-            self.psi_dot,
-            self.beta_dot,
-            self.xi_dot,
-        ])
-    }
-
-    pub fn from_state(x: &State) -> Self {
-        Self {
-            theta: x[0],
-            psi: x[1],
-            beta: x[2],
-            xi: x[3],
-            theta_dot: x[4],
-            psi_dot: x[5],
-            beta_dot: x[6],
-            xi_dot: x[7],
-        }
-    }
 }
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -216,6 +176,33 @@ impl Model for PlantFmu {
         self.integrator = integrator;
         self.x = Coordinates::from_state(&x);
         Ok(StepOutcome::Completed)
+    }
+}
+
+impl HasRobot for PlantFmu {
+    fn robot(&self) -> &RobotParams {
+        &self.robot
+    }
+    fn robot_mut(&mut self) -> &mut RobotParams {
+        &mut self.robot
+    }
+}
+
+impl HasMotors for PlantFmu {
+    fn motors(&self) -> &MotorParams {
+        &self.motors
+    }
+    fn motors_mut(&mut self) -> &mut MotorParams {
+        &mut self.motors
+    }
+}
+
+impl HasCoordinates for PlantFmu {
+    fn coordinates(&self) -> &Coordinates {
+        &self.x
+    }
+    fn coordinates_mut(&mut self) -> &mut Coordinates {
+        &mut self.x
     }
 }
 

@@ -1,1 +1,160 @@
-//! FL FMU.
+//! FMU `FeedbackLinearization`: the paper's model-based controller (section 3) with the torque
+//! strategy. Its outputs after fmi2ExitInitializationMode and after each fmi2DoStep(t, h) are the
+//! control law applied to the inputs set before that call.
+#![allow(non_snake_case)]
+
+use fmu::{Logger, Model, ModelInfo, StepOutcome};
+use model_description::{integer, real, Check, DefaultExperiment, Description, Var};
+use robot_variables::{coordinates, model_switch, robot_parameters, Coordinates, HasCoordinates, HasRobot};
+use serde::{Deserialize, Serialize};
+use unicycle_model::control::feedback_linearization::{torque, FlGains};
+use unicycle_model::params::RobotParams;
+use unicycle_model::robot::{Robot, Variant};
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FlFmu {
+    pub robot: RobotParams,
+    pub model: i32,
+    pub gains: Gains,
+    /// 0 = no limit.
+    pub torque_limit: f64,
+    pub x: Coordinates,
+    pub beta_ref: f64,
+    pub xi_ref: f64,
+    pub T_theta: f64,
+    pub T_psi: f64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Gains {
+    pub kp1: f64,
+    pub kd1: f64,
+    pub kp2: f64,
+    pub kd2: f64,
+}
+
+impl Default for FlFmu {
+    fn default() -> Self {
+        let g = FlGains::default();
+        Self {
+            robot: RobotParams::default(),
+            model: 1,
+            gains: Gains {
+                kp1: g.kp[0],
+                kd1: g.kd[0],
+                kp2: g.kp[1],
+                kd2: g.kd[1],
+            },
+            torque_limit: 0.0,
+            x: Coordinates::default(),
+            beta_ref: 0.0,
+            xi_ref: 0.0,
+            T_theta: 0.0,
+            T_psi: 0.0,
+        }
+    }
+}
+
+impl HasRobot for FlFmu {
+    fn robot(&self) -> &RobotParams {
+        &self.robot
+    }
+    fn robot_mut(&mut self) -> &mut RobotParams {
+        &mut self.robot
+    }
+}
+
+impl HasCoordinates for FlFmu {
+    fn coordinates(&self) -> &Coordinates {
+        &self.x
+    }
+    fn coordinates_mut(&mut self) -> &mut Coordinates {
+        &mut self.x
+    }
+}
+
+type S = FlFmu;
+
+const INPUTS: &[&str] = &[
+    "theta", "psi", "beta", "xi", "theta_dot", "psi_dot", "beta_dot", "xi_dot", "beta_ref", "xi_ref",
+];
+
+fn variables() -> Vec<Var<S>> {
+    use Check::*;
+    let mut v = vec![
+        Var::parameter("kp1", "1/s2", "Proportional gain of the roll (beta) loop", real!(S: gains.kp1)).check(Positive),
+        Var::parameter("kd1", "1/s", "Derivative gain of the roll (beta) loop", real!(S: gains.kd1)).check(Positive),
+        Var::parameter("kp2", "1/s2", "Proportional gain of the pitch (xi) loop", real!(S: gains.kp2)).check(Positive),
+        Var::parameter("kd2", "1/s", "Derivative gain of the pitch (xi) loop", real!(S: gains.kd2)).check(Positive),
+        Var::parameter("torque_limit", "N.m", "Clamp each output torque to +-torque_limit; 0 = no limit", real!(S: torque_limit)).check(NonNegative),
+        model_switch(integer!(S: model), "Internal model of the law: 1 = equations as printed in the paper; 2 = physically consistent variant"),
+    ];
+    v.extend(robot_parameters::<S>());
+    v.extend(coordinates::<S>(Var::input));
+    v.extend([
+        Var::input("beta_ref", "rad", "Roll reference (held constant between steps)", real!(S: beta_ref)).display_unit("deg"),
+        Var::input("xi_ref", "rad", "Pitch reference (held constant between steps)", real!(S: xi_ref)).display_unit("deg"),
+        Var::output("T_theta", "N.m", "Torque on the big wheel", real!(S: T_theta)).depends_on(INPUTS),
+        Var::output("T_psi", "N.m", "Torque on the small wheels", real!(S: T_psi)).depends_on(INPUTS),
+    ]);
+    v
+}
+
+impl FlFmu {
+    fn law(&mut self) -> Result<(), String> {
+        let variant = if self.model == 2 { Variant::Consistent } else { Variant::Printed };
+        let robot = Robot::new(variant, self.robot);
+        let g = &self.gains;
+        let gains = FlGains {
+            kp: [g.kp1, g.kp2],
+            kd: [g.kd1, g.kd2],
+        };
+        let limit = (self.torque_limit > 0.0).then_some(self.torque_limit);
+        let t = torque(&robot, &self.x.to_state(), [self.beta_ref, self.xi_ref], &gains, limit)
+            .map_err(|e| format!("feedback linearization failed at {:?}: {e}", self.x))?;
+        self.T_theta = t[0];
+        self.T_psi = t[1];
+        Ok(())
+    }
+}
+
+impl Model for FlFmu {
+    fn description() -> Description<Self> {
+        let info = ModelInfo {
+            model_name: "FeedbackLinearization",
+            model_identifier: "FeedbackLinearization",
+            description: "Feedback-linearization controller of the single-wheel robot (torque strategy, Fateh and Keighobadi section 3)",
+            version: env!("CARGO_PKG_VERSION"),
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 5.0,
+                tolerance: 1e-8,
+                step_size: 1e-3,
+            },
+            log_categories: fmu::LOG_CATEGORIES,
+            documentation: include_str!("../doc/feedback_linearization.html"),
+        };
+        Description::new(info, variables(), Self::default()).expect("valid controller declaration")
+    }
+
+    fn initialize(&mut self, _start_time: f64, _log: &Logger) -> Result<(), String> {
+        self.law()
+    }
+
+    fn do_step(&mut self, _time: f64, _step: f64, _log: &Logger) -> Result<StepOutcome, String> {
+        self.law()?;
+        Ok(StepOutcome::Completed)
+    }
+}
+
+fmu::export_fmi2!(FlFmu);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn committed_model_description_matches_the_code() {
+        model_description::check_committed("FeedbackLinearization", &fmu_description().xml()).unwrap();
+    }
+}

@@ -1,1 +1,142 @@
-//! TODO
+//! Feedback-linearization controller, torque strategy (paper section 3, eqs. 14–19;
+//! shared/spec/model.md section 3).
+//!
+//! The outputs are s = (β, ξ). From the equations of motion `M q̈ + h = B T`,
+//! `q̈ = M⁻¹B T − M⁻¹h` is affine in the wheel torques T = (T_θ, T_ψ); its β and ξ rows give
+//! `s̈ = P T − k` with the 2×2 decoupling matrix `P`. The law solves `P T = v + k` for
+//!
+//! ```text
+//! v = k_d (ṡ_d − ṡ) + k_p (s_d − s) + s̈_d,   with constant references: ṡ_d = s̈_d = 0,
+//! ```
+//!
+//! so that the closed loop is `ë + k_d ė + k_p e = 0`, e = s_d − s, for an exact model.
+//! `M⁻¹B` and `M⁻¹h` come from one LU factorization of M. No heap allocation.
+
+use nalgebra::{Matrix2, Matrix4x3, Vector2};
+use serde::{Deserialize, Serialize};
+
+use crate::plant::State;
+use crate::robot::{Robot, BETA, SINGULAR_PIVOT, XI};
+
+/// PD gains of the two decoupled loops; index 0 = β (roll) loop, 1 = ξ (pitch) loop.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FlGains {
+    pub kp: [f64; 2],
+    pub kd: [f64; 2],
+}
+
+impl Default for FlGains {
+    /// The paper's gains (section 5-1): k_p = (81, 64), k_d = (18, 16), i.e. double poles at −9
+    /// (β) and −8 (ξ).
+    fn default() -> Self {
+        Self {
+            kp: [81.0, 64.0],
+            kd: [18.0, 16.0],
+        }
+    }
+}
+
+/// Why no torque could be computed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FlError {
+    /// The mass matrix or the 2×2 decoupling matrix is singular.
+    Singular,
+    /// The named input or intermediate result is NaN or infinite.
+    NonFinite(&'static str),
+    /// The torque limit is negative or NaN.
+    InvalidLimit,
+}
+
+impl std::fmt::Display for FlError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Singular => write!(f, "singular mass or decoupling matrix"),
+            Self::NonFinite(what) => write!(f, "{what} is not finite"),
+            Self::InvalidLimit => write!(f, "the torque limit must be >= 0"),
+        }
+    }
+}
+
+impl std::error::Error for FlError {}
+
+/// Relative threshold (against the largest entry squared) below which the determinant of the
+/// 2×2 decoupling matrix counts as singular.
+const SINGULAR_RTOL: f64 = 1e-12;
+
+/// Wheel torques (T_θ, T_ψ) [N.m] that make (β, ξ) follow `ë + k_d ė + k_p e = 0` towards the
+/// constant `reference` = (β_d, ξ_d) [rad], for the robot state `x = (q, q̇)`.
+/// With `torque_limit = Some(l)` each torque is clamped to [−l, l] (`l = ∞` allowed).
+pub fn torque(
+    robot: &Robot,
+    x: &State,
+    reference: [f64; 2],
+    gains: &FlGains,
+    torque_limit: Option<f64>,
+) -> Result<Vector2<f64>, FlError> {
+    if x.iter().any(|v| !v.is_finite()) {
+        return Err(FlError::NonFinite("state"));
+    }
+    if !(reference[0].is_finite() && reference[1].is_finite()) {
+        return Err(FlError::NonFinite("reference"));
+    }
+    if gains.kp.iter().chain(&gains.kd).any(|v| !v.is_finite()) {
+        return Err(FlError::NonFinite("gains"));
+    }
+    if let Some(l) = torque_limit {
+        if l.is_nan() || l < 0.0 {
+            return Err(FlError::InvalidLimit);
+        }
+    }
+
+    let q = x.fixed_rows::<4>(0).into_owned();
+    let qd = x.fixed_rows::<4>(4).into_owned();
+    let (m, h) = robot.mass_matrix_and_bias(&q, &qd);
+    if m.iter().chain(h.iter()).any(|v| !v.is_finite()) {
+        return Err(FlError::NonFinite("dynamics"));
+    }
+    let b = robot.torque_matrix();
+
+    // One LU of M for both M⁻¹B and M⁻¹h.
+    // Same singularity criterion as the plant: a pivot below SINGULAR_PIVOT · max |M_ij|.
+    let lu = m.lu();
+    let scale = m.amax();
+    let u = lu.lu_internal();
+    if scale <= 0.0 || (0..4).any(|i| u[(i, i)].abs() <= SINGULAR_PIVOT * scale) {
+        return Err(FlError::Singular);
+    }
+    let mut rhs = Matrix4x3::zeros();
+    rhs.fixed_columns_mut::<2>(0).copy_from(&b);
+    rhs.set_column(2, &h);
+    let sol = lu.solve(&rhs).ok_or(FlError::Singular)?;
+
+    // s̈ = P T − k (rows β, ξ).
+    let rows = [BETA, XI];
+    let p = Matrix2::from_fn(|i, j| sol[(rows[i], j)]);
+    let k = Vector2::from_fn(|i, _| sol[(rows[i], 2)]);
+
+    let s = [x[BETA], x[XI]];
+    let sd = [x[4 + BETA], x[4 + XI]];
+    let v = Vector2::from_fn(|i, _| gains.kd[i] * (0.0 - sd[i]) + gains.kp[i] * (reference[i] - s[i]));
+
+    if p.iter().chain(k.iter()).any(|v| !v.is_finite()) {
+        return Err(FlError::NonFinite("decoupling matrix"));
+    }
+    let det = p.determinant();
+    let pscale = p.amax();
+    if pscale <= 0.0 || det.abs() <= SINGULAR_RTOL * pscale * pscale {
+        return Err(FlError::Singular);
+    }
+    let r = v + k;
+    // Cramer's rule for the 2×2 system P T = v + k.
+    let mut t = Vector2::new(
+        (p[(1, 1)] * r[0] - p[(0, 1)] * r[1]) / det,
+        (p[(0, 0)] * r[1] - p[(1, 0)] * r[0]) / det,
+    );
+    if t.iter().any(|v| !v.is_finite()) {
+        return Err(FlError::NonFinite("torque"));
+    }
+    if let Some(l) = torque_limit {
+        t = t.map(|v| v.clamp(-l, l));
+    }
+    Ok(t)
+}

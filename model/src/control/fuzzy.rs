@@ -1,1 +1,282 @@
-//! TODO
+//! A fuzzy system on two inputs with Gaussian membership functions, product inference and the
+//! centre-average defuzzifier (shared/spec/model.md section 4): it provides the normalized fuzzy
+//! basis functions
+//!
+//! ```text
+//! ξ^l(x) = Π_j μ_j^l(x_j) / Σ_l Π_j μ_j^l(x_j),   μ(x) = exp(−½ ((x − c) / σ)²)
+//! ```
+//!
+//! so that a fuzzy system with consequent centres `θ` outputs `θᵀ ξ(x)`.
+//!
+//! Layout: input j has `n_j` sets with centres evenly spread on `[−span_j, span_j]` (a single set
+//! sits at 0) and a common width `σ_j`. The rules are all `n_0 · n_1` combinations; rule
+//! `l = i_0 · n_1 + i_1` combines set `i_0` of input 0 with set `i_1` of input 1.
+//!
+//! Because every combination is a rule, the denominator factorizes,
+//! `Σ_l Π_j μ_j^l = Π_j Σ_i μ_{j,i}`, so `ξ^l = Π_j w_{j,i_j}` with per-input normalized
+//! memberships `w_{j,i} = μ_{j,i} / Σ_k μ_{j,k}`. Each `w_{j,i}` is evaluated relative to the
+//! nearest centre, `w_{j,i} ∝ exp(−½ (z_i² − z_near²))`, which is exactly 1 for the nearest set, so
+//! the basis stays finite and sums to 1 even far away from every centre (where every μ
+//! underflows to 0).
+//!
+//! [`FuzzySystem::basis`] writes into a caller-provided slice and never allocates.
+
+use serde::{Deserialize, Serialize};
+
+/// Largest number of sets per input.
+pub const MAX_SETS: usize = 64;
+
+/// Shape of the fuzzy partition. Serializable; validated by [`FuzzySystem::new`].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FuzzyLayout {
+    /// Number of Gaussian sets per input (1..=MAX_SETS).
+    pub sets: [usize; 2],
+    /// Centres are spread evenly on [−span_j, span_j] (≥ 0).
+    pub span: [f64; 2],
+    /// Width σ_j of the Gaussians of input j (> 0).
+    pub sigma: [f64; 2],
+}
+
+impl FuzzyLayout {
+    /// `n` sets per input spread on ±span with σ equal to the spacing of the centres (a
+    /// smooth partition: neighbouring sets cross at μ = e^(−1/8) ≈ 0.88 of their peak).
+    pub fn even(sets: [usize; 2], span: [f64; 2]) -> Self {
+        let sigma = [0, 1].map(|j| {
+            if sets[j] > 1 && span[j] > 0.0 {
+                2.0 * span[j] / (sets[j] - 1) as f64
+            } else {
+                1.0_f64.max(span[j])
+            }
+        });
+        Self { sets, span, sigma }
+    }
+
+    /// Number of rules n_0 · n_1.
+    pub fn rules(&self) -> usize {
+        self.sets[0] * self.sets[1]
+    }
+
+    /// Centre of set `i` of input `j`.
+    pub fn centre(&self, j: usize, i: usize) -> f64 {
+        let n = self.sets[j];
+        if n <= 1 {
+            0.0
+        } else {
+            // span · (2i − (n − 1)) / (n − 1): exactly symmetric, exact 0 in the middle.
+            let m = (n - 1) as f64;
+            self.span[j] * (2.0 * i as f64 - m) / m
+        }
+    }
+
+    /// Centre (c_0, c_1) of rule `l`.
+    pub fn rule_centre(&self, l: usize) -> [f64; 2] {
+        let n1 = self.sets[1];
+        [self.centre(0, l / n1), self.centre(1, l % n1)]
+    }
+
+    pub fn validate(&self) -> Result<(), FuzzyError> {
+        for j in 0..2 {
+            if self.sets[j] == 0 || self.sets[j] > MAX_SETS {
+                return Err(FuzzyError::InvalidLayout("number of sets out of 1..=64"));
+            }
+            if !(self.span[j].is_finite() && self.span[j] >= 0.0) {
+                return Err(FuzzyError::InvalidLayout("span must be finite and >= 0"));
+            }
+            if !(self.sigma[j].is_finite() && self.sigma[j] > 0.0) {
+                return Err(FuzzyError::InvalidLayout("sigma must be finite and > 0"));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Problems with a fuzzy system or its inputs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FuzzyError {
+    InvalidLayout(&'static str),
+    /// An input is NaN or infinite.
+    NonFiniteInput,
+    /// The output slice does not have one entry per rule.
+    WrongLength { expected: usize, got: usize },
+}
+
+impl std::fmt::Display for FuzzyError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::InvalidLayout(why) => write!(f, "invalid fuzzy layout: {why}"),
+            Self::NonFiniteInput => write!(f, "non-finite input to the fuzzy system"),
+            Self::WrongLength { expected, got } => {
+                write!(f, "basis slice has {got} entries, the fuzzy system has {expected} rules")
+            }
+        }
+    }
+}
+
+impl std::error::Error for FuzzyError {}
+
+/// A validated fuzzy system (the layout with precomputed centres).
+#[derive(Clone, Debug, PartialEq)]
+pub struct FuzzySystem {
+    layout: FuzzyLayout,
+    centres: [Vec<f64>; 2],
+}
+
+/// Per-input normalizer: the index of the nearest centre and the sum of the relative
+/// memberships exp(−½ (z_i² − z_near²)).
+struct InputNorm {
+    x: f64,
+    near: f64,
+    inv_sigma: f64,
+    inv_sum: f64,
+}
+
+impl InputNorm {
+    fn new(x: f64, centres: &[f64], sigma: f64) -> Self {
+        let inv_sigma = 1.0 / sigma;
+        // Centres are sorted. Outside their range the nearest is the outermost one (decided
+        // without subtracting, which would round every distance to |x| for huge x).
+        let (first, last) = (centres[0], centres[centres.len() - 1]);
+        let near = if x <= first {
+            first
+        } else if x >= last {
+            last
+        } else {
+            let mut near = first;
+            for &c in centres {
+                if (x - c).abs() < (x - near).abs() {
+                    near = c;
+                }
+            }
+            near
+        };
+        let mut n = Self {
+            x,
+            near,
+            inv_sigma,
+            inv_sum: 1.0,
+        };
+        let sum: f64 = centres.iter().map(|&c| n.relative(c)).sum();
+        n.inv_sum = 1.0 / sum; // sum >= 1 (the nearest centre contributes exactly 1)
+        n
+    }
+
+    /// exp(−½ (z_c² − z_near²)) with z = (x − c)/σ, written as a product of a difference and a
+    /// sum so that it neither overflows nor loses the leading term far from the centres.
+    fn relative(&self, c: f64) -> f64 {
+        let d = (self.near - c) * self.inv_sigma; // z_c − z_near
+        let s = (2.0 * self.x - c - self.near) * self.inv_sigma; // z_c + z_near
+        let a = -0.5 * d * s;
+        if a == 0.0 || a.is_nan() {
+            // a == 0: the nearest set (or a tie); NaN only from 0 · inf, which is the nearest set.
+            1.0
+        } else {
+            a.exp()
+        }
+    }
+
+    fn weight(&self, c: f64) -> f64 {
+        self.relative(c) * self.inv_sum
+    }
+}
+
+impl FuzzySystem {
+    /// Validate the layout and precompute the centres (the only allocation).
+    pub fn new(layout: FuzzyLayout) -> Result<Self, FuzzyError> {
+        layout.validate()?;
+        let centres = [0, 1].map(|j| (0..layout.sets[j]).map(|i| layout.centre(j, i)).collect());
+        Ok(Self { layout, centres })
+    }
+
+    pub fn layout(&self) -> &FuzzyLayout {
+        &self.layout
+    }
+
+    /// Number of rules (length of the basis vector).
+    pub fn rules(&self) -> usize {
+        self.layout.rules()
+    }
+
+    /// The normalized fuzzy basis functions ξ^l(x), l = 0..rules, into `out`. No allocation.
+    /// The result is nonnegative, finite and sums to 1 (up to rounding) for every finite input.
+    pub fn basis(&self, x: [f64; 2], out: &mut [f64]) -> Result<(), FuzzyError> {
+        let n0 = self.layout.sets[0];
+        let n1 = self.layout.sets[1];
+        if out.len() != n0 * n1 {
+            return Err(FuzzyError::WrongLength {
+                expected: n0 * n1,
+                got: out.len(),
+            });
+        }
+        if !(x[0].is_finite() && x[1].is_finite()) {
+            return Err(FuzzyError::NonFiniteInput);
+        }
+        // Far beyond every centre the nearest (outermost) set takes all the weight anyway;
+        // clamping keeps 2x − c − c_near finite near f64::MAX.
+        let x = [x[0].clamp(-1e300, 1e300), x[1].clamp(-1e300, 1e300)];
+        let w0 = InputNorm::new(x[0], &self.centres[0], self.layout.sigma[0]);
+        let w1 = InputNorm::new(x[1], &self.centres[1], self.layout.sigma[1]);
+        // Normalized memberships of input 1 into out[..n1], then expand in place backwards:
+        // out[i0 · n1 + i1] = w0(i0) · w1(i1); rows i0 ≥ 1 never overwrite out[..n1], and row 0
+        // overwrites entry i1 only after reading it.
+        for (o, &c) in out[..n1].iter_mut().zip(&self.centres[1]) {
+            *o = w1.weight(c);
+        }
+        for i0 in (0..n0).rev() {
+            let a = w0.weight(self.centres[0][i0]);
+            for i1 in (0..n1).rev() {
+                out[i0 * n1 + i1] = a * out[i1];
+            }
+        }
+        Ok(())
+    }
+
+    /// `θᵀ ξ(x)` for consequent centres `theta` (one per rule), using `scratch` for the basis.
+    pub fn evaluate(&self, theta: &[f64], x: [f64; 2], scratch: &mut [f64]) -> Result<f64, FuzzyError> {
+        if theta.len() != self.rules() {
+            return Err(FuzzyError::WrongLength {
+                expected: self.rules(),
+                got: theta.len(),
+            });
+        }
+        self.basis(x, scratch)?;
+        Ok(theta.iter().zip(scratch.iter()).map(|(a, b)| a * b).sum())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn single_set_is_constant_one() {
+        let f = FuzzySystem::new(FuzzyLayout {
+            sets: [1, 1],
+            span: [0.0, 0.0],
+            sigma: [1.0, 1.0],
+        })
+        .unwrap();
+        let mut b = [0.0];
+        f.basis([123.0, -4.0], &mut b).unwrap();
+        assert_eq!(b, [1.0]);
+    }
+
+    #[test]
+    fn rejects_bad_input() {
+        let f = FuzzySystem::new(FuzzyLayout::even([3, 2], [1.0, 1.0])).unwrap();
+        let mut b = [0.0; 6];
+        assert_eq!(f.basis([f64::NAN, 0.0], &mut b), Err(FuzzyError::NonFiniteInput));
+        assert!(matches!(f.basis([0.0, 0.0], &mut b[..5]), Err(FuzzyError::WrongLength { .. })));
+        assert!(FuzzySystem::new(FuzzyLayout {
+            sets: [0, 2],
+            span: [1.0, 1.0],
+            sigma: [1.0, 1.0]
+        })
+        .is_err());
+        assert!(FuzzySystem::new(FuzzyLayout {
+            sets: [2, 2],
+            span: [1.0, 1.0],
+            sigma: [0.0, 1.0]
+        })
+        .is_err());
+    }
+}

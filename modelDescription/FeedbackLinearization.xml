@@ -1,0 +1,178 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="FeedbackLinearization" guid="{1ec06e00-b9cc-6fe9-98ad-40f506d742be}" description="Feedback-linearization controller of the single-wheel robot (torque strategy, Fateh and Keighobadi section 3)" version="0.1.0" generationTool="unicycle-fmu model-description" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="FeedbackLinearization" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: illegal calls, refused values, failed computations (always logged)"/>
+    <Category name="logStatusDiscard" description="Discarded steps: a fall, a singular system, a non-finite state (always logged)"/>
+    <Category name="logEvents" description="Initialization and step summaries: initial state, integrator statistics"/>
+    <Category name="logCalls" description="Every fmi2 function call with its arguments (very verbose; enable explicitly)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="5" tolerance="0.00000001" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="kp1" valueReference="0" description="Proportional gain of the roll (beta) loop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" start="81" min="0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="kd1" valueReference="1" description="Derivative gain of the roll (beta) loop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="18" min="0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="kp2" valueReference="2" description="Proportional gain of the pitch (xi) loop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" start="64" min="0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="kd2" valueReference="3" description="Derivative gain of the pitch (xi) loop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="16" min="0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="torque_limit" valueReference="4" description="Clamp each output torque to +-torque_limit; 0 = no limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="model" valueReference="5" description="Internal model of the law: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="2"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="M" valueReference="6" description="Big wheel mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="15.02" min="0"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="m" valueReference="7" description="Mass of one of the 32 small wheels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="0.1" min="0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="m_s" valueReference="8" description="Seat plus rider mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="17.87" min="0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="R" valueReference="9" description="Big wheel radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.25" min="0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="r" valueReference="10" description="Small wheel radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.015" min="0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="L" valueReference="11" description="Distance from the wheel centre to the seat&apos;s centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.28" min="0"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="I_Bz" valueReference="12" description="Big wheel inertia about z (paper I_WBigz)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.15" min="0"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="I_Bx" valueReference="13" description="Big wheel inertia about x (paper I_WBigx)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.13" min="0"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="I_wx" valueReference="14" description="Small wheel inertia about x (paper I_Wsmallx, as printed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="1.76" min="0"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="I_wz" valueReference="15" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="1.74" min="0"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="I_Sx" valueReference="16" description="Seat inertia about x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.000125" min="0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="I_Sz" valueReference="17" description="Seat inertia about z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.000625" min="0"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="g" valueReference="18" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="9.81" min="0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="theta" valueReference="19" description="Rotation angle of the big wheel" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="psi" valueReference="20" description="Rotation angle of the small wheels" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="beta" valueReference="21" description="Roll: left-right lean" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="xi" valueReference="22" description="Pitch: forward-back lean" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="theta_dot" valueReference="23" description="Rate of theta" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="psi_dot" valueReference="24" description="Rate of psi" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="beta_dot" valueReference="25" description="Roll rate" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="xi_dot" valueReference="26" description="Pitch rate" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="beta_ref" valueReference="27" description="Roll reference (held constant between steps)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="xi_ref" valueReference="28" description="Pitch reference (held constant between steps)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="T_theta" valueReference="29" description="Torque on the big wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="T_psi" valueReference="30" description="Torque on the small wheels" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="30" dependencies="20 21 22 23 24 25 26 27 28 29"/>
+      <Unknown index="31" dependencies="20 21 22 23 24 25 26 27 28 29"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
