@@ -1,1 +1,269 @@
-//! AF FMU.
+//! FMU `AdaptiveFuzzy`: the paper's decentralized indirect adaptive fuzzy controller (section 4)
+//! with the voltage strategy. The outputs after fmi2ExitInitializationMode and after each
+//! fmi2DoStep(t, h) are the control law applied to the inputs set before that call; during the
+//! step the consequents f̂ integrate the adaptation law with those inputs held.
+#![allow(non_snake_case)]
+
+mod variables;
+
+use fmu::{Logger, Model, ModelInfo, StepOutcome};
+use model_description::{DefaultExperiment, Description};
+use robot_variables::{Coordinates, HasCoordinates, HasMotors, HasRobot};
+use serde::{Deserialize, Serialize};
+use unicycle_model::control::adaptive_fuzzy::{nominal_gains, AdaptiveFuzzy, LoopConfig, PAPER_Q, PAPER_V_MAX};
+use unicycle_model::control::fuzzy::FuzzyLayout;
+use unicycle_model::params::{MotorParams, RobotParams};
+use unicycle_model::robot::{Robot, Variant};
+
+/// The settable configuration (FMU parameters).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Config {
+    pub kp1: f64,
+    pub kd1: f64,
+    pub kp2: f64,
+    pub kd2: f64,
+    pub gamma1: f64,
+    pub gamma2: f64,
+    pub q11: f64,
+    pub q12: f64,
+    pub q22: f64,
+    pub v_max: f64,
+    pub g1: f64,
+    pub g2: f64,
+    pub mf_sets_angle: i32,
+    pub mf_sets_rate: i32,
+    pub mf_span_angle: f64,
+    pub mf_span_rate: f64,
+    pub mf_sigma_angle: f64,
+    pub mf_sigma_rate: f64,
+    pub f_hat_init: f64,
+    pub projection_bound: f64,
+    pub freeze_when_saturated: bool,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        let layout = LoopConfig::default_layout();
+        Self {
+            kp1: 400.0,
+            kd1: 40.0,
+            kp2: 400.0,
+            kd2: 40.0,
+            gamma1: 1000.0,
+            gamma2: 20.0,
+            q11: PAPER_Q[0][0],
+            q12: PAPER_Q[0][1],
+            q22: PAPER_Q[1][1],
+            v_max: PAPER_V_MAX,
+            g1: 0.0,
+            g2: 0.0,
+            mf_sets_angle: layout.sets[0] as i32,
+            mf_sets_rate: layout.sets[1] as i32,
+            mf_span_angle: layout.span[0],
+            mf_span_rate: layout.span[1],
+            mf_sigma_angle: 0.0,
+            mf_sigma_rate: 0.0,
+            f_hat_init: 0.0,
+            projection_bound: 0.0,
+            freeze_when_saturated: false,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Outputs {
+    pub v1: f64,
+    pub v2: f64,
+    pub F1_hat: f64,
+    pub F2_hat: f64,
+    pub v1_unsat: f64,
+    pub v2_unsat: f64,
+    pub saturated1: bool,
+    pub saturated2: bool,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AfFmu {
+    pub cfg: Config,
+    pub model: i32,
+    pub robot: RobotParams,
+    pub motors: MotorParams,
+    pub x: Coordinates,
+    pub beta_ref: f64,
+    pub xi_ref: f64,
+    pub out: Outputs,
+    /// Built at initialization; holds the adaptive parameter vectors f̂1, f̂2.
+    pub controller: Option<AdaptiveFuzzy>,
+}
+
+impl Default for AfFmu {
+    fn default() -> Self {
+        Self {
+            cfg: Config::default(),
+            model: 1,
+            robot: RobotParams::default(),
+            motors: MotorParams::default(),
+            x: Coordinates::default(),
+            beta_ref: 0.0,
+            xi_ref: 0.0,
+            out: Outputs::default(),
+            controller: None,
+        }
+    }
+}
+
+impl AfFmu {
+    /// The gains g1, g2 in use: set by hand, or from the nominal model at upright.
+    pub fn gains(&self) -> [f64; 2] {
+        let variant = if self.model == 2 { Variant::Consistent } else { Variant::Printed };
+        let nominal = nominal_gains(&Robot::new(variant, self.robot), &self.motors);
+        [
+            if self.cfg.g1 > 0.0 { self.cfg.g1 } else { nominal[0] },
+            if self.cfg.g2 > 0.0 { self.cfg.g2 } else { nominal[1] },
+        ]
+    }
+
+    fn build(&self) -> Result<AdaptiveFuzzy, String> {
+        let c = &self.cfg;
+        let mut layout = FuzzyLayout::even(
+            [c.mf_sets_angle as usize, c.mf_sets_rate as usize],
+            [c.mf_span_angle, c.mf_span_rate],
+        );
+        for (j, sigma) in [c.mf_sigma_angle, c.mf_sigma_rate].into_iter().enumerate() {
+            if sigma > 0.0 {
+                layout.sigma[j] = sigma;
+            }
+        }
+        let g = self.gains();
+        let q = [[c.q11, c.q12], [c.q12, c.q22]];
+        let make = |kp, kd, gamma, g| LoopConfig {
+            kp,
+            kd,
+            gamma,
+            q,
+            g,
+            layout,
+            f_hat_init: c.f_hat_init,
+            projection_bound: (c.projection_bound > 0.0).then_some(c.projection_bound),
+            freeze_when_saturated: c.freeze_when_saturated,
+        };
+        AdaptiveFuzzy::new(
+            [make(c.kp1, c.kd1, c.gamma1, g[0]), make(c.kp2, c.kd2, c.gamma2, g[1])],
+            c.v_max,
+        )
+        .map_err(|e| e.to_string())
+    }
+
+    fn signals(&self) -> ([f64; 2], [f64; 2], [f64; 2]) {
+        (
+            [self.x.beta, self.x.xi],
+            [self.x.beta_dot, self.x.xi_dot],
+            [self.beta_ref, self.xi_ref],
+        )
+    }
+
+    /// The control law with the current f̂ and inputs.
+    fn update_outputs(&mut self) -> Result<(), String> {
+        let (s, s_dot, s_ref) = self.signals();
+        let c = self.controller.as_mut().ok_or("the controller is not initialized")?;
+        let o = c.output(s, s_dot, s_ref).map_err(|e| format!("adaptive fuzzy law failed: {e}"))?;
+        self.out = Outputs {
+            v1: o.v_sat[0],
+            v2: o.v_sat[1],
+            F1_hat: o.f_hat[0],
+            F2_hat: o.f_hat[1],
+            v1_unsat: o.v_unsat[0],
+            v2_unsat: o.v_unsat[1],
+            saturated1: o.saturated[0],
+            saturated2: o.saturated[1],
+        };
+        Ok(())
+    }
+}
+
+impl HasRobot for AfFmu {
+    fn robot(&self) -> &RobotParams {
+        &self.robot
+    }
+    fn robot_mut(&mut self) -> &mut RobotParams {
+        &mut self.robot
+    }
+}
+
+impl HasMotors for AfFmu {
+    fn motors(&self) -> &MotorParams {
+        &self.motors
+    }
+    fn motors_mut(&mut self) -> &mut MotorParams {
+        &mut self.motors
+    }
+}
+
+impl HasCoordinates for AfFmu {
+    fn coordinates(&self) -> &Coordinates {
+        &self.x
+    }
+    fn coordinates_mut(&mut self) -> &mut Coordinates {
+        &mut self.x
+    }
+}
+
+impl Model for AfFmu {
+    fn description() -> Description<Self> {
+        let info = ModelInfo {
+            model_name: "AdaptiveFuzzy",
+            model_identifier: "AdaptiveFuzzy",
+            description: "Indirect adaptive fuzzy controller of the single-wheel robot (voltage strategy, Fateh and Keighobadi section 4)",
+            version: env!("CARGO_PKG_VERSION"),
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 10.0,
+                tolerance: 1e-8,
+                step_size: 1e-3,
+            },
+            log_categories: fmu::LOG_CATEGORIES,
+            documentation: include_str!("../doc/adaptive_fuzzy.html"),
+        };
+        Description::new(info, variables::variables(), Self::default()).expect("valid controller declaration")
+    }
+
+    fn initialize(&mut self, _start_time: f64, log: &Logger) -> Result<(), String> {
+        self.controller = Some(self.build()?);
+        self.update_outputs()?;
+        let g = self.gains();
+        log.event(&format!("g1 = {} V.s2/rad, g2 = {} V.s2/rad", g[0], g[1]));
+        Ok(())
+    }
+
+    fn do_step(&mut self, _time: f64, step: f64, _log: &Logger) -> Result<StepOutcome, String> {
+        self.update_outputs()?;
+        let (s, s_dot, s_ref) = self.signals();
+        let c = self.controller.as_mut().ok_or("the controller is not initialized")?;
+        c.adapt(s, s_dot, s_ref, step).map_err(|e| format!("adaptation failed: {e}"))?;
+        Ok(StepOutcome::Completed)
+    }
+}
+
+fmu::export_fmi2!(AfFmu);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn committed_model_description_matches_the_code() {
+        model_description::check_committed("AdaptiveFuzzy", &fmu_description().xml()).unwrap();
+    }
+
+    #[test]
+    fn nominal_gains_follow_the_spec() {
+        let fmu = AfFmu::default();
+        let g = fmu.gains();
+        // R_a / k_m * n * A22(0) with A22(0) = (M + 15.96 m + m_s) R^2 (printed model).
+        let p = RobotParams::default();
+        let a22 = (p.M + 15.96 * p.m + p.m_s) * p.R * p.R;
+        let a33 = p.m_s * p.L * p.L + p.I_Sx;
+        assert!((g[0] - 1.6 / 0.26 * 0.26 * a22).abs() < 1e-12, "{g:?}");
+        assert!((g[1] - 1.6 / 0.26 * 0.26 * a33).abs() < 1e-12, "{g:?}");
+    }
+}

@@ -1,0 +1,56 @@
+//! The AdaptiveFuzzy FMU's variables, declared once.
+
+use model_description::{boolean, integer, real, Check, Var};
+use robot_variables::{coordinates, model_switch, motor_parameters, robot_parameters};
+
+use crate::AfFmu;
+
+type S = AfFmu;
+
+const INPUTS: &[&str] = &[
+    "theta", "psi", "beta", "xi", "theta_dot", "psi_dot", "beta_dot", "xi_dot", "beta_ref", "xi_ref",
+];
+
+pub fn variables() -> Vec<Var<S>> {
+    use Check::*;
+    let mut v = vec![
+        Var::parameter("kp1", "1/s2", "Proportional gain of the roll (beta) loop", real!(S: cfg.kp1)).check(Positive),
+        Var::parameter("kd1", "1/s", "Derivative gain of the roll (beta) loop", real!(S: cfg.kd1)).check(Positive),
+        Var::parameter("kp2", "1/s2", "Proportional gain of the pitch (xi) loop", real!(S: cfg.kp2)).check(Positive),
+        Var::parameter("kd2", "1/s", "Derivative gain of the pitch (xi) loop", real!(S: cfg.kd2)).check(Positive),
+        Var::parameter("gamma1", "", "Adaptation gain of the roll loop (0 = no adaptation)", real!(S: cfg.gamma1)).check(NonNegative),
+        Var::parameter("gamma2", "", "Adaptation gain of the pitch loop (0 = no adaptation)", real!(S: cfg.gamma2)).check(NonNegative),
+        Var::parameter("Q11", "", "Q of the Lyapunov equation A'S + SA = -Q, entry (1,1) (both loops)", real!(S: cfg.q11)).check(Positive),
+        Var::parameter("Q12", "", "Q entry (1,2) = (2,1)", real!(S: cfg.q12)),
+        Var::parameter("Q22", "", "Q entry (2,2)", real!(S: cfg.q22)).check(Positive),
+        Var::parameter("v_max", "V", "Voltage limit of both motors", real!(S: cfg.v_max)).check(Positive),
+        Var::parameter("g1", "V.s2/rad", "Gain g1 of v1 = F1 + g1 beta_ddot; 0 = computed from the nominal parameters (R_a/k_m n A22 at upright)", real!(S: cfg.g1)).check(NonNegative),
+        Var::parameter("g2", "V.s2/rad", "Gain g2 of v2 = F2 + g2 xi_ddot; 0 = computed from the nominal parameters (R_a/k_m n A33 at upright)", real!(S: cfg.g2)).check(NonNegative),
+        Var::parameter("mf_sets_angle", "", "Number of Gaussian fuzzy sets on the angle input (beta for loop 1, xi for loop 2)", integer!(S: cfg.mf_sets_angle)).check(IntRange(1, 64)),
+        Var::parameter("mf_sets_rate", "", "Number of Gaussian fuzzy sets on the rate input (beta_dot, xi_dot)", integer!(S: cfg.mf_sets_rate)).check(IntRange(1, 64)),
+        Var::parameter("mf_span_angle", "rad", "Angle set centres are spread evenly on [-span, span]", real!(S: cfg.mf_span_angle)).check(NonNegative).display_unit("deg"),
+        Var::parameter("mf_span_rate", "rad/s", "Rate set centres are spread evenly on [-span, span]", real!(S: cfg.mf_span_rate)).check(NonNegative),
+        Var::parameter("mf_sigma_angle", "rad", "Width of the angle sets; 0 = the spacing of the centres", real!(S: cfg.mf_sigma_angle)).check(NonNegative),
+        Var::parameter("mf_sigma_rate", "rad/s", "Width of the rate sets; 0 = the spacing of the centres", real!(S: cfg.mf_sigma_rate)).check(NonNegative),
+        Var::parameter("f_hat_init", "V", "Initial value of every fuzzy consequent (both loops)", real!(S: cfg.f_hat_init)),
+        Var::parameter("projection_bound", "V", "Robust modification: keep every consequent within +-bound; 0 = off", real!(S: cfg.projection_bound)).check(NonNegative),
+        Var::parameter("freeze_when_saturated", "", "Robust modification: no adaptation while the loop's voltage saturates", boolean!(S: cfg.freeze_when_saturated)),
+        model_switch(integer!(S: model), "Nominal model for g1, g2: 1 = equations as printed in the paper; 2 = physically consistent variant"),
+    ];
+    v.extend(robot_parameters::<S>());
+    v.extend(motor_parameters::<S>());
+    v.extend(coordinates::<S>(Var::input));
+    v.extend([
+        Var::input("beta_ref", "rad", "Roll reference (held constant between steps)", real!(S: beta_ref)).display_unit("deg"),
+        Var::input("xi_ref", "rad", "Pitch reference (held constant between steps)", real!(S: xi_ref)).display_unit("deg"),
+        Var::output("v1", "V", "Voltage of motor 1 (roll actuator), after the limiter", real!(S: out.v1)).depends_on(INPUTS),
+        Var::output("v2", "V", "Voltage of motor 2 (pitch actuator), after the limiter", real!(S: out.v2)).depends_on(INPUTS),
+        Var::output("F1_hat", "V", "Fuzzy estimate F1_hat of the roll loop", real!(S: out.F1_hat)).depends_on(INPUTS),
+        Var::output("F2_hat", "V", "Fuzzy estimate F2_hat of the pitch loop", real!(S: out.F2_hat)).depends_on(INPUTS),
+        Var::output("v1_unsat", "V", "Voltage of motor 1 before the limiter", real!(S: out.v1_unsat)).depends_on(INPUTS),
+        Var::output("v2_unsat", "V", "Voltage of motor 2 before the limiter", real!(S: out.v2_unsat)).depends_on(INPUTS),
+        Var::output("saturated1", "", "Whether v1 is limited to +-v_max", boolean!(S: out.saturated1)).depends_on(INPUTS),
+        Var::output("saturated2", "", "Whether v2 is limited to +-v_max", boolean!(S: out.saturated2)).depends_on(INPUTS),
+    ]);
+    v
+}

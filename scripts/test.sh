@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# The test command: formatting, lints, Rust tests, the FMUs built and validated, the Python
+# suite that drives them through fmpy and libcosim.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+
+cargo fmt --all -- --check
+cargo clippy --workspace --all-targets -- -D warnings
+cargo test --workspace
+cargo run --release -p fmu-pack
+for f in target/fmu/*.fmu; do
+  echo "fmpy validate $f"
+  .venv/bin/python -m fmpy validate "$f"
+done
+.venv/bin/python -m pytest tests -q
