@@ -28,7 +28,11 @@ fn metadata() -> Result<(Vec<FmuCrate>, PathBuf), String> {
         return Err(String::from_utf8_lossy(&out.stderr).into_owned());
     }
     let meta: serde_json::Value = serde_json::from_slice(&out.stdout).map_err(|e| e.to_string())?;
-    let target = PathBuf::from(meta["target_directory"].as_str().ok_or("no target_directory")?);
+    let target = PathBuf::from(
+        meta["target_directory"]
+            .as_str()
+            .ok_or("no target_directory")?,
+    );
     let mut crates = Vec::new();
     for p in meta["packages"].as_array().ok_or("no packages")? {
         let uses_runtime = p["dependencies"]
@@ -54,8 +58,14 @@ fn metadata() -> Result<(Vec<FmuCrate>, PathBuf), String> {
 
 fn model_identifier(xml: &str) -> Result<String, String> {
     let key = "modelIdentifier=\"";
-    let start = xml.find(key).ok_or("no modelIdentifier in the model description")? + key.len();
-    let end = xml[start..].find('"').ok_or("unterminated modelIdentifier")? + start;
+    let start = xml
+        .find(key)
+        .ok_or("no modelIdentifier in the model description")?
+        + key.len();
+    let end = xml[start..]
+        .find('"')
+        .ok_or("unterminated modelIdentifier")?
+        + start;
     Ok(xml[start..end].to_string())
 }
 
@@ -72,8 +82,13 @@ fn write_fmu(path: &Path, id: &str, xml: &str, html: &str, library: &Path) -> Re
         ("documentation/index.html".into(), html.as_bytes()),
     ];
     for (name, bytes) in entries {
-        let opts = if name.ends_with(".so") { options.unix_permissions(0o755) } else { options };
-        zip.start_file(name.as_str(), opts).map_err(|e| e.to_string())?;
+        let opts = if name.ends_with(".so") {
+            options.unix_permissions(0o755)
+        } else {
+            options
+        };
+        zip.start_file(name.as_str(), opts)
+            .map_err(|e| e.to_string())?;
         zip.write_all(bytes).map_err(|e| e.to_string())?;
     }
     zip.finish().map_err(|e| e.to_string())?;
@@ -90,7 +105,9 @@ fn run() -> Result<(), String> {
     for c in &crates {
         build.args(["-p", &c.package]);
     }
-    let status = build.status().map_err(|e| format!("cannot run cargo build: {e}"))?;
+    let status = build
+        .status()
+        .map_err(|e| format!("cannot run cargo build: {e}"))?;
     if !status.success() {
         return Err("cargo build of the FMU crates failed".into());
     }

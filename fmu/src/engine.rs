@@ -25,8 +25,21 @@ pub enum Phase {
 
 use Phase::*;
 
-pub(crate) const ANY: &[Phase] = &[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error];
-pub(crate) const READABLE: &[Phase] = &[InitializationMode, StepComplete, StepFailed, Terminated, Error];
+pub(crate) const ANY: &[Phase] = &[
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+];
+pub(crate) const READABLE: &[Phase] = &[
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+];
 
 /// What an FMU state captures: everything that determines future outputs.
 #[derive(Clone, Serialize, Deserialize)]
@@ -79,7 +92,11 @@ fn type_name(t: ValueType) -> &'static str {
 }
 
 impl<M: Model> Instance<M> {
-    pub(crate) fn new(description: &'static Description<M>, log: Logger, resource_dir: Option<PathBuf>) -> Self {
+    pub(crate) fn new(
+        description: &'static Description<M>,
+        log: Logger,
+        resource_dir: Option<PathBuf>,
+    ) -> Self {
         Self {
             magic: INSTANCE_MAGIC,
             description,
@@ -112,14 +129,23 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    pub(crate) fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<()> {
+    pub(crate) fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<()> {
         self.require("fmi2SetupExperiment", &[Instantiated])?;
         if !start.is_finite() {
-            return Err(format!("fmi2SetupExperiment: startTime = {start} is not finite"));
+            return Err(format!(
+                "fmi2SetupExperiment: startTime = {start} is not finite"
+            ));
         }
         if let Some(tol) = tolerance {
             if !(tol.is_finite() && tol > 0.0) {
-                return Err(format!("fmi2SetupExperiment: tolerance = {tol} must be finite and > 0"));
+                return Err(format!(
+                    "fmi2SetupExperiment: tolerance = {tol} must be finite and > 0"
+                ));
             }
         }
         if let Some(stop) = stop {
@@ -180,7 +206,13 @@ impl<M: Model> Instance<M> {
     }
 
     /// Reads variables of type `ty` into `write(i, value)`.
-    pub(crate) fn get(&mut self, function: &str, ty: ValueType, vrs: &[u32], mut write: impl FnMut(usize, Value)) -> Result<()> {
+    pub(crate) fn get(
+        &mut self,
+        function: &str,
+        ty: ValueType,
+        vrs: &[u32],
+        mut write: impl FnMut(usize, Value),
+    ) -> Result<()> {
         self.require(function, READABLE)?;
         if self.core.phase == InitializationMode && !self.core.outputs_current && !vrs.is_empty() {
             self.initialize_outputs()?;
@@ -201,7 +233,12 @@ impl<M: Model> Instance<M> {
     }
 
     /// Writes all values or none: every value is checked before the first is applied.
-    pub(crate) fn set(&mut self, function: &str, vrs: &[u32], value: impl Fn(usize) -> Value) -> Result<()> {
+    pub(crate) fn set(
+        &mut self,
+        function: &str,
+        vrs: &[u32],
+        value: impl Fn(usize) -> Value,
+    ) -> Result<()> {
         self.require(function, &[Instantiated, InitializationMode, StepComplete])?;
         let phase = self.core.phase;
         for (i, &vr) in vrs.iter().enumerate() {
@@ -218,7 +255,8 @@ impl<M: Model> Instance<M> {
                     var.name, var.causality, var.variability
                 ));
             }
-            var.validate(value).map_err(|e| format!("{function}: {e}"))?;
+            var.validate(value)
+                .map_err(|e| format!("{function}: {e}"))?;
         }
         for (i, &vr) in vrs.iter().enumerate() {
             self.variable(vr)?.set(&mut self.core.model, value(i))?;
@@ -233,7 +271,9 @@ impl<M: Model> Instance<M> {
     pub(crate) fn do_step(&mut self, t: f64, h: f64) -> Result<bool> {
         self.require("fmi2DoStep", &[StepComplete])?;
         if !(h.is_finite() && h > 0.0) {
-            return Err(format!("fmi2DoStep: communicationStepSize = {h} must be finite and > 0"));
+            return Err(format!(
+                "fmi2DoStep: communicationStepSize = {h} must be finite and > 0"
+            ));
         }
         let now = self.core.time;
         if !t.is_finite() || (t - now).abs() > 1e-9 * now.abs().max(1.0) {
@@ -252,7 +292,9 @@ impl<M: Model> Instance<M> {
                 self.core.terminated = true;
                 self.core.time = reached;
                 self.core.last_successful_time = reached;
-                self.log.discard(&format!("fmi2DoStep({t}, {h}) discarded at t = {reached}: {reason}"));
+                self.log.discard(&format!(
+                    "fmi2DoStep({t}, {h}) discarded at t = {reached}: {reason}"
+                ));
                 Ok(false)
             }
             Err(e) => {
@@ -268,7 +310,10 @@ impl<M: Model> Instance<M> {
     }
 
     pub(crate) fn terminated(&self) -> Result<bool> {
-        self.require("fmi2GetBooleanStatus", &[StepComplete, StepFailed, Terminated])?;
+        self.require(
+            "fmi2GetBooleanStatus",
+            &[StepComplete, StepFailed, Terminated],
+        )?;
         Ok(self.core.terminated)
     }
 }

@@ -22,10 +22,22 @@ use serde::{de::DeserializeOwned, Serialize};
 
 /// The log categories every FMU of the project declares (name, description).
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    ("logStatusError", "Errors: illegal calls, refused values, failed computations (always logged)"),
-    ("logStatusDiscard", "Discarded steps: a fall, a singular system, a non-finite state (always logged)"),
-    ("logEvents", "Initialization and step summaries: initial state, integrator statistics"),
-    ("logCalls", "Every fmi2 function call with its arguments (very verbose; enable explicitly)"),
+    (
+        "logStatusError",
+        "Errors: illegal calls, refused values, failed computations (always logged)",
+    ),
+    (
+        "logStatusDiscard",
+        "Discarded steps: a fall, a singular system, a non-finite state (always logged)",
+    ),
+    (
+        "logEvents",
+        "Initialization and step summaries: initial state, integrator statistics",
+    ),
+    (
+        "logCalls",
+        "Every fmi2 function call with its arguments (very verbose; enable explicitly)",
+    ),
 ];
 
 /// How a communication step ended, as far as the model is concerned.

@@ -35,7 +35,9 @@ impl Library {
     /// Calls an exported `extern "C" fn() -> *const c_char` of this project's FMUs
     /// (`unicycle_fmu_model_description`, `unicycle_fmu_documentation`) and copies the text.
     pub fn call_text_function(&self, name: &str) -> Result<String, String> {
-        let p = self.symbol(name).ok_or_else(|| format!("the library exports no {name}"))?;
+        let p = self
+            .symbol(name)
+            .ok_or_else(|| format!("the library exports no {name}"))?;
         // SAFETY: the project's FMUs export these symbols with exactly this signature; the
         // returned string lives as long as the library stays loaded, and we copy it at once.
         let text = unsafe {

@@ -77,7 +77,9 @@ impl Logger {
     }
 
     pub fn log(&self, category: Category, message: &str) {
-        let Some(callback) = self.callback else { return };
+        let Some(callback) = self.callback else {
+            return;
+        };
         if !self.enabled(category) {
             return;
         }
@@ -111,7 +113,11 @@ impl Logger {
     }
 
     /// fmi2SetDebugLogging: with no categories `on` applies to all of them.
-    pub(crate) fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
+    pub(crate) fn set_debug_logging(
+        &mut self,
+        on: bool,
+        categories: &[String],
+    ) -> Result<(), String> {
         if categories.is_empty() {
             self.enabled = [on; 4];
             return Ok(());
@@ -122,7 +128,10 @@ impl Logger {
                 Some(&c) => chosen.push(c),
                 None => {
                     let known: Vec<_> = Category::ALL.iter().map(|c| c.name()).collect();
-                    return Err(format!("unknown log category \"{name}\" (known: {})", known.join(", ")));
+                    return Err(format!(
+                        "unknown log category \"{name}\" (known: {})",
+                        known.join(", ")
+                    ));
                 }
             }
         }

@@ -17,7 +17,9 @@ pub fn resource_path(uri: &str) -> Result<PathBuf, String> {
     let mut i = 0;
     while i < bytes.len() {
         if bytes[i] == b'%' {
-            let hex = bytes.get(i + 1..i + 3).and_then(|h| std::str::from_utf8(h).ok());
+            let hex = bytes
+                .get(i + 1..i + 3)
+                .and_then(|h| std::str::from_utf8(h).ok());
             match hex.and_then(|h| u8::from_str_radix(h, 16).ok()) {
                 Some(b) => {
                     decoded.push(b);
@@ -30,7 +32,8 @@ pub fn resource_path(uri: &str) -> Result<PathBuf, String> {
         decoded.push(bytes[i]);
         i += 1;
     }
-    let mut s = String::from_utf8(decoded).map_err(|_| format!("fmuResourceLocation \"{uri}\" is not UTF-8"))?;
+    let mut s = String::from_utf8(decoded)
+        .map_err(|_| format!("fmuResourceLocation \"{uri}\" is not UTF-8"))?;
     while s.len() > 1 && s.ends_with('/') {
         s.pop();
     }
@@ -50,7 +53,11 @@ mod tests {
             "file://localhost/tmp/my%20fmu/resources",
             "file:///tmp/my fmu/resources/",
         ] {
-            assert_eq!(resource_path(uri).unwrap(), PathBuf::from("/tmp/my fmu/resources"), "{uri}");
+            assert_eq!(
+                resource_path(uri).unwrap(),
+                PathBuf::from("/tmp/my fmu/resources"),
+                "{uri}"
+            );
         }
         assert!(resource_path("http://example.com/r").is_err());
         assert!(resource_path("file:///tmp/%zz").is_err());

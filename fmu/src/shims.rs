@@ -50,7 +50,10 @@ unsafe fn guarded<M: Model>(
         }
         Err(payload) => {
             inst.core.phase = Phase::Error;
-            inst.log.error(&format!("{function}: internal error: {}", panic_text(&*payload)));
+            inst.log.error(&format!(
+                "{function}: internal error: {}",
+                panic_text(&*payload)
+            ));
             fmi2Error
         }
     }
@@ -103,7 +106,12 @@ pub unsafe fn instantiate<M: Model>(
     let result = catch_unwind(AssertUnwindSafe(|| {
         let f = *functions;
         let name = text(instance_name);
-        let log = Logger::new(f.logger, f.componentEnvironment, name.as_deref().unwrap_or(""), logging_on != 0);
+        let log = Logger::new(
+            f.logger,
+            f.componentEnvironment,
+            name.as_deref().unwrap_or(""),
+            logging_on != 0,
+        );
         let fail = |message: String| {
             log.error(&message);
             std::ptr::null_mut()
@@ -128,14 +136,18 @@ pub unsafe fn instantiate<M: Model>(
                 ))
             }
         }
-        let resource_dir = text(resource_location).and_then(|uri| match crate::resource::resource_path(&uri) {
-            Ok(p) => Some(p),
-            Err(e) => {
-                log.event(&format!("{e}; resources are not used by this FMU"));
-                None
-            }
-        });
-        log.event(&format!("instantiated {} (GUID {})", d.info.model_identifier, d.guid));
+        let resource_dir =
+            text(resource_location).and_then(|uri| match crate::resource::resource_path(&uri) {
+                Ok(p) => Some(p),
+                Err(e) => {
+                    log.event(&format!("{e}; resources are not used by this FMU"));
+                    None
+                }
+            });
+        log.event(&format!(
+            "instantiated {} (GUID {})",
+            d.info.model_identifier, d.guid
+        ));
         Box::into_raw(Box::new(Instance::new(d, log, resource_dir))) as fmi2Component
     }));
     result.unwrap_or(std::ptr::null_mut())
@@ -154,14 +166,21 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn set_debug_logging<M: Model>(c: fmi2Component, on: fmi2Boolean, n: usize, categories: *const fmi2String) -> fmi2Status {
+pub unsafe fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2SetDebugLogging", |inst| {
         let cats = slice(categories, n, "categories")?;
         let mut names = Vec::with_capacity(n);
         for &p in cats {
             names.push(text(p).ok_or("fmi2SetDebugLogging: a category is NULL")?);
         }
-        inst.log.set_debug_logging(on != 0, &names).map_err(|e| format!("fmi2SetDebugLogging: {e}"))?;
+        inst.log
+            .set_debug_logging(on != 0, &names)
+            .map_err(|e| format!("fmi2SetDebugLogging: {e}"))?;
         Ok(fmi2OK)
     })
 }
@@ -177,7 +196,11 @@ pub unsafe fn setup_experiment<M: Model>(
     stop: f64,
 ) -> fmi2Status {
     guarded::<M>(c, "fmi2SetupExperiment", |inst| {
-        inst.setup_experiment((tolerance_defined != 0).then_some(tolerance), start, (stop_defined != 0).then_some(stop))?;
+        inst.setup_experiment(
+            (tolerance_defined != 0).then_some(tolerance),
+            start,
+            (stop_defined != 0).then_some(stop),
+        )?;
         Ok(fmi2OK)
     })
 }
@@ -185,13 +208,17 @@ pub unsafe fn setup_experiment<M: Model>(
 /// # Safety
 /// FMI 2.0 pointer rules.
 pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    guarded::<M>(c, "fmi2EnterInitializationMode", |inst| inst.enter_initialization_mode().map(|_| fmi2OK))
+    guarded::<M>(c, "fmi2EnterInitializationMode", |inst| {
+        inst.enter_initialization_mode().map(|_| fmi2OK)
+    })
 }
 
 /// # Safety
 /// FMI 2.0 pointer rules.
 pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    guarded::<M>(c, "fmi2ExitInitializationMode", |inst| inst.exit_initialization_mode().map(|_| fmi2OK))
+    guarded::<M>(c, "fmi2ExitInitializationMode", |inst| {
+        inst.exit_initialization_mode().map(|_| fmi2OK)
+    })
 }
 
 /// # Safety
@@ -211,7 +238,12 @@ pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
 
 /// # Safety
 /// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-pub unsafe fn get_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe fn get_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2GetReal", |inst| {
         let vrs = slice(vr, nvr, "vr")?;
         let out = slice_mut(value, nvr, "value")?;
@@ -226,7 +258,12 @@ pub unsafe fn get_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference
 
 /// # Safety
 /// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-pub unsafe fn get_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe fn get_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2GetInteger", |inst| {
         let vrs = slice(vr, nvr, "vr")?;
         let out = slice_mut(value, nvr, "value")?;
@@ -241,7 +278,12 @@ pub unsafe fn get_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueRefere
 
 /// # Safety
 /// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-pub unsafe fn get_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe fn get_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2GetBoolean", |inst| {
         let vrs = slice(vr, nvr, "vr")?;
         let out = slice_mut(value, nvr, "value")?;
@@ -256,19 +298,31 @@ pub unsafe fn get_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueRefere
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, _value: *mut fmi2String) -> fmi2Status {
+pub unsafe fn get_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _value: *mut fmi2String,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2GetString", |inst| {
         inst.require("fmi2GetString", crate::engine::READABLE)?;
         match slice(vr, nvr, "vr")?.first() {
             None => Ok(fmi2OK),
-            Some(vr) => Err(format!("fmi2GetString: value reference {vr} is not a String variable (this FMU has none)")),
+            Some(vr) => Err(format!(
+                "fmi2GetString: value reference {vr} is not a String variable (this FMU has none)"
+            )),
         }
     })
 }
 
 /// # Safety
 /// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-pub unsafe fn set_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+pub unsafe fn set_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2SetReal", |inst| {
         let vrs = slice(vr, nvr, "vr")?;
         let values = slice(value, nvr, "value")?;
@@ -279,7 +333,12 @@ pub unsafe fn set_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference
 
 /// # Safety
 /// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-pub unsafe fn set_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
+pub unsafe fn set_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2SetInteger", |inst| {
         let vrs = slice(vr, nvr, "vr")?;
         let values = slice(value, nvr, "value")?;
@@ -290,7 +349,12 @@ pub unsafe fn set_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueRefere
 
 /// # Safety
 /// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-pub unsafe fn set_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
+pub unsafe fn set_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2SetBoolean", |inst| {
         let vrs = slice(vr, nvr, "vr")?;
         let values = slice(value, nvr, "value")?;
@@ -301,12 +365,26 @@ pub unsafe fn set_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueRefere
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn set_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, _value: *const fmi2String) -> fmi2Status {
+pub unsafe fn set_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _value: *const fmi2String,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2SetString", |inst| {
-        inst.require("fmi2SetString", &[Phase::Instantiated, Phase::InitializationMode, Phase::StepComplete])?;
+        inst.require(
+            "fmi2SetString",
+            &[
+                Phase::Instantiated,
+                Phase::InitializationMode,
+                Phase::StepComplete,
+            ],
+        )?;
         match slice(vr, nvr, "vr")?.first() {
             None => Ok(fmi2OK),
-            Some(vr) => Err(format!("fmi2SetString: value reference {vr} is not a String variable (this FMU has none)")),
+            Some(vr) => Err(format!(
+                "fmi2SetString: value reference {vr} is not a String variable (this FMU has none)"
+            )),
         }
     })
 }
@@ -370,7 +448,11 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2SerializedFMUstateSize", |inst| {
         let b = state_box::<M>(state).map_err(|e| format!("fmi2SerializedFMUstateSize: {e}"))?;
         if size.is_null() {
@@ -383,12 +465,20 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2F
 
 /// # Safety
 /// FMI 2.0 pointer rules: `serialized` holds `size` bytes.
-pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate, serialized: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    serialized: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2SerializeFMUstate", |inst| {
         let b = state_box::<M>(state).map_err(|e| format!("fmi2SerializeFMUstate: {e}"))?;
         let bytes = inst.serialize(b)?;
         if size < bytes.len() {
-            return Err(format!("fmi2SerializeFMUstate: buffer of {size} bytes, the state needs {}", bytes.len()));
+            return Err(format!(
+                "fmi2SerializeFMUstate: buffer of {size} bytes, the state needs {}",
+                bytes.len()
+            ));
         }
         let out = slice_mut(serialized as *mut u8, bytes.len(), "serializedState")?;
         out.copy_from_slice(&bytes);
@@ -398,7 +488,12 @@ pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstat
 
 /// # Safety
 /// FMI 2.0 pointer rules: `serialized` holds `size` bytes.
-pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi2Component, serialized: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    serialized: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2DeSerializeFMUstate", |inst| {
         if state.is_null() {
             return Err("fmi2DeSerializeFMUstate: FMUstate is NULL".into());
@@ -413,26 +508,44 @@ pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi2Component, serialized: *con
 /// # Safety
 /// FMI 2.0 pointer rules.
 pub unsafe fn unsupported<M: Model>(c: fmi2Component, function: &str, why: &str) -> fmi2Status {
-    guarded::<M>(c, function, |_| Err(format!("{function} is not supported: {why}")))
+    guarded::<M>(c, function, |_| {
+        Err(format!("{function} is not supported: {why}"))
+    })
 }
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn do_step<M: Model>(c: fmi2Component, t: f64, h: f64, _no_set_prior: fmi2Boolean) -> fmi2Status {
-    guarded::<M>(c, "fmi2DoStep", |inst| Ok(if inst.do_step(t, h)? { fmi2OK } else { fmi2Discard }))
+pub unsafe fn do_step<M: Model>(
+    c: fmi2Component,
+    t: f64,
+    h: f64,
+    _no_set_prior: fmi2Boolean,
+) -> fmi2Status {
+    guarded::<M>(c, "fmi2DoStep", |inst| {
+        Ok(if inst.do_step(t, h)? {
+            fmi2OK
+        } else {
+            fmi2Discard
+        })
+    })
 }
 
 /// Status kinds this FMU has no value for are answered fmi2Discard, as the standard says for
 /// fmi2Get*Status; an illegal state is an error.
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn get_real_status<M: Model>(c: fmi2Component, kind: c_int, value: *mut f64) -> fmi2Status {
+pub unsafe fn get_real_status<M: Model>(
+    c: fmi2Component,
+    kind: c_int,
+    value: *mut f64,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2GetRealStatus", |inst| {
         if value.is_null() {
             return Err("fmi2GetRealStatus: value is NULL".into());
         }
         if kind != fmi2LastSuccessfulTime {
-            inst.log.discard(&format!("fmi2GetRealStatus: no Real status of kind {kind}"));
+            inst.log
+                .discard(&format!("fmi2GetRealStatus: no Real status of kind {kind}"));
             return Ok(fmi2Discard);
         }
         *value = inst.last_successful_time()?;
@@ -442,16 +555,26 @@ pub unsafe fn get_real_status<M: Model>(c: fmi2Component, kind: c_int, value: *m
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: c_int, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe fn get_boolean_status<M: Model>(
+    c: fmi2Component,
+    kind: c_int,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     guarded::<M>(c, "fmi2GetBooleanStatus", |inst| {
         if value.is_null() {
             return Err("fmi2GetBooleanStatus: value is NULL".into());
         }
         if kind != fmi2Terminated {
-            inst.log.discard(&format!("fmi2GetBooleanStatus: no Boolean status of kind {kind}"));
+            inst.log.discard(&format!(
+                "fmi2GetBooleanStatus: no Boolean status of kind {kind}"
+            ));
             return Ok(fmi2Discard);
         }
-        *value = if inst.terminated()? { fmi2True } else { fmi2False };
+        *value = if inst.terminated()? {
+            fmi2True
+        } else {
+            fmi2False
+        };
         Ok(fmi2OK)
     })
 }
@@ -462,7 +585,10 @@ pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: c_int, value:
 /// FMI 2.0 pointer rules.
 pub unsafe fn no_status<M: Model>(c: fmi2Component, function: &str, kind: c_int) -> fmi2Status {
     guarded::<M>(c, function, |inst| {
-        inst.require(function, &[Phase::StepComplete, Phase::StepFailed, Phase::Terminated])?;
+        inst.require(
+            function,
+            &[Phase::StepComplete, Phase::StepFailed, Phase::Terminated],
+        )?;
         inst.log.discard(&format!(
             "{function}: no status of kind {kind}: this FMU never returns fmi2Pending (steps are synchronous)"
         ));

@@ -48,7 +48,8 @@ impl<M: Model> Instance<M> {
         if state.magic != STATE_MAGIC || state.guid != self.description.guid {
             return Err("fmi2SerializeFMUstate: the state does not belong to this FMU".into());
         }
-        let payload = bincode::serialize(&state.core).map_err(|e| format!("cannot serialize the FMU state: {e}"))?;
+        let payload = bincode::serialize(&state.core)
+            .map_err(|e| format!("cannot serialize the FMU state: {e}"))?;
         let guid = self.description.guid.as_bytes();
         let mut out = Vec::with_capacity(32 + guid.len() + payload.len());
         out.extend_from_slice(FILE_MAGIC);
@@ -82,7 +83,9 @@ impl<M: Model> Instance<M> {
         };
         let version = u32::from_le_bytes(take(4)?.try_into().expect("4 bytes"));
         if version != FORMAT_VERSION {
-            return bad(&format!("format version {version}, this FMU reads version {FORMAT_VERSION}"));
+            return bad(&format!(
+                "format version {version}, this FMU reads version {FORMAT_VERSION}"
+            ));
         }
         let guid_len = u32::from_le_bytes(take(4)?.try_into().expect("4 bytes")) as usize;
         let guid = take(guid_len)?;
@@ -98,7 +101,8 @@ impl<M: Model> Instance<M> {
         if !rest.is_empty() {
             return bad("trailing bytes after the payload");
         }
-        let core: Core<M> = bincode::deserialize(payload).map_err(|e| format!("fmi2DeSerializeFMUstate: {e}"))?;
+        let core: Core<M> =
+            bincode::deserialize(payload).map_err(|e| format!("fmi2DeSerializeFMUstate: {e}"))?;
         Ok(StateBox {
             magic: STATE_MAGIC,
             guid: &self.description.guid,

@@ -16,7 +16,10 @@ pub fn check_committed(model_identifier: &str, generated: &str) -> Result<(), St
         return std::fs::write(&path, generated).map_err(|e| format!("{}: {e}", path.display()));
     }
     let committed = std::fs::read_to_string(&path).map_err(|e| {
-        format!("{}: {e} (run the tests with UPDATE_MODEL_DESCRIPTION=1 to create it)", path.display())
+        format!(
+            "{}: {e} (run the tests with UPDATE_MODEL_DESCRIPTION=1 to create it)",
+            path.display()
+        )
     })?;
     if committed == generated {
         return Ok(());
@@ -25,7 +28,7 @@ pub fn check_committed(model_identifier: &str, generated: &str) -> Result<(), St
         .lines()
         .zip(generated.lines())
         .position(|(a, b)| a != b)
-        .map_or_else(|| committed.lines().count().min(generated.lines().count()), |i| i);
+        .unwrap_or_else(|| committed.lines().count().min(generated.lines().count()));
     Err(format!(
         "{} differs from the XML the code generates, first at line {}:\n  committed: {}\n  generated: {}\n\
          If the interface change is intended, rerun with UPDATE_MODEL_DESCRIPTION=1 and commit the file.",

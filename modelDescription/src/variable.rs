@@ -123,13 +123,22 @@ pub struct Var<S> {
 }
 
 impl<S> Var<S> {
-    fn new(name: &'static str, unit: &'static str, description: &'static str, access: Access<S>) -> Self {
+    fn new(
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+        access: Access<S>,
+    ) -> Self {
         let discrete = !matches!(access, Access::Real { .. });
         Self {
             name,
             description,
             causality: Causality::Local,
-            variability: if discrete { Variability::Discrete } else { Variability::Continuous },
+            variability: if discrete {
+                Variability::Discrete
+            } else {
+                Variability::Continuous
+            },
             initial: None,
             unit: (!unit.is_empty() && !discrete).then_some(unit),
             display_unit: None,
@@ -140,7 +149,12 @@ impl<S> Var<S> {
     }
 
     /// A fixed parameter (set before initialization ends).
-    pub fn parameter(name: &'static str, unit: &'static str, description: &'static str, access: Access<S>) -> Self {
+    pub fn parameter(
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+        access: Access<S>,
+    ) -> Self {
         Self {
             causality: Causality::Parameter,
             variability: Variability::Fixed,
@@ -150,7 +164,12 @@ impl<S> Var<S> {
     }
 
     /// An input, held constant over each communication step.
-    pub fn input(name: &'static str, unit: &'static str, description: &'static str, access: Access<S>) -> Self {
+    pub fn input(
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+        access: Access<S>,
+    ) -> Self {
         Self {
             causality: Causality::Input,
             ..Self::new(name, unit, description, access)
@@ -158,7 +177,12 @@ impl<S> Var<S> {
     }
 
     /// An output whose start value a master may set before initialization (a state).
-    pub fn state_output(name: &'static str, unit: &'static str, description: &'static str, access: Access<S>) -> Self {
+    pub fn state_output(
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+        access: Access<S>,
+    ) -> Self {
         Self {
             causality: Causality::Output,
             initial: Some(Initial::Exact),
@@ -167,7 +191,12 @@ impl<S> Var<S> {
     }
 
     /// An output computed by the model.
-    pub fn output(name: &'static str, unit: &'static str, description: &'static str, access: Access<S>) -> Self {
+    pub fn output(
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+        access: Access<S>,
+    ) -> Self {
         Self {
             causality: Causality::Output,
             initial: Some(Initial::Calculated),
@@ -272,25 +301,36 @@ impl<S> Var<S> {
         use Variability as V;
         let ok = match self.causality {
             C::Parameter => {
-                matches!(self.variability, V::Fixed | V::Tunable) && self.initial == Some(Initial::Exact)
+                matches!(self.variability, V::Fixed | V::Tunable)
+                    && self.initial == Some(Initial::Exact)
             }
             C::CalculatedParameter => {
                 matches!(self.variability, V::Fixed | V::Tunable)
                     && matches!(self.initial, Some(Initial::Calculated | Initial::Approx))
             }
-            C::Input => matches!(self.variability, V::Discrete | V::Continuous) && self.initial.is_none(),
-            C::Output => matches!(self.variability, V::Discrete | V::Continuous) && self.initial.is_some(),
+            C::Input => {
+                matches!(self.variability, V::Discrete | V::Continuous) && self.initial.is_none()
+            }
+            C::Output => {
+                matches!(self.variability, V::Discrete | V::Continuous) && self.initial.is_some()
+            }
             C::Local => self.variability != V::Constant,
         };
         let real = self.value_type() == ValueType::Real;
         if !ok || (!real && self.variability == V::Continuous) {
-            return Err(format!("variable {}: illegal causality/variability/initial combination", self.name));
+            return Err(format!(
+                "variable {}: illegal causality/variability/initial combination",
+                self.name
+            ));
         }
         if self.description.is_empty() {
             return Err(format!("variable {} has no description", self.name));
         }
         if !self.dependencies.is_empty() && self.causality != C::Output {
-            return Err(format!("variable {}: only outputs have dependencies", self.name));
+            return Err(format!(
+                "variable {}: only outputs have dependencies",
+                self.name
+            ));
         }
         Ok(())
     }
@@ -298,7 +338,8 @@ impl<S> Var<S> {
     /// Whether a master may set this variable in a given phase (FMI 2.0.4 CS state table).
     pub fn settable_before_initialization(&self) -> bool {
         self.variability != Variability::Constant
-            && (matches!(self.initial, Some(Initial::Exact | Initial::Approx)) || self.causality == Causality::Input)
+            && (matches!(self.initial, Some(Initial::Exact | Initial::Approx))
+                || self.causality == Causality::Input)
     }
 
     pub fn settable_in_initialization(&self) -> bool {

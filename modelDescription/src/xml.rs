@@ -87,7 +87,11 @@ pub(crate) fn render<S>(d: &Description<S>, guid: &str) -> String {
                 .collect();
             let _ = writeln!(w, "      <BaseUnit{exps}/>");
             for (name, factor) in u.display {
-                let _ = writeln!(w, r#"      <DisplayUnit name="{}" factor="{factor}"/>"#, escape(name));
+                let _ = writeln!(
+                    w,
+                    r#"      <DisplayUnit name="{}" factor="{factor}"/>"#,
+                    escape(name)
+                );
             }
             let _ = writeln!(w, "    </Unit>");
         }
@@ -97,7 +101,12 @@ pub(crate) fn render<S>(d: &Description<S>, guid: &str) -> String {
     if !info.log_categories.is_empty() {
         let _ = writeln!(w, "  <LogCategories>");
         for (name, desc) in info.log_categories {
-            let _ = writeln!(w, r#"    <Category name="{}" description="{}"/>"#, escape(name), escape(desc));
+            let _ = writeln!(
+                w,
+                r#"    <Category name="{}" description="{}"/>"#,
+                escape(name),
+                escape(desc)
+            );
         }
         let _ = writeln!(w, "  </LogCategories>");
     }
@@ -196,8 +205,17 @@ pub(crate) fn render<S>(d: &Description<S>, guid: &str) -> String {
     if !outputs.is_empty() {
         let _ = writeln!(w, "    <Outputs>");
         for (i, v) in &outputs {
-            let deps: Vec<String> = v.dependencies.iter().map(|n| index_of(n).to_string()).collect();
-            let _ = writeln!(w, r#"      <Unknown index="{}" dependencies="{}"/>"#, i + 1, deps.join(" "));
+            let deps: Vec<String> = v
+                .dependencies
+                .iter()
+                .map(|n| index_of(n).to_string())
+                .collect();
+            let _ = writeln!(
+                w,
+                r#"      <Unknown index="{}" dependencies="{}"/>"#,
+                i + 1,
+                deps.join(" ")
+            );
         }
         let _ = writeln!(w, "    </Outputs>");
     }

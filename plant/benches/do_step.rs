@@ -6,8 +6,10 @@ use fmu::{Logger, Model};
 use unicycle_plant::PlantFmu;
 
 fn tilted(actuation: i32) -> PlantFmu {
-    let mut p = PlantFmu::default();
-    p.actuation = actuation;
+    let mut p = PlantFmu {
+        actuation,
+        ..Default::default()
+    };
     p.x.beta = 0.1;
     p.x.xi = -0.08;
     p.x.theta_dot = 0.5;

@@ -9,12 +9,12 @@ mod variables;
 use fmu::{Logger, Model, ModelInfo, StepOutcome};
 use model_description::{DefaultExperiment, Description};
 use nalgebra::Vector2;
+use robot_variables::{Coordinates, HasCoordinates, HasMotors, HasRobot};
 use serde::{Deserialize, Serialize};
 use unicycle_model::integrator::Dopri5;
 use unicycle_model::params::{MotorParams, RobotParams};
 use unicycle_model::plant::{Actuation, Plant, State};
 use unicycle_model::robot::{Robot, Variant};
-use robot_variables::{Coordinates, HasCoordinates, HasMotors, HasRobot};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
@@ -72,7 +72,11 @@ impl Default for PlantFmu {
 
 impl PlantFmu {
     pub fn plant(&self) -> Plant {
-        let variant = if self.model == 2 { Variant::Consistent } else { Variant::Printed };
+        let variant = if self.model == 2 {
+            Variant::Consistent
+        } else {
+            Variant::Printed
+        };
         Plant {
             robot: Robot::new(variant, self.robot),
             motors: self.motors,
@@ -94,7 +98,9 @@ impl PlantFmu {
     }
 
     fn update_outputs(&mut self, plant: &Plant, x: &State, t: f64) -> Result<(), String> {
-        let r = plant.respond(x, &self.actuation_at(t)).map_err(|e| e.to_string())?;
+        let r = plant
+            .respond(x, &self.actuation_at(t))
+            .map_err(|e| e.to_string())?;
         self.out = Outputs {
             T_theta_applied: r.wheel_torque[0],
             T_psi_applied: r.wheel_torque[1],
@@ -137,7 +143,8 @@ impl Model for PlantFmu {
             log_categories: fmu::LOG_CATEGORIES,
             documentation: DOCUMENTATION,
         };
-        Description::new(info, variables::variables(), Self::default()).expect("valid plant declaration")
+        Description::new(info, variables::variables(), Self::default())
+            .expect("valid plant declaration")
     }
 
     fn initialize(&mut self, start_time: f64, log: &Logger) -> Result<(), String> {
@@ -152,7 +159,10 @@ impl Model for PlantFmu {
         let x = self.x.to_state();
         self.update_outputs(&self.plant(), &x, start_time)
             .map_err(|e| format!("the initial state cannot be evaluated: {e}"))?;
-        log.event(&format!("initial state {:?}, actuation {}, model {}", self.x, self.actuation, self.model));
+        log.event(&format!(
+            "initial state {:?}, actuation {}, model {}",
+            self.x, self.actuation, self.model
+        ));
         Ok(())
     }
 
@@ -161,17 +171,28 @@ impl Model for PlantFmu {
         let mut x = self.x.to_state();
         let t1 = time + step;
         let mut integrator = self.integrator;
-        let result = integrator.integrate(time, t1, &mut x, |t, x| plant.derivative(x, &self.actuation_at(t)));
+        let result = integrator.integrate(time, t1, &mut x, |t, x| {
+            plant.derivative(x, &self.actuation_at(t))
+        });
         if let Err(e) = result {
-            return Ok(StepOutcome::Discarded { reached: time, reason: e.to_string() });
+            return Ok(StepOutcome::Discarded {
+                reached: time,
+                reason: e.to_string(),
+            });
         }
         if let Some(reason) = self.fallen(&x) {
-            return Ok(StepOutcome::Discarded { reached: time, reason });
+            return Ok(StepOutcome::Discarded {
+                reached: time,
+                reason,
+            });
         }
         let previous = self.out;
         if let Err(e) = self.update_outputs(&plant, &x, t1) {
             self.out = previous;
-            return Ok(StepOutcome::Discarded { reached: time, reason: e });
+            return Ok(StepOutcome::Discarded {
+                reached: time,
+                reason: e,
+            });
         }
         self.integrator = integrator;
         self.x = Coordinates::from_state(&x);

@@ -82,7 +82,13 @@ pub fn robot_parameters<S: HasRobot>() -> Vec<Var<S>> {
     use Check::*;
     macro_rules! p {
         ($name:literal, $f:ident, $unit:literal, $check:expr, $desc:literal) => {
-            Var::parameter($name, $unit, $desc, field_access!(HasRobot, robot, robot_mut, $f)).check($check)
+            Var::parameter(
+                $name,
+                $unit,
+                $desc,
+                field_access!(HasRobot, robot, robot_mut, $f),
+            )
+            .check($check)
         };
     }
     vec![
@@ -91,11 +97,41 @@ pub fn robot_parameters<S: HasRobot>() -> Vec<Var<S>> {
         p!("m_s", m_s, "kg", Positive, "Seat plus rider mass"),
         p!("R", R, "m", Positive, "Big wheel radius"),
         p!("r", r, "m", Positive, "Small wheel radius"),
-        p!("L", L, "m", Positive, "Distance from the wheel centre to the seat's centre of mass"),
-        p!("I_Bz", I_Bz, "kg.m2", NonNegative, "Big wheel inertia about z (paper I_WBigz)"),
-        p!("I_Bx", I_Bx, "kg.m2", NonNegative, "Big wheel inertia about x (paper I_WBigx)"),
-        p!("I_wx", I_wx, "kg.m2", NonNegative, "Small wheel inertia about x (paper I_Wsmallx, as printed)"),
-        p!("I_wz", I_wz, "kg.m2", NonNegative, "Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)"),
+        p!(
+            "L",
+            L,
+            "m",
+            Positive,
+            "Distance from the wheel centre to the seat's centre of mass"
+        ),
+        p!(
+            "I_Bz",
+            I_Bz,
+            "kg.m2",
+            NonNegative,
+            "Big wheel inertia about z (paper I_WBigz)"
+        ),
+        p!(
+            "I_Bx",
+            I_Bx,
+            "kg.m2",
+            NonNegative,
+            "Big wheel inertia about x (paper I_WBigx)"
+        ),
+        p!(
+            "I_wx",
+            I_wx,
+            "kg.m2",
+            NonNegative,
+            "Small wheel inertia about x (paper I_Wsmallx, as printed)"
+        ),
+        p!(
+            "I_wz",
+            I_wz,
+            "kg.m2",
+            NonNegative,
+            "Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)"
+        ),
         p!("I_Sx", I_Sx, "kg.m2", NonNegative, "Seat inertia about x"),
         p!("I_Sz", I_Sz, "kg.m2", NonNegative, "Seat inertia about z"),
         p!("g", g, "m/s2", NonNegative, "Gravitational acceleration"),
@@ -107,16 +143,46 @@ pub fn motor_parameters<S: HasMotors>() -> Vec<Var<S>> {
     use Check::*;
     macro_rules! p {
         ($name:literal, $f:ident, $unit:literal, $check:expr, $desc:literal) => {
-            Var::parameter($name, $unit, $desc, field_access!(HasMotors, motors, motors_mut, $f)).check($check)
+            Var::parameter(
+                $name,
+                $unit,
+                $desc,
+                field_access!(HasMotors, motors, motors_mut, $f),
+            )
+            .check($check)
         };
     }
     vec![
-        p!("k_m", k_m, "N.m/A", Positive, "Motor torque constant (both motors)"),
-        p!("k_b", k_b, "V.s/rad", NonNegative, "Motor back-EMF constant"),
-        p!("B_m", B_m, "N.m.s/rad", NonNegative, "Motor viscous friction"),
+        p!(
+            "k_m",
+            k_m,
+            "N.m/A",
+            Positive,
+            "Motor torque constant (both motors)"
+        ),
+        p!(
+            "k_b",
+            k_b,
+            "V.s/rad",
+            NonNegative,
+            "Motor back-EMF constant"
+        ),
+        p!(
+            "B_m",
+            B_m,
+            "N.m.s/rad",
+            NonNegative,
+            "Motor viscous friction"
+        ),
         p!("J_m", J_m, "kg.m2", NonNegative, "Motor rotor inertia"),
         p!("R_a", R_a, "Ohm", Positive, "Motor armature resistance"),
-        p!("n_gear", n_gear, "", Positive, "Gear ratio n (the paper's r): wheel rate = -n x motor shaft speed"),
+        p!(
+            "n_gear",
+            n_gear,
+            "",
+            Positive,
+            "Gear ratio n (the paper's r): wheel rate = -n x motor shaft speed"
+        ),
     ]
 }
 
@@ -132,12 +198,30 @@ pub fn coordinates<S: HasCoordinates>(
 ) -> Vec<Var<S>> {
     macro_rules! c {
         ($name:literal, $f:ident, $unit:literal, $display:literal, $desc:literal) => {
-            make($name, $unit, $desc, field_access!(HasCoordinates, coordinates, coordinates_mut, $f)).display_unit($display)
+            make(
+                $name,
+                $unit,
+                $desc,
+                field_access!(HasCoordinates, coordinates, coordinates_mut, $f),
+            )
+            .display_unit($display)
         };
     }
     vec![
-        c!("theta", theta, "rad", "deg", "Rotation angle of the big wheel"),
-        c!("psi", psi, "rad", "deg", "Rotation angle of the small wheels"),
+        c!(
+            "theta",
+            theta,
+            "rad",
+            "deg",
+            "Rotation angle of the big wheel"
+        ),
+        c!(
+            "psi",
+            psi,
+            "rad",
+            "deg",
+            "Rotation angle of the small wheels"
+        ),
         c!("beta", beta, "rad", "deg", "Roll: left-right lean"),
         c!("xi", xi, "rad", "deg", "Pitch: forward-back lean"),
         c!("theta_dot", theta_dot, "rad/s", "deg/s", "Rate of theta"),

@@ -10,7 +10,9 @@ use fmu::{Logger, Model, ModelInfo, StepOutcome};
 use model_description::{DefaultExperiment, Description};
 use robot_variables::{Coordinates, HasCoordinates, HasMotors, HasRobot};
 use serde::{Deserialize, Serialize};
-use unicycle_model::control::adaptive_fuzzy::{nominal_gains, AdaptiveFuzzy, LoopConfig, PAPER_Q, PAPER_V_MAX};
+use unicycle_model::control::adaptive_fuzzy::{
+    nominal_gains, AdaptiveFuzzy, LoopConfig, PAPER_Q, PAPER_V_MAX,
+};
 use unicycle_model::control::fuzzy::FuzzyLayout;
 use unicycle_model::params::{MotorParams, RobotParams};
 use unicycle_model::robot::{Robot, Variant};
@@ -115,11 +117,23 @@ impl Default for AfFmu {
 impl AfFmu {
     /// The gains g1, g2 in use: set by hand, or from the nominal model at upright.
     pub fn gains(&self) -> [f64; 2] {
-        let variant = if self.model == 2 { Variant::Consistent } else { Variant::Printed };
+        let variant = if self.model == 2 {
+            Variant::Consistent
+        } else {
+            Variant::Printed
+        };
         let nominal = nominal_gains(&Robot::new(variant, self.robot), &self.motors);
         [
-            if self.cfg.g1 > 0.0 { self.cfg.g1 } else { nominal[0] },
-            if self.cfg.g2 > 0.0 { self.cfg.g2 } else { nominal[1] },
+            if self.cfg.g1 > 0.0 {
+                self.cfg.g1
+            } else {
+                nominal[0]
+            },
+            if self.cfg.g2 > 0.0 {
+                self.cfg.g2
+            } else {
+                nominal[1]
+            },
         ]
     }
 
@@ -148,7 +162,10 @@ impl AfFmu {
             freeze_when_saturated: c.freeze_when_saturated,
         };
         AdaptiveFuzzy::new(
-            [make(c.kp1, c.kd1, c.gamma1, g[0]), make(c.kp2, c.kd2, c.gamma2, g[1])],
+            [
+                make(c.kp1, c.kd1, c.gamma1, g[0]),
+                make(c.kp2, c.kd2, c.gamma2, g[1]),
+            ],
             c.v_max,
         )
         .map_err(|e| e.to_string())
@@ -165,8 +182,13 @@ impl AfFmu {
     /// The control law with the current f̂ and inputs.
     fn update_outputs(&mut self) -> Result<(), String> {
         let (s, s_dot, s_ref) = self.signals();
-        let c = self.controller.as_mut().ok_or("the controller is not initialized")?;
-        let o = c.output(s, s_dot, s_ref).map_err(|e| format!("adaptive fuzzy law failed: {e}"))?;
+        let c = self
+            .controller
+            .as_mut()
+            .ok_or("the controller is not initialized")?;
+        let o = c
+            .output(s, s_dot, s_ref)
+            .map_err(|e| format!("adaptive fuzzy law failed: {e}"))?;
         self.out = Outputs {
             v1: o.v_sat[0],
             v2: o.v_sat[1],
@@ -224,7 +246,8 @@ impl Model for AfFmu {
             log_categories: fmu::LOG_CATEGORIES,
             documentation: include_str!("../doc/adaptive_fuzzy.html"),
         };
-        Description::new(info, variables::variables(), Self::default()).expect("valid controller declaration")
+        Description::new(info, variables::variables(), Self::default())
+            .expect("valid controller declaration")
     }
 
     fn initialize(&mut self, _start_time: f64, log: &Logger) -> Result<(), String> {
@@ -238,8 +261,12 @@ impl Model for AfFmu {
     fn do_step(&mut self, _time: f64, step: f64, _log: &Logger) -> Result<StepOutcome, String> {
         self.update_outputs()?;
         let (s, s_dot, s_ref) = self.signals();
-        let c = self.controller.as_mut().ok_or("the controller is not initialized")?;
-        c.adapt(s, s_dot, s_ref, step).map_err(|e| format!("adaptation failed: {e}"))?;
+        let c = self
+            .controller
+            .as_mut()
+            .ok_or("the controller is not initialized")?;
+        c.adapt(s, s_dot, s_ref, step)
+            .map_err(|e| format!("adaptation failed: {e}"))?;
         Ok(StepOutcome::Completed)
     }
 }

@@ -5,7 +5,9 @@
 
 use fmu::{Logger, Model, ModelInfo, StepOutcome};
 use model_description::{integer, real, Check, DefaultExperiment, Description, Var};
-use robot_variables::{coordinates, model_switch, robot_parameters, Coordinates, HasCoordinates, HasRobot};
+use robot_variables::{
+    coordinates, model_switch, robot_parameters, Coordinates, HasCoordinates, HasRobot,
+};
 use serde::{Deserialize, Serialize};
 use unicycle_model::control::feedback_linearization::{torque, FlGains};
 use unicycle_model::params::RobotParams;
@@ -76,7 +78,16 @@ impl HasCoordinates for FlFmu {
 type S = FlFmu;
 
 const INPUTS: &[&str] = &[
-    "theta", "psi", "beta", "xi", "theta_dot", "psi_dot", "beta_dot", "xi_dot", "beta_ref", "xi_ref",
+    "theta",
+    "psi",
+    "beta",
+    "xi",
+    "theta_dot",
+    "psi_dot",
+    "beta_dot",
+    "xi_dot",
+    "beta_ref",
+    "xi_ref",
 ];
 
 fn variables() -> Vec<Var<S>> {
@@ -92,17 +103,45 @@ fn variables() -> Vec<Var<S>> {
     v.extend(robot_parameters::<S>());
     v.extend(coordinates::<S>(Var::input));
     v.extend([
-        Var::input("beta_ref", "rad", "Roll reference (held constant between steps)", real!(S: beta_ref)).display_unit("deg"),
-        Var::input("xi_ref", "rad", "Pitch reference (held constant between steps)", real!(S: xi_ref)).display_unit("deg"),
-        Var::output("T_theta", "N.m", "Torque on the big wheel", real!(S: T_theta)).depends_on(INPUTS),
-        Var::output("T_psi", "N.m", "Torque on the small wheels", real!(S: T_psi)).depends_on(INPUTS),
+        Var::input(
+            "beta_ref",
+            "rad",
+            "Roll reference (held constant between steps)",
+            real!(S: beta_ref),
+        )
+        .display_unit("deg"),
+        Var::input(
+            "xi_ref",
+            "rad",
+            "Pitch reference (held constant between steps)",
+            real!(S: xi_ref),
+        )
+        .display_unit("deg"),
+        Var::output(
+            "T_theta",
+            "N.m",
+            "Torque on the big wheel",
+            real!(S: T_theta),
+        )
+        .depends_on(INPUTS),
+        Var::output(
+            "T_psi",
+            "N.m",
+            "Torque on the small wheels",
+            real!(S: T_psi),
+        )
+        .depends_on(INPUTS),
     ]);
     v
 }
 
 impl FlFmu {
     fn law(&mut self) -> Result<(), String> {
-        let variant = if self.model == 2 { Variant::Consistent } else { Variant::Printed };
+        let variant = if self.model == 2 {
+            Variant::Consistent
+        } else {
+            Variant::Printed
+        };
         let robot = Robot::new(variant, self.robot);
         let g = &self.gains;
         let gains = FlGains {
@@ -110,8 +149,14 @@ impl FlFmu {
             kd: [g.kd1, g.kd2],
         };
         let limit = (self.torque_limit > 0.0).then_some(self.torque_limit);
-        let t = torque(&robot, &self.x.to_state(), [self.beta_ref, self.xi_ref], &gains, limit)
-            .map_err(|e| format!("feedback linearization failed at {:?}: {e}", self.x))?;
+        let t = torque(
+            &robot,
+            &self.x.to_state(),
+            [self.beta_ref, self.xi_ref],
+            &gains,
+            limit,
+        )
+        .map_err(|e| format!("feedback linearization failed at {:?}: {e}", self.x))?;
         self.T_theta = t[0];
         self.T_psi = t[1];
         Ok(())
@@ -155,6 +200,7 @@ mod tests {
 
     #[test]
     fn committed_model_description_matches_the_code() {
-        model_description::check_committed("FeedbackLinearization", &fmu_description().xml()).unwrap();
+        model_description::check_committed("FeedbackLinearization", &fmu_description().xml())
+            .unwrap();
     }
 }
