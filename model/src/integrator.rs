@@ -161,8 +161,12 @@ impl<E: std::fmt::Display> std::fmt::Display for IntegratorError<E> {
             Self::NonFiniteErrorEstimate { t, h } => {
                 write!(f, "non-finite error estimate at t = {t} (h = {h})")
             }
-            Self::StepSizeUnderflow { t, h } => write!(f, "step size underflow at t = {t} (h = {h})"),
-            Self::TooManySteps { t, steps } => write!(f, "more than {steps} steps, stopped at t = {t}"),
+            Self::StepSizeUnderflow { t, h } => {
+                write!(f, "step size underflow at t = {t} (h = {h})")
+            }
+            Self::TooManySteps { t, steps } => {
+                write!(f, "more than {steps} steps, stopped at t = {t}")
+            }
             Self::InvalidInterval { t0, t1 } => write!(f, "invalid interval [{t0}, {t1}]"),
             Self::NonFiniteInitialState => write!(f, "the initial state is not finite"),
             Self::InvalidConfig => write!(f, "invalid integrator configuration"),

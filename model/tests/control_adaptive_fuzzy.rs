@@ -3,7 +3,7 @@
 use nalgebra::{Matrix2, SVector, Vector2};
 use serde::{de::DeserializeOwned, Serialize};
 use unicycle_model::control::adaptive_fuzzy::{
-    nominal_gains, AdaptiveFuzzy, AdaptiveLoop, AdaptiveLoopState, AfError, LoopConfig, PAPER_Q,
+    nominal_gains, AdaptiveFuzzy, AdaptiveLoop, AdaptiveLoopState, AfError, LoopConfig,
 };
 use unicycle_model::control::fuzzy::FuzzyLayout;
 use unicycle_model::control::lyapunov;
@@ -90,7 +90,9 @@ fn synthetic_config(gamma: f64, g: f64) -> LoopConfig {
         kp: 25.0,
         kd: 10.0,
         gamma,
-        q: PAPER_Q,
+        // A small q22 makes S b nearly parallel to (k_d, 1): with a large γ the adaptation pulls
+        // the error onto e s12 + ė s22 = 0, along which e decays at the rate s12/s22 (8 /s here).
+        q: [[2000.0, 0.0], [0.0, 20.0]],
         g,
         layout: FuzzyLayout::even([5, 5], [1.0, 3.0]),
         f_hat_init: 0.0,
@@ -134,7 +136,10 @@ fn run_synthetic(gamma: f64) -> Run {
             let v = out.v_unsat;
             integ
                 .integrate(t0, t0 + dt, &mut y, |_t, y: &Vector2<f64>| {
-                    Ok::<_, std::convert::Infallible>(Vector2::new(y[1], (v - synthetic_f(y[0], y[1])) / g))
+                    Ok::<_, std::convert::Infallible>(Vector2::new(
+                        y[1],
+                        (v - synthetic_f(y[0], y[1])) / g,
+                    ))
                 })
                 .unwrap();
             lp.adapt(s, s_dot, s_ref, dt).unwrap();
@@ -146,17 +151,35 @@ fn run_synthetic(gamma: f64) -> Run {
         }
         let out = lp.control(y[0], y[1], s_ref, &mut basis).unwrap();
         run.tail_error.push(tail / n_tail as f64);
-        run.f_error.push((out.f_hat - synthetic_f(y[0], y[1])).abs());
+        run.f_error
+            .push((out.f_hat - synthetic_f(y[0], y[1])).abs());
     }
     run
 }
 
+/// Adaptation gain of the synthetic tracking test.
+const GAMMA: f64 = 200.0;
+
 #[test]
 fn adaptation_removes_the_tracking_error_of_an_unknown_nonlinearity() {
     let fixed = run_synthetic(0.0);
-    let adaptive = run_synthetic(20.0);
-    println!("γ = 0:  tail |e| per segment {:.2e?}, |F̂ − F| {:.2e?}", fixed.tail_error, fixed.f_error);
-    println!("γ = 20: tail |e| per segment {:.2e?}, |F̂ − F| {:.2e?}", adaptive.tail_error, adaptive.f_error);
+    let adaptive = run_synthetic(GAMMA);
+    let fmt = |v: &[f64]| {
+        v.iter()
+            .map(|x| format!("{x:.2e}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    println!(
+        "γ = 0:  tail |e| per segment [{}], |F̂ − F| [{}]",
+        fmt(&fixed.tail_error),
+        fmt(&fixed.f_error)
+    );
+    println!(
+        "γ = {GAMMA}: tail |e| per segment [{}], |F̂ − F| [{}]",
+        fmt(&adaptive.tail_error),
+        fmt(&adaptive.f_error)
+    );
     let last = fixed.tail_error.len() - 1;
     // Without adaptation the steady error is F/(g k_p) ≈ 3 sin(0.6)/50 ≈ 0.034.
     assert!(fixed.tail_error[last] > 0.02);
@@ -236,7 +259,10 @@ fn lyapunov_function_does_not_increase() {
         s_ref - y[0]
     );
     assert!(max_rise <= 1e-10 * v0, "V rose by {max_rise:e}");
-    assert!(max_balance < 1e-8 * v0, "energy balance off by {max_balance:e}");
+    assert!(
+        max_balance < 1e-8 * v0,
+        "energy balance off by {max_balance:e}"
+    );
     assert!(v_prev < 0.5 * v0);
 }
 
@@ -246,7 +272,8 @@ fn adapt_is_the_exact_integral_with_held_inputs() {
     let (s, s_dot, s_ref) = (0.1, -0.4, 0.0);
     let mut basis = vec![0.0; lp.rules()];
     lp.control(s, s_dot, s_ref, &mut basis).unwrap();
-    let s_mat = lyapunov::solve_companion(400.0, 40.0, &Matrix2::new(2000.0, 10.0, 10.0, 398.0)).unwrap();
+    let s_mat =
+        lyapunov::solve_companion(400.0, 40.0, &Matrix2::new(2000.0, 10.0, 10.0, 398.0)).unwrap();
     assert_eq!(*lp.s_matrix(), s_mat);
     let (e, e_dot) = (s_ref - s, -s_dot);
     let factor = 2.0 * 1000.0 * (e * s_mat[(0, 1)] + e_dot * s_mat[(1, 1)]) / 3.0;
@@ -265,8 +292,14 @@ fn adapt_is_the_exact_integral_with_held_inputs() {
     let before = lp.f_hat().to_vec();
     lp.adapt(s, s_dot, s_ref, 0.0).unwrap();
     assert_eq!(lp.f_hat(), &before[..]);
-    assert_eq!(lp.adapt(s, s_dot, s_ref, -1.0), Err(AfError::NonFinite("dt")));
-    assert_eq!(lp.adapt(f64::NAN, s_dot, s_ref, dt), Err(AfError::NonFinite("s")));
+    assert_eq!(
+        lp.adapt(s, s_dot, s_ref, -1.0),
+        Err(AfError::NonFinite("dt"))
+    );
+    assert_eq!(
+        lp.adapt(f64::NAN, s_dot, s_ref, dt),
+        Err(AfError::NonFinite("s"))
+    );
     lp.reset();
     assert!(lp.f_hat().iter().all(|v| *v == 0.0));
 }
@@ -281,7 +314,7 @@ fn robust_modifications() {
         lp.adapt(-0.2, 0.0, 0.0, 1e-2).unwrap();
     }
     assert!(lp.f_hat().iter().all(|v| v.abs() <= 0.5));
-    assert!(lp.f_hat().iter().any(|v| *v == 0.5), "{:?}", lp.f_hat());
+    assert!(lp.f_hat().contains(&0.5), "{:?}", lp.f_hat());
 
     // Freezing: no adaptation while saturated.
     let mut cfg = LoopConfig::paper(1000.0, 2.0);
@@ -292,7 +325,10 @@ fn robust_modifications() {
     assert_eq!(out.v_sat[0], -1.0);
     assert!(out.v_unsat[0] < -1.0);
     af.adapt([0.2, 0.0], [0.0, 0.0], [0.0, 0.0], 1e-3).unwrap();
-    assert!(af.loops[0].f_hat().iter().all(|v| *v == 0.0), "loop 0 adapted while saturated");
+    assert!(
+        af.loops[0].f_hat().iter().all(|v| *v == 0.0),
+        "loop 0 adapted while saturated"
+    );
     // Below the limit it adapts.
     af.adapt([1e-5, 0.0], [0.0, 0.0], [0.0, 0.0], 1e-3).unwrap();
     assert!(af.loops[0].f_hat().iter().any(|v| *v != 0.0));
@@ -314,13 +350,16 @@ fn two_loop_output_saturates_at_v_max() {
         let g = nominal_gains(&robot, &motors);
         let s0 = 11_f64.to_radians();
         let out = af.output([s0, s0], [0.0, 0.0], [0.0, 0.0]).unwrap();
-        for i in 0..2 {
-            assert!((out.v_unsat[i] - g[i] * 400.0 * (-s0)).abs() < 1e-9);
+        for (i, g) in g.iter().enumerate() {
+            assert!((out.v_unsat[i] - g * 400.0 * (-s0)).abs() < 1e-9);
             assert_eq!(out.f_hat[i], 0.0);
             assert_eq!(out.saturated[i], out.v_unsat[i].abs() > 50.0);
             assert_eq!(out.v_sat[i], out.v_unsat[i].clamp(-50.0, 50.0));
         }
-        println!("{variant:?}: at 11° the unsaturated voltages are {:?} V", out.v_unsat);
+        println!(
+            "{variant:?}: at 11° the unsaturated voltages are {:?} V",
+            out.v_unsat
+        );
     }
 }
 
@@ -343,11 +382,80 @@ fn state_round_trips() {
     // A state with the wrong number of parameters is rejected.
     let mut bad = state;
     bad.f_hat.pop();
-    assert!(matches!(AdaptiveLoop::try_from(bad), Err(AfError::WrongLength { .. })));
+    assert!(matches!(
+        AdaptiveLoop::try_from(bad),
+        Err(AfError::WrongLength { .. })
+    ));
     // Invalid configurations are rejected.
     let mut cfg = LoopConfig::paper(1.0, 1.0);
     cfg.kd = 0.0;
     assert!(matches!(AdaptiveLoop::new(cfg), Err(AfError::Lyapunov(_))));
     cfg = LoopConfig::paper(1.0, -1.0);
-    assert!(matches!(AdaptiveLoop::new(cfg), Err(AfError::InvalidConfig(_))));
+    assert!(matches!(
+        AdaptiveLoop::new(cfg),
+        Err(AfError::InvalidConfig(_))
+    ));
+}
+
+/// Experiment 5-2 on the real plant (voltage mode, 11° initial roll and pitch, disturbance
+/// 10 sin(2π t) V on both motors, controller sampled every 1 ms): exploratory, prints what the
+/// closed loop does. Run with `cargo test --release -- --ignored --nocapture experiment_5_2`.
+#[test]
+#[ignore]
+fn experiment_5_2_exploration() {
+    for variant in VARIANTS {
+        let plant = Plant {
+            robot: Robot::new(variant, RobotParams::default()),
+            motors: MotorParams::default(),
+        };
+        let mut af = AdaptiveFuzzy::paper(&plant.robot, &plant.motors);
+        let mut x = State::zeros();
+        x[BETA] = 11_f64.to_radians();
+        x[XI] = 11_f64.to_radians();
+        let mut integ = Dopri5::default();
+        let dt = 1e-3;
+        let mut sat = [0usize; 2];
+        let mut v_abs_max = [0.0_f64; 2];
+        let mut failed = None;
+        for k in 0..5000 {
+            let t0 = k as f64 * dt;
+            let s = [x[BETA], x[XI]];
+            let sd = [x[4 + BETA], x[4 + XI]];
+            let out = af.output(s, sd, [0.0, 0.0]).unwrap();
+            for i in 0..2 {
+                sat[i] += out.saturated[i] as usize;
+                v_abs_max[i] = v_abs_max[i].max(out.v_sat[i].abs());
+            }
+            let v = Vector2::new(out.v_sat[0], out.v_sat[1]);
+            let r = integ.integrate(t0, t0 + dt, &mut x, |t, x: &State| {
+                let d = Vector2::repeat(10.0 * (2.0 * std::f64::consts::PI * t).sin());
+                plant.derivative(x, &Actuation::Voltage { v, d })
+            });
+            if let Err(e) = r {
+                failed = Some((t0, format!("{e:?}")));
+                break;
+            }
+            af.adapt(s, sd, [0.0, 0.0], dt).unwrap();
+            if k % 500 == 499 || k == 99 || k == 199 {
+                println!(
+                    "{variant:?} t = {:.1}: β = {:+.3}°, ξ = {:+.3}°, θ = {:+.2} rad, v = ({:+.2}, {:+.2}) V, F̂ = ({:+.2}, {:+.2})",
+                    t0 + dt,
+                    x[BETA].to_degrees(),
+                    x[XI].to_degrees(),
+                    x[THETA],
+                    out.v_sat[0],
+                    out.v_sat[1],
+                    out.f_hat[0],
+                    out.f_hat[1]
+                );
+            }
+            if x[BETA].abs() > 1.5 || x[XI].abs() > 1.5 {
+                failed = Some((t0, "fell over (|angle| > 1.5 rad)".into()));
+                break;
+            }
+        }
+        println!(
+            "{variant:?}: saturated steps {sat:?} of 5000, max |v| {v_abs_max:?}, failure: {failed:?}"
+        );
+    }
 }

@@ -39,7 +39,11 @@ fn the_law_imposes_the_linear_output_dynamics() {
         let qdd = r.accelerations(&q, &qd, &t).unwrap();
         for (i, k) in [BETA, XI].into_iter().enumerate() {
             let v = gains.kd[i] * (0.0 - x[4 + k]) + gains.kp[i] * (reference[i] - x[k]);
-            assert!((qdd[k] - v).abs() < 1e-9 * (1.0 + v.abs()), "{variant:?} row {k}: {} vs {v}", qdd[k]);
+            assert!(
+                (qdd[k] - v).abs() < 1e-9 * (1.0 + v.abs()),
+                "{variant:?} row {k}: {} vs {v}",
+                qdd[k]
+            );
         }
         println!("{variant:?}: T = {t:?}");
     }
@@ -68,14 +72,23 @@ fn bad_inputs_are_errors() {
     let r = robot(Variant::Printed);
     let mut x = tilted_moving_state();
     let g = FlGains::default();
-    assert_eq!(torque(&r, &x, [f64::NAN, 0.0], &g, None), Err(FlError::NonFinite("reference")));
+    assert_eq!(
+        torque(&r, &x, [f64::NAN, 0.0], &g, None),
+        Err(FlError::NonFinite("reference"))
+    );
     let bad_gains = FlGains {
         kp: [f64::INFINITY, 1.0],
         ..g
     };
-    assert_eq!(torque(&r, &x, [0.0; 2], &bad_gains, None), Err(FlError::NonFinite("gains")));
+    assert_eq!(
+        torque(&r, &x, [0.0; 2], &bad_gains, None),
+        Err(FlError::NonFinite("gains"))
+    );
     x[4 + XI] = f64::NAN;
-    assert_eq!(torque(&r, &x, [0.0; 2], &g, None), Err(FlError::NonFinite("state")));
+    assert_eq!(
+        torque(&r, &x, [0.0; 2], &g, None),
+        Err(FlError::NonFinite("state"))
+    );
 
     // A massless robot has a zero mass matrix.
     let massless = RobotParams {
@@ -123,14 +136,18 @@ fn closed_loop_matches_the_analytic_response() {
         x[XI] = s0;
         let mut integ = Dopri5::new(DopriConfig::with_tolerances(1e-11, 1e-12));
         let mut stats = Stats::default();
-        let (mut err_beta, mut err_xi, mut t_max, mut theta_range) = (0.0_f64, 0.0_f64, 0.0_f64, (0.0_f64, 0.0_f64));
+        let (mut err_beta, mut err_xi, mut t_max, mut theta_range) =
+            (0.0_f64, 0.0_f64, 0.0_f64, (0.0_f64, 0.0_f64));
         let dt = 0.01;
         for k in 0..300 {
             let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
             stats += integ
                 .integrate(t0, t1, &mut x, |_t, x: &State| {
-                    let t = torque(&plant.robot, x, [0.0, 0.0], &gains, None).map_err(LoopError::Control)?;
-                    plant.derivative(x, &Actuation::Torque(t)).map_err(LoopError::Plant)
+                    let t = torque(&plant.robot, x, [0.0, 0.0], &gains, None)
+                        .map_err(LoopError::Control)?;
+                    plant
+                        .derivative(x, &Actuation::Torque(t))
+                        .map_err(LoopError::Plant)
                 })
                 .unwrap_or_else(|e| panic!("{variant:?} at t = {t0}: {e:?}"));
             let beta = s0 * (1.0 + 9.0 * t1) * (-9.0 * t1).exp();
@@ -146,7 +163,10 @@ fn closed_loop_matches_the_analytic_response() {
              max |T| = {t_max:.2} N m, θ in [{:.3}, {:.3}] rad; {stats:?}",
             theta_range.0, theta_range.1
         );
-        assert!(err_beta < 1e-6 && err_xi < 1e-6, "{variant:?}: {err_beta:e}, {err_xi:e}");
+        assert!(
+            err_beta < 1e-6 && err_xi < 1e-6,
+            "{variant:?}: {err_beta:e}, {err_xi:e}"
+        );
     }
 }
 

@@ -21,7 +21,9 @@ fn layouts() -> Vec<FuzzyLayout> {
 }
 
 fn probe_points() -> Vec<f64> {
-    let mut v = vec![0.0, 1e-3, -0.17, 0.3, 2.9, -3.1, 7.5, -12.0, 100.0, -1e3, 1e6, -1e10];
+    let mut v = vec![
+        0.0, 1e-3, -0.17, 0.3, 2.9, -3.1, 7.5, -12.0, 100.0, -1e3, 1e6, -1e10,
+    ];
     v.extend([1e100, -1e200, 1e300, f64::MAX, -f64::MAX, f64::MIN_POSITIVE]);
     v
 }
@@ -111,7 +113,13 @@ fn basis_peaks_at_rule_centres() {
             let at_centre = b[l];
             let idx = [l / layout.sets[1], l % layout.sets[1]];
             let middle = |j: usize| layout.sets[j] % 2 == 1 && 2 * idx[j] + 1 == layout.sets[j];
-            for d in [[1e-3, 0.0], [-1e-3, 0.0], [0.0, 1e-3], [0.0, -1e-3], [-1e-3, 2e-3]] {
+            for d in [
+                [1e-3, 0.0],
+                [-1e-3, 0.0],
+                [0.0, 1e-3],
+                [0.0, -1e-3],
+                [-1e-3, 2e-3],
+            ] {
                 if (0..2).any(|j| d[j] != 0.0 && (!middle(j) || layout.sets[j] == 1)) {
                     continue;
                 }

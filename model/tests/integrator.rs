@@ -143,7 +143,10 @@ fn nonlinear_pendulum_period() {
         let n = 37;
         let mut stats = Stats::default();
         for k in 0..n {
-            let (a, b) = (period * k as f64 / n as f64, period * (k + 1) as f64 / n as f64);
+            let (a, b) = (
+                period * k as f64 / n as f64,
+                period * (k + 1) as f64 / n as f64,
+            );
             stats += integ
                 .integrate(a, b, &mut y, |_t, y: &Vector2<f64>| {
                     Ok::<_, Never>(Vector2::new(y[1], -w2 * y[0].sin()))
@@ -168,13 +171,19 @@ fn default_tolerances_meet_the_accuracy_target() {
     for t1 in [0.3, 3.0] {
         let y0 = Vector2::new(22.5_f64.to_radians(), 1.0);
         let mut reference = y0;
-        dopri(1e-13, 1e-15).integrate(0.0, t1, &mut reference, f).unwrap();
+        dopri(1e-13, 1e-15)
+            .integrate(0.0, t1, &mut reference, f)
+            .unwrap();
         let mut y = y0;
         let mut integ = Dopri5::default();
         let mut stats = Stats::default();
         for k in 0..(t1 / 0.01).round() as usize {
             let a = k as f64 * 0.01;
-            let b = if (a + 0.01 - t1).abs() < 1e-9 { t1 } else { a + 0.01 };
+            let b = if (a + 0.01 - t1).abs() < 1e-9 {
+                t1
+            } else {
+                a + 0.01
+            };
             stats += integ.integrate(a, b, &mut y, f).unwrap();
         }
         let err = (y[0] - reference[0]).abs();
@@ -198,7 +207,11 @@ fn remembers_step_size_between_calls() {
         let s = integ.integrate(a, b, &mut y, oscillator(3.0)).unwrap();
         assert_eq!((s.accepted, s.rejected, s.rhs_evals), (1, 0, 7), "{s:?}");
     }
-    assert!(integ.state.h_proposal.unwrap() >= h * 0.5, "{:?} vs {h}", integ.state);
+    assert!(
+        integ.state.h_proposal.unwrap() >= h * 0.5,
+        "{:?} vs {h}",
+        integ.state
+    );
     // A fresh integrator spends more evaluations on the same interval (starting step search).
     let mut fresh = dopri(1e-9, 1e-12);
     let mut y2 = Vector2::new(1.0, 0.0);
@@ -219,13 +232,16 @@ fn saved_state_reproduces_run_bit_for_bit() {
     let mut a = Dopri5::default();
     let mut ya = Vector2::new(0.4, 0.0);
     for k in 0..20 {
-        a.integrate(k as f64 * 0.05, (k + 1) as f64 * 0.05, &mut ya, f).unwrap();
+        a.integrate(k as f64 * 0.05, (k + 1) as f64 * 0.05, &mut ya, f)
+            .unwrap();
     }
     // Save (state + integrator), run on, restore, run again: identical bits.
     let (saved, saved_y) = (a, ya);
     let run = |mut integ: Dopri5, mut y: Vector2<f64>| {
         for k in 20..40 {
-            integ.integrate(k as f64 * 0.05, (k + 1) as f64 * 0.05, &mut y, f).unwrap();
+            integ
+                .integrate(k as f64 * 0.05, (k + 1) as f64 * 0.05, &mut y, f)
+                .unwrap();
         }
         (integ, y)
     };
@@ -268,7 +284,10 @@ fn rhs_errors_propagate() {
     }
     // y holds an accepted state at some time ≤ 0.5 + one step: still on the solution curve.
     assert!(y[0] < 1.0 && y[0] > (-1.0_f64).exp());
-    assert_eq!(integ.state.h_proposal, None, "no proposal recorded after a failed call");
+    assert_eq!(
+        integ.state.h_proposal, None,
+        "no proposal recorded after a failed call"
+    );
 }
 
 #[test]
@@ -278,7 +297,10 @@ fn non_finite_rhs_is_an_error() {
     let r = integ.integrate(0.0, 1.0, &mut y, |t, y: &Vector1<f64>| {
         Ok::<_, Never>(if t > 0.3 { Vector1::new(f64::NAN) } else { -y })
     });
-    assert!(matches!(r, Err(IntegratorError::NonFiniteErrorEstimate { .. })), "{r:?}");
+    assert!(
+        matches!(r, Err(IntegratorError::NonFiniteErrorEstimate { .. })),
+        "{r:?}"
+    );
     assert!(y[0].is_finite());
 }
 
@@ -306,14 +328,22 @@ fn step_size_underflow_and_step_limit() {
     });
     let mut y = Vector2::new(1.0, 0.0);
     let r = integ.integrate(0.0, 10.0, &mut y, oscillator(10.0));
-    assert!(matches!(r, Err(IntegratorError::TooManySteps { steps: 5, .. })), "{r:?}");
+    assert!(
+        matches!(r, Err(IntegratorError::TooManySteps { steps: 5, .. })),
+        "{r:?}"
+    );
 }
 
 #[test]
 fn invalid_arguments() {
     let mut integ = Dopri5::default();
     let mut y = Vector1::new(1.0);
-    for (a, b) in [(1.0, 1.0), (1.0, 0.5), (f64::NAN, 1.0), (0.0, f64::INFINITY)] {
+    for (a, b) in [
+        (1.0, 1.0),
+        (1.0, 0.5),
+        (f64::NAN, 1.0),
+        (0.0, f64::INFINITY),
+    ] {
         assert!(matches!(
             integ.integrate(a, b, &mut y, decay),
             Err(IntegratorError::InvalidInterval { .. })
@@ -328,7 +358,10 @@ fn invalid_arguments() {
         rtol: -1.0,
         ..DopriConfig::default()
     });
-    assert_eq!(bad_cfg.integrate(0.0, 1.0, &mut y, decay), Err(IntegratorError::InvalidConfig));
+    assert_eq!(
+        bad_cfg.integrate(0.0, 1.0, &mut y, decay),
+        Err(IntegratorError::InvalidConfig)
+    );
 }
 
 #[test]

@@ -27,7 +27,14 @@
 //! 1/g_i of [`nominal_gains`] are 0.290 / 0.446 (printed) and 0.106 / 0.446 (consistent): the
 //! true pitch gain of the consistent model is about 2.8 times 1/g_2, because the big wheel's
 //! rotation couples into the pitch row (the decoupled approximation A_2 = diag(·,·) ignores it).
-//! The adaptive law tolerates a gain error of this kind as part of F only approximately.
+//! A gain error is not part of the structure the adaptation assumes (the plant is then
+//! s̈ = (v − F)/g_true, not (v − F)/g); the adaptation absorbs it only partially, through F̂.
+//!
+//! # A property of the adaptation law worth knowing
+//! With a large γ the adaptation quickly cancels Eᵀ S b = s12 e + s22 ė, so the error slides
+//! along s12 e + s22 ė ≈ 0 and decays only at the rate s12 / s22, however large k_p and k_d are.
+//! For the paper's k_p = 400, k_d = 40, Q = [[2000, 10], [10, 398]]: s12 = 2.5, s22 = 5.0375,
+//! a rate of about 0.5 /s. A small q22 (relative to q11 / k_p) raises the rate towards k_d.
 //!
 //! # Defaults (the paper does not give them; see [`LoopConfig::paper`])
 //! Fuzzy inputs of loop i are (s_i, ṡ_i); 5 × 5 Gaussian sets on s ∈ [−0.3, 0.3] rad and
@@ -53,19 +60,19 @@ pub fn nominal_gains(robot: &Robot, motors: &MotorParams) -> [f64; 2] {
 /// Parameters of one loop. Serializable; validated by [`AdaptiveLoop::new`].
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct LoopConfig {
-    /// Proportional gain k_p (> 0) [1/s²].
+    /// Proportional gain k_p (> 0) (1/s²).
     pub kp: f64,
-    /// Derivative gain k_d (> 0) [1/s].
+    /// Derivative gain k_d (> 0) (1/s).
     pub kd: f64,
     /// Adaptation gain γ (≥ 0; 0 = no adaptation).
     pub gamma: f64,
     /// Q of the Lyapunov equation (symmetric positive definite), rows.
     pub q: [[f64; 2]; 2],
-    /// Nominal gain g (> 0) [V/(rad/s²)].
+    /// Nominal gain g (> 0) (V/(rad/s²)).
     pub g: f64,
     /// Fuzzy partition of the inputs (s, ṡ).
     pub layout: FuzzyLayout,
-    /// Initial value of every consequent f̂_l [V].
+    /// Initial value of every consequent f̂_l (V).
     pub f_hat_init: f64,
     /// Projection: keep |f̂_l| ≤ bound (None = off).
     pub projection_bound: Option<f64>,
@@ -135,7 +142,10 @@ pub enum AfError {
     /// The named input is NaN or infinite (or, for dt, negative).
     NonFinite(&'static str),
     /// A parameter vector of the wrong length.
-    WrongLength { expected: usize, got: usize },
+    WrongLength {
+        expected: usize,
+        got: usize,
+    },
 }
 
 impl std::fmt::Display for AfError {
@@ -169,9 +179,9 @@ impl From<LyapunovError> for AfError {
 /// The output of one loop.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LoopOutput {
-    /// F̂ = f̂ᵀ ξ_f(x) [V].
+    /// F̂ = f̂ᵀ ξ_f(x) (V).
     pub f_hat: f64,
-    /// v = F̂ + g (k_d ė + k_p e) before saturation [V].
+    /// v = F̂ + g (k_d ė + k_p e) before saturation (V).
     pub v_unsat: f64,
 }
 
@@ -380,17 +390,17 @@ impl AdaptiveLoop {
 /// Output of the two-loop controller (index 0: β / v_1, 1: ξ / v_2).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AfOutput {
-    /// Voltages sent to the motors, |v| ≤ v_max [V].
+    /// Voltages sent to the motors, |v| ≤ v_max (V).
     pub v_sat: [f64; 2],
-    /// Voltages before saturation [V].
+    /// Voltages before saturation (V).
     pub v_unsat: [f64; 2],
-    /// F̂_i [V].
+    /// F̂_i (V).
     pub f_hat: [f64; 2],
     /// |v_unsat,i| > v_max.
     pub saturated: [bool; 2],
 }
 
-/// The paper's voltage limit [V].
+/// The paper's voltage limit (V).
 pub const PAPER_V_MAX: f64 = 50.0;
 
 /// The decentralized controller: two loops and the voltage limit.
@@ -398,7 +408,7 @@ pub const PAPER_V_MAX: f64 = 50.0;
 pub struct AdaptiveFuzzy {
     /// Loop 0: β (roll) → v_1; loop 1: ξ (pitch) → v_2.
     pub loops: [AdaptiveLoop; 2],
-    /// Voltage limit (> 0; infinity = no saturation) [V].
+    /// Voltage limit (> 0; infinity = no saturation) (V).
     pub v_max: f64,
 }
 
@@ -418,7 +428,10 @@ impl AdaptiveFuzzy {
     pub fn paper(robot: &Robot, motors: &MotorParams) -> Self {
         let g = nominal_gains(robot, motors);
         Self::new(
-            [LoopConfig::paper(1000.0, g[0]), LoopConfig::paper(20.0, g[1])],
+            [
+                LoopConfig::paper(1000.0, g[0]),
+                LoopConfig::paper(20.0, g[1]),
+            ],
             PAPER_V_MAX,
         )
         .expect("the paper's configuration is valid for positive nominal gains")

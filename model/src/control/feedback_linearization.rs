@@ -63,8 +63,8 @@ impl std::error::Error for FlError {}
 /// 2×2 decoupling matrix counts as singular.
 const SINGULAR_RTOL: f64 = 1e-12;
 
-/// Wheel torques (T_θ, T_ψ) [N.m] that make (β, ξ) follow `ë + k_d ė + k_p e = 0` towards the
-/// constant `reference` = (β_d, ξ_d) [rad], for the robot state `x = (q, q̇)`.
+/// Wheel torques (T_θ, T_ψ) (N m) that make (β, ξ) follow `ë + k_d ė + k_p e = 0` towards the
+/// constant `reference` = (β_d, ξ_d) (rad), for the robot state `x = (q, q̇)`.
 /// With `torque_limit = Some(l)` each torque is clamped to [−l, l] (`l = ∞` allowed).
 pub fn torque(
     robot: &Robot,
@@ -116,7 +116,8 @@ pub fn torque(
 
     let s = [x[BETA], x[XI]];
     let sd = [x[4 + BETA], x[4 + XI]];
-    let v = Vector2::from_fn(|i, _| gains.kd[i] * (0.0 - sd[i]) + gains.kp[i] * (reference[i] - s[i]));
+    let v =
+        Vector2::from_fn(|i, _| gains.kd[i] * (0.0 - sd[i]) + gains.kp[i] * (reference[i] - s[i]));
 
     if p.iter().chain(k.iter()).any(|v| !v.is_finite()) {
         return Err(FlError::NonFinite("decoupling matrix"));

@@ -97,7 +97,10 @@ pub enum FuzzyError {
     /// An input is NaN or infinite.
     NonFiniteInput,
     /// The output slice does not have one entry per rule.
-    WrongLength { expected: usize, got: usize },
+    WrongLength {
+        expected: usize,
+        got: usize,
+    },
 }
 
 impl std::fmt::Display for FuzzyError {
@@ -106,7 +109,10 @@ impl std::fmt::Display for FuzzyError {
             Self::InvalidLayout(why) => write!(f, "invalid fuzzy layout: {why}"),
             Self::NonFiniteInput => write!(f, "non-finite input to the fuzzy system"),
             Self::WrongLength { expected, got } => {
-                write!(f, "basis slice has {got} entries, the fuzzy system has {expected} rules")
+                write!(
+                    f,
+                    "basis slice has {got} entries, the fuzzy system has {expected} rules"
+                )
             }
         }
     }
@@ -231,7 +237,12 @@ impl FuzzySystem {
     }
 
     /// `θᵀ ξ(x)` for consequent centres `theta` (one per rule), using `scratch` for the basis.
-    pub fn evaluate(&self, theta: &[f64], x: [f64; 2], scratch: &mut [f64]) -> Result<f64, FuzzyError> {
+    pub fn evaluate(
+        &self,
+        theta: &[f64],
+        x: [f64; 2],
+        scratch: &mut [f64],
+    ) -> Result<f64, FuzzyError> {
         if theta.len() != self.rules() {
             return Err(FuzzyError::WrongLength {
                 expected: self.rules(),
@@ -264,8 +275,14 @@ mod tests {
     fn rejects_bad_input() {
         let f = FuzzySystem::new(FuzzyLayout::even([3, 2], [1.0, 1.0])).unwrap();
         let mut b = [0.0; 6];
-        assert_eq!(f.basis([f64::NAN, 0.0], &mut b), Err(FuzzyError::NonFiniteInput));
-        assert!(matches!(f.basis([0.0, 0.0], &mut b[..5]), Err(FuzzyError::WrongLength { .. })));
+        assert_eq!(
+            f.basis([f64::NAN, 0.0], &mut b),
+            Err(FuzzyError::NonFiniteInput)
+        );
+        assert!(matches!(
+            f.basis([0.0, 0.0], &mut b[..5]),
+            Err(FuzzyError::WrongLength { .. })
+        ));
         assert!(FuzzySystem::new(FuzzyLayout {
             sets: [0, 2],
             span: [1.0, 1.0],

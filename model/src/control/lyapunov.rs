@@ -111,9 +111,16 @@ mod tests {
         let q = Matrix2::new(2000.0, 10.0, 10.0, 398.0);
         let s = solve_companion(400.0, 40.0, &q).unwrap();
         let a = companion(400.0, 40.0);
-        assert!(residual(&a, &s, &q) < 1e-9, "residual {}", residual(&a, &s, &q));
+        assert!(
+            residual(&a, &s, &q) < 1e-9,
+            "residual {}",
+            residual(&a, &s, &q)
+        );
         assert_eq!(s[(0, 1)], s[(1, 0)]);
-        assert!(s[(0, 0)] > 0.0 && s.determinant() > 0.0, "S not positive definite: {s}");
+        assert!(
+            s[(0, 0)] > 0.0 && s.determinant() > 0.0,
+            "S not positive definite: {s}"
+        );
         // Hand computation: s12 = 2.5, s22 = 5.0375, s11 = 2105.
         assert!((s[(0, 1)] - 2.5).abs() < 1e-12);
         assert!((s[(1, 1)] - 5.0375).abs() < 1e-12);
@@ -124,7 +131,13 @@ mod tests {
 
     #[test]
     fn many_gains_residual_and_definiteness() {
-        for &(kp, kd) in &[(81.0, 18.0), (64.0, 16.0), (1.0, 0.1), (1e4, 200.0), (0.5, 3.0)] {
+        for &(kp, kd) in &[
+            (81.0, 18.0),
+            (64.0, 16.0),
+            (1.0, 0.1),
+            (1e4, 200.0),
+            (0.5, 3.0),
+        ] {
             for q in [
                 Matrix2::identity(),
                 Matrix2::new(3.0, -1.0, -1.0, 2.0),
@@ -155,13 +168,25 @@ mod tests {
     #[test]
     fn rejects_unstable() {
         let q = Matrix2::identity();
-        assert_eq!(solve_companion(-1.0, 2.0, &q), Err(LyapunovError::NotHurwitz));
-        assert_eq!(solve_companion(1.0, 0.0, &q), Err(LyapunovError::NotHurwitz));
-        assert_eq!(solve_companion(f64::NAN, 1.0, &q), Err(LyapunovError::NonFinite));
+        assert_eq!(
+            solve_companion(-1.0, 2.0, &q),
+            Err(LyapunovError::NotHurwitz)
+        );
+        assert_eq!(
+            solve_companion(1.0, 0.0, &q),
+            Err(LyapunovError::NotHurwitz)
+        );
+        assert_eq!(
+            solve_companion(f64::NAN, 1.0, &q),
+            Err(LyapunovError::NonFinite)
+        );
         assert_eq!(
             solve_companion(1.0, 1.0, &Matrix2::new(1.0, 0.5, 0.0, 1.0)),
             Err(LyapunovError::QNotSymmetric)
         );
-        assert_eq!(solve(&Matrix2::new(1.0, 0.0, 0.0, -2.0), &q), Err(LyapunovError::NotHurwitz));
+        assert_eq!(
+            solve(&Matrix2::new(1.0, 0.0, 0.0, -2.0), &q),
+            Err(LyapunovError::NotHurwitz)
+        );
     }
 }

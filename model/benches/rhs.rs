@@ -1,0 +1,51 @@
+//! One right-hand-side evaluation of the plant (`Plant::derivative`), printed variant, at a
+//! tilted moving state, in torque and in voltage mode.
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use nalgebra::Vector2;
+use unicycle_model::plant::{Actuation, Plant, State};
+use unicycle_model::robot::{Robot, Variant, BETA, PSI, THETA, XI};
+
+fn tilted_moving_state() -> State {
+    let mut x = State::zeros();
+    x[THETA] = 0.7;
+    x[PSI] = -0.4;
+    x[BETA] = 0.2;
+    x[XI] = -0.15;
+    x[4 + THETA] = 1.5;
+    x[4 + PSI] = -2.0;
+    x[4 + BETA] = 0.3;
+    x[4 + XI] = -0.8;
+    x
+}
+
+fn rhs(c: &mut Criterion) {
+    let x = tilted_moving_state();
+    for variant in [Variant::Printed, Variant::Consistent] {
+        let plant = Plant {
+            robot: Robot {
+                variant,
+                ..Robot::default()
+            },
+            ..Plant::default()
+        };
+        let torque = Actuation::Torque(Vector2::new(3.0, -1.5));
+        let voltage = Actuation::Voltage {
+            v: Vector2::new(2.0, -4.0),
+            d: Vector2::new(0.5, 0.0),
+        };
+        c.bench_function(&format!("derivative/{variant:?}/torque"), |b| {
+            b.iter(|| plant.derivative(black_box(&x), black_box(&torque)).unwrap())
+        });
+        c.bench_function(&format!("derivative/{variant:?}/voltage"), |b| {
+            b.iter(|| {
+                plant
+                    .derivative(black_box(&x), black_box(&voltage))
+                    .unwrap()
+            })
+        });
+    }
+}
+
+criterion_group!(benches, rhs);
+criterion_main!(benches);
