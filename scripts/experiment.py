@@ -62,6 +62,7 @@ class Variable:
     variability: str
     type: str  # Real, Integer, Boolean, String, Enumeration
     start: str | None
+    unit: str | None = None
 
 
 @dataclass
@@ -103,6 +104,7 @@ def read_fmu(path: Path) -> Fmu:
             variability=sv.get("variability", "continuous"),
             type=typ.tag if typ is not None else "?",
             start=typ.get("start") if typ is not None else None,
+            unit=typ.get("unit") if typ is not None else None,
         )
     return fmu
 
@@ -286,7 +288,10 @@ def mark_discard(ax, res: Result):
 def analyse_5_1(res: Result, exp: Experiment, sets: dict[str, str], out: Path) -> dict:
     t = res.t
     beta, xi = res[f"{PLANT}.beta"], res[f"{PLANT}.xi"]
-    b0, x0 = float(beta[0]), float(xi[0])
+    # The analytic response starts from the requested initial deviation (so that an FMU that
+    # ignored the start value shows up as a deviation), else from the first row.
+    b0 = float(sets.get(f"{PLANT}.beta", beta[0]))
+    x0 = float(sets.get(f"{PLANT}.xi", xi[0]))
     beta_a = b0 * (1 + 9 * t) * np.exp(-9 * t)
     xi_a = x0 * (1 + 8 * t) * np.exp(-8 * t)
     written: list[str] = []
@@ -344,7 +349,8 @@ def analyse_5_1(res: Result, exp: Experiment, sets: dict[str, str], out: Path) -
 
     d3, dall = max_dev(3.0), max_dev(float(t[-1]))
     return {
-        "initial_deg": {"beta": math.degrees(b0), "xi": math.degrees(x0)},
+        "initial_deg": {"requested_beta": math.degrees(b0), "requested_xi": math.degrees(x0),
+                        "beta_t0": float(np.degrees(beta[0])), "xi_t0": float(np.degrees(xi[0]))},
         "settling_time_2pct_s": {
             "beta": settling_time(t, beta, b0), "xi": settling_time(t, xi, x0),
             "beta_analytic": analytic_settling(9.0), "xi_analytic": analytic_settling(8.0),
@@ -388,17 +394,20 @@ _KIND_WORDS = {
 }
 
 
-def membership_layout(ctrl: Fmu) -> dict[str, dict[str, float]]:
+def membership_layout(ctrl: Fmu, sets: dict[str, str]) -> dict[str, dict]:
     """Group the controller's mf_* parameters into per-input layouts {input: {n, span, sigma}}.
 
     A parameter name is mf_<kind>[_<input>] or mf_[<input>_]<kind> with kind one of the words
-    in _KIND_WORDS (n/sets/count, span/range, sigma/width); an empty input means 'all inputs'."""
+    in _KIND_WORDS (n/sets/count, span/range, sigma/width); an empty input means 'all inputs'.
+    Values come from the start values in modelDescription.xml unless --set overrides them; a
+    sigma <= 0 means the controller's default, the spacing of the centres."""
     kinds = sorted(_KIND_WORDS, key=len, reverse=True)
     groups: dict[str, dict[str, float]] = {}
     for name, v in ctrl.variables.items():
         if not name.startswith("mf_") or v.causality != "parameter":
             continue
-        value = ctrl.start(name)
+        override = sets.get(f"{ctrl.model_identifier}.{name}")
+        value = float(override) if override is not None else ctrl.start(name)
         if value is None:
             continue
         rest = name[3:]
@@ -416,6 +425,8 @@ def membership_layout(ctrl: Fmu) -> dict[str, dict[str, float]]:
             print(f"  note: parameter {name} not understood as a membership-function layout")
             continue
         groups.setdefault(key, {})[kind] = value
+        if kind == "span" and v.unit:
+            groups[key]["unit"] = v.unit
     shared = groups.pop("", {})
     if not groups and shared:
         groups["input"] = {}
@@ -428,9 +439,11 @@ def membership_layout(ctrl: Fmu) -> dict[str, dict[str, float]]:
             print(f"  note: membership layout for '{key}' incomplete ({g}); skipped")
             continue
         n = int(round(g["n"]))
-        if "sigma" not in g:  # the controller's default: sigma = spacing of the centres
+        if g.get("sigma", 0.0) <= 0:  # the controller's default: sigma = spacing of the centres
             g["sigma"] = 2 * g["span"] / (n - 1) if n > 1 and g["span"] > 0 else max(1.0, g["span"])
         layouts[key] = {"n": n, "span": g["span"], "sigma": g["sigma"]}
+        if "unit" in g:
+            layouts[key]["unit"] = g["unit"]
     return layouts
 
 
@@ -450,8 +463,8 @@ def plot_memberships(layouts: dict, out: Path, written: list[str]):
         x = np.linspace(-L["span"] - 3 * L["sigma"], L["span"] + 3 * L["sigma"], 801)
         for i, ci in enumerate(c):
             ax.plot(x, np.exp(-0.5 * ((x - ci) / L["sigma"]) ** 2), label=f"A{i + 1}")
-        unit = "rad/s" if "dot" in key or "rate" in key else "rad"
-        ax.set_xlabel(f"{key} [{unit}]" if key != "input" else "input")
+        unit = L.get("unit") or ("rad/s" if "dot" in key or "rate" in key else "rad")
+        ax.set_xlabel(f"{key} input [{unit}]" if key != "input" else "input")
         ax.set_ylabel("μ")
         ax.set_title(f"{L['n']} Gaussian sets on ±{L['span']:g}, σ = {L['sigma']:g}")
         ax.grid(True, alpha=0.3)
@@ -466,7 +479,7 @@ def analyse_5_2(res: Result, fmus: dict[str, Fmu], sets: dict[str, str], out: Pa
     ctrl = fmus["AdaptiveFuzzy"]
     t = res.t
     written: list[str] = []
-    layouts = membership_layout(ctrl)
+    layouts = membership_layout(ctrl, sets)
     if layouts:
         plot_memberships(layouts, out, written)
     else:

@@ -1,0 +1,256 @@
+//! Command-line parsing (hand-written: a handful of options, no extra dependency).
+
+use std::path::PathBuf;
+
+use anyhow::{bail, Context, Result};
+
+use crate::model::SetRequest;
+
+pub const USAGE: &str = "\
+cosim-master: FMI 2.0 co-simulation master (Gauss-Seidel or Jacobi, fixed communication step)
+
+USAGE:
+    cosim-master --fmu PATH [--fmu PATH ...] --step H --stop T [--start T0]
+                 [--algorithm gauss-seidel|jacobi] [--set INSTANCE.VAR=VALUE ...]
+                 --out CSV [--quiet]
+
+OPTIONS:
+    --fmu PATH        FMI 2.0 co-simulation FMU (.fmu archive). Repeatable; the order is the
+                      Gauss-Seidel stepping order. The instance name is the FMU's modelIdentifier.
+    --step H          communication step size in s (> 0)
+    --stop T          stop time in s (> start)
+    --start T0        start time in s [default: 0]
+    --algorithm A     gauss-seidel (default; also 'gs') or jacobi
+    --set I.V=VALUE   start value for variable V of instance I, set before
+                      fmi2EnterInitializationMode; parsed as the declared type (Real, Integer,
+                      Boolean: true/false/1/0). Repeatable; several I.V=VALUE may follow one --set.
+    --out CSV         result file: time and every output and input of every FMU (I.V columns),
+                      one row at T0 after initialization and one per communication step
+    --quiet           do not print the connection list and the run summary
+    -h, --help        print this help
+
+CONNECTIONS:
+    Every input of an FMU is connected to the output of the same name of another FMU (Real,
+    Integer and Boolean; types must agree). Unmatched inputs keep their start values.
+
+ALGORITHMS:
+    gauss-seidel  for each FMU in --fmu order: set its inputs from the latest outputs of the
+                  others, fmi2DoStep(t, h), read its outputs
+    jacobi        set all inputs from the outputs at t, then step all FMUs
+    Communication points are t_k = T0 + k*H (the last one is T); each step passes
+    h = t_(k+1) - t_k.
+
+EXIT CODES:
+    0 success   1 error (files, model description, instantiation, initialization)
+    2 usage error   3 an FMU returned fmi2Discard from fmi2DoStep (result written up to the
+    last completed communication point)   4 an FMU returned fmi2Error/fmi2Fatal while stepping
+";
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Algorithm {
+    GaussSeidel,
+    Jacobi,
+}
+
+impl std::str::FromStr for Algorithm {
+    type Err = anyhow::Error;
+    fn from_str(s: &str) -> Result<Self> {
+        match s.to_ascii_lowercase().as_str() {
+            "gauss-seidel" | "gaussseidel" | "gauss_seidel" | "gs" => Ok(Algorithm::GaussSeidel),
+            "jacobi" => Ok(Algorithm::Jacobi),
+            _ => bail!("unknown algorithm '{s}' (use gauss-seidel or jacobi)"),
+        }
+    }
+}
+
+/// Parsed command line.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Args {
+    pub fmus: Vec<PathBuf>,
+    pub step: f64,
+    pub stop: f64,
+    pub start: f64,
+    pub algorithm: Algorithm,
+    pub sets: Vec<SetRequest>,
+    pub out: PathBuf,
+    pub quiet: bool,
+}
+
+/// What the command line asks for.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Command {
+    Help,
+    Run(Args),
+}
+
+fn parse_time(opt: &str, text: &str) -> Result<f64> {
+    let v: f64 = text
+        .trim()
+        .parse()
+        .with_context(|| format!("{opt}: '{text}' is not a number"))?;
+    if !v.is_finite() {
+        bail!("{opt}: '{text}' is not finite");
+    }
+    Ok(v)
+}
+
+/// Parse the arguments (without the program name).
+pub fn parse<I, S>(args: I) -> Result<Command>
+where
+    I: IntoIterator<Item = S>,
+    S: Into<String>,
+{
+    let args: Vec<String> = args.into_iter().map(Into::into).collect();
+    let mut fmus = Vec::new();
+    let mut step = None;
+    let mut stop = None;
+    let mut start = None;
+    let mut algorithm = None;
+    let mut sets = Vec::new();
+    let mut out = None;
+    let mut quiet = false;
+
+    let mut i = 0;
+    while i < args.len() {
+        let raw = args[i].as_str();
+        i += 1;
+        // Accept both "--opt value" and "--opt=value".
+        let (opt, inline) = match raw.split_once('=') {
+            Some((o, v)) if o.starts_with("--") => (o, Some(v.to_owned())),
+            _ => (raw, None),
+        };
+        // Options that take one or more values: the inline value (if any), then every following
+        // argument that does not start with "--".
+        let mut values = |min_one: bool| -> Result<Vec<String>> {
+            let mut vals: Vec<String> = inline.iter().cloned().collect();
+            while i < args.len() && !args[i].starts_with("--") {
+                vals.push(args[i].clone());
+                i += 1;
+            }
+            if min_one && vals.is_empty() {
+                bail!("{opt} needs a value");
+            }
+            Ok(vals)
+        };
+        match opt {
+            "-h" | "--help" => return Ok(Command::Help),
+            "--quiet" | "-q" => {
+                if inline.is_some() {
+                    bail!("--quiet takes no value");
+                }
+                quiet = true;
+            }
+            "--fmu" => fmus.extend(values(true)?.into_iter().map(PathBuf::from)),
+            "--set" => {
+                for v in values(true)? {
+                    sets.push(SetRequest::parse(&v)?);
+                }
+            }
+            "--step" | "--stop" | "--start" | "--algorithm" | "--out" => {
+                let v = values(true)?;
+                if v.len() != 1 {
+                    bail!("{opt} takes exactly one value, got {}", v.len());
+                }
+                let v = &v[0];
+                let slot_was_set = match opt {
+                    "--step" => step.replace(parse_time(opt, v)?).is_some(),
+                    "--stop" => stop.replace(parse_time(opt, v)?).is_some(),
+                    "--start" => start.replace(parse_time(opt, v)?).is_some(),
+                    "--algorithm" => algorithm.replace(v.parse::<Algorithm>()?).is_some(),
+                    _ => out.replace(PathBuf::from(v)).is_some(),
+                };
+                if slot_was_set {
+                    bail!("{opt} given twice");
+                }
+            }
+            _ => bail!("unknown argument '{raw}' (see --help)"),
+        }
+    }
+
+    if fmus.is_empty() {
+        bail!("at least one --fmu is required");
+    }
+    let step = step.context("--step is required")?;
+    let stop = stop.context("--stop is required")?;
+    let start = start.unwrap_or(0.0);
+    let out = out.context("--out is required")?;
+    if step <= 0.0 {
+        bail!("--step must be > 0 (got {step})");
+    }
+    if stop <= start {
+        bail!("--stop ({stop}) must be greater than --start ({start})");
+    }
+    Ok(Command::Run(Args {
+        fmus,
+        step,
+        stop,
+        start,
+        algorithm: algorithm.unwrap_or(Algorithm::GaussSeidel),
+        sets,
+        out,
+        quiet,
+    }))
+}
+
+/// The communication grid: t_k = t0 + k*h for k < n, t_n = stop, computed from k (never
+/// accumulated). If (stop - t0)/h is an integer up to rounding, n is that integer; otherwise the
+/// last step is shorter.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Grid {
+    pub t0: f64,
+    pub h: f64,
+    pub stop: f64,
+    pub n: u64,
+}
+
+impl Grid {
+    pub fn new(t0: f64, h: f64, stop: f64) -> Result<Grid> {
+        if h.is_nan() || h <= 0.0 || stop.is_nan() || t0.is_nan() || stop <= t0 {
+            bail!("invalid time grid: start {t0}, step {h}, stop {stop}");
+        }
+        let ratio = (stop - t0) / h;
+        if ratio > 1e12 {
+            bail!("too many communication steps ({ratio:e})");
+        }
+        let nearest = ratio.round();
+        let n = if (ratio - nearest).abs() <= 1e-9 * nearest.max(1.0) {
+            nearest
+        } else {
+            ratio.ceil()
+        } as u64;
+        Ok(Grid {
+            t0,
+            h,
+            stop,
+            n: n.max(1),
+        })
+    }
+
+    /// Communication point k (0..=n).
+    pub fn time(&self, k: u64) -> f64 {
+        if k >= self.n {
+            self.stop
+        } else {
+            self.t0 + k as f64 * self.h
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grid_is_exact() {
+        let g = Grid::new(0.0, 0.001, 5.0).unwrap();
+        assert_eq!(g.n, 5000);
+        assert_eq!(g.time(1234), 1234.0 * 0.001);
+        assert_eq!(g.time(5000), 5.0);
+        let g = Grid::new(0.0, 0.3, 1.0).unwrap();
+        assert_eq!(g.n, 4);
+        assert_eq!(g.time(3), 0.3 * 3.0);
+        assert_eq!(g.time(4), 1.0);
+        let g = Grid::new(1.0, 0.1, 2.0).unwrap();
+        assert_eq!(g.n, 10);
+    }
+}

@@ -1,0 +1,254 @@
+//! Pure tests of argument parsing and of the connection rule (no FMU needed), plus the binary's
+//! usage behaviour.
+
+mod common;
+
+use std::path::PathBuf;
+
+use cosim_master::cli::{parse, Algorithm, Args, Command};
+use cosim_master::model::{
+    connect, resolve_sets, Causality, FmuInfo, SetRequest, Value, VarInfo, VarType,
+};
+
+fn args(cmd: &str) -> anyhow::Result<Command> {
+    parse(cmd.split_whitespace())
+}
+
+fn run_args(cmd: &str) -> Args {
+    match args(cmd).unwrap() {
+        Command::Run(a) => a,
+        Command::Help => panic!("help"),
+    }
+}
+
+#[test]
+fn full_command_line() {
+    let a = run_args(
+        "--fmu a/FeedbackLinearization.fmu --fmu b/UnicyclePlant.fmu --step 0.001 --stop 5 \
+         --start 0.5 --algorithm jacobi --set UnicyclePlant.beta=0.39269908169872414 \
+         UnicyclePlant.actuation=1 --set FeedbackLinearization.kp1=81 --out r.csv --quiet",
+    );
+    assert_eq!(
+        a.fmus,
+        [
+            PathBuf::from("a/FeedbackLinearization.fmu"),
+            PathBuf::from("b/UnicyclePlant.fmu")
+        ]
+    );
+    assert_eq!((a.step, a.stop, a.start), (0.001, 5.0, 0.5));
+    assert_eq!(a.algorithm, Algorithm::Jacobi);
+    assert!(a.quiet);
+    assert_eq!(a.out, PathBuf::from("r.csv"));
+    assert_eq!(
+        a.sets,
+        [
+            SetRequest {
+                instance: "UnicyclePlant".into(),
+                var: "beta".into(),
+                value: "0.39269908169872414".into()
+            },
+            SetRequest {
+                instance: "UnicyclePlant".into(),
+                var: "actuation".into(),
+                value: "1".into()
+            },
+            SetRequest {
+                instance: "FeedbackLinearization".into(),
+                var: "kp1".into(),
+                value: "81".into()
+            },
+        ]
+    );
+}
+
+#[test]
+fn defaults_and_equals_form() {
+    let a = run_args("--fmu=x.fmu --step=0.01 --stop=1 --out=o.csv --set=P.v=-2e-3");
+    assert_eq!(a.start, 0.0);
+    assert_eq!(a.algorithm, Algorithm::GaussSeidel);
+    assert!(!a.quiet);
+    assert_eq!(a.sets[0].value, "-2e-3");
+}
+
+#[test]
+fn usage_errors() {
+    let cases = [
+        ("--step 0.1 --stop 1 --out o.csv", "--fmu"),
+        ("--fmu x.fmu --stop 1 --out o.csv", "--step is required"),
+        ("--fmu x.fmu --step 0.1 --out o.csv", "--stop is required"),
+        ("--fmu x.fmu --step 0.1 --stop 1", "--out is required"),
+        (
+            "--fmu x.fmu --step 0 --stop 1 --out o",
+            "--step must be > 0",
+        ),
+        (
+            "--fmu x.fmu --step 0.1 --stop 1 --start 1 --out o",
+            "greater than --start",
+        ),
+        ("--fmu x.fmu --step abc --stop 1 --out o", "not a number"),
+        (
+            "--fmu x.fmu --step 0.1 --stop 1 --out o --algorithm rk4",
+            "unknown algorithm",
+        ),
+        (
+            "--fmu x.fmu --step 0.1 --stop 1 --out o --set beta=1",
+            "INSTANCE.VAR=VALUE",
+        ),
+        (
+            "--fmu x.fmu --step 0.1 --stop 1 --out o --set P.beta",
+            "INSTANCE.VAR=VALUE",
+        ),
+        (
+            "--fmu x.fmu --step 0.1 --stop 1 --out o --frobnicate",
+            "unknown argument",
+        ),
+        (
+            "--fmu x.fmu --step 0.1 0.2 --stop 1 --out o",
+            "exactly one value",
+        ),
+        (
+            "--fmu x.fmu --step 0.1 --step 0.2 --stop 1 --out o",
+            "given twice",
+        ),
+    ];
+    for (cmd, msg) in cases {
+        let err = format!("{:#}", args(cmd).expect_err(cmd));
+        assert!(err.contains(msg), "{cmd}: '{err}' lacks '{msg}'");
+    }
+    assert_eq!(args("--fmu x --help").unwrap(), Command::Help);
+}
+
+fn var(name: &str, vr: u32, ty: VarType, c: Causality) -> VarInfo {
+    VarInfo::new(name, vr, ty, c)
+}
+
+/// The variable-name contract of the project's FMUs (a subset).
+fn contract() -> Vec<FmuInfo> {
+    use Causality::*;
+    use VarType::*;
+    let states = [
+        "theta",
+        "psi",
+        "beta",
+        "xi",
+        "theta_dot",
+        "psi_dot",
+        "beta_dot",
+        "xi_dot",
+    ];
+    let mut ctrl: Vec<VarInfo> = states
+        .iter()
+        .enumerate()
+        .map(|(i, n)| var(n, i as u32, Real, Input))
+        .collect();
+    ctrl.push(var("beta_ref", 8, Real, Input));
+    ctrl.push(var("xi_ref", 9, Real, Input));
+    ctrl.push(var("T_theta", 10, Real, Output));
+    ctrl.push(var("T_psi", 11, Real, Output));
+    ctrl.push(var("kp1", 12, Real, Parameter));
+    ctrl.push(var("model", 13, Integer, Parameter));
+    let mut plant: Vec<VarInfo> = states
+        .iter()
+        .enumerate()
+        .map(|(i, n)| var(n, 100 + i as u32, Real, Output))
+        .collect();
+    for (i, n) in ["T_theta", "T_psi", "v1", "v2", "d1", "d2"]
+        .iter()
+        .enumerate()
+    {
+        plant.push(var(n, 200 + i as u32, Real, Input));
+    }
+    plant.push(var("T_theta_applied", 300, Real, Output));
+    plant.push(var("actuation", 301, Integer, Parameter));
+    plant.push(var("fallen", 302, Boolean, Output));
+    vec![
+        FmuInfo {
+            instance: "FeedbackLinearization".into(),
+            vars: ctrl,
+        },
+        FmuInfo {
+            instance: "UnicyclePlant".into(),
+            vars: plant,
+        },
+    ]
+}
+
+#[test]
+fn connection_rule_on_the_contract() {
+    let fmus = contract();
+    let w = connect(&fmus).unwrap();
+    assert!(w.warnings.is_empty());
+    let names: Vec<String> = w
+        .connections
+        .iter()
+        .map(|c| {
+            format!(
+                "{}.{}->{}.{}",
+                fmus[c.from_fmu].instance,
+                fmus[c.from_fmu].vars[c.from_var].name,
+                fmus[c.to_fmu].instance,
+                fmus[c.to_fmu].vars[c.to_var].name
+            )
+        })
+        .collect();
+    let mut want: Vec<String> = [
+        "theta",
+        "psi",
+        "beta",
+        "xi",
+        "theta_dot",
+        "psi_dot",
+        "beta_dot",
+        "xi_dot",
+    ]
+    .iter()
+    .map(|s| format!("UnicyclePlant.{s}->FeedbackLinearization.{s}"))
+    .collect();
+    want.push("FeedbackLinearization.T_theta->UnicyclePlant.T_theta".into());
+    want.push("FeedbackLinearization.T_psi->UnicyclePlant.T_psi".into());
+    assert_eq!(names, want);
+    // beta_ref, xi_ref, v1, v2, d1, d2 stay unconnected; T_theta_applied is not an input.
+}
+
+#[test]
+fn set_resolution_uses_declared_types() {
+    let fmus = contract();
+    let sets = [
+        SetRequest::parse("UnicyclePlant.actuation=2").unwrap(),
+        SetRequest::parse("UnicyclePlant.beta=0.1").unwrap(),
+        SetRequest::parse("FeedbackLinearization.model=2").unwrap(),
+    ];
+    let r = resolve_sets(&fmus, &sets).unwrap();
+    assert_eq!(r[0].value, Value::Integer(2));
+    assert_eq!(r[1].value, Value::Real(0.1));
+    assert_eq!((r[2].fmu, r[2].value), (0, Value::Integer(2)));
+    let bad = resolve_sets(
+        &fmus,
+        &[SetRequest::parse("UnicyclePlant.actuation=1.5").unwrap()],
+    );
+    assert!(bad.is_err());
+    let bad = resolve_sets(&fmus, &[SetRequest::parse("UnicyclePlant.nope=1").unwrap()]);
+    assert!(format!("{:#}", bad.unwrap_err()).contains("no variable named 'nope'"));
+}
+
+#[test]
+fn binary_help_and_usage_errors() {
+    let (code, stdout, _) = common::run(&["--help"]);
+    assert_eq!(code, 0);
+    assert!(stdout.contains("--algorithm") && stdout.contains("EXIT CODES"));
+    let (code, _, stderr) = common::run(&["--step", "0.1"]);
+    assert_eq!(code, 2);
+    assert!(stderr.starts_with("error: "), "{stderr}");
+    let (code, _, stderr) = common::run(&[
+        "--fmu",
+        "/nonexistent/X.fmu",
+        "--step",
+        "0.1",
+        "--stop",
+        "1",
+        "--out",
+        "/tmp/x.csv",
+    ]);
+    assert_eq!(code, 1);
+    assert!(stderr.contains("no such file"), "{stderr}");
+}

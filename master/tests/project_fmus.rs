@@ -1,0 +1,257 @@
+//! The master on the project's FMUs (target/fmu/*.fmu, or $COSIM_FMU_DIR). Each test prints
+//! "SKIPPED" and passes if the FMUs it needs have not been built yet.
+
+mod common;
+
+use common::{project_fmu, run, scratch, Csv};
+
+const STATES: [&str; 8] = [
+    "theta",
+    "psi",
+    "beta",
+    "xi",
+    "theta_dot",
+    "psi_dot",
+    "beta_dot",
+    "xi_dot",
+];
+
+#[test]
+fn plant_open_loop() {
+    let Some(plant) = project_fmu("UnicyclePlant") else {
+        return;
+    };
+    let dir = scratch("project-open-loop");
+    let out = dir.join("open.csv");
+    let (code, stdout, stderr) = run(&[
+        "--fmu",
+        plant.to_str().unwrap(),
+        "--set",
+        "UnicyclePlant.beta=0.1",
+        "--step",
+        "0.001",
+        "--stop",
+        "0.3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    println!("exit {code}\n{stdout}\n{stderr}");
+    assert!(code == 0 || code == 3, "exit {code}: {stderr}");
+    if code == 3 {
+        assert!(stderr.contains("fmi2Discard"), "{stderr}");
+    }
+    let csv = Csv::read(&out);
+    for s in STATES
+        .iter()
+        .chain(&["T_theta_applied", "T_psi_applied", "i1", "i2"])
+    {
+        csv.col(&format!("UnicyclePlant.{s}"));
+    }
+    for s in ["T_theta", "T_psi", "v1", "v2", "d1", "d2"] {
+        csv.col(&format!("UnicyclePlant.{s}"));
+    }
+    assert_eq!(
+        csv.col("UnicyclePlant.beta")[0],
+        0.1,
+        "initial beta not applied"
+    );
+    assert_eq!(csv.col("time")[0], 0.0);
+    println!(
+        "open loop: {} rows, last t = {}, beta = {}, xi = {}",
+        csv.rows.len(),
+        csv.col("time").last().unwrap(),
+        csv.col("UnicyclePlant.beta").last().unwrap(),
+        csv.col("UnicyclePlant.xi").last().unwrap()
+    );
+}
+
+#[test]
+fn plant_fall_is_reported_as_discard() {
+    let Some(plant) = project_fmu("UnicyclePlant") else {
+        return;
+    };
+    let dir = scratch("project-fall");
+    let out = dir.join("fall.csv");
+    // Open loop the printed model's pitch falls within about a third of a second.
+    let (code, stdout, stderr) = run(&[
+        "--fmu",
+        plant.to_str().unwrap(),
+        "--set",
+        "UnicyclePlant.beta=0.1",
+        "--step",
+        "0.001",
+        "--stop",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    println!("exit {code}\n{stdout}\n{stderr}");
+    assert_eq!(
+        code, 3,
+        "a fall must end the run with fmi2Discard: {stderr}"
+    );
+    assert!(
+        stderr.contains("returned fmi2Discard; last successful time = "),
+        "{stderr}"
+    );
+    let csv = Csv::read(&out);
+    let t_end = *csv.col("time").last().unwrap();
+    let xi_end = *csv.col("UnicyclePlant.xi").last().unwrap();
+    println!(
+        "fell: last row t = {t_end}, xi = {} deg",
+        xi_end.to_degrees()
+    );
+    assert!(t_end < 2.0);
+    assert!(
+        xi_end.abs() > 1.0,
+        "last row before the fall should be far from upright"
+    );
+}
+
+fn closed_loop_5_1(algorithm: &str, stop: &str) -> Option<(i32, Csv, String)> {
+    let ctrl = project_fmu("FeedbackLinearization")?;
+    let plant = project_fmu("UnicyclePlant")?;
+    let dir = scratch(&format!("project-5-1-{algorithm}"));
+    let out = dir.join("fl.csv");
+    let b0 = 22.5f64.to_radians().to_string();
+    let (code, stdout, stderr) = run(&[
+        "--fmu",
+        ctrl.to_str().unwrap(),
+        "--fmu",
+        plant.to_str().unwrap(),
+        "--step",
+        "0.001",
+        "--stop",
+        stop,
+        "--algorithm",
+        algorithm,
+        "--set",
+        "UnicyclePlant.actuation=1",
+        &format!("UnicyclePlant.beta={b0}"),
+        &format!("UnicyclePlant.xi={b0}"),
+        "FeedbackLinearization.kp1=81",
+        "FeedbackLinearization.kd1=18",
+        "FeedbackLinearization.kp2=64",
+        "FeedbackLinearization.kd2=16",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    println!("exit {code}\n{stdout}\n{stderr}");
+    assert!(
+        stdout.contains("FeedbackLinearization.T_theta -> UnicyclePlant.T_theta"),
+        "{stdout}"
+    );
+    for s in STATES {
+        assert!(
+            stdout.contains(&format!("UnicyclePlant.{s} -> FeedbackLinearization.{s}")),
+            "{s} not connected:\n{stdout}"
+        );
+    }
+    Some((code, Csv::read(&out), stderr))
+}
+
+/// Max deviation (rad) of beta and xi from the analytic responses over the rows with t <= t_max.
+fn deviation(csv: &Csv, t_max: f64) -> (f64, f64) {
+    let b0 = 22.5f64.to_radians();
+    let t = csv.col("time");
+    let b = csv.col("UnicyclePlant.beta");
+    let x = csv.col("UnicyclePlant.xi");
+    let (mut db, mut dx) = (0.0f64, 0.0f64);
+    for k in 0..t.len() {
+        if t[k] > t_max {
+            break;
+        }
+        let ab = b0 * (1.0 + 9.0 * t[k]) * (-9.0 * t[k]).exp();
+        let ax = b0 * (1.0 + 8.0 * t[k]) * (-8.0 * t[k]).exp();
+        db = db.max((b[k] - ab).abs());
+        dx = dx.max((x[k] - ax).abs());
+    }
+    (db, dx)
+}
+
+#[test]
+fn feedback_linearization_follows_the_analytic_response() {
+    let Some((code, csv, stderr)) = closed_loop_5_1("gauss-seidel", "1") else {
+        return;
+    };
+    assert_eq!(code, 0, "{stderr}");
+    assert_eq!(csv.rows.len(), 1001);
+    let (db, dx) = deviation(&csv, 1.0);
+    println!(
+        "5-1 over 1 s: max |beta - analytic| = {:.4} deg, max |xi - analytic| = {:.4} deg",
+        db.to_degrees(),
+        dx.to_degrees()
+    );
+    // Sample-and-hold of the torque over 1 ms adds a small error; 0.5 degree is generous.
+    assert!(db.to_degrees() < 0.5 && dx.to_degrees() < 0.5);
+}
+
+#[test]
+fn feedback_linearization_jacobi_runs() {
+    let Some((code, csv, stderr)) = closed_loop_5_1("jacobi", "0.5") else {
+        return;
+    };
+    assert_eq!(code, 0, "{stderr}");
+    let (db, dx) = deviation(&csv, 0.5);
+    println!(
+        "5-1 Jacobi over 0.5 s: max deviation beta {:.4} deg, xi {:.4} deg",
+        db.to_degrees(),
+        dx.to_degrees()
+    );
+    assert!(db.to_degrees() < 2.0 && dx.to_degrees() < 2.0);
+}
+
+#[test]
+fn adaptive_fuzzy_closed_loop_runs() {
+    let Some(ctrl) = project_fmu("AdaptiveFuzzy") else {
+        return;
+    };
+    let Some(plant) = project_fmu("UnicyclePlant") else {
+        return;
+    };
+    let dir = scratch("project-5-2");
+    let out = dir.join("af.csv");
+    let b0 = 11f64.to_radians().to_string();
+    let (code, stdout, stderr) = run(&[
+        "--fmu",
+        ctrl.to_str().unwrap(),
+        "--fmu",
+        plant.to_str().unwrap(),
+        "--step",
+        "0.001",
+        "--stop",
+        "1",
+        "--set",
+        "UnicyclePlant.actuation=2",
+        &format!("UnicyclePlant.beta={b0}"),
+        &format!("UnicyclePlant.xi={b0}"),
+        "UnicyclePlant.d_amplitude=10",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    println!("exit {code}\n{stdout}\n{stderr}");
+    assert!(code == 0 || code == 3, "exit {code}: {stderr}");
+    assert!(
+        stdout.contains("AdaptiveFuzzy.v1 -> UnicyclePlant.v1"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("AdaptiveFuzzy.v2 -> UnicyclePlant.v2"),
+        "{stdout}"
+    );
+    let csv = Csv::read(&out);
+    for c in [
+        "AdaptiveFuzzy.F1_hat",
+        "AdaptiveFuzzy.F2_hat",
+        "AdaptiveFuzzy.v1",
+    ] {
+        csv.col(c);
+    }
+    let vmax = csv
+        .col("AdaptiveFuzzy.v1")
+        .iter()
+        .chain(&csv.col("AdaptiveFuzzy.v2"))
+        .fold(0.0f64, |m, v| m.max(v.abs()));
+    println!("5-2 over {} rows: max |v| = {vmax}", csv.rows.len());
+    assert!(vmax <= 50.0 + 1e-9, "voltage above v_max: {vmax}");
+}
