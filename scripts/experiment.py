@@ -590,7 +590,7 @@ def print_5_2(s: dict):
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                 epilog=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--experiment", required=True, choices=["5-1", "5-2"])
+    p.add_argument("--experiment", default="5-1", choices=["5-1", "5-2"])
     p.add_argument("--model", default="printed", choices=["printed", "consistent"],
                    help="consistent: set model=2 on every FMU that has a `model` parameter")
     p.add_argument("--out", type=Path, help="output directory [out/<experiment>-<model>/]")

@@ -360,9 +360,14 @@ impl<S: Slave> Runner<'_, '_, S> {
             let st = self.slaves[f].enter_initialization_mode();
             self.check(f, "fmi2EnterInitializationMode", st, None)?;
         }
-        // One propagation pass in the given order: FMU f gets the outputs of FMUs before it.
+        // Read every FMU's initial outputs first, then one pass in the given order in which each
+        // FMU gets the outputs of all the others: a controller listed before the plant then sees
+        // the plant's initial state, and the plant the controller's answer to it.
         for f in 0..self.slaves.len() {
-            self.feed(f, true, None)?;
+            self.read(f, None)?;
+        }
+        for f in 0..self.slaves.len() {
+            self.feed(f, false, None)?;
             self.read(f, None)?;
         }
         for f in 0..self.slaves.len() {

@@ -120,9 +120,9 @@ fn jacobi_delays_by_one_step() {
     assert_eq!(code, 0, "{stdout}\n{stderr}");
     assert!(stdout.is_empty(), "--quiet printed: {stdout}");
     let csv = Csv::read(&out);
-    // u used in step k is the Gain output read at t_k, computed from x_(k-1); at t0 it is
-    // -g * (Gain's start x = 0) = 0.
-    let (mut x, mut u) = (1.0f64, 0.0f64);
+    // u used in step k is the Gain output read at t_k, computed from x_(k-1); at t0 it is the
+    // Gain's answer to the plant's initial state, propagated during initialization: -x0.
+    let (mut x, mut u) = (1.0f64, -1.0f64);
     for (k, &xk) in csv.col("Plant.x").iter().enumerate() {
         assert!((xk - x).abs() < 1e-15, "row {k}: {xk} vs {x}");
         let u_next = -x;
