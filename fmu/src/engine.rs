@@ -221,7 +221,7 @@ impl<M: Model> Instance<M> {
             let var = self.variable(vr)?;
             if var.value_type() != ty {
                 return Err(format!(
-                    "{function}: value reference {vr} ({}) is a {}, not a {}",
+                    "{function}: value reference {vr} ({}) is of type {}, not {}",
                     var.name,
                     type_name(var.value_type()),
                     type_name(ty)

@@ -1,0 +1,27 @@
+"""11. The committed modelDescription/<id>.xml is byte for byte the modelDescription.xml inside
+each built FMU (the packer takes the XML from the built library, so this catches a stale
+committed file or a stale build)."""
+
+import zipfile
+
+import pytest
+
+from conftest import MODEL_DESCRIPTION_DIR, all_fmu_paths
+
+
+@pytest.mark.parametrize("path", all_fmu_paths(), ids=lambda p: p.stem)
+def test_committed_xml_equals_packed_xml(path):
+    committed = MODEL_DESCRIPTION_DIR / f"{path.stem}.xml"
+    assert committed.is_file(), f"{committed} is missing for {path.name}"
+    with zipfile.ZipFile(path) as z:
+        packed = z.read("modelDescription.xml")
+    expected = committed.read_bytes()
+    if packed != expected:
+        a, b = expected.decode(errors="replace").splitlines(), packed.decode(errors="replace").splitlines()
+        line = next((i for i, (x, y) in enumerate(zip(a, b)) if x != y), min(len(a), len(b)))
+        pytest.fail(
+            f"{committed} differs from {path.name}!modelDescription.xml at line {line + 1}:\n"
+            f"  committed: {a[line] if line < len(a) else '<end>'}\n"
+            f"  packed:    {b[line] if line < len(b) else '<end>'}"
+        )
+    assert len(packed) > 1000
