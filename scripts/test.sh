@@ -9,6 +9,7 @@ cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
 cargo test --workspace
 cargo run --release -p fmu-pack
+cargo build --release -p cosim-master
 for f in target/fmu/*.fmu; do
   echo "fmpy validate $f"
   .venv/bin/python -m fmpy validate "$f"

@@ -46,7 +46,7 @@ MODEL_DESCRIPTION_DIR = REPO_ROOT / "modelDescription"
 BUILD_HINT = "run `cargo run --release -p fmu-pack` in " + str(REPO_ROOT)
 
 #: The FMUs every run of the suite needs.
-REQUIRED_FMUS = ("UnicyclePlant", "FeedbackLinearization")
+REQUIRED_FMUS = ("UnicyclePlant", "FeedbackLinearization", "AdaptiveFuzzy")
 
 # FMI 2.0 status codes.
 OK, WARNING, DISCARD, ERROR, FATAL, PENDING = range(6)

@@ -1,0 +1,357 @@
+//! Shared helpers of the conformance tests: where the built FMU libraries are, their variables
+//! (read from the model description each library reports about itself), a tiny XML tree, a
+//! seeded PRNG and a few driving shortcuts. The tests call the FMUs only through their C ABI,
+//! via [`fmu::loader::Fmi2Api`]; this crate contains no unsafe code.
+#![forbid(unsafe_code)]
+
+use std::collections::HashMap;
+use std::path::PathBuf;
+use std::sync::{Arc, Mutex, OnceLock};
+
+pub use fmu::loader::{
+    stray_log_messages, Callbacks, Fmi2Api, FmuState, InstantiateArgs, Instance, LogRecord, LogSink, Status,
+    FMI2_CS_FUNCTIONS,
+};
+
+/// (modelIdentifier, library base name) of every FMU of the project.
+pub const FMUS: [(&str, &str); 3] = [
+    ("UnicyclePlant", "unicycle_plant"),
+    ("FeedbackLinearization", "feedback_linearization"),
+    ("AdaptiveFuzzy", "adaptive_fuzzy"),
+];
+
+/// The Cargo workspace root (two levels above this crate).
+pub fn workspace_root() -> PathBuf {
+    let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    here.parent()
+        .and_then(|p| p.parent())
+        .map(PathBuf::from)
+        .expect("tests/conformance lies two levels below the workspace root")
+}
+
+/// target/release/lib<name>.so of an FMU; panics with the build hint if it is missing.
+pub fn library_path(model_identifier: &str) -> PathBuf {
+    let (_, lib) = FMUS
+        .iter()
+        .find(|(id, _)| *id == model_identifier)
+        .unwrap_or_else(|| panic!("unknown FMU {model_identifier}"));
+    let path = workspace_root().join("target/release").join(format!("lib{lib}.so"));
+    assert!(
+        path.is_file(),
+        "{} is missing: run cargo run --release -p fmu-pack first",
+        path.display()
+    );
+    path
+}
+
+/// The loaded library of an FMU (loaded once per process and kept loaded).
+pub fn api(model_identifier: &str) -> Arc<Fmi2Api> {
+    static CACHE: OnceLock<Mutex<HashMap<String, Arc<Fmi2Api>>>> = OnceLock::new();
+    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
+    let mut cache = cache.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(a) = cache.get(model_identifier) {
+        return Arc::clone(a);
+    }
+    let path = library_path(model_identifier);
+    let a = Fmi2Api::load(&path).unwrap_or_else(|e| panic!("{e} (run cargo run --release -p fmu-pack first)"));
+    assert_eq!(a.model_identifier(), model_identifier, "{}", path.display());
+    cache.insert(model_identifier.to_string(), Arc::clone(&a));
+    a
+}
+
+// ------------------------------------------------------------------------------------------------
+// A minimal XML tree (the model descriptions are small and machine-written).
+
+#[derive(Clone, Debug, Default)]
+pub struct Element {
+    pub name: String,
+    pub attrs: Vec<(String, String)>,
+    pub children: Vec<Element>,
+}
+
+impl Element {
+    pub fn attr(&self, name: &str) -> Option<&str> {
+        self.attrs.iter().find(|(k, _)| k == name).map(|(_, v)| v.as_str())
+    }
+
+    pub fn child(&self, name: &str) -> Option<&Element> {
+        self.children.iter().find(|c| c.name == name)
+    }
+
+    pub fn children_named<'a>(&'a self, name: &'a str) -> impl Iterator<Item = &'a Element> + 'a {
+        self.children.iter().filter(move |c| c.name == name)
+    }
+}
+
+fn unescape(s: &str) -> String {
+    s.replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&quot;", "\"")
+        .replace("&apos;", "'")
+        .replace("&amp;", "&")
+}
+
+/// Parses `xml` into its root element.
+pub fn parse_xml(xml: &str) -> Result<Element, String> {
+    use xmlparser::{ElementEnd, Token, Tokenizer};
+    let mut stack: Vec<Element> = vec![Element::default()];
+    for token in Tokenizer::from(xml) {
+        match token.map_err(|e| e.to_string())? {
+            Token::ElementStart { local, .. } => stack.push(Element {
+                name: local.to_string(),
+                ..Element::default()
+            }),
+            Token::Attribute { local, value, .. } => {
+                let top = stack.last_mut().ok_or("attribute outside an element")?;
+                top.attrs.push((local.to_string(), unescape(value.as_str())));
+            }
+            Token::ElementEnd { end, .. } => match end {
+                ElementEnd::Open => {}
+                ElementEnd::Empty | ElementEnd::Close(..) => {
+                    let done = stack.pop().ok_or("unbalanced XML")?;
+                    if let ElementEnd::Close(_, name) = end {
+                        if name.as_str() != done.name {
+                            return Err(format!("</{}> closes <{}>", name.as_str(), done.name));
+                        }
+                    }
+                    stack.last_mut().ok_or("unbalanced XML")?.children.push(done);
+                }
+            },
+            _ => {}
+        }
+    }
+    let mut doc = stack.pop().ok_or("unbalanced XML")?;
+    if !stack.is_empty() || doc.children.len() != 1 {
+        return Err("the document must have exactly one root element".into());
+    }
+    Ok(doc.children.remove(0))
+}
+
+// ------------------------------------------------------------------------------------------------
+// Variables
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Type {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+#[derive(Clone, Debug)]
+pub struct Var {
+    /// 1-based position in ModelVariables.
+    pub index: usize,
+    pub name: String,
+    pub vr: u32,
+    pub ty: Type,
+    pub causality: String,
+    pub variability: String,
+    pub initial: Option<String>,
+    pub start: Option<String>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+}
+
+impl Var {
+    pub fn start_real(&self) -> f64 {
+        self.start.as_deref().expect("start").parse().expect("Real start")
+    }
+    pub fn start_integer(&self) -> i32 {
+        self.start.as_deref().expect("start").parse().expect("Integer start")
+    }
+    pub fn start_boolean(&self) -> bool {
+        matches!(self.start.as_deref(), Some("true" | "1"))
+    }
+    /// The `initial` in effect (the attribute, or the standard's default for the combination
+    /// this project uses).
+    pub fn effective_initial(&self) -> Option<&str> {
+        match (self.initial.as_deref(), self.causality.as_str()) {
+            (Some(i), _) => Some(i),
+            ("input" | "independent", _) => None,
+            (None, "parameter") => Some("exact"),
+            (None, "output" | "local") => Some("calculated"),
+            (None, _) => None,
+        }
+    }
+    pub fn is_output(&self) -> bool {
+        self.causality == "output"
+    }
+    /// FMI 2.0 CS: settable in state Instantiated.
+    pub fn settable_instantiated(&self) -> bool {
+        self.variability != "constant"
+            && (matches!(self.effective_initial(), Some("exact" | "approx")) || self.causality == "input")
+    }
+    /// FMI 2.0 CS: settable in InitializationMode.
+    pub fn settable_initialization(&self) -> bool {
+        self.variability != "constant" && (self.effective_initial() == Some("exact") || self.causality == "input")
+    }
+    /// FMI 2.0 CS: settable in StepComplete.
+    pub fn settable_stepping(&self) -> bool {
+        self.causality == "input" || (self.causality == "parameter" && self.variability == "tunable")
+    }
+}
+
+/// The variables of a model description, in ModelVariables order.
+#[derive(Clone, Debug)]
+pub struct Vars {
+    pub list: Vec<Var>,
+}
+
+impl Vars {
+    pub fn from_xml(xml: &str) -> Self {
+        let root = parse_xml(xml).expect("well-formed model description");
+        let mv = root.child("ModelVariables").expect("ModelVariables");
+        let mut list = Vec::new();
+        for (i, sv) in mv.children_named("ScalarVariable").enumerate() {
+            let elem = sv.children.first().expect("a type element");
+            let ty = match elem.name.as_str() {
+                "Real" => Type::Real,
+                "Integer" => Type::Integer,
+                "Boolean" => Type::Boolean,
+                "String" => Type::String,
+                other => panic!("unexpected type element {other}"),
+            };
+            let num = |k: &str| elem.attr(k).map(|v| v.parse::<f64>().expect("number"));
+            list.push(Var {
+                index: i + 1,
+                name: sv.attr("name").expect("name").to_string(),
+                vr: sv.attr("valueReference").expect("valueReference").parse().expect("vr"),
+                ty,
+                causality: sv.attr("causality").unwrap_or("local").to_string(),
+                variability: sv.attr("variability").unwrap_or("continuous").to_string(),
+                initial: sv.attr("initial").map(str::to_string),
+                start: elem.attr("start").map(str::to_string),
+                min: num("min"),
+                max: num("max"),
+            });
+        }
+        Self { list }
+    }
+
+    /// The variables of a loaded library.
+    pub fn of(api: &Fmi2Api) -> Self {
+        Self::from_xml(api.model_description())
+    }
+
+    pub fn get(&self, name: &str) -> &Var {
+        self.list
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap_or_else(|| panic!("no variable {name}"))
+    }
+
+    pub fn vr(&self, name: &str) -> u32 {
+        self.get(name).vr
+    }
+
+    pub fn by_vr(&self, vr: u32) -> Option<&Var> {
+        self.list.iter().find(|v| v.vr == vr)
+    }
+
+    /// Value references of the Real outputs, in order.
+    pub fn real_outputs(&self) -> Vec<u32> {
+        self.list.iter().filter(|v| v.is_output() && v.ty == Type::Real).map(|v| v.vr).collect()
+    }
+
+    /// A value reference that no variable has.
+    pub fn unknown_vr(&self) -> u32 {
+        self.list.iter().map(|v| v.vr).max().unwrap_or(0) + 1
+    }
+}
+
+// ------------------------------------------------------------------------------------------------
+// PRNG
+
+/// xorshift64* with a fixed seed: reproducible sequences without a rand dependency.
+#[derive(Clone, Debug)]
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Self {
+        // splitmix64 of the seed, so that small seeds give unrelated streams; never 0.
+        let mut z = seed.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        Self((z ^ (z >> 31)) | 1)
+    }
+
+    pub fn next_u64(&mut self) -> u64 {
+        let mut x = self.0;
+        x ^= x >> 12;
+        x ^= x << 25;
+        x ^= x >> 27;
+        self.0 = x;
+        x.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+
+    /// Uniform in 0..n (n > 0).
+    pub fn below(&mut self, n: usize) -> usize {
+        (self.next_u64() % n as u64) as usize
+    }
+
+    /// Uniform in [0, 1).
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+
+    pub fn chance(&mut self, p: f64) -> bool {
+        self.unit() < p
+    }
+
+    pub fn pick<'a, T>(&mut self, items: &'a [T]) -> &'a T {
+        &items[self.below(items.len())]
+    }
+}
+
+// ------------------------------------------------------------------------------------------------
+// Driving shortcuts
+
+/// A co-simulation instance with the right GUID and a fresh recording logger.
+pub fn instantiate(api: &Arc<Fmi2Api>, name: &str) -> Instance {
+    let sink = LogSink::new();
+    api.instantiate_default(name, &sink)
+        .unwrap_or_else(|| panic!("fmi2Instantiate({name}) returned NULL: {:?}", sink.records()))
+}
+
+/// Asserts a status, with the instance's recent log messages in the failure message.
+#[track_caller]
+pub fn expect(inst: &Instance, got: Status, want: Status, what: &str) {
+    if got != want {
+        let log = inst.log().map(|s| s.records()).unwrap_or_default();
+        let tail: Vec<_> = log.iter().rev().take(6).rev().collect();
+        panic!("{what}: got {got:?}, expected {want:?}; last log messages: {tail:#?}");
+    }
+}
+
+/// setupExperiment(start 0) + enter + exit initialization, asserting fmi2OK.
+#[track_caller]
+pub fn initialize(inst: &Instance) {
+    expect(inst, inst.setup_experiment(None, 0.0, None), Status::Ok, "fmi2SetupExperiment");
+    expect(inst, inst.enter_initialization_mode(), Status::Ok, "fmi2EnterInitializationMode");
+    expect(inst, inst.exit_initialization_mode(), Status::Ok, "fmi2ExitInitializationMode");
+}
+
+/// Asserts that the instance's logger saw no rule violation and that no message in the process
+/// went to an unknown componentEnvironment.
+#[track_caller]
+pub fn assert_log_clean(inst: &Instance) {
+    if let Some(sink) = inst.log() {
+        let v = sink.violations();
+        assert!(v.is_empty(), "logger rule violations: {v:#?}");
+        for r in sink.records() {
+            assert!(!r.category.is_empty(), "empty category: {r:?}");
+        }
+    }
+    let strays = stray_log_messages();
+    assert!(strays.is_empty(), "messages with a foreign componentEnvironment: {strays:#?}");
+}
+
+/// Bit patterns of a slice of reals (for bit-identical comparisons that treat NaN sanely).
+pub fn bits(values: &[f64]) -> Vec<u64> {
+    values.iter().map(|x| x.to_bits()).collect()
+}
