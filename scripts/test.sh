@@ -7,9 +7,10 @@ scripts/setup.sh
 
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
-cargo test --workspace
+# The FMUs first: the Rust conformance tests and the Python suite load the built libraries.
 cargo run --release -p fmu-pack
 cargo build --release -p cosim-master
+cargo test --workspace
 for f in target/fmu/*.fmu; do
   echo "fmpy validate $f"
   .venv/bin/python -m fmpy validate "$f"
