@@ -304,16 +304,11 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    pub(crate) fn last_successful_time(&self) -> Result<f64> {
-        self.require("fmi2GetRealStatus", &[StepComplete, StepFailed, Terminated])?;
-        Ok(self.core.last_successful_time)
+    pub(crate) fn last_successful_time(&self) -> f64 {
+        self.core.last_successful_time
     }
 
-    pub(crate) fn terminated(&self) -> Result<bool> {
-        self.require(
-            "fmi2GetBooleanStatus",
-            &[StepComplete, StepFailed, Terminated],
-        )?;
-        Ok(self.core.terminated)
+    pub(crate) fn terminated(&self) -> bool {
+        self.core.terminated
     }
 }

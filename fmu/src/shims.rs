@@ -15,6 +15,9 @@ use crate::Model;
 
 use fmi2Status::*;
 
+/// Where the fmi2Get*Status functions may be called.
+const STATUS_PHASES: &[Phase] = &[Phase::StepComplete, Phase::StepFailed, Phase::Terminated];
+
 fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
     payload
         .downcast_ref::<&str>()
@@ -543,12 +546,14 @@ pub unsafe fn get_real_status<M: Model>(
         if value.is_null() {
             return Err("fmi2GetRealStatus: value is NULL".into());
         }
+        // An illegal state is an error whatever the kind asked for.
+        inst.require("fmi2GetRealStatus", STATUS_PHASES)?;
         if kind != fmi2LastSuccessfulTime {
             inst.log
                 .discard(&format!("fmi2GetRealStatus: no Real status of kind {kind}"));
             return Ok(fmi2Discard);
         }
-        *value = inst.last_successful_time()?;
+        *value = inst.last_successful_time();
         Ok(fmi2OK)
     })
 }
@@ -564,13 +569,14 @@ pub unsafe fn get_boolean_status<M: Model>(
         if value.is_null() {
             return Err("fmi2GetBooleanStatus: value is NULL".into());
         }
+        inst.require("fmi2GetBooleanStatus", STATUS_PHASES)?;
         if kind != fmi2Terminated {
             inst.log.discard(&format!(
                 "fmi2GetBooleanStatus: no Boolean status of kind {kind}"
             ));
             return Ok(fmi2Discard);
         }
-        *value = if inst.terminated()? {
+        *value = if inst.terminated() {
             fmi2True
         } else {
             fmi2False
@@ -585,10 +591,7 @@ pub unsafe fn get_boolean_status<M: Model>(
 /// FMI 2.0 pointer rules.
 pub unsafe fn no_status<M: Model>(c: fmi2Component, function: &str, kind: c_int) -> fmi2Status {
     guarded::<M>(c, function, |inst| {
-        inst.require(
-            function,
-            &[Phase::StepComplete, Phase::StepFailed, Phase::Terminated],
-        )?;
+        inst.require(function, STATUS_PHASES)?;
         inst.log.discard(&format!(
             "{function}: no status of kind {kind}: this FMU never returns fmi2Pending (steps are synchronous)"
         ));
