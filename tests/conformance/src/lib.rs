@@ -9,8 +9,8 @@ use std::path::PathBuf;
 use std::sync::{Arc, Mutex, OnceLock};
 
 pub use fmu::loader::{
-    stray_log_messages, Callbacks, Fmi2Api, FmuState, InstantiateArgs, Instance, LogRecord, LogSink, Status,
-    FMI2_CS_FUNCTIONS,
+    stray_log_messages, Callbacks, Fmi2Api, FmuState, Instance, InstantiateArgs, LogRecord,
+    LogSink, Status, FMI2_CS_FUNCTIONS,
 };
 
 /// (modelIdentifier, library base name) of every FMU of the project.
@@ -35,7 +35,9 @@ pub fn library_path(model_identifier: &str) -> PathBuf {
         .iter()
         .find(|(id, _)| *id == model_identifier)
         .unwrap_or_else(|| panic!("unknown FMU {model_identifier}"));
-    let path = workspace_root().join("target/release").join(format!("lib{lib}.so"));
+    let path = workspace_root()
+        .join("target/release")
+        .join(format!("lib{lib}.so"));
     assert!(
         path.is_file(),
         "{} is missing: run cargo run --release -p fmu-pack first",
@@ -53,7 +55,8 @@ pub fn api(model_identifier: &str) -> Arc<Fmi2Api> {
         return Arc::clone(a);
     }
     let path = library_path(model_identifier);
-    let a = Fmi2Api::load(&path).unwrap_or_else(|e| panic!("{e} (run cargo run --release -p fmu-pack first)"));
+    let a = Fmi2Api::load(&path)
+        .unwrap_or_else(|e| panic!("{e} (run cargo run --release -p fmu-pack first)"));
     assert_eq!(a.model_identifier(), model_identifier, "{}", path.display());
     cache.insert(model_identifier.to_string(), Arc::clone(&a));
     a
@@ -71,7 +74,10 @@ pub struct Element {
 
 impl Element {
     pub fn attr(&self, name: &str) -> Option<&str> {
-        self.attrs.iter().find(|(k, _)| k == name).map(|(_, v)| v.as_str())
+        self.attrs
+            .iter()
+            .find(|(k, _)| k == name)
+            .map(|(_, v)| v.as_str())
     }
 
     pub fn child(&self, name: &str) -> Option<&Element> {
@@ -103,7 +109,8 @@ pub fn parse_xml(xml: &str) -> Result<Element, String> {
             }),
             Token::Attribute { local, value, .. } => {
                 let top = stack.last_mut().ok_or("attribute outside an element")?;
-                top.attrs.push((local.to_string(), unescape(value.as_str())));
+                top.attrs
+                    .push((local.to_string(), unescape(value.as_str())));
             }
             Token::ElementEnd { end, .. } => match end {
                 ElementEnd::Open => {}
@@ -114,7 +121,11 @@ pub fn parse_xml(xml: &str) -> Result<Element, String> {
                             return Err(format!("</{}> closes <{}>", name.as_str(), done.name));
                         }
                     }
-                    stack.last_mut().ok_or("unbalanced XML")?.children.push(done);
+                    stack
+                        .last_mut()
+                        .ok_or("unbalanced XML")?
+                        .children
+                        .push(done);
                 }
             },
             _ => {}
@@ -155,10 +166,18 @@ pub struct Var {
 
 impl Var {
     pub fn start_real(&self) -> f64 {
-        self.start.as_deref().expect("start").parse().expect("Real start")
+        self.start
+            .as_deref()
+            .expect("start")
+            .parse()
+            .expect("Real start")
     }
     pub fn start_integer(&self) -> i32 {
-        self.start.as_deref().expect("start").parse().expect("Integer start")
+        self.start
+            .as_deref()
+            .expect("start")
+            .parse()
+            .expect("Integer start")
     }
     pub fn start_boolean(&self) -> bool {
         matches!(self.start.as_deref(), Some("true" | "1"))
@@ -168,7 +187,7 @@ impl Var {
     pub fn effective_initial(&self) -> Option<&str> {
         match (self.initial.as_deref(), self.causality.as_str()) {
             (Some(i), _) => Some(i),
-            ("input" | "independent", _) => None,
+            (None, "input" | "independent") => None,
             (None, "parameter") => Some("exact"),
             (None, "output" | "local") => Some("calculated"),
             (None, _) => None,
@@ -180,15 +199,18 @@ impl Var {
     /// FMI 2.0 CS: settable in state Instantiated.
     pub fn settable_instantiated(&self) -> bool {
         self.variability != "constant"
-            && (matches!(self.effective_initial(), Some("exact" | "approx")) || self.causality == "input")
+            && (matches!(self.effective_initial(), Some("exact" | "approx"))
+                || self.causality == "input")
     }
     /// FMI 2.0 CS: settable in InitializationMode.
     pub fn settable_initialization(&self) -> bool {
-        self.variability != "constant" && (self.effective_initial() == Some("exact") || self.causality == "input")
+        self.variability != "constant"
+            && (self.effective_initial() == Some("exact") || self.causality == "input")
     }
     /// FMI 2.0 CS: settable in StepComplete.
     pub fn settable_stepping(&self) -> bool {
-        self.causality == "input" || (self.causality == "parameter" && self.variability == "tunable")
+        self.causality == "input"
+            || (self.causality == "parameter" && self.variability == "tunable")
     }
 }
 
@@ -216,7 +238,11 @@ impl Vars {
             list.push(Var {
                 index: i + 1,
                 name: sv.attr("name").expect("name").to_string(),
-                vr: sv.attr("valueReference").expect("valueReference").parse().expect("vr"),
+                vr: sv
+                    .attr("valueReference")
+                    .expect("valueReference")
+                    .parse()
+                    .expect("vr"),
                 ty,
                 causality: sv.attr("causality").unwrap_or("local").to_string(),
                 variability: sv.attr("variability").unwrap_or("continuous").to_string(),
@@ -251,7 +277,11 @@ impl Vars {
 
     /// Value references of the Real outputs, in order.
     pub fn real_outputs(&self) -> Vec<u32> {
-        self.list.iter().filter(|v| v.is_output() && v.ty == Type::Real).map(|v| v.vr).collect()
+        self.list
+            .iter()
+            .filter(|v| v.is_output() && v.ty == Type::Real)
+            .map(|v| v.vr)
+            .collect()
     }
 
     /// A value reference that no variable has.
@@ -314,8 +344,12 @@ impl Rng {
 /// A co-simulation instance with the right GUID and a fresh recording logger.
 pub fn instantiate(api: &Arc<Fmi2Api>, name: &str) -> Instance {
     let sink = LogSink::new();
-    api.instantiate_default(name, &sink)
-        .unwrap_or_else(|| panic!("fmi2Instantiate({name}) returned NULL: {:?}", sink.records()))
+    api.instantiate_default(name, &sink).unwrap_or_else(|| {
+        panic!(
+            "fmi2Instantiate({name}) returned NULL: {:?}",
+            sink.records()
+        )
+    })
 }
 
 /// Asserts a status, with the instance's recent log messages in the failure message.
@@ -331,9 +365,24 @@ pub fn expect(inst: &Instance, got: Status, want: Status, what: &str) {
 /// setupExperiment(start 0) + enter + exit initialization, asserting fmi2OK.
 #[track_caller]
 pub fn initialize(inst: &Instance) {
-    expect(inst, inst.setup_experiment(None, 0.0, None), Status::Ok, "fmi2SetupExperiment");
-    expect(inst, inst.enter_initialization_mode(), Status::Ok, "fmi2EnterInitializationMode");
-    expect(inst, inst.exit_initialization_mode(), Status::Ok, "fmi2ExitInitializationMode");
+    expect(
+        inst,
+        inst.setup_experiment(None, 0.0, None),
+        Status::Ok,
+        "fmi2SetupExperiment",
+    );
+    expect(
+        inst,
+        inst.enter_initialization_mode(),
+        Status::Ok,
+        "fmi2EnterInitializationMode",
+    );
+    expect(
+        inst,
+        inst.exit_initialization_mode(),
+        Status::Ok,
+        "fmi2ExitInitializationMode",
+    );
 }
 
 /// Asserts that the instance's logger saw no rule violation and that no message in the process
@@ -348,10 +397,70 @@ pub fn assert_log_clean(inst: &Instance) {
         }
     }
     let strays = stray_log_messages();
-    assert!(strays.is_empty(), "messages with a foreign componentEnvironment: {strays:#?}");
+    assert!(
+        strays.is_empty(),
+        "messages with a foreign componentEnvironment: {strays:#?}"
+    );
 }
 
 /// Bit patterns of a slice of reals (for bit-identical comparisons that treat NaN sanely).
 pub fn bits(values: &[f64]) -> Vec<u64> {
     values.iter().map(|x| x.to_bits()).collect()
+}
+
+/// The Real inputs of a model, in order.
+pub fn real_inputs(vars: &Vars) -> Vec<u32> {
+    vars.list
+        .iter()
+        .filter(|v| v.causality == "input" && v.ty == Type::Real)
+        .map(|v| v.vr)
+        .collect()
+}
+
+/// A smooth test signal for input number `k` at time `t` (amplitude 0.1, distinct per input).
+pub fn input_signal(k: usize, t: f64) -> f64 {
+    0.1 * ((k as f64 + 1.0) * 3.0 * t + k as f64).sin()
+}
+
+/// `n` steps of size `h` from `t0`: before each step every input of `inputs` is set to
+/// [`input_signal`] at the step's start; after it the outputs are read. Returns the output bit
+/// patterns per step.
+#[track_caller]
+pub fn run_steps(
+    inst: &Instance,
+    inputs: &[u32],
+    outputs: &[u32],
+    t0: f64,
+    h: f64,
+    n: usize,
+) -> Vec<Vec<u64>> {
+    let mut t = t0;
+    let mut rows = Vec::with_capacity(n);
+    for _ in 0..n {
+        let u: Vec<f64> = (0..inputs.len()).map(|k| input_signal(k, t)).collect();
+        expect(
+            inst,
+            inst.set_real(inputs, &u),
+            Status::Ok,
+            "fmi2SetReal(inputs)",
+        );
+        expect(
+            inst,
+            inst.do_step(t, h, false),
+            Status::Ok,
+            &format!("fmi2DoStep({t}, {h})"),
+        );
+        t += h;
+        rows.push(bits(
+            &inst
+                .reals(outputs)
+                .unwrap_or_else(|s| panic!("fmi2GetReal(outputs): {s:?}")),
+        ));
+    }
+    rows
+}
+
+/// Whether some output takes more than one value over the rows (so equality means something).
+pub fn varies(rows: &[Vec<u64>]) -> bool {
+    rows.iter().any(|r| r != &rows[0])
 }

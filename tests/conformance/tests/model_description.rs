@@ -1,0 +1,566 @@
+//! The committed modelDescription/*.xml (and the XML each built library reports) against the
+//! rules fmpy's validation and FMIL apply, read with the fmi-schema crate (attributes fmi-schema
+//! 0.8 does not model, such as a variable's unit, are read from the raw XML tree).
+#![forbid(unsafe_code)]
+
+use std::collections::{BTreeSet, HashMap, HashSet};
+use std::str::FromStr;
+
+use conformance::{parse_xml, Element, FMUS};
+use fmi_schema::fmi2::{
+    Causality, DependenciesKind, Fmi2ModelDescription, Initial, ScalarVariable,
+    ScalarVariableElement, Variability,
+};
+
+fn causality_name(c: &Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+        Causality::Independent => "independent",
+    }
+}
+
+/// The FMI 2.0 table of causality × variability (section 2.2.7): which `initial` values are
+/// allowed (None in the list = the attribute may be absent only because none is allowed), and
+/// the default when it is absent. Err for an illegal combination.
+fn initial_rule(
+    c: &Causality,
+    v: Variability,
+) -> Result<(&'static [Initial], Option<Initial>), String> {
+    use Causality as C;
+    use Variability as V;
+    const EXACT: &[Initial] = &[Initial::Exact];
+    const CALC_APPROX: &[Initial] = &[Initial::Calculated, Initial::Approx];
+    const ANY: &[Initial] = &[Initial::Calculated, Initial::Exact, Initial::Approx];
+    const NONE: &[Initial] = &[];
+    match (c, v) {
+        (C::Parameter, V::Fixed | V::Tunable) => Ok((EXACT, Some(Initial::Exact))),
+        (C::CalculatedParameter, V::Fixed | V::Tunable) => {
+            Ok((CALC_APPROX, Some(Initial::Calculated)))
+        }
+        (C::Local, V::Fixed | V::Tunable) => Ok((CALC_APPROX, Some(Initial::Calculated))),
+        (C::Output | C::Local, V::Constant) => Ok((EXACT, Some(Initial::Exact))),
+        (C::Output | C::Local, V::Discrete | V::Continuous) => Ok((ANY, Some(Initial::Calculated))),
+        (C::Input, V::Discrete | V::Continuous) => Ok((NONE, None)),
+        (C::Independent, V::Continuous) => Ok((NONE, None)),
+        (c, v) => Err(format!(
+            "causality {} with variability {v:?} is illegal",
+            causality_name(c)
+        )),
+    }
+}
+
+fn has_start(sv: &ScalarVariable) -> Result<bool, String> {
+    match &sv.elem {
+        ScalarVariableElement::Real(r) => Ok(r.start.is_some()),
+        ScalarVariableElement::Integer(i) => Ok(i.start.is_some()),
+        ScalarVariableElement::Boolean(b) => Ok(b.start.is_some()),
+        other => Err(format!(
+            "{}: {other:?} variables are not used by this project",
+            sv.name
+        )),
+    }
+}
+
+fn check_variable(sv: &ScalarVariable, problems: &mut Vec<String>) {
+    let name = &sv.name;
+    let variability = sv.variability.unwrap_or_default();
+    if !matches!(sv.elem, ScalarVariableElement::Real(_)) && variability == Variability::Continuous
+    {
+        problems.push(format!(
+            "{name}: only Real variables can be continuous (write variability=\"discrete\")"
+        ));
+    }
+    if sv
+        .description
+        .as_deref()
+        .is_none_or(|d| d.trim().is_empty())
+    {
+        problems.push(format!("{name}: no description"));
+    }
+    let (allowed, default) = match initial_rule(&sv.causality, variability) {
+        Ok(r) => r,
+        Err(e) => {
+            problems.push(format!("{name}: {e}"));
+            return;
+        }
+    };
+    let initial = match (&sv.initial, default) {
+        (Some(i), _) if !allowed.contains(i) => {
+            problems.push(format!(
+                "{name}: initial=\"{i}\" is not allowed for causality {} / variability {variability:?} (allowed: {allowed:?})",
+                causality_name(&sv.causality)
+            ));
+            return;
+        }
+        (Some(i), _) => Some(i.clone()),
+        (None, d) => d,
+    };
+    let start = match has_start(sv) {
+        Ok(s) => s,
+        Err(e) => {
+            problems.push(e);
+            return;
+        }
+    };
+    // Start is required for initial exact/approx, inputs and constants; forbidden for
+    // initial calculated and for the independent variable.
+    let required = matches!(initial, Some(Initial::Exact | Initial::Approx))
+        || sv.causality == Causality::Input
+        || variability == Variability::Constant;
+    let forbidden = initial == Some(Initial::Calculated) || sv.causality == Causality::Independent;
+    if required && !start {
+        problems.push(format!(
+            "{name}: start is required ({:?}, initial {initial:?})",
+            sv.causality
+        ));
+    }
+    if forbidden && start {
+        problems.push(format!(
+            "{name}: start is not allowed ({:?}, initial {initial:?})",
+            sv.causality
+        ));
+    }
+}
+
+/// `(unit, displayUnit, declaredType, min, max, start)` of each variable's type element.
+fn type_attrs(root: &Element) -> Vec<(String, HashMap<String, String>)> {
+    root.child("ModelVariables")
+        .map(|mv| {
+            mv.children_named("ScalarVariable")
+                .map(|sv| {
+                    let elem = sv.children.first().cloned().unwrap_or_default();
+                    (
+                        sv.attr("name").unwrap_or("?").to_string(),
+                        elem.attrs.into_iter().collect(),
+                    )
+                })
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+fn check(origin: &str, xml: &str) -> Vec<String> {
+    let mut problems = Vec::new();
+    let md = match Fmi2ModelDescription::from_str(xml) {
+        Ok(md) => md,
+        Err(e) => return vec![format!("fmi-schema cannot read it: {e}")],
+    };
+    let root = parse_xml(xml).expect("well-formed");
+    let vars = &md.model_variables.variables;
+
+    if md.fmi_version != "2.0" {
+        problems.push(format!("fmiVersion {}", md.fmi_version));
+    }
+    let guid = &md.guid;
+    let hex = |s: &str| s.chars().all(|c| c.is_ascii_hexdigit());
+    let parts: Vec<&str> = guid
+        .trim_start_matches('{')
+        .trim_end_matches('}')
+        .split('-')
+        .collect();
+    if !(guid.starts_with('{')
+        && guid.ends_with('}')
+        && parts.iter().map(|p| p.len()).eq([8, 4, 4, 4, 12])
+        && parts.iter().all(|p| hex(p)))
+    {
+        problems.push(format!("guid {guid} is not a {{8-4-4-4-12}} hex GUID"));
+    }
+    match &md.co_simulation {
+        None => problems.push("no CoSimulation element".into()),
+        Some(cs) => {
+            let id = &cs.model_identifier;
+            let c_ident = id
+                .chars()
+                .next()
+                .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+                && id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+            if !c_ident {
+                problems.push(format!("modelIdentifier {id} is not a C identifier"));
+            }
+            if !origin.contains(id.as_str()) {
+                problems.push(format!("modelIdentifier {id} does not match the file"));
+            }
+        }
+    }
+    if md.model_exchange.is_some() {
+        problems.push("a ModelExchange element, but the binaries are co-simulation only".into());
+    }
+
+    // Element order of the schema (optional elements may be missing).
+    const ORDER: [&str; 8] = [
+        "ModelExchange",
+        "CoSimulation",
+        "UnitDefinitions",
+        "TypeDefinitions",
+        "LogCategories",
+        "DefaultExperiment",
+        "VendorAnnotations",
+        "ModelVariables",
+    ];
+    let order: Vec<usize> = root
+        .children
+        .iter()
+        .map(|c| {
+            ORDER
+                .iter()
+                .position(|o| *o == c.name)
+                .unwrap_or(if c.name == "ModelStructure" { 8 } else { 99 })
+        })
+        .collect();
+    if order.windows(2).any(|w| w[0] >= w[1]) || order.contains(&99) {
+        let names: Vec<_> = root.children.iter().map(|c| c.name.as_str()).collect();
+        problems.push(format!(
+            "top-level elements out of the schema's order or unknown: {names:?}"
+        ));
+    }
+
+    // Variables: combinations, start, descriptions; unique names and value references.
+    let mut names = HashSet::new();
+    let mut vrs = HashSet::new();
+    for sv in vars {
+        check_variable(sv, &mut problems);
+        if !names.insert(sv.name.as_str()) {
+            problems.push(format!("variable name {} used twice", sv.name));
+        }
+        if !vrs.insert(sv.value_reference) {
+            problems.push(format!(
+                "valueReference {} used twice (also by {})",
+                sv.value_reference, sv.name
+            ));
+        }
+    }
+    if vars
+        .iter()
+        .filter(|v| v.causality == Causality::Independent)
+        .count()
+        > 1
+    {
+        problems.push("more than one independent variable".into());
+    }
+
+    // Units: every unit and displayUnit used is defined, display units under their own unit.
+    let units: HashMap<&str, BTreeSet<&str>> = md
+        .unit_definitions
+        .as_ref()
+        .map(|u| {
+            u.units
+                .iter()
+                .map(|u| {
+                    (
+                        u.name.as_str(),
+                        u.display_unit.iter().map(|d| d.name.as_str()).collect(),
+                    )
+                })
+                .collect()
+        })
+        .unwrap_or_default();
+    if let Some(u) = &md.unit_definitions {
+        if u.units.len() != units.len() {
+            problems.push("a Unit is defined twice".into());
+        }
+        if u.units.is_empty() {
+            problems.push("empty UnitDefinitions".into());
+        }
+    }
+    let simple_types: HashSet<&str> = md
+        .type_definitions
+        .as_ref()
+        .map(|t| t.types.iter().map(|t| t.name.as_str()).collect())
+        .unwrap_or_default();
+    let mut used_units = BTreeSet::new();
+    for (name, attrs) in type_attrs(&root) {
+        let unit = attrs.get("unit").map(String::as_str);
+        if let Some(u) = unit {
+            used_units.insert(u.to_string());
+            if !units.contains_key(u) {
+                problems.push(format!(
+                    "{name}: unit {u} is not defined in UnitDefinitions"
+                ));
+            }
+        }
+        if let Some(d) = attrs.get("displayUnit") {
+            match unit {
+                None => problems.push(format!("{name}: displayUnit {d} without a unit")),
+                Some(u) if !units.get(u).is_some_and(|ds| ds.contains(d.as_str())) => problems
+                    .push(format!(
+                        "{name}: displayUnit {d} is not a DisplayUnit of unit {u}"
+                    )),
+                _ => {}
+            }
+        }
+        if let Some(t) = attrs.get("declaredType") {
+            if !simple_types.contains(t.as_str()) {
+                problems.push(format!(
+                    "{name}: declaredType {t} is not defined in TypeDefinitions"
+                ));
+            }
+        }
+        let num = |k: &str| attrs.get(k).map(|v| v.parse::<f64>());
+        match (num("min"), num("max"), num("start")) {
+            (Some(Err(_)), ..) | (_, Some(Err(_)), _) => {
+                problems.push(format!("{name}: min/max is not a number"))
+            }
+            (min, max, Some(Ok(s))) => {
+                let (lo, hi) = (min.and_then(Result::ok), max.and_then(Result::ok));
+                if lo.is_some_and(|lo| s < lo)
+                    || hi.is_some_and(|hi| s > hi)
+                    || lo.zip(hi).is_some_and(|(l, h)| l > h)
+                {
+                    problems.push(format!("{name}: start {s} outside [{lo:?}, {hi:?}]"));
+                }
+            }
+            _ => {}
+        }
+    }
+    for u in units.keys() {
+        if !used_units.contains(*u) {
+            problems.push(format!("unit {u} is defined but never used"));
+        }
+    }
+
+    // ModelStructure: Outputs are exactly the outputs, in order; InitialUnknowns exactly the
+    // outputs with initial calculated/approx (and calculated parameters), in order.
+    let position = |pred: &dyn Fn(&ScalarVariable) -> bool| -> Vec<u32> {
+        vars.iter()
+            .enumerate()
+            .filter(|(_, v)| pred(v))
+            .map(|(i, _)| i as u32 + 1)
+            .collect()
+    };
+    let outputs = position(&|v| v.causality == Causality::Output);
+    let effective_initial = |v: &ScalarVariable| {
+        v.initial.clone().or_else(|| {
+            initial_rule(&v.causality, v.variability.unwrap_or_default())
+                .ok()
+                .and_then(|r| r.1)
+        })
+    };
+    let initial_unknowns = position(&|v| {
+        (v.causality == Causality::Output
+            && matches!(
+                effective_initial(v),
+                Some(Initial::Calculated | Initial::Approx)
+            ))
+            || v.causality == Causality::CalculatedParameter
+    });
+    let ms = &md.model_structure;
+    let listed: Vec<u32> = ms.outputs.unknowns.iter().map(|u| u.index).collect();
+    if listed != outputs {
+        problems.push(format!(
+            "ModelStructure/Outputs lists {listed:?}, the outputs are at {outputs:?}"
+        ));
+    }
+    let listed: Vec<u32> = ms
+        .initial_unknowns
+        .unknowns
+        .iter()
+        .map(|u| u.index)
+        .collect();
+    if listed != initial_unknowns {
+        problems.push(format!(
+            "ModelStructure/InitialUnknowns lists {listed:?}, expected {initial_unknowns:?}"
+        ));
+    }
+    if !ms.derivatives.unknowns.is_empty() {
+        problems.push(
+            "Derivatives listed in a co-simulation-only FMU without continuous states exposed"
+                .into(),
+        );
+    }
+    let inputs: HashSet<u32> = position(&|v| v.causality == Causality::Input)
+        .into_iter()
+        .collect();
+    for u in &ms.outputs.unknowns {
+        if u.dependencies.windows(2).any(|w| w[0] >= w[1]) {
+            problems.push(format!(
+                "Outputs index {}: dependencies not strictly ascending",
+                u.index
+            ));
+        }
+        if let Some(d) = u.dependencies.iter().find(|d| !inputs.contains(d)) {
+            problems.push(format!(
+                "Outputs index {}: depends on index {d}, which is not an input",
+                u.index
+            ));
+        }
+        if !u.dependencies_kind.is_empty() && u.dependencies_kind.len() != u.dependencies.len() {
+            problems.push(format!(
+                "Outputs index {}: dependenciesKind and dependencies differ in length",
+                u.index
+            ));
+        }
+    }
+    for u in &ms.initial_unknowns.unknowns {
+        if u.dependencies_kind
+            .iter()
+            .any(|k| !matches!(k, DependenciesKind::Dependent | DependenciesKind::Constant))
+        {
+            problems.push(format!(
+                "InitialUnknowns index {}: dependenciesKind other than dependent/constant",
+                u.index
+            ));
+        }
+    }
+    // What fmi-schema cannot tell: a missing dependencies attribute (OMSimulator then assumes
+    // every input, a false algebraic loop) and empty lists (invalid in the schema).
+    if let Some(structure) = root.child("ModelStructure") {
+        for list in ["Outputs", "Derivatives", "InitialUnknowns"] {
+            if let Some(l) = structure.child(list) {
+                if l.children.is_empty() {
+                    problems.push(format!("empty ModelStructure/{list} element"));
+                }
+                if list == "Outputs" {
+                    for u in &l.children {
+                        if u.attr("dependencies").is_none() {
+                            problems.push(format!(
+                                "Outputs index {:?}: no dependencies attribute",
+                                u.attr("index")
+                            ));
+                        }
+                    }
+                }
+            }
+        }
+    } else {
+        problems.push("no ModelStructure".into());
+    }
+
+    // Log categories: unique, described.
+    if let Some(lc) = &md.log_categories {
+        let mut seen = HashSet::new();
+        for c in &lc.categories {
+            if !seen.insert(c.name.as_str()) {
+                problems.push(format!("log category {} declared twice", c.name));
+            }
+        }
+    }
+    problems
+}
+
+#[test]
+fn committed_model_descriptions_follow_the_fmpy_and_fmil_rules() {
+    let mut all = Vec::new();
+    for (id, _) in FMUS {
+        let path = conformance::workspace_root()
+            .join("modelDescription")
+            .join(format!("{id}.xml"));
+        let xml =
+            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        for p in check(&path.display().to_string(), &xml) {
+            all.push(format!("{}: {p}", path.display()));
+        }
+    }
+    assert!(
+        all.is_empty(),
+        "{} problems:\n{}",
+        all.len(),
+        all.join("\n")
+    );
+}
+
+#[test]
+fn the_libraries_report_model_descriptions_that_follow_the_rules() {
+    let mut all = Vec::new();
+    for (id, _) in FMUS {
+        let api = conformance::api(id);
+        for p in check(&format!("{id} (built library)"), api.model_description()) {
+            all.push(format!("{id}: {p}"));
+        }
+    }
+    assert!(
+        all.is_empty(),
+        "{} problems:\n{}",
+        all.len(),
+        all.join("\n")
+    );
+}
+
+/// The checker itself: each broken variant of a valid description is caught.
+#[test]
+fn the_checker_catches_broken_descriptions() {
+    let path = conformance::workspace_root().join("modelDescription/FeedbackLinearization.xml");
+    let good = std::fs::read_to_string(path).unwrap();
+    assert!(check("FeedbackLinearization", &good).is_empty());
+    let first_param = r#"causality="parameter" variability="fixed" initial="exact">"#;
+    let broken: [(&str, String); 10] = [
+        (
+            "parameter initial calculated",
+            good.replacen(
+                first_param,
+                r#"causality="parameter" variability="fixed" initial="calculated">"#,
+                1,
+            ),
+        ),
+        (
+            "continuous parameter",
+            good.replacen(
+                first_param,
+                r#"causality="parameter" variability="continuous" initial="exact">"#,
+                1,
+            ),
+        ),
+        (
+            "input with initial",
+            good.replacen(
+                r#"causality="input" variability="continuous">"#,
+                r#"causality="input" variability="continuous" initial="exact">"#,
+                1,
+            ),
+        ),
+        (
+            "input without start",
+            good.replacen(
+                r#"<Real unit="rad" displayUnit="deg" start="0"/>"#,
+                r#"<Real unit="rad" displayUnit="deg"/>"#,
+                1,
+            ),
+        ),
+        (
+            "calculated output with start",
+            good.replacen(
+                r#"<Real unit="N.m"/>"#,
+                r#"<Real unit="N.m" start="0"/>"#,
+                1,
+            ),
+        ),
+        (
+            "undefined unit",
+            good.replacen(r#"<Real unit="kg" "#, r#"<Real unit="lb" "#, 1),
+        ),
+        (
+            "display unit of another unit",
+            good.replacen(r#"displayUnit="deg""#, r#"displayUnit="deg/s""#, 1),
+        ),
+        (
+            "duplicate value reference",
+            good.replacen(r#"valueReference="1""#, r#"valueReference="0""#, 1),
+        ),
+        (
+            "missing output in ModelStructure",
+            good.replacen(
+                r#"<Unknown index="31" dependencies="20 21 22 23 24 25 26 27 28 29"/>"#,
+                "",
+                1,
+            ),
+        ),
+        (
+            "no description",
+            good.replacen(
+                r#" description="Proportional gain of the roll (beta) loop""#,
+                "",
+                1,
+            ),
+        ),
+    ];
+    for (what, xml) in broken {
+        assert_ne!(xml, good, "{what}: the mutation did not apply");
+        assert!(
+            !check("FeedbackLinearization", &xml).is_empty(),
+            "{what} was not caught"
+        );
+    }
+}
