@@ -284,7 +284,9 @@ impl<M: Model> Instance<M> {
         if let Some(stop) = self.core.stop_time {
             // stopTimeDefined: the FMU must not be evaluated beyond stopTime (rounding tolerated).
             if t + h > stop + 1e-9 * stop.abs().max(1.0) {
-                return Err(format!("fmi2DoStep({t}, {h}) would end after stopTime = {stop}"));
+                return Err(format!(
+                    "fmi2DoStep({t}, {h}) would end after stopTime = {stop}"
+                ));
             }
         }
         match self.core.model.do_step(t, h, &self.log) {
