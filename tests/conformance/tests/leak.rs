@@ -1,4 +1,4 @@
-//! No leaks: 500 instantiate..free cycles per FMU (see src/bin/leak_cycles.rs) under valgrind
+//! No leaks: 1000 instantiate..free cycles per FMU (see src/bin/leak_cycles.rs) under valgrind
 //! memcheck, with a control run that leaks one FMU state on purpose to show the check bites.
 #![forbid(unsafe_code)]
 
@@ -6,7 +6,7 @@ use std::path::Path;
 use std::process::Command;
 
 const VALGRIND: &str = "/usr/bin/valgrind";
-const CYCLES: &str = "500";
+const CYCLES: &str = "1000";
 
 fn memcheck(args: &[&str]) -> (Option<i32>, String) {
     assert!(
