@@ -27,6 +27,33 @@ pub trait HasCoordinates {
     fn coordinates_mut(&mut self) -> &mut Coordinates;
 }
 
+/// A controller state that holds the references of the two controlled angles.
+pub trait HasReferences {
+    fn references(&self) -> &References;
+    fn references_mut(&mut self) -> &mut References;
+}
+
+/// The references of roll and pitch, held constant between steps.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct References {
+    pub beta_ref: f64,
+    pub xi_ref: f64,
+}
+
+/// The inputs of every controller: the plant's state outputs by name, then the references.
+pub const CONTROLLER_INPUTS: &[&str] = &[
+    "theta",
+    "psi",
+    "beta",
+    "xi",
+    "theta_dot",
+    "psi_dot",
+    "beta_dot",
+    "xi_dot",
+    "beta_ref",
+    "xi_ref",
+];
+
 /// The state in the paper's order, under the FMU variable names.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Coordinates {
@@ -229,4 +256,26 @@ pub fn coordinates<S: HasCoordinates>(
         c!("beta_dot", beta_dot, "rad/s", "deg/s", "Roll rate"),
         c!("xi_dot", xi_dot, "rad/s", "deg/s", "Pitch rate"),
     ]
+}
+
+/// The controllers' inputs ([`CONTROLLER_INPUTS`]): the robot's state and the two references.
+pub fn controller_inputs<S: HasCoordinates + HasReferences>() -> Vec<Var<S>> {
+    let mut v = coordinates::<S>(Var::input);
+    v.extend([
+        Var::input(
+            "beta_ref",
+            "rad",
+            "Roll reference (held constant between steps)",
+            field_access!(HasReferences, references, references_mut, beta_ref),
+        )
+        .display_unit("deg"),
+        Var::input(
+            "xi_ref",
+            "rad",
+            "Pitch reference (held constant between steps)",
+            field_access!(HasReferences, references, references_mut, xi_ref),
+        )
+        .display_unit("deg"),
+    ]);
+    v
 }

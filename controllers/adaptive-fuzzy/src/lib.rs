@@ -8,7 +8,9 @@ mod variables;
 
 use fmu::{Logger, Model, ModelInfo, StepOutcome};
 use model_description::{DefaultExperiment, Description};
-use robot_variables::{Coordinates, HasCoordinates, HasMotors, HasRobot};
+use robot_variables::{
+    Coordinates, HasCoordinates, HasMotors, HasReferences, HasRobot, References,
+};
 use serde::{Deserialize, Serialize};
 use unicycle_model::control::adaptive_fuzzy::{
     nominal_gains, AdaptiveFuzzy, LoopConfig, PAPER_Q, PAPER_V_MAX,
@@ -91,8 +93,7 @@ pub struct AfFmu {
     pub robot: RobotParams,
     pub motors: MotorParams,
     pub x: Coordinates,
-    pub beta_ref: f64,
-    pub xi_ref: f64,
+    pub refs: References,
     pub out: Outputs,
     /// Built at initialization; holds the adaptive parameter vectors f̂1, f̂2.
     pub controller: Option<AdaptiveFuzzy>,
@@ -106,8 +107,7 @@ impl Default for AfFmu {
             robot: RobotParams::default(),
             motors: MotorParams::default(),
             x: Coordinates::default(),
-            beta_ref: 0.0,
-            xi_ref: 0.0,
+            refs: References::default(),
             out: Outputs::default(),
             controller: None,
         }
@@ -175,7 +175,7 @@ impl AfFmu {
         (
             [self.x.beta, self.x.xi],
             [self.x.beta_dot, self.x.xi_dot],
-            [self.beta_ref, self.xi_ref],
+            [self.refs.beta_ref, self.refs.xi_ref],
         )
     }
 
@@ -218,6 +218,15 @@ impl HasMotors for AfFmu {
     }
     fn motors_mut(&mut self) -> &mut MotorParams {
         &mut self.motors
+    }
+}
+
+impl HasReferences for AfFmu {
+    fn references(&self) -> &References {
+        &self.refs
+    }
+    fn references_mut(&mut self) -> &mut References {
+        &mut self.refs
     }
 }
 

@@ -1,24 +1,13 @@
 //! The AdaptiveFuzzy FMU's variables, declared once.
 
 use model_description::{boolean, integer, real, Check, Var};
-use robot_variables::{coordinates, model_switch, motor_parameters, robot_parameters};
+use robot_variables::{
+    controller_inputs, model_switch, motor_parameters, robot_parameters, CONTROLLER_INPUTS,
+};
 
 use crate::AfFmu;
 
 type S = AfFmu;
-
-const INPUTS: &[&str] = &[
-    "theta",
-    "psi",
-    "beta",
-    "xi",
-    "theta_dot",
-    "psi_dot",
-    "beta_dot",
-    "xi_dot",
-    "beta_ref",
-    "xi_ref",
-];
 
 pub fn variables() -> Vec<Var<S>> {
     use Check::*;
@@ -48,78 +37,64 @@ pub fn variables() -> Vec<Var<S>> {
     ];
     v.extend(robot_parameters::<S>());
     v.extend(motor_parameters::<S>());
-    v.extend(coordinates::<S>(Var::input));
+    v.extend(controller_inputs::<S>());
     v.extend([
-        Var::input(
-            "beta_ref",
-            "rad",
-            "Roll reference (held constant between steps)",
-            real!(S: beta_ref),
-        )
-        .display_unit("deg"),
-        Var::input(
-            "xi_ref",
-            "rad",
-            "Pitch reference (held constant between steps)",
-            real!(S: xi_ref),
-        )
-        .display_unit("deg"),
         Var::output(
             "v1",
             "V",
             "Voltage of motor 1 (roll actuator), after the limiter",
             real!(S: out.v1),
         )
-        .depends_on(INPUTS),
+        .depends_on(CONTROLLER_INPUTS),
         Var::output(
             "v2",
             "V",
             "Voltage of motor 2 (pitch actuator), after the limiter",
             real!(S: out.v2),
         )
-        .depends_on(INPUTS),
+        .depends_on(CONTROLLER_INPUTS),
         Var::output(
             "F1_hat",
             "V",
             "Fuzzy estimate F1_hat of the roll loop",
             real!(S: out.F1_hat),
         )
-        .depends_on(INPUTS),
+        .depends_on(CONTROLLER_INPUTS),
         Var::output(
             "F2_hat",
             "V",
             "Fuzzy estimate F2_hat of the pitch loop",
             real!(S: out.F2_hat),
         )
-        .depends_on(INPUTS),
+        .depends_on(CONTROLLER_INPUTS),
         Var::output(
             "v1_unsat",
             "V",
             "Voltage of motor 1 before the limiter",
             real!(S: out.v1_unsat),
         )
-        .depends_on(INPUTS),
+        .depends_on(CONTROLLER_INPUTS),
         Var::output(
             "v2_unsat",
             "V",
             "Voltage of motor 2 before the limiter",
             real!(S: out.v2_unsat),
         )
-        .depends_on(INPUTS),
+        .depends_on(CONTROLLER_INPUTS),
         Var::output(
             "saturated1",
             "",
             "Whether v1 is limited to +-v_max",
             boolean!(S: out.saturated1),
         )
-        .depends_on(INPUTS),
+        .depends_on(CONTROLLER_INPUTS),
         Var::output(
             "saturated2",
             "",
             "Whether v2 is limited to +-v_max",
             boolean!(S: out.saturated2),
         )
-        .depends_on(INPUTS),
+        .depends_on(CONTROLLER_INPUTS),
     ]);
     v
 }

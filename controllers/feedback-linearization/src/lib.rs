@@ -6,7 +6,8 @@
 use fmu::{Logger, Model, ModelInfo, StepOutcome};
 use model_description::{integer, real, Check, DefaultExperiment, Description, Var};
 use robot_variables::{
-    coordinates, model_switch, robot_parameters, Coordinates, HasCoordinates, HasRobot,
+    controller_inputs, model_switch, robot_parameters, Coordinates, HasCoordinates, HasReferences,
+    HasRobot, References, CONTROLLER_INPUTS,
 };
 use serde::{Deserialize, Serialize};
 use unicycle_model::control::feedback_linearization::{torque, FlGains};
@@ -21,8 +22,7 @@ pub struct FlFmu {
     /// 0 = no limit.
     pub torque_limit: f64,
     pub x: Coordinates,
-    pub beta_ref: f64,
-    pub xi_ref: f64,
+    pub refs: References,
     pub T_theta: f64,
     pub T_psi: f64,
 }
@@ -49,8 +49,7 @@ impl Default for FlFmu {
             },
             torque_limit: 0.0,
             x: Coordinates::default(),
-            beta_ref: 0.0,
-            xi_ref: 0.0,
+            refs: References::default(),
             T_theta: 0.0,
             T_psi: 0.0,
         }
@@ -66,6 +65,15 @@ impl HasRobot for FlFmu {
     }
 }
 
+impl HasReferences for FlFmu {
+    fn references(&self) -> &References {
+        &self.refs
+    }
+    fn references_mut(&mut self) -> &mut References {
+        &mut self.refs
+    }
+}
+
 impl HasCoordinates for FlFmu {
     fn coordinates(&self) -> &Coordinates {
         &self.x
@@ -76,19 +84,6 @@ impl HasCoordinates for FlFmu {
 }
 
 type S = FlFmu;
-
-const INPUTS: &[&str] = &[
-    "theta",
-    "psi",
-    "beta",
-    "xi",
-    "theta_dot",
-    "psi_dot",
-    "beta_dot",
-    "xi_dot",
-    "beta_ref",
-    "xi_ref",
-];
 
 fn variables() -> Vec<Var<S>> {
     use Check::*;
@@ -101,36 +96,22 @@ fn variables() -> Vec<Var<S>> {
         model_switch(integer!(S: model), "Internal model of the law: 1 = equations as printed in the paper; 2 = physically consistent variant"),
     ];
     v.extend(robot_parameters::<S>());
-    v.extend(coordinates::<S>(Var::input));
+    v.extend(controller_inputs::<S>());
     v.extend([
-        Var::input(
-            "beta_ref",
-            "rad",
-            "Roll reference (held constant between steps)",
-            real!(S: beta_ref),
-        )
-        .display_unit("deg"),
-        Var::input(
-            "xi_ref",
-            "rad",
-            "Pitch reference (held constant between steps)",
-            real!(S: xi_ref),
-        )
-        .display_unit("deg"),
         Var::output(
             "T_theta",
             "N.m",
             "Torque on the big wheel",
             real!(S: T_theta),
         )
-        .depends_on(INPUTS),
+        .depends_on(CONTROLLER_INPUTS),
         Var::output(
             "T_psi",
             "N.m",
             "Torque on the small wheels",
             real!(S: T_psi),
         )
-        .depends_on(INPUTS),
+        .depends_on(CONTROLLER_INPUTS),
     ]);
     v
 }
@@ -152,7 +133,7 @@ impl FlFmu {
         let t = torque(
             &robot,
             &self.x.to_state(),
-            [self.beta_ref, self.xi_ref],
+            [self.refs.beta_ref, self.refs.xi_ref],
             &gains,
             limit,
         )
