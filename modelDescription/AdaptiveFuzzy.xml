@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AdaptiveFuzzy" guid="{5d0e9ffe-6072-c4e6-bd18-4c3e83462771}" description="Indirect adaptive fuzzy controller of the single-wheel robot (voltage strategy, Fateh and Keighobadi section 4)" version="0.1.0" generationTool="unicycle-fmu model-description" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AdaptiveFuzzy" guid="{7e83049d-57ed-e3af-176d-e5f8b5f3d65e}" description="Indirect adaptive fuzzy controller of the single-wheel robot (voltage strategy, Fateh and Keighobadi section 4)" version="0.1.0" generationTool="unicycle-fmu model-description" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AdaptiveFuzzy" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s">
@@ -128,190 +128,202 @@
       <Real unit="rad/s" start="0" min="0"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="f_hat_init" valueReference="18" description="Initial value of every fuzzy consequent (both loops)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="V" start="0"/>
+    <ScalarVariable name="mf_centre_angle" valueReference="18" description="Centre of the angle partition: set centres lie on [centre - span, centre + span]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="projection_bound" valueReference="19" description="Robust modification: keep every consequent within +-bound; 0 = off" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="V" start="0" min="0"/>
+    <ScalarVariable name="mf_centre_rate" valueReference="19" description="Centre of the rate partition" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="freeze_when_saturated" valueReference="20" description="Robust modification: no adaptation while the loop&apos;s voltage saturates" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <!-- index 22 -->
-    <ScalarVariable name="model" valueReference="21" description="Nominal model for g1, g2: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fuzzy_inputs" valueReference="20" description="What the fuzzy systems read: 1 = each loop&apos;s angle and rate (beta, beta_dot) and (xi, xi_dot); 2 = its tracking error and error rate (e, e_dot), e = ref - angle (the mf_* angle/rate sets then partition e and e_dot)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="f_hat_init" valueReference="21" description="Initial value of every fuzzy consequent (both loops)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" start="0"/>
+    </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="M" valueReference="22" description="Big wheel mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="15.02" min="0"/>
+    <ScalarVariable name="projection_bound" valueReference="22" description="Robust modification: keep every consequent within +-bound; 0 = off" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" start="0" min="0"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="m" valueReference="23" description="Mass of one of the 32 small wheels" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.1" min="0"/>
+    <ScalarVariable name="freeze_when_saturated" valueReference="23" description="Robust modification: no adaptation while the loop&apos;s voltage saturates" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="m_s" valueReference="24" description="Seat plus rider mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="17.87" min="0"/>
+    <ScalarVariable name="model" valueReference="24" description="Nominal model for g1, g2: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="R" valueReference="25" description="Big wheel radius" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.25" min="0"/>
+    <ScalarVariable name="M" valueReference="25" description="Big wheel mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="15.02" min="0"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="r" valueReference="26" description="Small wheel radius" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.015" min="0"/>
+    <ScalarVariable name="m" valueReference="26" description="Mass of one of the 32 small wheels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="0.1" min="0"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="L" valueReference="27" description="Distance from the wheel centre to the seat&apos;s centre of mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.28" min="0"/>
+    <ScalarVariable name="m_s" valueReference="27" description="Seat plus rider mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="17.87" min="0"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="I_Bz" valueReference="28" description="Big wheel inertia about z (paper I_WBigz)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.15" min="0"/>
+    <ScalarVariable name="R" valueReference="28" description="Big wheel radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.25" min="0"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="I_Bx" valueReference="29" description="Big wheel inertia about x (paper I_WBigx)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.13" min="0"/>
+    <ScalarVariable name="r" valueReference="29" description="Small wheel radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.015" min="0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="I_wx" valueReference="30" description="Small wheel inertia about x (paper I_Wsmallx, as printed)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="1.76" min="0"/>
+    <ScalarVariable name="L" valueReference="30" description="Distance from the wheel centre to the seat&apos;s centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.28" min="0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="I_wz" valueReference="31" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="1.74" min="0"/>
+    <ScalarVariable name="I_Bz" valueReference="31" description="Big wheel inertia about z (paper I_WBigz)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.15" min="0"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="I_Sx" valueReference="32" description="Seat inertia about x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.000125" min="0"/>
+    <ScalarVariable name="I_Bx" valueReference="32" description="Big wheel inertia about x (paper I_WBigx)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.13" min="0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="I_Sz" valueReference="33" description="Seat inertia about z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.000625" min="0"/>
+    <ScalarVariable name="I_wx" valueReference="33" description="Small wheel inertia about x (paper I_Wsmallx, as printed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="1.76" min="0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="g" valueReference="34" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="9.81" min="0"/>
+    <ScalarVariable name="I_wz" valueReference="34" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="1.74" min="0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="k_m" valueReference="35" description="Motor torque constant (both motors)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/A" start="0.26" min="0"/>
+    <ScalarVariable name="I_Sx" valueReference="35" description="Seat inertia about x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.000125" min="0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="k_b" valueReference="36" description="Motor back-EMF constant" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="V.s/rad" start="0.01" min="0"/>
+    <ScalarVariable name="I_Sz" valueReference="36" description="Seat inertia about z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.000625" min="0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="B_m" valueReference="37" description="Motor viscous friction" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0.001" min="0"/>
+    <ScalarVariable name="g" valueReference="37" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="9.81" min="0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="J_m" valueReference="38" description="Motor rotor inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.00002" min="0"/>
+    <ScalarVariable name="k_m" valueReference="38" description="Motor torque constant (both motors)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/A" start="0.26" min="0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="R_a" valueReference="39" description="Motor armature resistance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Ohm" start="1.6" min="0"/>
+    <ScalarVariable name="k_b" valueReference="39" description="Motor back-EMF constant" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V.s/rad" start="0.01" min="0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="n_gear" valueReference="40" description="Gear ratio n (the paper&apos;s r): wheel rate = -n x motor shaft speed" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.26" min="0"/>
+    <ScalarVariable name="B_m" valueReference="40" description="Motor viscous friction" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="0.001" min="0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="theta" valueReference="41" description="Rotation angle of the big wheel" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+    <ScalarVariable name="J_m" valueReference="41" description="Motor rotor inertia" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.00002" min="0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="psi" valueReference="42" description="Rotation angle of the small wheels" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+    <ScalarVariable name="R_a" valueReference="42" description="Motor armature resistance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Ohm" start="1.6" min="0"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="beta" valueReference="43" description="Roll: left-right lean" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+    <ScalarVariable name="n_gear" valueReference="43" description="Gear ratio n (the paper&apos;s r): wheel rate = -n x motor shaft speed" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.26" min="0"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="xi" valueReference="44" description="Pitch: forward-back lean" causality="input" variability="continuous">
+    <ScalarVariable name="theta" valueReference="44" description="Rotation angle of the big wheel" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="theta_dot" valueReference="45" description="Rate of theta" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    <ScalarVariable name="psi" valueReference="45" description="Rotation angle of the small wheels" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="psi_dot" valueReference="46" description="Rate of psi" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    <ScalarVariable name="beta" valueReference="46" description="Roll: left-right lean" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="beta_dot" valueReference="47" description="Roll rate" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    <ScalarVariable name="xi" valueReference="47" description="Pitch: forward-back lean" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="xi_dot" valueReference="48" description="Pitch rate" causality="input" variability="continuous">
+    <ScalarVariable name="theta_dot" valueReference="48" description="Rate of theta" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="beta_ref" valueReference="49" description="Roll reference (held constant between steps)" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+    <ScalarVariable name="psi_dot" valueReference="49" description="Rate of psi" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="xi_ref" valueReference="50" description="Pitch reference (held constant between steps)" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+    <ScalarVariable name="beta_dot" valueReference="50" description="Roll rate" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="v1" valueReference="51" description="Voltage of motor 1 (roll actuator), after the limiter" causality="output" variability="continuous" initial="calculated">
-      <Real unit="V"/>
+    <ScalarVariable name="xi_dot" valueReference="51" description="Pitch rate" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="v2" valueReference="52" description="Voltage of motor 2 (pitch actuator), after the limiter" causality="output" variability="continuous" initial="calculated">
-      <Real unit="V"/>
+    <ScalarVariable name="beta_ref" valueReference="52" description="Roll reference (held constant between steps)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="F1_hat" valueReference="53" description="Fuzzy estimate F1_hat of the roll loop" causality="output" variability="continuous" initial="calculated">
-      <Real unit="V"/>
+    <ScalarVariable name="xi_ref" valueReference="53" description="Pitch reference (held constant between steps)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="F2_hat" valueReference="54" description="Fuzzy estimate F2_hat of the pitch loop" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v1" valueReference="54" description="Voltage of motor 1 (roll actuator), after the limiter" causality="output" variability="continuous" initial="calculated">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="v1_unsat" valueReference="55" description="Voltage of motor 1 before the limiter" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v2" valueReference="55" description="Voltage of motor 2 (pitch actuator), after the limiter" causality="output" variability="continuous" initial="calculated">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="v2_unsat" valueReference="56" description="Voltage of motor 2 before the limiter" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F1_hat" valueReference="56" description="Fuzzy estimate F1_hat of the roll loop" causality="output" variability="continuous" initial="calculated">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="saturated1" valueReference="57" description="Whether v1 is limited to +-v_max" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="F2_hat" valueReference="57" description="Fuzzy estimate F2_hat of the pitch loop" causality="output" variability="continuous" initial="calculated">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="saturated2" valueReference="58" description="Whether v2 is limited to +-v_max" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="v1_unsat" valueReference="58" description="Voltage of motor 1 before the limiter" causality="output" variability="continuous" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="v2_unsat" valueReference="59" description="Voltage of motor 2 before the limiter" causality="output" variability="continuous" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="saturated1" valueReference="60" description="Whether v1 is limited to +-v_max" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="saturated2" valueReference="61" description="Whether v2 is limited to +-v_max" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="52" dependencies="42 43 44 45 46 47 48 49 50 51"/>
-      <Unknown index="53" dependencies="42 43 44 45 46 47 48 49 50 51"/>
-      <Unknown index="54" dependencies="42 43 44 45 46 47 48 49 50 51"/>
-      <Unknown index="55" dependencies="42 43 44 45 46 47 48 49 50 51"/>
-      <Unknown index="56" dependencies="42 43 44 45 46 47 48 49 50 51"/>
-      <Unknown index="57" dependencies="42 43 44 45 46 47 48 49 50 51"/>
-      <Unknown index="58" dependencies="42 43 44 45 46 47 48 49 50 51"/>
-      <Unknown index="59" dependencies="42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="55" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="56" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="57" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="58" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="59" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="60" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="61" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="62" dependencies="45 46 47 48 49 50 51 52 53 54"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
       <Unknown index="55"/>
       <Unknown index="56"/>
       <Unknown index="57"/>
       <Unknown index="58"/>
       <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

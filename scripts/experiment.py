@@ -391,6 +391,7 @@ _KIND_WORDS = {
     "number": "n", "num_sets": "n",
     "span": "span", "range": "span", "half_width": "span", "halfwidth": "span", "max": "span",
     "sigma": "sigma", "width": "sigma", "std": "sigma", "sd": "sigma",
+    "centre": "centre", "center": "centre", "offset": "centre",
 }
 
 
@@ -398,7 +399,8 @@ def membership_layout(ctrl: Fmu, sets: dict[str, str]) -> dict[str, dict]:
     """Group the controller's mf_* parameters into per-input layouts {input: {n, span, sigma}}.
 
     A parameter name is mf_<kind>[_<input>] or mf_[<input>_]<kind> with kind one of the words
-    in _KIND_WORDS (n/sets/count, span/range, sigma/width); an empty input means 'all inputs'.
+    in _KIND_WORDS (n/sets/count, span/range, sigma/width, centre/offset); an empty input means
+    'all inputs'.
     Values come from the start values in modelDescription.xml unless --set overrides them; a
     sigma <= 0 means the controller's default, the spacing of the centres."""
     kinds = sorted(_KIND_WORDS, key=len, reverse=True)
@@ -441,7 +443,7 @@ def membership_layout(ctrl: Fmu, sets: dict[str, str]) -> dict[str, dict]:
         n = int(round(g["n"]))
         if g.get("sigma", 0.0) <= 0:  # the controller's default: sigma = spacing of the centres
             g["sigma"] = 2 * g["span"] / (n - 1) if n > 1 and g["span"] > 0 else max(1.0, g["span"])
-        layouts[key] = {"n": n, "span": g["span"], "sigma": g["sigma"]}
+        layouts[key] = {"n": n, "span": g["span"], "sigma": g["sigma"], "centre": g.get("centre", 0.0)}
         if "unit" in g:
             layouts[key]["unit"] = g["unit"]
     return layouts
@@ -459,8 +461,8 @@ def plot_memberships(layouts: dict, out: Path, written: list[str]):
     fig, axes = plt.subplots(len(keys), 1, figsize=(7, 2.6 * len(keys)), squeeze=False)
     for ax, key in zip(axes[:, 0], keys):
         L = layouts[key]
-        c = centres(L["n"], L["span"])
-        x = np.linspace(-L["span"] - 3 * L["sigma"], L["span"] + 3 * L["sigma"], 801)
+        c = L["centre"] + centres(L["n"], L["span"])
+        x = L["centre"] + np.linspace(-L["span"] - 3 * L["sigma"], L["span"] + 3 * L["sigma"], 801)
         for i, ci in enumerate(c):
             ax.plot(x, np.exp(-0.5 * ((x - ci) / L["sigma"]) ** 2), label=f"A{i + 1}")
         unit = L.get("unit") or ("rad/s" if "dot" in key or "rate" in key else "rad")

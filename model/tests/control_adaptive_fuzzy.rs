@@ -94,6 +94,7 @@ fn synthetic_config(gamma: f64, g: f64) -> LoopConfig {
         // the error onto e s12 + ė s22 = 0, along which e decays at the rate s12/s22 (8 /s here).
         q: [[2000.0, 0.0], [0.0, 20.0]],
         g,
+        inputs: Default::default(),
         layout: FuzzyLayout::even([5, 5], [1.0, 3.0]),
         f_hat_init: 0.0,
         projection_bound: None,
@@ -458,4 +459,25 @@ fn experiment_5_2_exploration() {
             "{variant:?}: saturated steps {sat:?} of 5000, max |v| {v_abs_max:?}, failure: {failed:?}"
         );
     }
+}
+
+#[test]
+fn error_inputs_evaluate_the_fuzzy_system_at_the_tracking_error() {
+    use unicycle_model::control::adaptive_fuzzy::FuzzyInputs;
+    let angle = LoopConfig::paper(100.0, 2.0);
+    let error = LoopConfig {
+        inputs: FuzzyInputs::ErrorRate,
+        ..angle
+    };
+    let mut a = AdaptiveLoop::new(angle).unwrap();
+    let mut e = AdaptiveLoop::new(error).unwrap();
+    // Consequents without symmetry, so that the point of evaluation shows in F̂.
+    let f: Vec<f64> = (0..a.rules()).map(|l| (0.37 * l as f64).sin()).collect();
+    a.set_f_hat(&f).unwrap();
+    e.set_f_hat(&f).unwrap();
+    let (s, s_dot, s_ref) = (0.05, 0.3, 0.2);
+    let at_error = e.evaluate(s, s_dot, s_ref).unwrap().f_hat;
+    assert_eq!(at_error, a.evaluate(s_ref - s, -s_dot, 0.0).unwrap().f_hat);
+    assert!((at_error - a.evaluate(s, s_dot, s_ref).unwrap().f_hat).abs() > 1e-3);
+    assert_eq!(e.fuzzy_input(s, s_dot, s_ref), [s_ref - s, -s_dot]);
 }

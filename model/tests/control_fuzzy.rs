@@ -8,14 +8,20 @@ fn layouts() -> Vec<FuzzyLayout> {
         FuzzyLayout::even([7, 3], [1.0, 10.0]),
         FuzzyLayout::even([1, 4], [0.0, 2.0]),
         FuzzyLayout {
+            offset: [0.2, -1.0], // a partition centred off zero
+            ..FuzzyLayout::even([4, 5], [0.3, 2.0])
+        },
+        FuzzyLayout {
             sets: [3, 9],
             span: [0.5, 4.0],
             sigma: [0.01, 0.2], // narrow sets: memberships underflow between centres
+            offset: [0.0; 2],
         },
         FuzzyLayout {
             sets: [2, 2],
             span: [1.0, 1.0],
             sigma: [5.0, 5.0], // wide, strongly overlapping
+            offset: [0.0; 2],
         },
     ]
 }

@@ -13,7 +13,7 @@ use robot_variables::{
 };
 use serde::{Deserialize, Serialize};
 use unicycle_model::control::adaptive_fuzzy::{
-    nominal_gains, AdaptiveFuzzy, LoopConfig, PAPER_Q, PAPER_V_MAX,
+    nominal_gains, AdaptiveFuzzy, FuzzyInputs, LoopConfig, PAPER_Q, PAPER_V_MAX,
 };
 use unicycle_model::control::fuzzy::FuzzyLayout;
 use unicycle_model::params::{MotorParams, RobotParams};
@@ -40,6 +40,9 @@ pub struct Config {
     pub mf_span_rate: f64,
     pub mf_sigma_angle: f64,
     pub mf_sigma_rate: f64,
+    pub mf_centre_angle: f64,
+    pub mf_centre_rate: f64,
+    pub fuzzy_inputs: i32,
     pub f_hat_init: f64,
     pub projection_bound: f64,
     pub freeze_when_saturated: bool,
@@ -67,6 +70,9 @@ impl Default for Config {
             mf_span_rate: layout.span[1],
             mf_sigma_angle: 0.0,
             mf_sigma_rate: 0.0,
+            mf_centre_angle: 0.0,
+            mf_centre_rate: 0.0,
+            fuzzy_inputs: 1,
             f_hat_init: 0.0,
             projection_bound: 0.0,
             freeze_when_saturated: false,
@@ -148,6 +154,12 @@ impl AfFmu {
                 layout.sigma[j] = sigma;
             }
         }
+        layout.offset = [c.mf_centre_angle, c.mf_centre_rate];
+        let inputs = if c.fuzzy_inputs == 2 {
+            FuzzyInputs::ErrorRate
+        } else {
+            FuzzyInputs::AngleRate
+        };
         let g = self.gains();
         let q = [[c.q11, c.q12], [c.q12, c.q22]];
         let make = |kp, kd, gamma, g| LoopConfig {
@@ -156,6 +168,7 @@ impl AfFmu {
             gamma,
             q,
             g,
+            inputs,
             layout,
             f_hat_init: c.f_hat_init,
             projection_bound: (c.projection_bound > 0.0).then_some(c.projection_bound),
@@ -301,5 +314,27 @@ mod tests {
         let a33 = p.m_s * p.L * p.L + p.I_Sx;
         assert!((g[0] - 1.6 / 0.26 * 0.26 * a22).abs() < 1e-12, "{g:?}");
         assert!((g[1] - 1.6 / 0.26 * 0.26 * a33).abs() < 1e-12, "{g:?}");
+    }
+
+    #[test]
+    fn fuzzy_inputs_and_partition_centre_reach_the_law() {
+        let log = Logger::silent();
+        let run = |fuzzy_inputs: i32, centre: f64| {
+            let mut fmu = AfFmu::default();
+            fmu.cfg.fuzzy_inputs = fuzzy_inputs;
+            fmu.cfg.mf_centre_angle = centre;
+            fmu.x.beta = 0.03;
+            fmu.x.beta_dot = 0.2;
+            fmu.refs.beta_ref = 0.1;
+            fmu.initialize(0.0, &log).unwrap();
+            for k in 0..50 {
+                fmu.do_step(k as f64 * 1e-3, 1e-3, &log).unwrap();
+            }
+            fmu.out.F1_hat
+        };
+        let base = run(1, 0.1);
+        assert!(base.abs() > 1e-6, "the adaptation moved F1_hat: {base}");
+        assert!((run(2, 0.1) - base).abs() > 1e-6 * base.abs());
+        assert!((run(1, 0.0) - base).abs() > 1e-6 * base.abs());
     }
 }

@@ -30,6 +30,26 @@ pub fn variables() -> Vec<Var<S>> {
         Var::parameter("mf_span_rate", "rad/s", "Rate set centres are spread evenly on [-span, span]", real!(S: cfg.mf_span_rate)).check(NonNegative),
         Var::parameter("mf_sigma_angle", "rad", "Width of the angle sets; 0 = the spacing of the centres", real!(S: cfg.mf_sigma_angle)).check(NonNegative),
         Var::parameter("mf_sigma_rate", "rad/s", "Width of the rate sets; 0 = the spacing of the centres", real!(S: cfg.mf_sigma_rate)).check(NonNegative),
+        Var::parameter(
+            "mf_centre_angle",
+            "rad",
+            "Centre of the angle partition: set centres lie on [centre - span, centre + span]",
+            real!(S: cfg.mf_centre_angle),
+        )
+        .display_unit("deg"),
+        Var::parameter(
+            "mf_centre_rate",
+            "rad/s",
+            "Centre of the rate partition",
+            real!(S: cfg.mf_centre_rate),
+        ),
+        Var::parameter(
+            "fuzzy_inputs",
+            "",
+            "What the fuzzy systems read: 1 = each loop's angle and rate (beta, beta_dot) and (xi, xi_dot); 2 = its tracking error and error rate (e, e_dot), e = ref - angle (the mf_* angle/rate sets then partition e and e_dot)",
+            integer!(S: cfg.fuzzy_inputs),
+        )
+        .check(IntRange(1, 2)),
         Var::parameter("f_hat_init", "V", "Initial value of every fuzzy consequent (both loops)", real!(S: cfg.f_hat_init)),
         Var::parameter("projection_bound", "V", "Robust modification: keep every consequent within +-bound; 0 = off", real!(S: cfg.projection_bound)).check(NonNegative),
         Var::parameter("freeze_when_saturated", "", "Robust modification: no adaptation while the loop's voltage saturates", boolean!(S: cfg.freeze_when_saturated)),

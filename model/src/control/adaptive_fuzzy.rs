@@ -37,7 +37,8 @@
 //! a rate of about 0.5 /s. A small q22 (relative to q11 / k_p) raises the rate towards k_d.
 //!
 //! # Defaults (the paper does not give them; see [`LoopConfig::paper`])
-//! Fuzzy inputs of loop i are (s_i, ṡ_i); 5 × 5 Gaussian sets on s ∈ [−0.3, 0.3] rad and
+//! Fuzzy inputs of loop i are (s_i, ṡ_i) ([`FuzzyInputs::AngleRate`]; the tracking error and its
+//! rate are the alternative); 5 × 5 Gaussian sets on s ∈ [−0.3, 0.3] rad and
 //! ṡ ∈ [−3, 3] rad/s, σ = centre spacing (0.15 rad, 1.5 rad/s); f̂ = 0 initially.
 
 use nalgebra::Matrix2;
@@ -57,6 +58,16 @@ pub fn nominal_gains(robot: &Robot, motors: &MotorParams) -> [f64; 2] {
     [k * a_beta, k * a_xi]
 }
 
+/// What the fuzzy system of a loop sees.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum FuzzyInputs {
+    /// The loop's angle and rate (s, ṡ): F̂ approximates the plant's F(x) directly.
+    #[default]
+    AngleRate,
+    /// The tracking error and its rate (e, ė) = (s_d − s, −ṡ).
+    ErrorRate,
+}
+
 /// Parameters of one loop. Serializable; validated by [`AdaptiveLoop::new`].
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct LoopConfig {
@@ -70,7 +81,10 @@ pub struct LoopConfig {
     pub q: [[f64; 2]; 2],
     /// Nominal gain g (> 0) (V/(rad/s²)).
     pub g: f64,
-    /// Fuzzy partition of the inputs (s, ṡ).
+    /// Which signals the fuzzy system reads.
+    #[serde(default)]
+    pub inputs: FuzzyInputs,
+    /// Fuzzy partition of the two inputs.
     pub layout: FuzzyLayout,
     /// Initial value of every consequent f̂_l (V).
     pub f_hat_init: f64,
@@ -98,6 +112,7 @@ impl LoopConfig {
             gamma,
             q: PAPER_Q,
             g,
+            inputs: FuzzyInputs::AngleRate,
             layout: Self::default_layout(),
             f_hat_init: 0.0,
             projection_bound: None,
@@ -246,6 +261,14 @@ impl AdaptiveLoop {
         })
     }
 
+    /// The point the fuzzy system is evaluated at.
+    pub fn fuzzy_input(&self, s: f64, s_dot: f64, s_ref: f64) -> [f64; 2] {
+        match self.config.inputs {
+            FuzzyInputs::AngleRate => [s, s_dot],
+            FuzzyInputs::ErrorRate => [s_ref - s, -s_dot],
+        }
+    }
+
     pub fn config(&self) -> &LoopConfig {
         &self.config
     }
@@ -323,7 +346,7 @@ impl AdaptiveLoop {
         basis: &mut [f64],
     ) -> Result<LoopOutput, AfError> {
         Self::check(s, s_dot, s_ref)?;
-        self.fuzzy.basis([s, s_dot], basis)?;
+        self.fuzzy.basis(self.fuzzy_input(s, s_dot, s_ref), basis)?;
         Ok(self.output_from_basis(s, s_dot, s_ref, basis))
     }
 
@@ -371,7 +394,8 @@ impl AdaptiveLoop {
         if k == 0.0 {
             return Ok(());
         }
-        self.fuzzy.basis([s, s_dot], &mut self.scratch)?;
+        let x = self.fuzzy_input(s, s_dot, s_ref);
+        self.fuzzy.basis(x, &mut self.scratch)?;
         let bound = self.config.projection_bound;
         for (f, &xi) in self.f_hat.iter_mut().zip(&self.scratch) {
             let mut v = *f + k * xi;

@@ -31,10 +31,13 @@ pub const MAX_SETS: usize = 64;
 pub struct FuzzyLayout {
     /// Number of Gaussian sets per input (1..=MAX_SETS).
     pub sets: [usize; 2],
-    /// Centres are spread evenly on [−span_j, span_j] (≥ 0).
+    /// Centres are spread evenly on [offset_j − span_j, offset_j + span_j] (span ≥ 0).
     pub span: [f64; 2],
     /// Width σ_j of the Gaussians of input j (> 0).
     pub sigma: [f64; 2],
+    /// Centre of the partition of input j (0 = symmetric about zero).
+    #[serde(default)]
+    pub offset: [f64; 2],
 }
 
 impl FuzzyLayout {
@@ -48,7 +51,12 @@ impl FuzzyLayout {
                 1.0_f64.max(span[j])
             }
         });
-        Self { sets, span, sigma }
+        Self {
+            sets,
+            span,
+            sigma,
+            offset: [0.0; 2],
+        }
     }
 
     /// Number of rules n_0 · n_1.
@@ -60,11 +68,11 @@ impl FuzzyLayout {
     pub fn centre(&self, j: usize, i: usize) -> f64 {
         let n = self.sets[j];
         if n <= 1 {
-            0.0
+            self.offset[j]
         } else {
-            // span · (2i − (n − 1)) / (n − 1): exactly symmetric, exact 0 in the middle.
+            // span · (2i − (n − 1)) / (n − 1): exactly symmetric, exact offset in the middle.
             let m = (n - 1) as f64;
-            self.span[j] * (2.0 * i as f64 - m) / m
+            self.offset[j] + self.span[j] * (2.0 * i as f64 - m) / m
         }
     }
 
@@ -84,6 +92,9 @@ impl FuzzyLayout {
             }
             if !(self.sigma[j].is_finite() && self.sigma[j] > 0.0) {
                 return Err(FuzzyError::InvalidLayout("sigma must be finite and > 0"));
+            }
+            if !self.offset[j].is_finite() {
+                return Err(FuzzyError::InvalidLayout("offset must be finite"));
             }
         }
         Ok(())
@@ -264,6 +275,7 @@ mod tests {
             sets: [1, 1],
             span: [0.0, 0.0],
             sigma: [1.0, 1.0],
+            offset: [0.0; 2],
         })
         .unwrap();
         let mut b = [0.0];
@@ -286,13 +298,20 @@ mod tests {
         assert!(FuzzySystem::new(FuzzyLayout {
             sets: [0, 2],
             span: [1.0, 1.0],
-            sigma: [1.0, 1.0]
+            sigma: [1.0, 1.0],
+            offset: [0.0; 2],
         })
         .is_err());
         assert!(FuzzySystem::new(FuzzyLayout {
             sets: [2, 2],
             span: [1.0, 1.0],
-            sigma: [0.0, 1.0]
+            sigma: [0.0, 1.0],
+            offset: [0.0; 2],
+        })
+        .is_err());
+        assert!(FuzzySystem::new(FuzzyLayout {
+            offset: [f64::NAN, 0.0],
+            ..FuzzyLayout::even([2, 2], [1.0, 1.0])
         })
         .is_err());
     }
