@@ -8,7 +8,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use fmu::loader::Library;
+use fmu_host::Library;
 
 struct FmuCrate {
     package: String,

@@ -1,14 +1,16 @@
-//! One FMU instance: the FMI 2.0 co-simulation state machine around a safe [`Model`]. Every
-//! method returns `Err(message)` for an illegal call or a refused value; the shims log it through
-//! the importer's callback and answer fmi2Error.
+//! One FMU instance: the FMI 2.0 co-simulation state machine around a safe [`CoSimulation`]
+//! model. The shims have checked the state against the table in `legal.rs` before any method
+//! here runs; every method returns `Err(message)` for a refused argument or value, which the shims
+//! log through the importer's callback and answer with fmi2Error.
 
-use std::path::PathBuf;
+use std::collections::HashMap;
 
-use model_description::{Description, Value, ValueType};
+use model_description::{Description, Num, Value, ValueType};
 use serde::{Deserialize, Serialize};
 
 use crate::logger::Logger;
-use crate::{Model, StepOutcome};
+use crate::snapshot::StateBox;
+use crate::{CoSimulation, StepOutcome};
 
 /// The states of the FMI 2.0 co-simulation state machine (spec 2.0.4, section 4.2.4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -25,21 +27,16 @@ pub enum Phase {
 
 use Phase::*;
 
-pub(crate) const ANY: &[Phase] = &[
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    Terminated,
-    Error,
-];
-pub(crate) const READABLE: &[Phase] = &[
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    Terminated,
-    Error,
-];
+impl Phase {
+    pub const ALL: [Phase; 6] = [
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ];
+}
 
 /// What an FMU state captures: everything that determines future outputs.
 #[derive(Clone, Serialize, Deserialize)]
@@ -70,15 +67,14 @@ impl<M: Clone> Core<M> {
     }
 }
 
-/// Marks a pointer as one of our instances (catches stale and foreign handles early).
-pub(crate) const INSTANCE_MAGIC: u64 = 0x5543_4649_4e53_5432; // "UCFINST2"
-
-pub struct Instance<M: Model> {
-    pub(crate) magic: u64,
+pub struct Instance<M: CoSimulation> {
     pub(crate) description: &'static Description<M>,
     pub(crate) log: Logger,
     pub(crate) core: Core<M>,
-    pub(crate) resource_dir: Option<PathBuf>,
+    /// The FMU states this instance handed out, by the address the importer holds: a pointer is
+    /// looked up here, never dereferenced, so a freed or foreign one is refused safely. Freed
+    /// with the instance (fmi2FreeInstance frees all memory of the instance).
+    pub(crate) states: HashMap<usize, Box<StateBox<M>>>,
 }
 
 pub(crate) type Result<T> = std::result::Result<T, String>;
@@ -91,18 +87,13 @@ fn type_name(t: ValueType) -> &'static str {
     }
 }
 
-impl<M: Model> Instance<M> {
-    pub(crate) fn new(
-        description: &'static Description<M>,
-        log: Logger,
-        resource_dir: Option<PathBuf>,
-    ) -> Self {
+impl<M: CoSimulation> Instance<M> {
+    pub(crate) fn new(description: &'static Description<M>, log: Logger) -> Self {
         Self {
-            magic: INSTANCE_MAGIC,
             description,
             log,
             core: Core::fresh(&description.defaults),
-            resource_dir,
+            states: HashMap::new(),
         }
     }
 
@@ -114,44 +105,37 @@ impl<M: Model> Instance<M> {
         &self.core.model
     }
 
-    pub fn resource_dir(&self) -> Option<&std::path::Path> {
-        self.resource_dir.as_deref()
-    }
-
-    pub(crate) fn require(&self, function: &str, allowed: &[Phase]) -> Result<()> {
-        if allowed.contains(&self.core.phase) {
-            Ok(())
-        } else {
-            Err(format!(
-                "{function} is not allowed in state {:?} (allowed in: {allowed:?})",
-                self.core.phase
-            ))
-        }
-    }
-
     pub(crate) fn setup_experiment(
         &mut self,
         tolerance: Option<f64>,
         start: f64,
         stop: Option<f64>,
     ) -> Result<()> {
-        self.require("fmi2SetupExperiment", &[Instantiated])?;
         if !start.is_finite() {
             return Err(format!(
-                "fmi2SetupExperiment: startTime = {start} is not finite"
+                "fmi2SetupExperiment: startTime = {} is not finite",
+                Num(start)
             ));
         }
         if let Some(tol) = tolerance {
             if !(tol.is_finite() && tol > 0.0) {
                 return Err(format!(
-                    "fmi2SetupExperiment: tolerance = {tol} must be finite and > 0"
+                    "fmi2SetupExperiment: tolerance = {} must be finite and > 0",
+                    Num(tol)
                 ));
             }
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
-                return Err(format!("fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = {start}"));
+                return Err(format!(
+                    "fmi2SetupExperiment: stopTime = {} must be finite and >= startTime = {}",
+                    Num(stop),
+                    Num(start)
+                ));
             }
+        }
+        if let Some(tol) = tolerance {
+            self.core.model.set_tolerance(tol);
         }
         self.core.start_time = start;
         self.core.time = start;
@@ -160,37 +144,44 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub(crate) fn enter_initialization_mode(&mut self) -> Result<()> {
-        self.require("fmi2EnterInitializationMode", &[Instantiated])?;
+    pub(crate) fn enter_initialization_mode(&mut self) {
         self.core.phase = InitializationMode;
         self.core.outputs_current = false;
-        Ok(())
     }
 
+    /// fmi2ExitInitializationMode: a model that cannot initialize leaves the instance in the
+    /// error state (FMI 2.0.4: fmi2Error from this call).
     pub(crate) fn exit_initialization_mode(&mut self) -> Result<()> {
-        self.require("fmi2ExitInitializationMode", &[InitializationMode])?;
-        self.initialize_outputs()?;
-        self.core.phase = StepComplete;
-        Ok(())
-    }
-
-    fn initialize_outputs(&mut self) -> Result<()> {
         let start = self.core.start_time;
         if let Err(e) = self.core.model.initialize(start, &self.log) {
             self.core.phase = Error;
             return Err(format!("initialization failed: {e}"));
         }
         self.core.outputs_current = true;
+        self.core.phase = StepComplete;
         Ok(())
     }
 
-    pub(crate) fn terminate(&mut self) -> Result<()> {
-        self.require("fmi2Terminate", &[StepComplete, StepFailed])?;
-        self.core.phase = Terminated;
+    /// The outputs during initialization mode, computed on a copy: a read that cannot be computed
+    /// yet (inconsistent parameters the master may still correct) is refused and changes nothing.
+    fn update_initial_outputs(&mut self, function: &str) -> Result<()> {
+        let mut model = self.core.model.clone();
+        model
+            .initialize(self.core.start_time, &self.log)
+            .map_err(|e| {
+                format!("{function}: the outputs cannot be computed yet (the instance stays in initialization mode): {e}")
+            })?;
+        self.core.model = model;
+        self.core.outputs_current = true;
         Ok(())
+    }
+
+    pub(crate) fn terminate(&mut self) {
+        self.core.phase = Terminated;
     }
 
     /// Back to the freshly instantiated state, start values included; allowed in every state.
+    /// The FMU states handed out stay valid (they belong to the instance, not to its phase).
     pub(crate) fn reset(&mut self) {
         self.core = Core::fresh(&self.description.defaults);
     }
@@ -213,9 +204,8 @@ impl<M: Model> Instance<M> {
         vrs: &[u32],
         mut write: impl FnMut(usize, Value),
     ) -> Result<()> {
-        self.require(function, READABLE)?;
         if self.core.phase == InitializationMode && !self.core.outputs_current && !vrs.is_empty() {
-            self.initialize_outputs()?;
+            self.update_initial_outputs(function)?;
         }
         for (i, &vr) in vrs.iter().enumerate() {
             let var = self.variable(vr)?;
@@ -239,7 +229,6 @@ impl<M: Model> Instance<M> {
         vrs: &[u32],
         value: impl Fn(usize) -> Value,
     ) -> Result<()> {
-        self.require(function, &[Instantiated, InitializationMode, StepComplete])?;
         let phase = self.core.phase;
         for (i, &vr) in vrs.iter().enumerate() {
             let value = value(i);
@@ -267,28 +256,10 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// fmi2DoStep. `Ok(true)` when completed, `Ok(false)` when discarded.
+    /// fmi2DoStep. `Ok(true)` when completed, `Ok(false)` when discarded. A refused argument
+    /// leaves the instance as it was.
     pub(crate) fn do_step(&mut self, t: f64, h: f64) -> Result<bool> {
-        self.require("fmi2DoStep", &[StepComplete])?;
-        if !(h.is_finite() && h > 0.0) {
-            return Err(format!(
-                "fmi2DoStep: communicationStepSize = {h} must be finite and > 0"
-            ));
-        }
-        let now = self.core.time;
-        if !t.is_finite() || (t - now).abs() > 1e-9 * now.abs().max(1.0) {
-            return Err(format!(
-                "fmi2DoStep: currentCommunicationPoint = {t} differs from the FMU's time {now}"
-            ));
-        }
-        if let Some(stop) = self.core.stop_time {
-            // stopTimeDefined: the FMU must not be evaluated beyond stopTime (rounding tolerated).
-            if t + h > stop + 1e-9 * stop.abs().max(1.0) {
-                return Err(format!(
-                    "fmi2DoStep({t}, {h}) would end after stopTime = {stop}"
-                ));
-            }
-        }
+        self.check_step(t, h)?;
         match self.core.model.do_step(t, h, &self.log) {
             Ok(StepOutcome::Completed) => {
                 self.core.time = t + h;
@@ -301,15 +272,64 @@ impl<M: Model> Instance<M> {
                 self.core.time = reached;
                 self.core.last_successful_time = reached;
                 self.log.discard(&format!(
-                    "fmi2DoStep({t}, {h}) discarded at t = {reached}: {reason}"
+                    "fmi2DoStep({}, {}) discarded at t = {}: {reason}",
+                    Num(t),
+                    Num(h),
+                    Num(reached)
                 ));
                 Ok(false)
             }
             Err(e) => {
                 self.core.phase = Error;
-                Err(format!("fmi2DoStep({t}, {h}) failed: {e}"))
+                Err(format!("fmi2DoStep({}, {}) failed: {e}", Num(t), Num(h)))
             }
         }
+    }
+
+    /// The arguments of fmi2DoStep against the FMU's time and stopTime.
+    fn check_step(&self, t: f64, h: f64) -> Result<()> {
+        let call = format!(
+            "fmi2DoStep(currentCommunicationPoint = {}, communicationStepSize = {})",
+            Num(t),
+            Num(h)
+        );
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!(
+                "{call}: communicationStepSize must be finite and > 0"
+            ));
+        }
+        let now = self.core.time;
+        if !t.is_finite() || !same_time(t, now) {
+            return Err(format!(
+                "{call}: currentCommunicationPoint differs from the FMU's time {} by more than \
+                 the rounding of t = k*h ({} units in the last place)",
+                Num(now),
+                TIME_ULPS
+            ));
+        }
+        let end = t + h;
+        if !end.is_finite() {
+            return Err(format!(
+                "{call}: the step's end t + h = {} is not finite",
+                Num(end)
+            ));
+        }
+        if end == t {
+            return Err(format!(
+                "{call}: the step does not advance time (t + h == t in double precision)"
+            ));
+        }
+        if let Some(stop) = self.core.stop_time {
+            // stopTimeDefined: the FMU must not be evaluated beyond stopTime.
+            if end > stop && !same_time(end, stop) {
+                return Err(format!(
+                    "{call}: the step would end at {}, after stopTime = {}",
+                    Num(end),
+                    Num(stop)
+                ));
+            }
+        }
+        Ok(())
     }
 
     pub(crate) fn last_successful_time(&self) -> f64 {
@@ -318,5 +338,41 @@ impl<M: Model> Instance<M> {
 
     pub(crate) fn terminated(&self) -> bool {
         self.core.terminated
+    }
+}
+
+/// How many units in the last place of t two communication times may differ: what computing
+/// t = t0 + k*h instead of summing t += h (or the other way round) produces.
+pub(crate) const TIME_ULPS: u32 = 4;
+
+/// Whether `a` and `b` are the same communication time up to [`TIME_ULPS`] rounding steps.
+pub(crate) fn same_time(a: f64, b: f64) -> bool {
+    let scale = a.abs().max(b.abs());
+    (a - b).abs() <= f64::from(TIME_ULPS) * ulp(scale)
+}
+
+/// The gap between `x >= 0` and the next larger double.
+fn ulp(x: f64) -> f64 {
+    if x.is_finite() {
+        f64::from_bits(x.to_bits() + 1) - x
+    } else {
+        f64::INFINITY
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::same_time;
+
+    #[test]
+    fn communication_times_match_to_a_few_ulps_not_a_fraction_of_t() {
+        assert!(same_time(0.0, 0.0));
+        assert!(same_time(0.1 + 0.2, 0.3));
+        assert!(!same_time(3.15e7 + 0.005, 3.15e7));
+        assert!(!same_time(3.15e7 - 0.009, 3.15e7));
+        assert!(!same_time(1.7e9 + 0.5, 1.7e9));
+        // t0 + k*h against the running sum, one rounding apart.
+        let (t0, h) = (3.15e7, 1e-3);
+        assert!(same_time(t0 + 7.0 * h, (t0 + 6.0 * h) + h));
     }
 }

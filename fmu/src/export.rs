@@ -3,7 +3,8 @@
 //! `unicycle_fmu_model_description` and `unicycle_fmu_documentation`, so that the XML and the
 //! documentation shipped in the .fmu come from the built library itself.
 
-/// Exports the FMI 2.0 co-simulation API of `$model` (a type implementing [`crate::Model`]).
+/// Exports the FMI 2.0 co-simulation API of `$model` (a type implementing
+/// [`crate::CoSimulation`]).
 /// Use it once, at the root of a cdylib crate.
 #[macro_export]
 macro_rules! export_fmi2 {
@@ -16,7 +17,7 @@ macro_rules! export_fmi2 {
 
         /// The description of this library's model, built once.
         pub fn fmu_description() -> &'static $crate::Description<$model> {
-            __FMU_DESCRIPTION.get_or_init(<$model as $crate::Model>::description)
+            __FMU_DESCRIPTION.get_or_init(<$model as $crate::CoSimulation>::description)
         }
 
         #[allow(non_snake_case, clippy::missing_safety_doc)]
@@ -236,7 +237,7 @@ macro_rules! export_fmi2 {
             ) -> fmi2Status {
                 s::unsupported::<M>(
                     c,
-                    "fmi2GetDirectionalDerivative",
+                    &$crate::legal::fmi2GetDirectionalDerivative,
                     "providesDirectionalDerivative is false",
                 )
             }
@@ -250,7 +251,7 @@ macro_rules! export_fmi2 {
             ) -> fmi2Status {
                 s::unsupported::<M>(
                     c,
-                    "fmi2SetRealInputDerivatives",
+                    &$crate::legal::fmi2SetRealInputDerivatives,
                     "canInterpolateInputs is false",
                 )
             }
@@ -264,7 +265,7 @@ macro_rules! export_fmi2 {
             ) -> fmi2Status {
                 s::unsupported::<M>(
                     c,
-                    "fmi2GetRealOutputDerivatives",
+                    &$crate::legal::fmi2GetRealOutputDerivatives,
                     "maxOutputDerivativeOrder is 0",
                 )
             }
@@ -281,7 +282,7 @@ macro_rules! export_fmi2 {
             pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
                 s::unsupported::<M>(
                     c,
-                    "fmi2CancelStep",
+                    &$crate::legal::fmi2CancelStep,
                     "no asynchronous step is pending (canRunAsynchronuously is false)",
                 )
             }
@@ -289,9 +290,9 @@ macro_rules! export_fmi2 {
             pub unsafe extern "C" fn fmi2GetStatus(
                 c: fmi2Component,
                 kind: c_int,
-                _v: *mut c_int,
+                v: *mut c_int,
             ) -> fmi2Status {
-                s::no_status::<M>(c, "fmi2GetStatus", kind)
+                s::no_status::<M, _>(c, &$crate::legal::fmi2GetStatus, kind, v)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetRealStatus(
@@ -305,9 +306,9 @@ macro_rules! export_fmi2 {
             pub unsafe extern "C" fn fmi2GetIntegerStatus(
                 c: fmi2Component,
                 kind: c_int,
-                _v: *mut fmi2Integer,
+                v: *mut fmi2Integer,
             ) -> fmi2Status {
-                s::no_status::<M>(c, "fmi2GetIntegerStatus", kind)
+                s::no_status::<M, _>(c, &$crate::legal::fmi2GetIntegerStatus, kind, v)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetBooleanStatus(
@@ -321,9 +322,9 @@ macro_rules! export_fmi2 {
             pub unsafe extern "C" fn fmi2GetStringStatus(
                 c: fmi2Component,
                 kind: c_int,
-                _v: *mut fmi2String,
+                v: *mut fmi2String,
             ) -> fmi2Status {
-                s::no_status::<M>(c, "fmi2GetStringStatus", kind)
+                s::no_status::<M, _>(c, &$crate::legal::fmi2GetStringStatus, kind, v)
             }
         }
     };

@@ -1,22 +1,29 @@
-//! The FMI 2.0 co-simulation runtime shared by every FMU of the project. A model implements the
-//! safe [`Model`] trait and declares its variables once (see `model_description`); the
-//! [`export_fmi2!`] macro then exports every fmi2 function of the standard under its plain name.
-//! All unsafe code of the project lives in this crate: the C types ([`abi`]), the pointer checks and
-//! panic guards of the exported functions ([`shims`]) and the dynamic loader used by the packer
-//! and the tests ([`loader`]).
+//! The FMI 2.0 co-simulation runtime shared by every FMU of the project; it only exports (the
+//! importer used by the packer and the tests is the separate crate `fmu-host`), so it builds for
+//! any target. A model implements the safe [`CoSimulation`] trait and declares its variables once
+//! (see `model_description`); the [`export_fmi2!`] macro then exports every fmi2 function of the
+//! standard under its plain name.
+//!
+//! Unsafe code in the project lives in three places: this crate (the C types in [`abi`], the
+//! pointer checks and panic guards of the exported functions in [`shims`], the logger call), the
+//! importer crate `fmu-host` (dlopen, calls into an FMU, its C logger shim) and the Rust master's
+//! `master/src/fmu.rs` (calls through the `fmi` crate). The model crates forbid it.
+#![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod abi;
 mod engine;
 mod export;
-pub mod loader;
+#[doc(hidden)]
+pub mod legal;
 mod logger;
-pub mod resource;
+mod registry;
 pub mod shims;
 mod snapshot;
+mod step_shims;
 
 pub use engine::{Instance, Phase};
 pub use logger::{Category, Logger};
-pub use model_description::{documentation_html, Description, ModelInfo};
+pub use model_description::{documentation_html, Description, ModelInfo, Num};
 
 use serde::{de::DeserializeOwned, Serialize};
 
@@ -50,8 +57,9 @@ pub enum StepOutcome {
     Discarded { reached: f64, reason: String },
 }
 
-/// A model behind an FMU: plain safe Rust, no FMI types.
-pub trait Model: Clone + Send + Sync + Serialize + DeserializeOwned + 'static {
+/// What a model implements to be run as an FMI 2.0 co-simulation slave: plain safe Rust, no FMI
+/// types.
+pub trait CoSimulation: Clone + Send + Sync + Serialize + DeserializeOwned + 'static {
     /// The variables and model information (built once per loaded library).
     fn description() -> Description<Self>;
 
@@ -61,4 +69,8 @@ pub trait Model: Clone + Send + Sync + Serialize + DeserializeOwned + 'static {
 
     /// Advance from `time` to `time + step` with the inputs set before the call.
     fn do_step(&mut self, time: f64, step: f64, log: &Logger) -> Result<StepOutcome, String>;
+
+    /// fmi2SetupExperiment with toleranceDefined: the master's relative tolerance (finite, > 0).
+    /// Models without an error-controlled integrator ignore it.
+    fn set_tolerance(&mut self, _tolerance: f64) {}
 }

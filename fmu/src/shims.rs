@@ -1,22 +1,24 @@
-//! The bodies of the exported fmi2 functions, generic over the model. Each one checks its
-//! pointers, catches panics (a panic never crosses the C boundary), lets the safe engine check the
-//! state and do the work, and logs any error through the importer's callback.
+//! The bodies of the exported fmi2 functions, generic over the model. Each one is a thin shim:
+//! [`guarded`] finds the live instance by address (never dereferencing a pointer it did not hand
+//! out), logs the call with its arguments under logCalls, checks the state against the table in
+//! `legal.rs`, catches panics (a panic never crosses the C boundary) and logs any error through
+//! the importer's callback; the safe engine does the work.
 
 use std::ffi::{c_char, c_int, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use model_description::{Description, Value, ValueType};
+use model_description::{Description, Num, Value, ValueType};
 
 use crate::abi::*;
-use crate::engine::{Instance, Phase, Result, ANY, INSTANCE_MAGIC};
+use crate::engine::{Instance, Phase, Result};
+use crate::legal::{self, Function};
 use crate::logger::{Category, Logger};
-use crate::snapshot::{StateBox, STATE_MAGIC};
-use crate::Model;
+use crate::registry;
+use crate::CoSimulation;
+
+pub use crate::step_shims::*;
 
 use fmi2Status::*;
-
-/// Where the fmi2Get*Status functions may be called.
-const STATUS_PHASES: &[Phase] = &[Phase::StepComplete, Phase::StepFailed, Phase::Terminated];
 
 fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
     payload
@@ -26,26 +28,52 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
         .unwrap_or_else(|| "unknown panic".into())
 }
 
-/// The instance behind `c`, if `c` is a live instance of this model.
-unsafe fn instance<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
-    if c.is_null() {
+/// The instance behind `c`, if `c` is a live instance of this library.
+///
+/// # Safety
+/// FMI 2.0: calls on one instance do not overlap.
+unsafe fn instance<'a, M: CoSimulation>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
+    if c.is_null() || !registry::contains(c as usize) {
         return None;
     }
-    let inst = &mut *(c as *mut Instance<M>);
-    (inst.magic == INSTANCE_MAGIC).then_some(inst)
+    // SAFETY: the registry holds exactly the boxes fmi2Instantiate of this library leaked and
+    // fmi2FreeInstance has not reclaimed, and the caller guarantees exclusive use.
+    Some(unsafe { &mut *(c as *mut Instance<M>) })
 }
 
-/// Runs `body` on the instance, turning errors and panics into a logged fmi2Error.
-unsafe fn guarded<M: Model>(
+/// Runs `body` on the instance if `function` is legal in its state, turning errors and panics
+/// into a logged fmi2Error. `args` describes the call's arguments for logCalls (only evaluated
+/// when that category is on).
+///
+/// A NULL, freed or foreign component is answered fmi2Error without a message: the logger
+/// callback and its componentEnvironment belong to the instance, so there is no valid logger to
+/// report through, and calling any other instance's logger would misattribute the message.
+///
+/// Safe to call because only the exported shims call it, and their contract (FMI 2.0: calls on
+/// one instance do not overlap) is what [`instance`] needs.
+pub(crate) fn guarded<M: CoSimulation>(
     c: fmi2Component,
-    function: &str,
+    function: &Function,
+    args: impl FnOnce(&Instance<M>) -> String,
     body: impl FnOnce(&mut Instance<M>) -> Result<fmi2Status>,
 ) -> fmi2Status {
-    let Some(inst) = instance::<M>(c) else {
+    // SAFETY: see above: no other call on this instance runs now.
+    let Some(inst) = (unsafe { instance::<M>(c) }) else {
         return fmi2Error;
     };
-    inst.log.log(Category::Calls, function);
-    match catch_unwind(AssertUnwindSafe(|| body(&mut *inst))) {
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        if inst.log.enabled(Category::Calls) {
+            inst.log.log(
+                Category::Calls,
+                &format!("{}({})", function.name, args(inst)),
+            );
+        }
+        if !function.allows(inst.core.phase) {
+            return Err(function.refusal(inst.core.phase));
+        }
+        body(&mut *inst)
+    }));
+    match result {
         Ok(Ok(status)) => status,
         Ok(Err(message)) => {
             inst.log.error(&message);
@@ -54,7 +82,8 @@ unsafe fn guarded<M: Model>(
         Err(payload) => {
             inst.core.phase = Phase::Error;
             inst.log.error(&format!(
-                "{function}: internal error: {}",
+                "{}: internal error: {}",
+                function.name,
                 panic_text(&*payload)
             ));
             fmi2Error
@@ -62,24 +91,61 @@ unsafe fn guarded<M: Model>(
     }
 }
 
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T]> {
+/// # Safety
+/// `p` is NULL or valid for `n` elements.
+pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T]> {
     match (n, p.is_null()) {
         (0, _) => Ok(&[]),
         (_, true) => Err(format!("{what} is NULL but {n} elements were announced")),
-        _ => Ok(std::slice::from_raw_parts(p, n)),
+        // SAFETY: non-NULL and, by the caller's guarantee, valid for `n` elements.
+        _ => Ok(unsafe { std::slice::from_raw_parts(p, n) }),
     }
 }
 
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T]> {
+/// # Safety
+/// `p` is NULL or valid for writing `n` elements.
+pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T]> {
     match (n, p.is_null()) {
         (0, _) => Ok(&mut []),
         (_, true) => Err(format!("{what} is NULL but {n} elements were announced")),
-        _ => Ok(std::slice::from_raw_parts_mut(p, n)),
+        // SAFETY: non-NULL and, by the caller's guarantee, valid for `n` elements.
+        _ => Ok(unsafe { std::slice::from_raw_parts_mut(p, n) }),
     }
 }
 
+/// # Safety
+/// `p` is NULL or a NUL-terminated string.
 unsafe fn text(p: fmi2String) -> Option<String> {
-    (!p.is_null()).then(|| CStr::from_ptr(p).to_string_lossy().into_owned())
+    // SAFETY: non-NULL, NUL-terminated by the caller's guarantee.
+    (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
+}
+
+/// "beta [vr 2] = 0.3, xi [vr 3] = 0.1" for logCalls.
+fn listing<M: CoSimulation>(
+    inst: &Instance<M>,
+    vrs: &Result<&[u32]>,
+    value: impl Fn(usize) -> String,
+) -> String {
+    match vrs {
+        Err(e) => e.clone(),
+        Ok(vrs) => vrs
+            .iter()
+            .enumerate()
+            .map(|(i, &vr)| {
+                let name = inst.description.variable(vr).map_or("?", |v| v.name);
+                format!("{name} [vr {vr}] = {}", value(i))
+            })
+            .collect::<Vec<_>>()
+            .join(", "),
+    }
+}
+
+fn show(value: Value) -> String {
+    match value {
+        Value::Real(x) => Num(x).to_string(),
+        Value::Integer(x) => x.to_string(),
+        Value::Boolean(x) => x.to_string(),
+    }
 }
 
 pub fn get_types_platform() -> *const c_char {
@@ -93,12 +159,12 @@ pub fn get_version() -> *const c_char {
 #[allow(clippy::too_many_arguments)]
 /// # Safety
 /// Pointers as the FMI 2.0 standard specifies for fmi2Instantiate.
-pub unsafe fn instantiate<M: Model>(
+pub unsafe fn instantiate<M: CoSimulation>(
     description: fn() -> &'static Description<M>,
     instance_name: fmi2String,
     fmu_type: c_int,
     guid: fmi2String,
-    resource_location: fmi2String,
+    _resource_location: fmi2String,
     functions: *const fmi2CallbackFunctions,
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
@@ -107,8 +173,10 @@ pub unsafe fn instantiate<M: Model>(
         return std::ptr::null_mut();
     }
     let result = catch_unwind(AssertUnwindSafe(|| {
-        let f = *functions;
-        let name = text(instance_name);
+        // SAFETY: non-NULL, points to the importer's callback struct (FMI 2.0).
+        let f = unsafe { *functions };
+        // SAFETY: NULL or a NUL-terminated string (FMI 2.0).
+        let name = unsafe { text(instance_name) };
         let log = Logger::new(
             f.logger,
             f.componentEnvironment,
@@ -129,7 +197,8 @@ pub unsafe fn instantiate<M: Model>(
                 d.info.model_identifier
             ));
         }
-        match text(guid) {
+        // SAFETY: NULL or a NUL-terminated string (FMI 2.0).
+        match unsafe { text(guid) } {
             Some(g) if g == d.guid => {}
             g => {
                 return fail(format!(
@@ -139,58 +208,74 @@ pub unsafe fn instantiate<M: Model>(
                 ))
             }
         }
-        let resource_dir =
-            text(resource_location).and_then(|uri| match crate::resource::resource_path(&uri) {
-                Ok(p) => Some(p),
-                Err(e) => {
-                    log.event(&format!("{e}; resources are not used by this FMU"));
-                    None
-                }
-            });
+        // fmuResourceLocation is not read: these FMUs ship no resources.
         log.event(&format!(
             "instantiated {} (GUID {})",
             d.info.model_identifier, d.guid
         ));
-        Box::into_raw(Box::new(Instance::new(d, log, resource_dir))) as fmi2Component
+        let c = Box::into_raw(Box::new(Instance::new(d, log)));
+        registry::insert(c as usize);
+        c as fmi2Component
     }));
     result.unwrap_or(std::ptr::null_mut())
 }
 
+/// A NULL, freed or foreign component is ignored (there is no valid logger to report it to).
+///
 /// # Safety
-/// `c` is NULL or a component returned by fmi2Instantiate of this library.
-pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
-    if let Some(inst) = instance::<M>(c) {
-        inst.log.log(Category::Calls, "fmi2FreeInstance");
-        inst.magic = 0;
-        let boxed = Box::from_raw(inst as *mut Instance<M>);
-        let _ = catch_unwind(AssertUnwindSafe(move || drop(boxed)));
+/// FMI 2.0 pointer rules; no other call on `c` runs at the same time.
+pub unsafe fn free_instance<M: CoSimulation>(c: fmi2Component) {
+    if c.is_null() || !registry::remove(c as usize) {
+        return;
     }
+    // SAFETY: `c` was in the registry, so it is a box leaked by fmi2Instantiate of this library,
+    // and removing it there makes this the only reclaim.
+    let boxed = unsafe { Box::from_raw(c as *mut Instance<M>) };
+    let _ = catch_unwind(AssertUnwindSafe(move || {
+        boxed.log.log(
+            Category::Calls,
+            &format!("{}()", legal::fmi2FreeInstance.name),
+        );
+        drop(boxed)
+    }));
 }
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn set_debug_logging<M: Model>(
+pub unsafe fn set_debug_logging<M: CoSimulation>(
     c: fmi2Component,
     on: fmi2Boolean,
     n: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2SetDebugLogging", |inst| {
-        let cats = slice(categories, n, "categories")?;
-        let mut names = Vec::with_capacity(n);
-        for &p in cats {
-            names.push(text(p).ok_or("fmi2SetDebugLogging: a category is NULL")?);
-        }
-        inst.log
-            .set_debug_logging(on != 0, &names)
-            .map_err(|e| format!("fmi2SetDebugLogging: {e}"))?;
-        Ok(fmi2OK)
-    })
+    // SAFETY: FMI 2.0: NULL or `n` category strings.
+    let cats = unsafe { slice(categories, n, "categories") };
+    let mut names = Vec::with_capacity(n);
+    for &p in cats.as_deref().unwrap_or(&[]) {
+        // SAFETY: FMI 2.0: each entry NULL or a NUL-terminated string.
+        names.push(unsafe { text(p) });
+    }
+    guarded::<M>(
+        c,
+        &legal::fmi2SetDebugLogging,
+        |_| format!("loggingOn = {}, categories = {names:?}", on != 0),
+        |inst| {
+            cats?;
+            let names = names
+                .iter()
+                .map(|n| n.clone().ok_or("fmi2SetDebugLogging: a category is NULL"))
+                .collect::<std::result::Result<Vec<_>, _>>()?;
+            inst.log
+                .set_debug_logging(on != 0, &names)
+                .map_err(|e| format!("fmi2SetDebugLogging: {e}"))?;
+            Ok(fmi2OK)
+        },
+    )
 }
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn setup_experiment<M: Model>(
+pub unsafe fn setup_experiment<M: CoSimulation>(
     c: fmi2Component,
     tolerance_defined: fmi2Boolean,
     tolerance: f64,
@@ -198,403 +283,316 @@ pub unsafe fn setup_experiment<M: Model>(
     stop_defined: fmi2Boolean,
     stop: f64,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2SetupExperiment", |inst| {
-        inst.setup_experiment(
-            (tolerance_defined != 0).then_some(tolerance),
-            start,
-            (stop_defined != 0).then_some(stop),
-        )?;
-        Ok(fmi2OK)
-    })
+    let tolerance = (tolerance_defined != 0).then_some(tolerance);
+    let stop = (stop_defined != 0).then_some(stop);
+    let maybe = |x: Option<f64>| x.map_or("undefined".to_string(), |x| Num(x).to_string());
+    guarded::<M>(
+        c,
+        &legal::fmi2SetupExperiment,
+        |_| {
+            format!(
+                "tolerance = {}, startTime = {}, stopTime = {}",
+                maybe(tolerance),
+                Num(start),
+                maybe(stop)
+            )
+        },
+        |inst| {
+            inst.setup_experiment(tolerance, start, stop)
+                .map(|_| fmi2OK)
+        },
+    )
 }
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    guarded::<M>(c, "fmi2EnterInitializationMode", |inst| {
-        inst.enter_initialization_mode().map(|_| fmi2OK)
-    })
+pub unsafe fn enter_initialization_mode<M: CoSimulation>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(
+        c,
+        &legal::fmi2EnterInitializationMode,
+        |_| String::new(),
+        |inst| {
+            inst.enter_initialization_mode();
+            Ok(fmi2OK)
+        },
+    )
 }
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    guarded::<M>(c, "fmi2ExitInitializationMode", |inst| {
-        inst.exit_initialization_mode().map(|_| fmi2OK)
-    })
+pub unsafe fn exit_initialization_mode<M: CoSimulation>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(
+        c,
+        &legal::fmi2ExitInitializationMode,
+        |_| String::new(),
+        |inst| inst.exit_initialization_mode().map(|_| fmi2OK),
+    )
 }
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
-    guarded::<M>(c, "fmi2Terminate", |inst| inst.terminate().map(|_| fmi2OK))
+pub unsafe fn terminate<M: CoSimulation>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(
+        c,
+        &legal::fmi2Terminate,
+        |_| String::new(),
+        |inst| {
+            inst.terminate();
+            Ok(fmi2OK)
+        },
+    )
 }
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
-    guarded::<M>(c, "fmi2Reset", |inst| {
-        inst.reset();
-        Ok(fmi2OK)
-    })
+pub unsafe fn reset<M: CoSimulation>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(
+        c,
+        &legal::fmi2Reset,
+        |_| String::new(),
+        |inst| {
+            inst.reset();
+            Ok(fmi2OK)
+        },
+    )
+}
+
+/// fmi2GetReal / Integer / Boolean: `convert` writes one value into the importer's array.
+///
+/// # Safety
+/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
+unsafe fn get_values<M: CoSimulation, T>(
+    c: fmi2Component,
+    function: &Function,
+    ty: ValueType,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    convert: impl Fn(Value) -> Option<T>,
+) -> fmi2Status {
+    // SAFETY: FMI 2.0: `vr` and `value` are NULL or hold `nvr` elements.
+    let (vrs, out) = unsafe { (slice(vr, nvr, "vr"), slice_mut(value, nvr, "value")) };
+    guarded::<M>(
+        c,
+        function,
+        |inst| listing(inst, &vrs, |_| "?".into()),
+        |inst| {
+            let vrs = vrs.clone()?;
+            let out = out?;
+            let mut got = Vec::new();
+            let logging = inst.log.enabled(Category::Calls);
+            inst.get(function.name, ty, vrs, |i, v| {
+                if let Some(x) = convert(v) {
+                    out[i] = x;
+                }
+                if logging {
+                    got.push(show(v));
+                }
+            })?;
+            if logging {
+                let values = listing(inst, &Ok(vrs), |i| got[i].clone());
+                inst.log.log(
+                    Category::Calls,
+                    &format!("{} returns {values}", function.name),
+                );
+            }
+            Ok(fmi2OK)
+        },
+    )
 }
 
 /// # Safety
 /// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-pub unsafe fn get_real<M: Model>(
+pub unsafe fn get_real<M: CoSimulation>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2GetReal", |inst| {
-        let vrs = slice(vr, nvr, "vr")?;
-        let out = slice_mut(value, nvr, "value")?;
-        inst.get("fmi2GetReal", ValueType::Real, vrs, |i, v| {
-            if let Value::Real(x) = v {
-                out[i] = x;
-            }
-        })?;
-        Ok(fmi2OK)
-    })
+    // SAFETY: forwarded.
+    unsafe {
+        get_values::<M, _>(
+            c,
+            &legal::fmi2GetReal,
+            ValueType::Real,
+            vr,
+            nvr,
+            value,
+            |v| match v {
+                Value::Real(x) => Some(x),
+                _ => None,
+            },
+        )
+    }
 }
 
 /// # Safety
 /// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-pub unsafe fn get_integer<M: Model>(
+pub unsafe fn get_integer<M: CoSimulation>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2GetInteger", |inst| {
-        let vrs = slice(vr, nvr, "vr")?;
-        let out = slice_mut(value, nvr, "value")?;
-        inst.get("fmi2GetInteger", ValueType::Integer, vrs, |i, v| {
-            if let Value::Integer(x) = v {
-                out[i] = x;
-            }
-        })?;
-        Ok(fmi2OK)
-    })
+    // SAFETY: forwarded.
+    unsafe {
+        get_values::<M, _>(
+            c,
+            &legal::fmi2GetInteger,
+            ValueType::Integer,
+            vr,
+            nvr,
+            value,
+            |v| match v {
+                Value::Integer(x) => Some(x),
+                _ => None,
+            },
+        )
+    }
 }
 
 /// # Safety
 /// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-pub unsafe fn get_boolean<M: Model>(
+pub unsafe fn get_boolean<M: CoSimulation>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2GetBoolean", |inst| {
-        let vrs = slice(vr, nvr, "vr")?;
-        let out = slice_mut(value, nvr, "value")?;
-        inst.get("fmi2GetBoolean", ValueType::Boolean, vrs, |i, v| {
-            if let Value::Boolean(x) = v {
-                out[i] = if x { fmi2True } else { fmi2False };
-            }
-        })?;
-        Ok(fmi2OK)
-    })
+    // SAFETY: forwarded.
+    unsafe {
+        get_values::<M, _>(
+            c,
+            &legal::fmi2GetBoolean,
+            ValueType::Boolean,
+            vr,
+            nvr,
+            value,
+            |v| match v {
+                Value::Boolean(x) => Some(if x { fmi2True } else { fmi2False }),
+                _ => None,
+            },
+        )
+    }
+}
+
+/// fmi2GetString / fmi2SetString: this FMU has no String variable.
+///
+/// # Safety
+/// FMI 2.0 pointer rules.
+unsafe fn no_strings<M: CoSimulation>(
+    c: fmi2Component,
+    function: &Function,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+) -> fmi2Status {
+    // SAFETY: FMI 2.0: NULL or `nvr` value references.
+    let vrs = unsafe { slice(vr, nvr, "vr") };
+    guarded::<M>(
+        c,
+        function,
+        |inst| listing(inst, &vrs, |_| "?".into()),
+        |_| match vrs.clone()?.first() {
+            None => Ok(fmi2OK),
+            Some(vr) => Err(format!(
+                "{}: value reference {vr} is not a String variable (this FMU has none)",
+                function.name
+            )),
+        },
+    )
 }
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn get_string<M: Model>(
+pub unsafe fn get_string<M: CoSimulation>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     _value: *mut fmi2String,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2GetString", |inst| {
-        inst.require("fmi2GetString", crate::engine::READABLE)?;
-        match slice(vr, nvr, "vr")?.first() {
-            None => Ok(fmi2OK),
-            Some(vr) => Err(format!(
-                "fmi2GetString: value reference {vr} is not a String variable (this FMU has none)"
-            )),
-        }
-    })
-}
-
-/// # Safety
-/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-pub unsafe fn set_real<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Real,
-) -> fmi2Status {
-    guarded::<M>(c, "fmi2SetReal", |inst| {
-        let vrs = slice(vr, nvr, "vr")?;
-        let values = slice(value, nvr, "value")?;
-        inst.set("fmi2SetReal", vrs, |i| Value::Real(values[i]))?;
-        Ok(fmi2OK)
-    })
-}
-
-/// # Safety
-/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-pub unsafe fn set_integer<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Integer,
-) -> fmi2Status {
-    guarded::<M>(c, "fmi2SetInteger", |inst| {
-        let vrs = slice(vr, nvr, "vr")?;
-        let values = slice(value, nvr, "value")?;
-        inst.set("fmi2SetInteger", vrs, |i| Value::Integer(values[i]))?;
-        Ok(fmi2OK)
-    })
-}
-
-/// # Safety
-/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-pub unsafe fn set_boolean<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Boolean,
-) -> fmi2Status {
-    guarded::<M>(c, "fmi2SetBoolean", |inst| {
-        let vrs = slice(vr, nvr, "vr")?;
-        let values = slice(value, nvr, "value")?;
-        inst.set("fmi2SetBoolean", vrs, |i| Value::Boolean(values[i] != 0))?;
-        Ok(fmi2OK)
-    })
+    // SAFETY: forwarded.
+    unsafe { no_strings::<M>(c, &legal::fmi2GetString, vr, nvr) }
 }
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn set_string<M: Model>(
+pub unsafe fn set_string<M: CoSimulation>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     _value: *const fmi2String,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2SetString", |inst| {
-        inst.require(
-            "fmi2SetString",
-            &[
-                Phase::Instantiated,
-                Phase::InitializationMode,
-                Phase::StepComplete,
-            ],
-        )?;
-        match slice(vr, nvr, "vr")?.first() {
-            None => Ok(fmi2OK),
-            Some(vr) => Err(format!(
-                "fmi2SetString: value reference {vr} is not a String variable (this FMU has none)"
-            )),
-        }
-    })
+    // SAFETY: forwarded.
+    unsafe { no_strings::<M>(c, &legal::fmi2SetString, vr, nvr) }
 }
 
-unsafe fn state_box<'a, M: Model>(state: fmi2FMUstate) -> Result<&'a mut StateBox<M>> {
-    if state.is_null() {
-        return Err("the FMU state is NULL".into());
-    }
-    let b = &mut *(state as *mut StateBox<M>);
-    if b.magic != STATE_MAGIC {
-        return Err("the pointer is not an FMU state of this FMU (or was already freed)".into());
-    }
-    Ok(b)
-}
-
+/// fmi2SetReal / Integer / Boolean.
+///
 /// # Safety
-/// FMI 2.0 pointer rules.
-pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    guarded::<M>(c, "fmi2GetFMUstate", |inst| {
-        inst.require("fmi2GetFMUstate", ANY)?;
-        if state.is_null() {
-            return Err("fmi2GetFMUstate: FMUstate is NULL".into());
-        }
-        if (*state).is_null() {
-            *state = Box::into_raw(Box::new(inst.snapshot())) as fmi2FMUstate;
-        } else {
-            let existing = state_box::<M>(*state).map_err(|e| format!("fmi2GetFMUstate: {e}"))?;
-            *existing = inst.snapshot();
-        }
-        Ok(fmi2OK)
-    })
-}
-
-/// # Safety
-/// FMI 2.0 pointer rules.
-pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    guarded::<M>(c, "fmi2SetFMUstate", |inst| {
-        let b = state_box::<M>(state).map_err(|e| format!("fmi2SetFMUstate: {e}"))?;
-        inst.restore(b)?;
-        Ok(fmi2OK)
-    })
-}
-
-/// # Safety
-/// FMI 2.0 pointer rules.
-pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    guarded::<M>(c, "fmi2FreeFMUstate", |_| {
-        if state.is_null() {
-            return Err("fmi2FreeFMUstate: FMUstate is NULL".into());
-        }
-        if (*state).is_null() {
-            return Ok(fmi2OK);
-        }
-        let b = state_box::<M>(*state).map_err(|e| format!("fmi2FreeFMUstate: {e}"))?;
-        b.magic = 0;
-        drop(Box::from_raw(b as *mut StateBox<M>));
-        *state = std::ptr::null_mut();
-        Ok(fmi2OK)
-    })
-}
-
-/// # Safety
-/// FMI 2.0 pointer rules.
-pub unsafe fn serialized_fmu_state_size<M: Model>(
+/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
+unsafe fn set_values<M: CoSimulation, T: Copy>(
     c: fmi2Component,
-    state: fmi2FMUstate,
-    size: *mut usize,
+    function: &Function,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    convert: impl Fn(T) -> Value,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2SerializedFMUstateSize", |inst| {
-        let b = state_box::<M>(state).map_err(|e| format!("fmi2SerializedFMUstateSize: {e}"))?;
-        if size.is_null() {
-            return Err("fmi2SerializedFMUstateSize: size is NULL".into());
-        }
-        *size = inst.serialize(b)?.len();
-        Ok(fmi2OK)
-    })
+    // SAFETY: FMI 2.0: `vr` and `value` are NULL or hold `nvr` elements.
+    let (vrs, values) = unsafe { (slice(vr, nvr, "vr"), slice(value, nvr, "value")) };
+    let shown = |i: usize| {
+        values
+            .as_ref()
+            .map_or("NULL".into(), |v| show(convert(v[i])))
+    };
+    guarded::<M>(
+        c,
+        function,
+        |inst| listing(inst, &vrs, shown),
+        |inst| {
+            let (vrs, values) = (vrs.clone()?, values.clone()?);
+            inst.set(function.name, vrs, |i| convert(values[i]))?;
+            Ok(fmi2OK)
+        },
+    )
 }
 
 /// # Safety
-/// FMI 2.0 pointer rules: `serialized` holds `size` bytes.
-pub unsafe fn serialize_fmu_state<M: Model>(
+/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
+pub unsafe fn set_real<M: CoSimulation>(
     c: fmi2Component,
-    state: fmi2FMUstate,
-    serialized: *mut fmi2Byte,
-    size: usize,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2SerializeFMUstate", |inst| {
-        let b = state_box::<M>(state).map_err(|e| format!("fmi2SerializeFMUstate: {e}"))?;
-        let bytes = inst.serialize(b)?;
-        if size < bytes.len() {
-            return Err(format!(
-                "fmi2SerializeFMUstate: buffer of {size} bytes, the state needs {}",
-                bytes.len()
-            ));
-        }
-        let out = slice_mut(serialized as *mut u8, bytes.len(), "serializedState")?;
-        out.copy_from_slice(&bytes);
-        Ok(fmi2OK)
-    })
+    // SAFETY: forwarded.
+    unsafe { set_values::<M, _>(c, &legal::fmi2SetReal, vr, nvr, value, Value::Real) }
 }
 
 /// # Safety
-/// FMI 2.0 pointer rules: `serialized` holds `size` bytes.
-pub unsafe fn deserialize_fmu_state<M: Model>(
+/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
+pub unsafe fn set_integer<M: CoSimulation>(
     c: fmi2Component,
-    serialized: *const fmi2Byte,
-    size: usize,
-    state: *mut fmi2FMUstate,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2DeSerializeFMUstate", |inst| {
-        if state.is_null() {
-            return Err("fmi2DeSerializeFMUstate: FMUstate is NULL".into());
-        }
-        let bytes = slice(serialized as *const u8, size, "serializedState")?;
-        let b = inst.deserialize(bytes)?;
-        *state = Box::into_raw(Box::new(b)) as fmi2FMUstate;
-        Ok(fmi2OK)
-    })
+    // SAFETY: forwarded.
+    unsafe { set_values::<M, _>(c, &legal::fmi2SetInteger, vr, nvr, value, Value::Integer) }
 }
 
 /// # Safety
-/// FMI 2.0 pointer rules.
-pub unsafe fn unsupported<M: Model>(c: fmi2Component, function: &str, why: &str) -> fmi2Status {
-    guarded::<M>(c, function, |_| {
-        Err(format!("{function} is not supported: {why}"))
-    })
-}
-
-/// # Safety
-/// FMI 2.0 pointer rules.
-pub unsafe fn do_step<M: Model>(
+/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
+pub unsafe fn set_boolean<M: CoSimulation>(
     c: fmi2Component,
-    t: f64,
-    h: f64,
-    _no_set_prior: fmi2Boolean,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2DoStep", |inst| {
-        Ok(if inst.do_step(t, h)? {
-            fmi2OK
-        } else {
-            fmi2Discard
+    // SAFETY: forwarded.
+    unsafe {
+        set_values::<M, _>(c, &legal::fmi2SetBoolean, vr, nvr, value, |b| {
+            Value::Boolean(b != 0)
         })
-    })
-}
-
-/// Status kinds this FMU has no value for are answered fmi2Discard, as the standard says for
-/// fmi2Get*Status; an illegal state is an error.
-/// # Safety
-/// FMI 2.0 pointer rules.
-pub unsafe fn get_real_status<M: Model>(
-    c: fmi2Component,
-    kind: c_int,
-    value: *mut f64,
-) -> fmi2Status {
-    guarded::<M>(c, "fmi2GetRealStatus", |inst| {
-        if value.is_null() {
-            return Err("fmi2GetRealStatus: value is NULL".into());
-        }
-        // An illegal state is an error whatever the kind asked for.
-        inst.require("fmi2GetRealStatus", STATUS_PHASES)?;
-        if kind != fmi2LastSuccessfulTime {
-            inst.log
-                .discard(&format!("fmi2GetRealStatus: no Real status of kind {kind}"));
-            return Ok(fmi2Discard);
-        }
-        *value = inst.last_successful_time();
-        Ok(fmi2OK)
-    })
-}
-
-/// # Safety
-/// FMI 2.0 pointer rules.
-pub unsafe fn get_boolean_status<M: Model>(
-    c: fmi2Component,
-    kind: c_int,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
-    guarded::<M>(c, "fmi2GetBooleanStatus", |inst| {
-        if value.is_null() {
-            return Err("fmi2GetBooleanStatus: value is NULL".into());
-        }
-        inst.require("fmi2GetBooleanStatus", STATUS_PHASES)?;
-        if kind != fmi2Terminated {
-            inst.log.discard(&format!(
-                "fmi2GetBooleanStatus: no Boolean status of kind {kind}"
-            ));
-            return Ok(fmi2Discard);
-        }
-        *value = if inst.terminated() {
-            fmi2True
-        } else {
-            fmi2False
-        };
-        Ok(fmi2OK)
-    })
-}
-
-/// fmi2GetStatus, fmi2GetIntegerStatus, fmi2GetStringStatus: only meaningful after fmi2Pending,
-/// which this FMU never returns.
-/// # Safety
-/// FMI 2.0 pointer rules.
-pub unsafe fn no_status<M: Model>(c: fmi2Component, function: &str, kind: c_int) -> fmi2Status {
-    guarded::<M>(c, function, |inst| {
-        inst.require(function, STATUS_PHASES)?;
-        inst.log.discard(&format!(
-            "{function}: no status of kind {kind}: this FMU never returns fmi2Pending (steps are synchronous)"
-        ));
-        Ok(fmi2Discard)
-    })
+    }
 }

@@ -5,19 +5,22 @@
 //! | payload (bincode of the core) | FNV-1a 64 of everything before (u64 LE).
 //!
 //! A buffer from another FMU (other GUID), from another format version, truncated or altered is
-//! refused with a message.
+//! refused with a message. The checksum catches accidents; since anyone can recompute it, every
+//! value a buffer brings passes the same checks as fmi2SetReal / fmi2SetInteger and, once the
+//! state is past initialization, the model's own consistency check.
 
-use crate::engine::{Core, Instance, Result};
-use crate::Model;
+use model_description::Num;
 
-pub(crate) const STATE_MAGIC: u64 = 0x5543_4653_5441_5445; // "UCFSTATE"
+use crate::engine::{Core, Instance, Phase, Result};
+use crate::logger::Logger;
+use crate::CoSimulation;
+
 const FILE_MAGIC: &[u8; 8] = b"UCFMUSTA";
 const FORMAT_VERSION: u32 = 1;
 
-/// What an fmi2FMUstate points to.
+/// What an fmi2FMUstate points to. Only the instance that made it reads it (it is found by
+/// address in the instance's table of states).
 pub(crate) struct StateBox<M> {
-    pub magic: u64,
-    pub guid: &'static str,
     pub core: Core<M>,
 }
 
@@ -27,29 +30,16 @@ fn fnv1a64(bytes: &[u8]) -> u64 {
     })
 }
 
-impl<M: Model> Instance<M> {
+impl<M: CoSimulation> Instance<M> {
     pub(crate) fn snapshot(&self) -> StateBox<M> {
         StateBox {
-            magic: STATE_MAGIC,
-            guid: &self.description.guid,
             core: self.core.clone(),
         }
     }
 
-    pub(crate) fn restore(&mut self, state: &StateBox<M>) -> Result<()> {
-        if state.magic != STATE_MAGIC || state.guid != self.description.guid {
-            return Err("fmi2SetFMUstate: the state does not belong to this FMU".into());
-        }
-        self.core = state.core.clone();
-        Ok(())
-    }
-
     pub(crate) fn serialize(&self, state: &StateBox<M>) -> Result<Vec<u8>> {
-        if state.magic != STATE_MAGIC || state.guid != self.description.guid {
-            return Err("fmi2SerializeFMUstate: the state does not belong to this FMU".into());
-        }
         let payload = bincode::serialize(&state.core)
-            .map_err(|e| format!("cannot serialize the FMU state: {e}"))?;
+            .map_err(|e| format!("fmi2SerializeFMUstate: the state cannot be encoded: {e}"))?;
         let guid = self.description.guid.as_bytes();
         let mut out = Vec::with_capacity(32 + guid.len() + payload.len());
         out.extend_from_slice(FILE_MAGIC);
@@ -101,12 +91,38 @@ impl<M: Model> Instance<M> {
         if !rest.is_empty() {
             return bad("trailing bytes after the payload");
         }
-        let core: Core<M> =
-            bincode::deserialize(payload).map_err(|e| format!("fmi2DeSerializeFMUstate: {e}"))?;
-        Ok(StateBox {
-            magic: STATE_MAGIC,
-            guid: &self.description.guid,
-            core,
-        })
+        let core: Core<M> = bincode::deserialize(payload).map_err(|_| {
+            format!(
+                "fmi2DeSerializeFMUstate: the payload does not decode as a state of {} (its checksum is right, so it was written so on purpose or by another build)",
+                self.description.info.model_identifier
+            )
+        })?;
+        self.validate(&core)
+            .map_err(|e| format!("fmi2DeSerializeFMUstate: the state is refused: {e}"))?;
+        Ok(StateBox { core })
+    }
+
+    /// The checks a master's values pass, applied to a decoded state.
+    fn validate(&self, core: &Core<M>) -> Result<()> {
+        for (what, t) in [
+            ("time", core.time),
+            ("startTime", core.start_time),
+            ("lastSuccessfulTime", core.last_successful_time),
+            ("stopTime", core.stop_time.unwrap_or(core.start_time)),
+        ] {
+            if !t.is_finite() {
+                return Err(format!("{what} = {} is not finite", Num(t)));
+            }
+        }
+        for var in &self.description.variables {
+            var.validate(var.get(&core.model))?;
+        }
+        if core.phase == Phase::StepComplete {
+            // A state that can step must hold parameters that are consistent as a whole.
+            core.model
+                .clone()
+                .initialize(core.start_time, &Logger::silent())?;
+        }
+        Ok(())
     }
 }

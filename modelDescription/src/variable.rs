@@ -1,5 +1,7 @@
 //! The declaration of one FMU variable.
 
+use crate::number::Num;
+
 /// FMI 2.0 causality.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
@@ -270,7 +272,7 @@ impl<S> Var<S> {
             (Check::Positive, Value::Real(x)) if x <= 0.0 => refuse("must be > 0"),
             (Check::NonNegative, Value::Real(x)) if x < 0.0 => refuse("must be >= 0"),
             (Check::Range(lo, hi), Value::Real(x)) if !(lo..=hi).contains(&x) => {
-                refuse(&format!("must lie in [{lo}, {hi}]"))
+                refuse(&format!("must lie in [{}, {}]", Num(lo), Num(hi)))
             }
             (Check::IntRange(lo, hi), Value::Integer(x)) if !(lo..=hi).contains(&x) => {
                 refuse(&format!("must lie in [{lo}, {hi}]"))
@@ -355,7 +357,7 @@ impl<S> Var<S> {
 
 fn show(v: Value) -> String {
     match v {
-        Value::Real(x) => format!("{x}"),
+        Value::Real(x) => Num(x).to_string(),
         Value::Integer(x) => format!("{x}"),
         Value::Boolean(x) => format!("{x}"),
     }

@@ -2,7 +2,7 @@
 //! state with the default tolerances), in both strategies.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use fmu::{Logger, Model};
+use fmu::{CoSimulation, Logger};
 use unicycle_plant::PlantFmu;
 
 fn tilted(actuation: i32) -> PlantFmu {

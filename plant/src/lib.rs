@@ -6,7 +6,7 @@
 
 mod variables;
 
-use fmu::{Logger, Model, ModelInfo, StepOutcome};
+use fmu::{CoSimulation, Logger, ModelInfo, StepOutcome};
 use model_description::{DefaultExperiment, Description};
 use nalgebra::Vector2;
 use robot_variables::{Coordinates, HasCoordinates, HasMotors, HasRobot};
@@ -127,7 +127,7 @@ impl PlantFmu {
 
 const DOCUMENTATION: &str = include_str!("../doc/plant.html");
 
-impl Model for PlantFmu {
+impl CoSimulation for PlantFmu {
     fn description() -> Description<Self> {
         let info = ModelInfo {
             model_name: "UnicyclePlant",
@@ -197,6 +197,15 @@ impl Model for PlantFmu {
         self.integrator = integrator;
         self.x = Coordinates::from_state(&x);
         Ok(StepOutcome::Completed)
+    }
+
+    /// The master's tolerance sets rtol = tolerance and atol = tolerance / 100 (the ratio of the
+    /// defaults 1e-8 and 1e-10), within the parameters' ranges; rtol or atol set after
+    /// fmi2SetupExperiment override it.
+    fn set_tolerance(&mut self, tolerance: f64) {
+        let rtol = tolerance.clamp(1e-14, 1.0);
+        self.integrator.config.rtol = rtol;
+        self.integrator.config.atol = rtol * 1e-2;
     }
 }
 

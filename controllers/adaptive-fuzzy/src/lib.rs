@@ -6,7 +6,7 @@
 
 mod variables;
 
-use fmu::{Logger, Model, ModelInfo, StepOutcome};
+use fmu::{CoSimulation, Logger, ModelInfo, StepOutcome};
 use model_description::{DefaultExperiment, Description};
 use robot_variables::{
     Coordinates, HasCoordinates, HasMotors, HasReferences, HasRobot, References,
@@ -252,7 +252,7 @@ impl HasCoordinates for AfFmu {
     }
 }
 
-impl Model for AfFmu {
+impl CoSimulation for AfFmu {
     fn description() -> Description<Self> {
         let info = ModelInfo {
             model_name: "AdaptiveFuzzy",

@@ -3,7 +3,7 @@
 //! control law applied to the inputs set before that call.
 #![allow(non_snake_case)]
 
-use fmu::{Logger, Model, ModelInfo, StepOutcome};
+use fmu::{CoSimulation, Logger, ModelInfo, StepOutcome};
 use model_description::{integer, real, Check, DefaultExperiment, Description, Var};
 use robot_variables::{
     controller_inputs, model_switch, robot_parameters, Coordinates, HasCoordinates, HasReferences,
@@ -144,7 +144,7 @@ impl FlFmu {
     }
 }
 
-impl Model for FlFmu {
+impl CoSimulation for FlFmu {
     fn description() -> Description<Self> {
         let info = ModelInfo {
             model_name: "FeedbackLinearization",

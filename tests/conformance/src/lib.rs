@@ -1,14 +1,14 @@
 //! Shared helpers of the conformance tests: where the built FMU libraries are, their variables
 //! (read from the model description each library reports about itself), a tiny XML tree, a
 //! seeded PRNG and a few driving shortcuts. The tests call the FMUs only through their C ABI,
-//! via [`fmu::loader::Fmi2Api`]; this crate contains no unsafe code.
+//! via [`fmu_host::Fmi2Api`]; this crate contains no unsafe code.
 #![forbid(unsafe_code)]
 
 use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex, OnceLock};
 
-pub use fmu::loader::{
+pub use fmu_host::{
     stray_log_messages, Callbacks, Fmi2Api, FmuState, Instance, InstantiateArgs, LogRecord,
     LogSink, Status, FMI2_CS_FUNCTIONS,
 };

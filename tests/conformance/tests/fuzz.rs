@@ -15,8 +15,12 @@
 //! | Get*Status                            | StepComplete, StepFailed, Terminated          |                   |
 //! | CancelStep, derivatives               | never (unsupported)                           |                   |
 //!
+//! This table is a deliberate independent oracle of the runtime's own table (fmu/src/legal.rs):
+//! written from the standard, not derived from the code it checks.
+//!
 //! A refused call answers fmi2Error, logs a message and changes nothing; only failed computations
-//! (initialization or a step) move to Error. The values the fuzzer calls "valid" are chosen so that
+//! (fmi2ExitInitializationMode or a step) move to Error; a read in initialization mode whose
+//! outputs cannot be computed yet is refused and leaves the instance in initialization mode. The values the fuzzer calls "valid" are chosen so that
 //! the computations succeed, so a legal call with valid arguments must succeed; `Fuzzer::poison`
 //! sets admissible values that make the next computation fail (or the plant fall), and the model
 //! predicts that failure.
@@ -400,6 +404,12 @@ impl Fuzzer<'_> {
         if ok && legal {
             self.model.now.time = Some(start);
             self.model.now.stop = stop;
+            if tol.is_some() && self.fmu == "UnicyclePlant" {
+                // The master's tolerance sets the plant's rtol and atol.
+                for name in ["rtol", "atol"] {
+                    self.model.now.known.remove(&self.model.vars.vr(name));
+                }
+            }
         }
         ok
     }
@@ -840,13 +850,12 @@ impl Fuzzer<'_> {
         };
         let ok = self.judge(check, name, &desc, got, want);
         if ok && initializes && READABLE.contains(&phase) {
-            // Initialization ran before the value references were checked.
+            // Initialization ran before the value references were checked; a read that cannot
+            // be computed leaves the instance in initialization mode, outputs still pending.
             let init_failed = fails == Some(true) || (fails.is_none() && got == Status::Error);
-            self.initialized(if init_failed {
-                Status::Error
-            } else {
-                Status::Ok
-            });
+            if !init_failed {
+                self.initialized(Status::Ok);
+            }
         }
         if ok && legal && n > 0 && got == Status::Ok {
             for (vr, got) in vrs.iter().zip(&values) {

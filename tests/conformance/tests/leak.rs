@@ -1,5 +1,5 @@
 //! No leaks: 1000 instantiate..free cycles per FMU (see src/bin/leak_cycles.rs) under valgrind
-//! memcheck, with a control run that leaks one FMU state on purpose to show the check bites.
+//! memcheck, with a control run that leaks one instance on purpose to show the check bites.
 #![forbid(unsafe_code)]
 
 use std::path::Path;
@@ -63,10 +63,10 @@ fn instantiate_step_state_free_cycles_leak_nothing() {
 }
 
 #[test]
-fn the_leak_check_detects_a_leaked_fmu_state() {
+fn the_leak_check_detects_a_leaked_instance() {
     let (code, report) = memcheck(&["1", "--leak-on-purpose"]);
     assert!(
-        report.contains("leaked one FMU state on purpose"),
+        report.contains("leaked one instance and its FMU state on purpose"),
         "{report}"
     );
     assert_eq!(

@@ -2,8 +2,8 @@
 //! instantiate, set up, initialize, 10 steps with inputs set, get every Real output, an FMU state
 //! got, serialized, deserialized, restored and freed (both copies), an illegal call (error path
 //! with a logged message), terminate, free. Run it under valgrind to find leaks (tests/leak.rs
-//! does). `--leak-on-purpose` finally drops one FMU state without fmi2FreeFMUstate, so that the
-//! harness can check that valgrind really sees a leak.
+//! does). `--leak-on-purpose` finally loses one instance without fmi2FreeInstance (its FMU state
+//! with it), so that the harness can check that valgrind really sees a leak.
 #![forbid(unsafe_code)]
 
 use conformance::*;
@@ -114,12 +114,19 @@ fn main() {
         println!("leak_cycles: {id}: {cycles} cycles OK");
     }
     if leak_on_purpose {
-        let api = api(FMUS[0].0);
-        let inst = instantiate(&api, "leaky");
-        let mut state = None;
-        assert_eq!(inst.get_fmu_state(&mut state), Status::Ok);
-        // Never freed: the handle goes out of scope and the FMU's state box is lost.
-        let _ = state;
-        println!("leak_cycles: leaked one FMU state on purpose");
+        leak_one_instance();
+        println!("leak_cycles: leaked one instance and its FMU state on purpose");
     }
+}
+
+/// fmi2FreeInstance frees the instance's FMU states too, so the deliberate leak is an instance
+/// that is never freed (its handle is leaked and the pointer to it dropped).
+#[inline(never)]
+fn leak_one_instance() {
+    let api = api(FMUS[0].0);
+    let inst = instantiate(&api, "leaky");
+    let mut state = None;
+    assert_eq!(inst.get_fmu_state(&mut state), Status::Ok);
+    let _ = state;
+    let _ = Box::leak(Box::new(inst));
 }
