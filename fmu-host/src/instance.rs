@@ -100,6 +100,14 @@ impl Instance {
         drop(self)
     }
 
+    /// fmi2FreeInstance on a forged handle (see [`Fmi2Api::forged_instance`]): a component freed
+    /// already, or one of another FMU. Owned handles are freed by dropping them.
+    pub fn free_forged(&self) {
+        assert!(!self.owned, "free_forged on an owned instance");
+        // SAFETY: the runtime looks the pointer up among its live instances before using it.
+        unsafe { (self.api.f.free_instance)(self.c) }
+    }
+
     fn own(&self, state: &FmuState) {
         assert_eq!(state.api, self.api.id, "an FMU state of another library");
     }
@@ -382,6 +390,13 @@ impl Instance {
             Status::Ok => Ok(buffer),
             s => Err(s),
         }
+    }
+
+    /// fmi2DeSerializeFMUstate into an existing state (`*FMUstate` non-NULL): the FMU must
+    /// reuse or free it. `state` holds the pointer the FMU leaves there.
+    pub fn deserialize_fmu_state_into(&self, bytes: &[u8], state: &mut FmuState) -> Status {
+        self.own(state);
+        call!(self.deserialize_fmu_state(bytes.as_ptr().cast(), bytes.len(), &mut state.ptr))
     }
 
     pub fn deserialize_fmu_state(&self, bytes: &[u8]) -> (Status, Option<FmuState>) {

@@ -120,7 +120,7 @@ unsafe fn text(p: fmi2String) -> Option<String> {
     (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
 }
 
-/// "beta [vr 2] = 0.3, xi [vr 3] = 0.1" for logCalls.
+/// "beta [vr 2] = 0.3, xi [vr 3] = 0.1" for logCalls (no " = " where `value` gives "").
 fn listing<M: CoSimulation>(
     inst: &Instance<M>,
     vrs: &Result<&[u32]>,
@@ -133,7 +133,10 @@ fn listing<M: CoSimulation>(
             .enumerate()
             .map(|(i, &vr)| {
                 let name = inst.description.variable(vr).map_or("?", |v| v.name);
-                format!("{name} [vr {vr}] = {}", value(i))
+                match value(i) {
+                    v if v.is_empty() => format!("{name} [vr {vr}]"),
+                    v => format!("{name} [vr {vr}] = {v}"),
+                }
             })
             .collect::<Vec<_>>()
             .join(", "),
@@ -375,7 +378,7 @@ unsafe fn get_values<M: CoSimulation, T>(
     guarded::<M>(
         c,
         function,
-        |inst| listing(inst, &vrs, |_| "?".into()),
+        |inst| listing(inst, &vrs, |_| String::new()),
         |inst| {
             let vrs = vrs.clone()?;
             let out = out?;
@@ -491,7 +494,7 @@ unsafe fn no_strings<M: CoSimulation>(
     guarded::<M>(
         c,
         function,
-        |inst| listing(inst, &vrs, |_| "?".into()),
+        |inst| listing(inst, &vrs, |_| String::new()),
         |_| match vrs.clone()?.first() {
             None => Ok(fmi2OK),
             Some(vr) => Err(format!(

@@ -29,15 +29,18 @@ pub fn workspace_root() -> PathBuf {
         .expect("tests/conformance lies two levels below the workspace root")
 }
 
-/// target/release/lib<name>.so of an FMU; panics with the build hint if it is missing.
+/// target/release/lib<name>.so of an FMU (or in $UNICYCLE_FMU_LIB_DIR); panics with the build
+/// hint if it is missing.
 pub fn library_path(model_identifier: &str) -> PathBuf {
     let (_, lib) = FMUS
         .iter()
         .find(|(id, _)| *id == model_identifier)
         .unwrap_or_else(|| panic!("unknown FMU {model_identifier}"));
-    let path = workspace_root()
-        .join("target/release")
-        .join(format!("lib{lib}.so"));
+    // UNICYCLE_FMU_LIB_DIR points the suite at other builds (e.g. of an older commit, to check
+    // that a new test fails there).
+    let dir = std::env::var_os("UNICYCLE_FMU_LIB_DIR")
+        .map_or_else(|| workspace_root().join("target/release"), PathBuf::from);
+    let path = dir.join(format!("lib{lib}.so"));
     assert!(
         path.is_file(),
         "{} is missing: run cargo run --release -p fmu-pack first",
@@ -463,4 +466,45 @@ pub fn run_steps(
 /// Whether some output takes more than one value over the rows (so equality means something).
 pub fn varies(rows: &[Vec<u64>]) -> bool {
     rows.iter().any(|r| r != &rows[0])
+}
+
+// ------------------------------------------------------------------------------------------------
+// valgrind
+
+/// Where the valgrind tests expect memcheck.
+pub const VALGRIND: &str = "/usr/bin/valgrind";
+
+/// Runs `binary args` under valgrind memcheck (full leak check; exit code 9 on any memory error
+/// or definite/indirect leak) and returns its exit code and the whole report.
+pub fn memcheck(binary: &str, args: &[&str]) -> (Option<i32>, String) {
+    assert!(
+        std::path::Path::new(VALGRIND).is_file(),
+        "{VALGRIND} not found: install it (apt-get install valgrind; scripts/setup.sh does it)"
+    );
+    // Make sure the FMU libraries exist before blaming valgrind.
+    for (id, _) in FMUS {
+        library_path(id);
+    }
+    let out = std::process::Command::new(VALGRIND)
+        .args([
+            "--leak-check=full",
+            "--error-exitcode=9",
+            "--errors-for-leak-kinds=definite,indirect",
+        ])
+        .arg(binary)
+        .args(args)
+        .output()
+        .expect("valgrind runs");
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    (out.status.code(), text)
+}
+
+/// Whether a memcheck report shows no definite leak.
+pub fn no_definite_leak(report: &str) -> bool {
+    report.contains("definitely lost: 0 bytes in 0 blocks")
+        || report.contains("no leaks are possible")
 }

@@ -2,47 +2,17 @@
 //! memcheck, with a control run that leaks one instance on purpose to show the check bites.
 #![forbid(unsafe_code)]
 
-use std::path::Path;
-use std::process::Command;
+use conformance::{memcheck, no_definite_leak};
 
-const VALGRIND: &str = "/usr/bin/valgrind";
 const CYCLES: &str = "1000";
 
-fn memcheck(args: &[&str]) -> (Option<i32>, String) {
-    assert!(
-        Path::new(VALGRIND).is_file(),
-        "{VALGRIND} not found: install it (apt-get install valgrind; scripts/setup.sh does it)"
-    );
-    // Make sure the FMU libraries exist before blaming valgrind.
-    for (id, _) in conformance::FMUS {
-        conformance::library_path(id);
-    }
-    let out = Command::new(VALGRIND)
-        .args([
-            "--leak-check=full",
-            "--error-exitcode=9",
-            "--errors-for-leak-kinds=definite,indirect",
-        ])
-        .arg(env!("CARGO_BIN_EXE_leak_cycles"))
-        .args(args)
-        .output()
-        .expect("valgrind runs");
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    (out.status.code(), text)
-}
-
-fn no_definite_leak(report: &str) -> bool {
-    report.contains("definitely lost: 0 bytes in 0 blocks")
-        || report.contains("no leaks are possible")
+fn leak_cycles(args: &[&str]) -> (Option<i32>, String) {
+    memcheck(env!("CARGO_BIN_EXE_leak_cycles"), args)
 }
 
 #[test]
 fn instantiate_step_state_free_cycles_leak_nothing() {
-    let (code, report) = memcheck(&[CYCLES]);
+    let (code, report) = leak_cycles(&[CYCLES]);
     assert_eq!(code, Some(0), "valgrind found errors or leaks:\n{report}");
     assert!(no_definite_leak(&report), "definite leaks:\n{report}");
     assert!(
@@ -64,7 +34,7 @@ fn instantiate_step_state_free_cycles_leak_nothing() {
 
 #[test]
 fn the_leak_check_detects_a_leaked_instance() {
-    let (code, report) = memcheck(&["1", "--leak-on-purpose"]);
+    let (code, report) = leak_cycles(&["1", "--leak-on-purpose"]);
     assert!(
         report.contains("leaked one instance and its FMU state on purpose"),
         "{report}"
