@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
 
-use crate::model::SetRequest;
+use crate::sets::SetRequest;
 
 pub const USAGE: &str = "\
 cosim-master: FMI 2.0 co-simulation master (Gauss-Seidel or Jacobi, fixed communication step)
@@ -12,7 +12,8 @@ cosim-master: FMI 2.0 co-simulation master (Gauss-Seidel or Jacobi, fixed commun
 USAGE:
     cosim-master --fmu PATH [--fmu PATH ...] --step H --stop T [--start T0]
                  [--algorithm gauss-seidel|jacobi] [--set INSTANCE.VAR=VALUE ...]
-                 --out CSV [--quiet]
+                 --out CSV [--output-interval DT]
+                 [--initial-values CSV] [--quiet]
 
 OPTIONS:
     --fmu PATH        FMI 2.0 co-simulation FMU (.fmu archive). Repeatable; the order is the
@@ -26,6 +27,14 @@ OPTIONS:
                       Boolean: true/false/1/0). Repeatable; several I.V=VALUE may follow one --set.
     --out CSV         result file: time and every output and input of every FMU (I.V columns),
                       one row at T0 after initialization and one per communication step
+    --output-interval DT
+                      write a row every DT s instead (a whole multiple of H; the row at T is
+                      always written); the loop still exchanges values every step, and the
+                      other columns are only read from the FMUs at the rows written
+    --initial-values CSV
+                      also write every parameter, calculated parameter and --set variable as
+                      the FMUs report it after initialization (columns variable, causality,
+                      set = the --set value or empty, value)
     --quiet           do not print the connection list and the run summary
     -h, --help        print this help
 
@@ -74,6 +83,30 @@ pub struct Args {
     pub sets: Vec<SetRequest>,
     pub out: PathBuf,
     pub quiet: bool,
+    /// Seconds between result rows (None: every communication step).
+    pub output_interval: Option<f64>,
+    /// Where to write the variables' values after initialization.
+    pub initial_values: Option<PathBuf>,
+}
+
+impl Args {
+    /// Communication steps between result rows.
+    pub fn output_every(&self) -> Result<u64> {
+        output_every(self.output_interval, self.step)
+    }
+}
+
+/// `--output-interval` as a number of steps: it must be a whole multiple of the step.
+fn output_every(interval: Option<f64>, step: f64) -> Result<u64> {
+    let Some(dt) = interval else {
+        return Ok(1);
+    };
+    let ratio = dt / step;
+    let m = ratio.round();
+    if !(m >= 1.0 && (ratio - m).abs() <= 1e-9 * m && m < 1e12) {
+        bail!("--output-interval ({dt}) must be a whole multiple of --step ({step})");
+    }
+    Ok(m as u64)
 }
 
 /// What the command line asks for.
@@ -109,6 +142,8 @@ where
     let mut sets = Vec::new();
     let mut out = None;
     let mut quiet = false;
+    let mut output_interval = None;
+    let mut initial_values = None;
 
     let mut i = 0;
     while i < args.len() {
@@ -146,7 +181,8 @@ where
                     sets.push(SetRequest::parse(&v)?);
                 }
             }
-            "--step" | "--stop" | "--start" | "--algorithm" | "--out" => {
+            "--step" | "--stop" | "--start" | "--algorithm" | "--out" | "--output-interval"
+            | "--initial-values" => {
                 let v = values(true)?;
                 if v.len() != 1 {
                     bail!("{opt} takes exactly one value, got {}", v.len());
@@ -157,6 +193,8 @@ where
                     "--stop" => stop.replace(parse_time(opt, v)?).is_some(),
                     "--start" => start.replace(parse_time(opt, v)?).is_some(),
                     "--algorithm" => algorithm.replace(v.parse::<Algorithm>()?).is_some(),
+                    "--output-interval" => output_interval.replace(parse_time(opt, v)?).is_some(),
+                    "--initial-values" => initial_values.replace(PathBuf::from(v)).is_some(),
                     _ => out.replace(PathBuf::from(v)).is_some(),
                 };
                 if slot_was_set {
@@ -180,6 +218,7 @@ where
     if stop <= start {
         bail!("--stop ({stop}) must be greater than --start ({start})");
     }
+    output_every(output_interval, step)?;
     Ok(Command::Run(Args {
         fmus,
         step,
@@ -189,6 +228,8 @@ where
         sets,
         out,
         quiet,
+        output_interval,
+        initial_values,
     }))
 }
 
@@ -239,6 +280,20 @@ impl Grid {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn output_interval_is_a_whole_number_of_steps() {
+        assert_eq!(output_every(None, 0.001).unwrap(), 1);
+        assert_eq!(output_every(Some(0.01), 0.001).unwrap(), 10);
+        assert_eq!(output_every(Some(5.0), 0.001).unwrap(), 5000);
+        for bad in [0.0015, 0.0005, -0.01, 0.0] {
+            let e = output_every(Some(bad), 0.001).unwrap_err().to_string();
+            assert!(
+                e.contains("--output-interval") && e.contains("multiple"),
+                "{e}"
+            );
+        }
+    }
 
     #[test]
     fn grid_is_exact() {

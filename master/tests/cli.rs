@@ -6,9 +6,9 @@ mod common;
 use std::path::PathBuf;
 
 use cosim_master::cli::{parse, Algorithm, Args, Command};
-use cosim_master::model::{
-    connect, resolve_sets, Causality, FmuInfo, SetRequest, Value, VarInfo, VarType,
-};
+use cosim_master::connect::connect;
+use cosim_master::sets::{resolve_sets, SetRequest};
+use cosim_master::variables::{Causality, FmuInfo, Value, VarInfo, VarType};
 
 fn args(cmd: &str) -> anyhow::Result<Command> {
     parse(cmd.split_whitespace())

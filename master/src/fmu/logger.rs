@@ -1,0 +1,134 @@
+//! The fmi2CallbackLogger the master passes to every FMU, and the componentEnvironment that
+//! lets it name the instance and detect an FMU that passes back a foreign pointer.
+
+use std::collections::HashSet;
+use std::ffi::{c_char, c_void, CStr};
+use std::sync::Mutex;
+
+use fmi::fmi2::binding;
+
+use crate::status::Status;
+
+unsafe extern "C" {
+    /// Defined in csrc/logger.c: expands the printf-style message and calls
+    /// `cosim_master_log_sink`.
+    fn cosim_master_logger(
+        component_environment: *mut c_void,
+        instance_name: *const c_char,
+        status: binding::fmi2Status,
+        category: *const c_char,
+        message: *const c_char,
+        ...
+    );
+}
+
+/// The logger callback to put into fmi2CallbackFunctions.
+pub fn callback() -> binding::fmi2CallbackLogger {
+    Some(cosim_master_logger)
+}
+
+/// componentEnvironment pointers handed out by this process (addresses of `LogEnv`s).
+static ENVIRONMENTS: Mutex<Option<HashSet<usize>>> = Mutex::new(None);
+
+/// The componentEnvironment of one instance; registered while it lives at a fixed address
+/// (boxed by the owner), so the logger can tell our pointers from foreign ones.
+pub struct LogEnv {
+    instance: String,
+}
+
+impl LogEnv {
+    pub fn register(instance: &str) -> Box<LogEnv> {
+        let env = Box::new(LogEnv {
+            instance: instance.to_owned(),
+        });
+        if let Ok(mut g) = ENVIRONMENTS.lock() {
+            g.get_or_insert_with(HashSet::new).insert(env.address());
+        }
+        env
+    }
+
+    pub fn as_ptr(&self) -> *mut c_void {
+        self as *const LogEnv as *mut c_void
+    }
+
+    fn address(&self) -> usize {
+        self.as_ptr() as usize
+    }
+}
+
+impl Drop for LogEnv {
+    fn drop(&mut self) {
+        if let Ok(mut g) = ENVIRONMENTS.lock() {
+            if let Some(s) = g.as_mut() {
+                s.remove(&self.address());
+            }
+        }
+    }
+}
+
+/// The instance name registered for `env`, if `env` is one of our live `LogEnv`s.
+fn registered_instance(env: *mut c_void) -> Option<String> {
+    let g = ENVIRONMENTS.lock().ok()?;
+    if !g.as_ref()?.contains(&(env as usize)) {
+        return None;
+    }
+    // SAFETY: the address is in the registry, so it is a live boxed LogEnv (entries are removed
+    // in LogEnv::drop, under the same lock that is held here).
+    Some(unsafe { &*(env as *const LogEnv) }.instance.clone())
+}
+
+/// # Safety
+/// `p` is NULL or a NUL-terminated string valid for the duration of the call.
+unsafe fn opt_str<'a>(p: *const c_char) -> Option<std::borrow::Cow<'a, str>> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: non-NULL and NUL-terminated by the caller's contract.
+        Some(unsafe { CStr::from_ptr(p) }.to_string_lossy())
+    }
+}
+
+/// Called by csrc/logger.c for every message of every FMU.
+#[unsafe(no_mangle)]
+extern "C" fn cosim_master_log_sink(
+    component_environment: *mut c_void,
+    instance_name: *const c_char,
+    status: u32,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    // Never unwind into the FMU.
+    let _ = std::panic::catch_unwind(|| {
+        // SAFETY: the FMI logger contract: each string argument is NULL or NUL-terminated and
+        // valid during the call (logger.c passes its own buffer for the message).
+        let (instance, category, message) =
+            unsafe { (opt_str(instance_name), opt_str(category), opt_str(message)) };
+        let env_instance = registered_instance(component_environment);
+        let mut notes = Vec::new();
+        if env_instance.is_none() {
+            notes.push(format!(
+                "componentEnvironment {component_environment:p} is not the one passed to fmi2Instantiate"
+            ));
+        }
+        if instance.is_none() {
+            notes.push("instanceName is NULL".to_owned());
+        }
+        if category.is_none() {
+            notes.push("category is NULL".to_owned());
+        }
+        let who = instance
+            .map(|s| s.into_owned())
+            .or(env_instance)
+            .unwrap_or_else(|| "?".to_owned());
+        let mut line = format!(
+            "[{who}] {} [{}]: {}",
+            Status::from_raw(status),
+            category.as_deref().unwrap_or("<NULL>"),
+            message.as_deref().unwrap_or("<NULL message>")
+        );
+        if !notes.is_empty() {
+            line.push_str(&format!("  (master: {})", notes.join("; ")));
+        }
+        eprintln!("{line}");
+    });
+}

@@ -1,0 +1,258 @@
+//! FMUs loaded with the `fmi` crate, implementing [`Slave`].
+//!
+//! [`archive`] extracts what is needed and the `fmi` crate parses modelDescription.xml and loads
+//! the shared library (`Fmi2Import::binding`). The instance itself is created here with
+//! fmi2Instantiate on that binding rather than with `Fmi2Import::instantiate_cs`, because the
+//! crate always passes its own logger callback, which drops the log category; ours
+//! ([`logger`]) prints instance, status and category to stderr and checks the
+//! componentEnvironment the FMU passes back.
+//!
+//! This is the master's FFI boundary: every `unsafe` block in the crate is in this module and
+//! its [`logger`], each with the reason it is sound.
+
+mod archive;
+mod describe;
+mod logger;
+
+use std::ffi::CString;
+use std::path::Path;
+
+use anyhow::{bail, Context, Result};
+use fmi::fmi2::binding;
+use fmi::fmi2::import::Fmi2Import;
+use fmi::traits::FmiImport;
+
+use crate::sim::{Slave, Status};
+use crate::variables::FmuInfo;
+use logger::LogEnv;
+
+/// One instantiated FMU. Field order matters for dropping: the instance is freed in `Drop`, then
+/// the library is unloaded, then the extracted files are deleted.
+pub struct FmuSlave {
+    /// A live instance of `binding`, from fmi2Instantiate; freed only in `Drop`.
+    component: binding::fmi2Component,
+    binding: binding::Fmi2Binding,
+    _callbacks: Box<binding::fmi2CallbackFunctions>,
+    _env: Box<LogEnv>,
+    /// fmi2Boolean buffer of get_boolean/set_boolean, kept so a step allocates nothing.
+    booleans: Vec<binding::fmi2Boolean>,
+    pub info: FmuInfo,
+    pub model_name: String,
+    pub can_handle_variable_step: bool,
+    _import: Fmi2Import,
+}
+
+impl FmuSlave {
+    /// Open the FMU, load its library and instantiate it for co-simulation (visible = false,
+    /// loggingOn = false). The instance name is the modelIdentifier.
+    pub fn load(path: &Path) -> Result<FmuSlave> {
+        if !path.is_file() {
+            bail!("{}: no such file", path.display());
+        }
+        let import = archive::open(path)
+            .with_context(|| format!("{}: cannot import FMU", path.display()))?;
+        let md = import.model_description();
+        if !md.fmi_version.trim().starts_with("2.") {
+            bail!(
+                "{}: fmiVersion is '{}', this master handles FMI 2.0",
+                path.display(),
+                md.fmi_version
+            );
+        }
+        let cs = md.co_simulation.as_ref().with_context(|| {
+            format!(
+                "{}: the FMU does not support co-simulation (no <CoSimulation> element)",
+                path.display()
+            )
+        })?;
+        let mid = cs.model_identifier.clone();
+        let info = describe::fmu_info(&mid, md);
+        let binding = import.binding(&mid).with_context(|| {
+            format!(
+                "{}: cannot load the shared library of {mid}",
+                path.display()
+            )
+        })?;
+        let env = LogEnv::register(&mid);
+        let callbacks = Box::new(binding::fmi2CallbackFunctions {
+            logger: logger::callback(),
+            allocateMemory: Some(libc::calloc),
+            freeMemory: Some(libc::free),
+            stepFinished: None,
+            componentEnvironment: env.as_ptr(),
+        });
+        let c_name = CString::new(mid.clone()).context("modelIdentifier contains NUL")?;
+        let c_guid = CString::new(md.guid.clone()).context("guid contains NUL")?;
+        let c_res = CString::new(import.canonical_resource_path_string())
+            .context("resource path contains NUL")?;
+        // SAFETY: the strings are NUL-terminated and outlive the call; `callbacks` and `env` are
+        // boxed and kept in the returned FmuSlave for as long as the instance lives, as FMI
+        // requires of the callback struct and componentEnvironment.
+        let component = unsafe {
+            binding.fmi2Instantiate(
+                c_name.as_ptr(),
+                binding::fmi2Type_fmi2CoSimulation,
+                c_guid.as_ptr(),
+                c_res.as_ptr(),
+                &*callbacks,
+                0,
+                0,
+            )
+        };
+        if component.is_null() {
+            bail!(
+                "{}: fmi2Instantiate(\"{mid}\", fmi2CoSimulation, guid {}) returned NULL",
+                path.display(),
+                md.guid
+            );
+        }
+        let model_name = md.model_name.clone();
+        let can_handle_variable_step = cs
+            .can_handle_variable_communication_step_size
+            .unwrap_or(false);
+        Ok(FmuSlave {
+            component,
+            binding,
+            _callbacks: callbacks,
+            _env: env,
+            booleans: Vec::new(),
+            info,
+            model_name,
+            can_handle_variable_step,
+            _import: import,
+        })
+    }
+}
+
+impl Drop for FmuSlave {
+    fn drop(&mut self) {
+        // SAFETY: `component` is live (never freed elsewhere) and is not used after this.
+        unsafe { self.binding.fmi2FreeInstance(self.component) };
+    }
+}
+
+fn st(s: binding::fmi2Status) -> Status {
+    Status::from_raw(s)
+}
+
+// SAFETY (every call below): `component` is a live instance of `binding` (see the field), and
+// each (pointer, length) pair comes from one slice of that length; the asserts keep the vr
+// and value slices the same length, so the FMU reads and writes only inside them.
+impl Slave for FmuSlave {
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
+        let (defined, stop) = (stop.is_some() as binding::fmi2Boolean, stop.unwrap_or(0.0));
+        // SAFETY: see the impl.
+        st(unsafe {
+            self.binding
+                .fmi2SetupExperiment(self.component, 0, 0.0, start, defined, stop)
+        })
+    }
+
+    fn enter_initialization_mode(&mut self) -> Status {
+        // SAFETY: see the impl.
+        st(unsafe { self.binding.fmi2EnterInitializationMode(self.component) })
+    }
+
+    fn exit_initialization_mode(&mut self) -> Status {
+        // SAFETY: see the impl.
+        st(unsafe { self.binding.fmi2ExitInitializationMode(self.component) })
+    }
+
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
+        assert_eq!(vrs.len(), values.len());
+        let (c, n) = (self.component, vrs.len());
+        // SAFETY: see the impl.
+        st(unsafe {
+            self.binding
+                .fmi2SetReal(c, vrs.as_ptr(), n, values.as_ptr())
+        })
+    }
+
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        assert_eq!(vrs.len(), values.len());
+        let (c, n) = (self.component, vrs.len());
+        // SAFETY: see the impl.
+        st(unsafe {
+            self.binding
+                .fmi2SetInteger(c, vrs.as_ptr(), n, values.as_ptr())
+        })
+    }
+
+    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Status {
+        assert_eq!(vrs.len(), values.len());
+        self.booleans.clear();
+        self.booleans
+            .extend(values.iter().map(|&b| b as binding::fmi2Boolean));
+        let (c, n) = (self.component, vrs.len());
+        // SAFETY: see the impl; `booleans` now has n elements.
+        st(unsafe {
+            self.binding
+                .fmi2SetBoolean(c, vrs.as_ptr(), n, self.booleans.as_ptr())
+        })
+    }
+
+    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Status {
+        assert_eq!(vrs.len(), values.len());
+        let (c, n) = (self.component, vrs.len());
+        // SAFETY: see the impl.
+        st(unsafe {
+            self.binding
+                .fmi2GetReal(c, vrs.as_ptr(), n, values.as_mut_ptr())
+        })
+    }
+
+    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Status {
+        assert_eq!(vrs.len(), values.len());
+        let (c, n) = (self.component, vrs.len());
+        // SAFETY: see the impl.
+        st(unsafe {
+            self.binding
+                .fmi2GetInteger(c, vrs.as_ptr(), n, values.as_mut_ptr())
+        })
+    }
+
+    fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Status {
+        assert_eq!(vrs.len(), values.len());
+        self.booleans.clear();
+        self.booleans.resize(vrs.len(), 0);
+        let (c, n) = (self.component, vrs.len());
+        // SAFETY: see the impl; `booleans` now has n elements.
+        let s = st(unsafe {
+            self.binding
+                .fmi2GetBoolean(c, vrs.as_ptr(), n, self.booleans.as_mut_ptr())
+        });
+        for (o, &i) in values.iter_mut().zip(&self.booleans) {
+            *o = i != 0;
+        }
+        s
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Status {
+        // SAFETY: see the impl.
+        st(unsafe { self.binding.fmi2DoStep(self.component, t, h, 1) })
+    }
+
+    fn last_successful_time(&mut self) -> Option<f64> {
+        let mut t = f64::NAN;
+        let kind = binding::fmi2StatusKind_fmi2LastSuccessfulTime;
+        // SAFETY: see the impl; `t` is a valid out-pointer for the call.
+        let s = st(unsafe { self.binding.fmi2GetRealStatus(self.component, kind, &mut t) });
+        s.is_success().then_some(t)
+    }
+
+    fn terminated(&mut self) -> Option<bool> {
+        let mut b: binding::fmi2Boolean = 0;
+        let kind = binding::fmi2StatusKind_fmi2Terminated;
+        // SAFETY: see the impl; `b` is a valid out-pointer for the call.
+        let s = st(unsafe {
+            self.binding
+                .fmi2GetBooleanStatus(self.component, kind, &mut b)
+        });
+        s.is_success().then_some(b != 0)
+    }
+
+    fn terminate(&mut self) -> Status {
+        // SAFETY: see the impl.
+        st(unsafe { self.binding.fmi2Terminate(self.component) })
+    }
+}
