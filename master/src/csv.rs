@@ -3,20 +3,60 @@
 use std::io::Write;
 
 use crate::sim::RowSink;
-use crate::variables::{write_value, Value};
+use crate::variables::{write_real, write_value, Value, MAX_REAL_TEXT};
 
 /// Writes rows into `out` (give it a buffered writer): each line is built in a reused buffer
 /// with [`write_value`], so a row allocates nothing.
 pub struct CsvSink<W: Write> {
     out: W,
     line: Vec<u8>,
+    texts: RealTexts,
+}
+
+/// The text of recently written Reals, by bit pattern. A row repeats many values: an input
+/// column holds the source's output of this row or the previous one, and unused inputs and
+/// references stay constant. A hit copies the text instead of formatting it again; the same
+/// bits always give the same text, so the file is exactly what [`write_real`] writes.
+struct RealTexts {
+    slots: Vec<(u64, u8, [u8; MAX_REAL_TEXT])>,
+}
+
+impl RealTexts {
+    const BITS: u32 = 7;
+
+    fn new() -> Self {
+        // len 0 marks an empty slot (no Real has an empty text).
+        RealTexts {
+            slots: vec![(0, 0, [0; MAX_REAL_TEXT]); 1 << Self::BITS],
+        }
+    }
+
+    fn write(&mut self, out: &mut Vec<u8>, x: f64) {
+        let bits = x.to_bits();
+        let slot = &mut self.slots
+            [(bits.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> (64 - Self::BITS)) as usize];
+        if slot.1 != 0 && slot.0 == bits {
+            // The whole fixed-size array, then the cut: an inlined copy, no memcpy call.
+            let end = out.len() + slot.1 as usize;
+            out.extend_from_slice(&slot.2);
+            out.truncate(end);
+            return;
+        }
+        let start = out.len();
+        write_real(out, x);
+        let text = &out[start..];
+        slot.0 = bits;
+        slot.1 = text.len() as u8;
+        slot.2[..text.len()].copy_from_slice(text);
+    }
 }
 
 impl<W: Write> CsvSink<W> {
     pub fn new(mut out: W, columns: &[String]) -> std::io::Result<Self> {
         writeln!(out, "time,{}", columns.join(","))?;
-        let line = Vec::with_capacity(32 * (columns.len() + 1));
-        Ok(Self { out, line })
+        let line = Vec::with_capacity((MAX_REAL_TEXT + 1) * (columns.len() + 1));
+        let texts = RealTexts::new();
+        Ok(Self { out, line, texts })
     }
 
     pub fn finish(mut self) -> std::io::Result<W> {
@@ -28,10 +68,13 @@ impl<W: Write> CsvSink<W> {
 impl<W: Write> RowSink for CsvSink<W> {
     fn row(&mut self, time: f64, values: &[Value]) -> std::io::Result<()> {
         self.line.clear();
-        write_value(&mut self.line, Value::Real(time));
+        write_real(&mut self.line, time);
         for &v in values {
             self.line.push(b',');
-            write_value(&mut self.line, v);
+            match v {
+                Value::Real(x) => self.texts.write(&mut self.line, x),
+                other => write_value(&mut self.line, other),
+            }
         }
         self.line.push(b'\n');
         self.out.write_all(&self.line)
@@ -64,5 +107,33 @@ mod tests {
         assert_eq!(lines[2], "1e-7,-0.0,-1,0");
         let back: f64 = lines[1].split(',').nth(1).unwrap().parse().unwrap();
         assert_eq!(back.to_bits(), x.to_bits());
+    }
+
+    #[test]
+    fn remembered_texts_are_the_texts_of_the_same_bits() {
+        // Many values competing for few slots, each written several times, some colliding:
+        // every line must be exactly what formatting each value afresh gives.
+        let names: Vec<String> = (0..40).map(|i| format!("c{i}")).collect();
+        let mut csv = CsvSink::new(Vec::new(), &names).unwrap();
+        let mut expected = String::from("time,") + &names.join(",") + "\n";
+        let mut rows = Vec::new();
+        for r in 0..300u32 {
+            let row: Vec<f64> = (0..40u32)
+                .map(|c| match c % 4 {
+                    0 => 0.0,
+                    1 => (r / 3 + c) as f64 * 0.1,
+                    2 => f64::from_bits(0x3ff0_0000_0000_0000 ^ ((r * 7919 + c) as u64) << 20),
+                    _ => -1.0 / (1.0 + ((r + c) % 17) as f64),
+                })
+                .collect();
+            rows.push(row);
+        }
+        for (r, row) in rows.iter().enumerate() {
+            let values: Vec<Value> = row.iter().map(|&x| Value::Real(x)).collect();
+            csv.row(r as f64, &values).unwrap();
+            let texts: Vec<String> = row.iter().map(|&x| Value::Real(x).to_string()).collect();
+            expected += &format!("{}.0,{}\n", r, texts.join(","));
+        }
+        assert_eq!(String::from_utf8(csv.finish().unwrap()).unwrap(), expected);
     }
 }

@@ -146,19 +146,29 @@ impl fmt::Display for Value {
     }
 }
 
-/// Append the CSV text of a value: Reals as the shortest text that parses back to the same bits
-/// (`ryu`; nan, inf and -inf spelled as Python and numpy read them), Integers in decimal,
-/// Booleans as 0/1. The one formatting rule of the master, used per value per row, so it must
-/// not allocate.
+/// Append the CSV text of a value: Reals with [`write_real`], Integers in decimal, Booleans as
+/// 0/1. Used per value per row, so it must not allocate.
 pub fn write_value(out: &mut Vec<u8>, value: Value) {
     match value {
-        Value::Real(x) if x.is_finite() => {
-            out.extend_from_slice(ryu::Buffer::new().format_finite(x).as_bytes())
-        }
-        Value::Real(x) if x.is_nan() => out.extend_from_slice(b"nan"),
-        Value::Real(x) => out.extend_from_slice(if x > 0.0 { b"inf" } else { b"-inf" }),
+        Value::Real(x) => write_real(out, x),
         Value::Integer(i) => out.extend_from_slice(itoa::Buffer::new().format(i).as_bytes()),
         Value::Boolean(b) => out.push(if b { b'1' } else { b'0' }),
+    }
+}
+
+/// The longest text [`write_real`] appends ("-2.2250738585072014e-308").
+pub const MAX_REAL_TEXT: usize = 24;
+
+/// Append the shortest text that parses back to the same bits (`zmij`, a faster shortest
+/// round-trip algorithm than ryu's; nan, inf and -inf spelled as Python and numpy read them).
+/// The master's one rule for writing a Real.
+pub fn write_real(out: &mut Vec<u8>, x: f64) {
+    if x.is_finite() {
+        out.extend_from_slice(zmij::Buffer::new().format_finite(x).as_bytes())
+    } else if x.is_nan() {
+        out.extend_from_slice(b"nan")
+    } else {
+        out.extend_from_slice(if x > 0.0 { b"inf" } else { b"-inf" })
     }
 }
 
@@ -181,6 +191,19 @@ mod tests {
         for x in cases {
             let s = Value::Real(x).to_string();
             assert_eq!(s.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{s}");
+            assert!(s.len() <= MAX_REAL_TEXT);
+        }
+        // Pseudo-random bit patterns: every finite double round-trips.
+        let mut bits: u64 = 0x9E37_79B9_7F4A_7C15;
+        for _ in 0..200_000 {
+            bits ^= bits << 13;
+            bits ^= bits >> 7;
+            bits ^= bits << 17;
+            let x = f64::from_bits(bits);
+            let s = Value::Real(x).to_string();
+            let back: f64 = s.parse().unwrap();
+            assert!(back.to_bits() == x.to_bits() || x.is_nan(), "{x:e} -> {s}");
+            assert!(s.len() <= MAX_REAL_TEXT, "{s}");
         }
         assert_eq!(Value::Real(f64::NAN).to_string(), "nan");
         assert_eq!(Value::Real(f64::NEG_INFINITY).to_string(), "-inf");
