@@ -1,0 +1,9 @@
+"""Monte Carlo robustness studies of the unicycle controllers over model uncertainty, on Dask.
+
+    scripts/run-study.sh --runs N --workers W --seed S --out DIR [--scheduler tcp://HOST:8786]
+                         [--resume] [--levels 10,20,30] [--vary NAME=DIST ...] ...
+
+Modules: ``spec`` (what varies, validation, per-run sampling), ``closed_loop`` (one Gauss-Seidel
+run through the FMUs, in process), ``engine`` (Dask batches, incremental parts, resume),
+``report`` (summary and figures), ``bench`` (runs per second and Dask overhead).
+"""

@@ -1,0 +1,182 @@
+"""python -m study: the command behind scripts/run-study.sh (see docs/study.md)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from .configs import CONFIGS
+from .spec import GROUPS, VARIABLE, SpecError, StudySpec
+
+REPO = Path(__file__).resolve().parent.parent
+EPILOG = f"""
+distributions (--vary NAME=DIST, NAME one of {', '.join(VARIABLE)}):
+  uniform:10%     nominal +-10 %          uniform:LO,HI   between LO and HI
+  normal:5%       nominal, sigma 5 %      normal:SIGMA    nominal, sigma SIGMA
+  list:A,B,C      one of them             VALUE           fixed
+--levels 10,20,30 with --perturb robot,motors: run i gets uniform +-levels[i % 3] % on every
+  perturbed parameter (groups: {', '.join(f'{k} = {" ".join(v)}' for k, v in GROUPS.items())}).
+--controller: nominal (the controllers keep the FMU's nominal robot: model mismatch), exact (they
+  get the sampled robot), independent (their values are drawn independently: mismatch).
+"""
+
+
+def nominal_values(plant_fmu: Path) -> dict[str, float]:
+    from fmpy import read_model_description
+
+    md = read_model_description(str(plant_fmu))
+    return {v.name: float(v.start) for v in md.modelVariables
+            if v.start is not None and v.type == "Real"}
+
+
+def _levels(text: str) -> list[float]:
+    out = []
+    for p in text.split(","):
+        p = p.strip().rstrip("%")
+        try:
+            out.append(float(p))
+        except ValueError:
+            raise SpecError(f"--levels: '{p}' is not a number") from None
+    return out
+
+
+def _names(text: str) -> list[str]:
+    out = []
+    for n in (p.strip() for p in text.split(",") if p.strip()):
+        out += GROUPS.get(n, (n,))
+    return list(dict.fromkeys(out))
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="scripts/run-study.sh", description=__doc__, epilog=EPILOG,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--runs", type=int, default=16, help="sampled robots [16]")
+    p.add_argument("--workers", type=int, default=os.cpu_count() or 1,
+                   help="LocalCluster worker processes, one thread each [number of cores]")
+    p.add_argument("--seed", type=int, default=0, help="study seed [0]")
+    p.add_argument("--out", type=Path, default=REPO / "out" / "study", help="[out/study]")
+    p.add_argument("--scheduler", help="tcp://HOST:8786 of an existing Dask cluster")
+    p.add_argument("--resume", action="store_true", help="continue the study in --out")
+    p.add_argument("--vary", nargs="+", action="extend", default=[], metavar="NAME=DIST")
+    p.add_argument("--levels", help="comma-separated +- percent levels, e.g. 10,20,30")
+    p.add_argument("--perturb", default="robot,motors", help="what --levels perturbs [robot,motors]")
+    p.add_argument("--controller", default="nominal", help="nominal | exact | independent")
+    p.add_argument("--configs", default=",".join(CONFIGS), help=f"[{','.join(CONFIGS)}]")
+    p.add_argument("--stop", type=float, help="horizon [5 s for FL, 10 s for AF]")
+    p.add_argument("--step", type=float, default=1e-3, help="communication step [1e-3 s]")
+    p.add_argument("--upright-deg", type=float, default=1.0,
+                   help="success: no fall and |beta|, |xi| within this over the last second [1]")
+    p.add_argument("--batch", type=int, help="runs per Dask task [about 8 tasks per worker, <= 16]")
+    p.add_argument("--upload-fmus", dest="upload", action="store_true", default=None,
+                   help="ship the FMUs and this package to the workers (default with --scheduler)")
+    p.add_argument("--shared-fmus", dest="upload", action="store_false",
+                   help="workers read --fmu-dir themselves (a shared path; default locally)")
+    p.add_argument("--traces", default="", help="comma-separated run indices whose traces to keep")
+    p.add_argument("--fmu-dir", type=Path, default=REPO / "target" / "fmu")
+    p.add_argument("--rerun", type=int, metavar="RUN",
+                   help="re-run one run of the study in --out alone (no Dask) and compare its rows")
+    p.add_argument("--collect", action="store_true",
+                   help="write the table and summary of what the study in --out has finished so far")
+    p.add_argument("--no-progress", action="store_true")
+    return p
+
+
+def spec_from_args(a, nominal) -> StudySpec:
+    vary = {}
+    for item in a.vary:
+        if "=" not in item:
+            raise SpecError(f"--vary {item}: expected NAME=DIST")
+        k, v = item.split("=", 1)
+        vary[k.strip()] = v.strip()
+    levels = _levels(a.levels) if a.levels else []
+    return StudySpec(runs=a.runs, seed=a.seed, configs=[c.strip() for c in a.configs.split(",")],
+                     nominal=nominal, vary=vary, levels=levels,
+                     perturb=_names(a.perturb) if levels else [], controller=a.controller,
+                     stop=a.stop, step=a.step, upright_deg=a.upright_deg)
+
+
+def rerun(out: Path, run: int, fmu_dir: Path) -> int:
+    import pandas as pd
+
+    from .closed_loop import run_one
+    from .engine import rows_frame
+    from .fmus import ref_for
+    from .tasks import METRICS
+
+    meta = json.loads((out / "study.json").read_text())
+    spec = StudySpec(**meta["spec"])
+    refs = {m: ref_for(fmu_dir / f"{m}.fmu") for m in meta["fmus"]}
+    plant, ctrl = spec.sample(run)
+    table = pd.read_parquet(out / "results.parquet")
+    same = True
+    for config in spec.configs:
+        row, _, _ = run_one(config, plant, ctrl, refs, stop=spec.stop, step=spec.step,
+                            upright_deg=spec.upright_deg)
+        mine = rows_frame(spec, [{"run": run, "config": config, **row}]).iloc[0]
+        theirs = table[(table["run"] == run) & (table["config"] == config)]
+        equal = len(theirs) == 1 and all(
+            (mine[k] == theirs.iloc[0][k]) or (isinstance(mine[k], float) and math.isnan(mine[k])
+                                               and math.isnan(theirs.iloc[0][k]))
+            for k in METRICS)
+        same &= equal
+        print(f"run {run} {config}: outcome {row['outcome']}, success {row['success']}, "
+              f"max |beta| {np.degrees(row['max_abs_beta']):.3f} deg; "
+              f"{'equal to' if equal else 'DIFFERENT from'} the row in {out / 'results.parquet'}")
+    return 0 if same else 1
+
+
+def collect(out: Path) -> int:
+    from .engine import assemble
+    from .summary import fmt_table, write_summary
+
+    meta = json.loads((out / "study.json").read_text())
+    spec = StudySpec(**meta["spec"])
+    df = assemble(spec, out)
+    print(fmt_table(write_summary(df, out)))
+    print(f"{len(df)} of {spec.runs * len(spec.configs)} rows finished "
+          f"({df['run'].nunique()} of {spec.runs} runs)")
+    return 0
+
+
+def main(argv=None) -> int:
+    a = parser().parse_args(argv)
+    try:
+        if a.rerun is not None:
+            return rerun(a.out, a.rerun, a.fmu_dir)
+        if a.collect:
+            return collect(a.out)
+        plant_fmu = a.fmu_dir / "UnicyclePlant.fmu"
+        if not plant_fmu.is_file():
+            raise SpecError(f"{plant_fmu} is missing (cargo run --release -p fmu-pack)")
+        if a.workers < 1:
+            raise SpecError(f"--workers: {a.workers}: at least one")
+        spec = spec_from_args(a, nominal_values(plant_fmu))
+        spec.validate()
+        traces = tuple(int(x) for x in a.traces.split(",") if x.strip())
+        from .engine import run_study
+        from .summary import fmt_table, write_summary
+
+        df = run_study(spec, a.out, a.fmu_dir, workers=a.workers, scheduler=a.scheduler,
+                       resume=a.resume, batch=a.batch, upload=a.upload, trace_runs=traces,
+                       progress=not a.no_progress)
+    except SpecError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"\ninterrupted: finished tasks are in {a.out}/parts; continue with --resume",
+              file=sys.stderr)
+        return 130
+    s = write_summary(df, a.out)
+    print(fmt_table(s))
+    print(f"wrote {a.out}/results.parquet, results.csv, cost.csv, summary.json ({len(df)} rows)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,186 @@
+"""One closed-loop run through the FMUs, in the worker's process: Gauss-Seidel with a fixed
+communication step (controller stepped first, then the plant, as cosim-master and
+scripts/experiment.py do), the small per-run results of the study, optionally the trace.
+
+The loop calls fmi2SetReal/fmi2DoStep/fmi2GetReal through fmpy's ctypes bindings on preallocated
+buffers: the plant's outputs land in one buffer whose first eight values are the controller's
+inputs, the controller's commands in another that is the plant's input buffer.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import time
+
+import numpy as np
+
+from . import fmus
+from .configs import CONFIGS, PLANT, STATE
+from .fmus import FmuRef
+
+STATUS = ("fmi2OK", "fmi2Warning", "fmi2Discard", "fmi2Error", "fmi2Fatal", "fmi2Pending")
+PLANT_OUTPUTS = STATE + ("T_theta_applied", "T_psi_applied")
+FMI2_LAST_SUCCESSFUL_TIME = 2
+
+
+class _Failed(Exception):
+    pass
+
+
+def _set_values(s: fmus.Slave, values: dict[str, float], statuses: list[str]) -> None:
+    for name, value in values.items():
+        if s.type_of(name) == "Integer":
+            st = s.set_integer(s.c, s.refs([name]), 1, (ctypes.c_int * 1)(int(value)))
+        else:
+            st = s.set_real(s.c, s.refs([name]), 1, (ctypes.c_double * 1)(float(value)))
+        if st:
+            statuses.append(f"{s.model_id}.fmi2Set({name}={value!r})={STATUS[st]}")
+            raise _Failed
+
+
+def _call(s: fmus.Slave, what: str, st: int, statuses: list[str]) -> None:
+    if st:
+        statuses.append(f"{s.model_id}.{what}={STATUS[st]}")
+        if st > 1:
+            raise _Failed
+
+
+def _start(s: fmus.Slave, values: dict[str, float], stop: float, statuses: list[str]) -> None:
+    if not s.fresh:
+        _call(s, "fmi2Reset", s.fmu.dll.fmi2Reset(s.c), statuses)
+    s.fresh = False
+    _set_values(s, values, statuses)
+    dll = s.fmu.dll
+    _call(s, "fmi2SetupExperiment", dll.fmi2SetupExperiment(s.c, 0, 0.0, 0.0, 1, stop), statuses)
+    _call(s, "fmi2EnterInitializationMode", dll.fmi2EnterInitializationMode(s.c), statuses)
+    _call(s, "fmi2ExitInitializationMode", dll.fmi2ExitInitializationMode(s.c), statuses)
+
+
+def settling_time(t: np.ndarray, y: np.ndarray, y0: float, tol: float = 0.02) -> float:
+    """First time after which |y| stays within tol*|y0|; NaN if the last sample is outside
+    (the definition of scripts/experiment.py)."""
+    outside = np.nonzero(np.abs(y) > tol * abs(y0))[0]
+    if outside.size == 0:
+        return float(t[0])
+    if outside[-1] == len(t) - 1:
+        return math.nan
+    return float(t[outside[-1] + 1])
+
+
+def run_one(config: str, plant_values: dict[str, float], controller_values: dict[str, float],
+            refs: dict[str, FmuRef], data: dict[str, bytes] | None = None, stop: float | None = None,
+            step: float = 1e-3, upright_deg: float = 1.0, keep_trace: bool = False):
+    """Run one closed loop; returns (results, trace or None, cost in s). Never raises for what
+    the FMUs do: a fall, an fmi2Error or a refused value is an outcome of the run."""
+    t_start = time.perf_counter()
+    cfg = CONFIGS[config]
+    stop = cfg.stop if stop is None else stop
+    data = data or {}
+    statuses: list[str] = []
+    fmus.LOG.clear()
+    plant = fmus.slave(refs[PLANT], data.get(PLANT))
+    ctrl = fmus.slave(refs[cfg.controller], data.get(cfg.controller))
+    n = int(round(stop / step))
+    stop = n * step  # the last communication point, so no step passes the stop time
+    X = np.zeros((n + 1, len(PLANT_OUTPUTS)))
+    U = np.zeros((n + 1, len(cfg.commands) + len(cfg.extra_outputs)))
+    xbuf = (ctypes.c_double * len(PLANT_OUTPUTS))()
+    ubuf = (ctypes.c_double * U.shape[1])()
+    xview, uview = np.frombuffer(xbuf), np.frombuffer(ubuf)
+    outcome, completed, last_time = "ok", 0, 0.0
+    try:
+        _start(plant, dict(cfg.plant_sets) | plant_values, stop, statuses)
+        x_vr, ctrl_in_vr = plant.refs(PLANT_OUTPUTS), ctrl.refs(STATE)
+        u_vr, plant_in_vr = ctrl.refs(cfg.commands + cfg.extra_outputs), plant.refs(cfg.commands)
+        nx, nu, ncmd = len(PLANT_OUTPUTS), U.shape[1], len(cfg.commands)
+        _call(plant, "fmi2GetReal", plant.get_real(plant.c, x_vr, nx, xbuf), statuses)
+        X[0] = xview
+        _start(ctrl, dict(cfg.controller_sets) | controller_values | dict(zip(STATE, xview[:8])),
+               stop, statuses)
+        pc, cc = plant.c, ctrl.c
+        p_set, p_get, p_step = plant.set_real, plant.get_real, plant.do_step
+        c_set, c_get, c_step = ctrl.set_real, ctrl.get_real, ctrl.do_step
+        for k in range(n):
+            # The communication points of cosim-master: t_k = k h, step t_(k+1) - t_k.
+            t, t_next = k * step, (k + 1) * step
+            h = t_next - t
+            st = c_set(cc, ctrl_in_vr, 8, xbuf)
+            if st:
+                _call(ctrl, "fmi2SetReal", st, statuses)
+            st = c_step(cc, t, h, 1)
+            if st:
+                _call(ctrl, f"fmi2DoStep(t={t:.6g})", st, statuses)
+            st = c_get(cc, u_vr, nu, ubuf)
+            if st:
+                _call(ctrl, "fmi2GetReal", st, statuses)
+            U[k] = uview
+            st = p_set(pc, plant_in_vr, ncmd, ubuf)
+            if st:
+                _call(plant, "fmi2SetReal", st, statuses)
+            st = p_step(pc, t, h, 1)
+            if st:
+                _call(plant, f"fmi2DoStep(t={t:.6g})", st, statuses)
+            st = p_get(pc, x_vr, nx, xbuf)
+            if st:
+                _call(plant, "fmi2GetReal", st, statuses)
+            X[k + 1] = xview
+            completed = k + 1
+            last_time = t_next
+    except _Failed:
+        last = statuses[-1] if statuses else ""
+        if f"{PLANT}.fmi2DoStep" in last and "Discard" in last:
+            lst = ctypes.c_double()
+            if plant.fmu.dll.fmi2GetRealStatus(plant.c, FMI2_LAST_SUCCESSFUL_TIME, ctypes.byref(lst)) == 0:
+                last_time = lst.value
+            outcome = "fell" if any("fell" in m for _, _, _, m in fmus.LOG) else "discard"
+        elif "fmi2DoStep" in last and "Discard" in last:
+            outcome = "controller_discard"
+        else:
+            outcome = "error"
+    message = next((m for _, s, _, m in fmus.LOG if s >= 2), "")[:300]
+    row = _metrics(cfg, X[: completed + 1], U[:completed], step, outcome, last_time, upright_deg)
+    row["statuses"] = "; ".join(statuses)
+    row["message"] = message
+    trace = None
+    if keep_trace:
+        t = np.arange(completed + 1) * step
+        trace = {"time": t, **{n: X[: completed + 1, i] for i, n in enumerate(PLANT_OUTPUTS)}}
+        for i, name in enumerate(cfg.commands + cfg.extra_outputs):
+            trace[f"{cfg.controller}.{name}"] = np.concatenate([[math.nan], U[:completed, i]])
+    return row, trace, time.perf_counter() - t_start
+
+
+def _metrics(cfg, X, U, step, outcome, last_time, upright_deg) -> dict:
+    t = np.arange(len(X)) * step
+    beta, xi = X[:, 2], X[:, 3]
+    ok = outcome == "ok"
+    last = t >= t[-1] - 1.0 - 1e-12
+    nan = math.nan
+    row = {
+        "outcome": outcome,
+        "fell": outcome == "fell",
+        "end_time": float(last_time),
+        "settling_beta": settling_time(t, beta, beta[0]) if ok else nan,
+        "settling_xi": settling_time(t, xi, xi[0]) if ok else nan,
+        "max_abs_beta": float(np.max(np.abs(beta))),
+        "max_abs_xi": float(np.max(np.abs(xi))),
+        "final_abs_beta": float(abs(beta[-1])),
+        "final_abs_xi": float(abs(xi[-1])),
+        "rms_beta": float(np.sqrt(np.mean(beta**2))),
+        "rms_xi": float(np.sqrt(np.mean(xi**2))),
+        "max_abs_dev_last_1s": float(max(np.max(np.abs(beta[last])), np.max(np.abs(xi[last])))),
+    }
+    row["success"] = bool(ok and row["max_abs_dev_last_1s"] <= math.radians(upright_deg))
+    applied = X[1:, 8:10]  # the torque the plant applied, row k+1 after step k
+    row["peak_abs_T_theta"] = float(np.max(np.abs(applied[:, 0]))) if len(applied) else nan
+    row["peak_abs_T_psi"] = float(np.max(np.abs(applied[:, 1]))) if len(applied) else nan
+    if cfg.strategy == "voltage" and len(U):
+        row["peak_abs_v1"] = float(np.max(np.abs(U[:, 0])))
+        row["peak_abs_v2"] = float(np.max(np.abs(U[:, 1])))
+        saturated = (U[:, 0] != U[:, 2]) | (U[:, 1] != U[:, 3])
+        row["time_saturated"] = float(np.count_nonzero(saturated) * step)
+    else:
+        row["peak_abs_v1"] = row["peak_abs_v2"] = nan
+        row["time_saturated"] = 0.0 if cfg.strategy == "torque" else nan
+    return row
