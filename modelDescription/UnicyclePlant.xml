@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="UnicyclePlant" guid="{c110754e-f113-86a4-79b3-2c61f45412bd}" description="Electrical single-wheel robot (Fateh and Keighobadi): 4-DOF omni-wheel unicycle with two DC motors, torque or voltage strategy" version="0.1.0" generationTool="unicycle-fmu model-description" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="UnicyclePlant" guid="{f37245a9-bef8-aa10-15d1-0d27b1f27111}" description="Electrical single-wheel robot (Fateh and Keighobadi): 4-DOF omni-wheel unicycle with two DC motors, torque or voltage strategy" version="0.1.0" generationTool="unicycle-fmu model-description" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="UnicyclePlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="A">
@@ -235,6 +235,18 @@
     <ScalarVariable name="i2" valueReference="44" description="Armature current of motor 2 (0 in the torque strategy)" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="n_steps" valueReference="45" description="Accepted integrator steps since initialization" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="n_rejected" valueReference="46" description="Rejected integrator steps since initialization (error estimate above the tolerance)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="n_rhs" valueReference="47" description="Evaluations of the equations of motion by the integrator since initialization" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -250,12 +262,18 @@
       <Unknown index="43" dependencies="28 29 30 31 32 33"/>
       <Unknown index="44" dependencies="28 29 30 31 32 33"/>
       <Unknown index="45" dependencies="28 29 30 31 32 33"/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="42"/>
       <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

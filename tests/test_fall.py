@@ -1,6 +1,6 @@
 """5. A fall: from beta = 0.3 rad with zero torque (printed model) the robot tips over; the step
-in which |beta| or |xi| would pass fall_angle is discarded and the instance reports it the way
-FMI 2.0 masters expect."""
+in which |beta| or |xi| passes fall_angle is discarded at the crossing, located by the integrator
+whatever the communication step, and the instance reports it the way FMI 2.0 masters expect."""
 
 import math
 
@@ -37,19 +37,18 @@ def test_fall_is_discarded(instance):
     assert status == DISCARD
     assert 0.1 < t < 1.0
     assert p.terminated() is True
-    # The last successful time is the start of the failing step: the master's last
-    # communication point, a multiple of h, before the failing step's end.
+    # The integrator stops at the crossing, located on its dense output: the last successful
+    # time lies inside the failing step, and the outputs are the state there, one angle at
+    # fall_angle (to the accuracy of the located time) and all finite.
     last = p.last_successful_time()
-    assert last == t
-    assert abs(last / H - round(last / H)) < 1e-9
-    assert last < t + H
-    # The outputs keep their last finite values (those at `last`).
+    print(f"last successful time {last!r}")
+    assert t < last <= t + H
     after = p.get_reals(OUTPUTS)
-    assert after == before
     assert all(math.isfinite(v) for v in after)
-    assert abs(after[2]) <= fall_angle and abs(after[3]) <= fall_angle
-    # ... and the robot was on its way down: one of the angles is close to the limit.
-    assert max(abs(after[2]), abs(after[3])) > 1.3
+    edge = max(abs(after[2]), abs(after[3]))
+    assert fall_angle <= edge < fall_angle + 1e-6
+    # ... and the state moved on from the last communication point.
+    assert after[:8] != before[:8]
     # The reason is logged (as a discard, under the instance's own name).
     discards = [m for m in p.messages if m[1] == DISCARD]
     assert any("fell" in m[3] for m in discards), p.messages
@@ -72,7 +71,45 @@ def test_fmpy_do_step_raises_on_discard(instance):
             p.fmu.doStep(t, H)
             t += H
     assert exc.value.status == DISCARD
-    assert p.fmu.getRealStatus(fmi2LastSuccessfulTime) == t
+    assert t < p.fmu.getRealStatus(fmi2LastSuccessfulTime) <= t + H
     with pytest.raises(FMICallException) as exc:
         p.fmu.doStep(t, H)
     assert exc.value.status == ERROR
+
+
+def fall_time(p, h, t_max=2.0):
+    """Steps of size h until one is not OK; returns (status, last successful time)."""
+    k = 0
+    while k * h < t_max:
+        status = p.do_step(k * h, h)
+        if status != OK:
+            return status, p.last_successful_time()
+        k += 1
+    pytest.fail(f"no fall with h = {h}")
+
+
+@pytest.mark.parametrize("model", [1, 2])
+def test_a_fall_inside_one_long_step_is_found(instance, model):
+    """Issue 9 item 1: one fmi2DoStep(0, h) with h = 1, 2, 5 s or 1e6 s returned fmi2OK with the
+    robot carried through the fall (or 'more than 100000 steps'); now it is fmi2Discard at the
+    same crossing time as with 1 ms steps, within 1e-9 s, with the state there as outputs."""
+    short = instance("UnicyclePlant")
+    short.initialize(beta=0.3, model=model)
+    status, t_fall = fall_time(short, H)
+    assert status == DISCARD
+    x_fall = short.get_reals(STATE_NAMES)
+    for h in (1.0, 2.0, 5.0, 1e6):
+        p = instance("UnicyclePlant")
+        p.initialize(beta=0.3, model=model)
+        status = p.do_step(0.0, h)
+        t = p.last_successful_time()
+        x = p.get_reals(STATE_NAMES)
+        message = [m[3] for m in p.messages if m[1] == DISCARD][-1]
+        print(f"model {model}, h = {h}: status {status}, fall at {t!r} (1 ms steps: {t_fall!r}, "
+              f"difference {t - t_fall:.3g} s); {message}")
+        assert status == DISCARD
+        assert abs(t - t_fall) < 1e-9
+        assert max(abs(a - b) for a, b in zip(x, x_fall)) < 1e-6
+        angle = "beta" if abs(x[2]) >= abs(x[3]) else "xi"
+        assert f"|{angle}| = " in message and "fell at t = " in message and "fall_angle" in message
+        assert p.terminated() is True

@@ -10,8 +10,8 @@
 
 use nalgebra::{Matrix4, Vector4};
 
+use crate::coordinates::{BETA, PSI, THETA, XI};
 use crate::params::RobotParams;
-use crate::robot::{BETA, PSI, THETA, XI};
 
 /// Derived constants of the consistent model.
 #[derive(Clone, Copy)]

@@ -5,7 +5,9 @@
 
 pub mod consistent;
 pub mod control;
+pub mod coordinates;
 pub mod integrator;
+pub mod linear;
 pub mod params;
 pub mod plant;
 pub mod printed;

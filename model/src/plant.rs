@@ -94,10 +94,14 @@ impl Plant {
 
     /// ẋ = (q̇, q̈).
     pub fn derivative(&self, x: &State, actuation: &Actuation) -> Result<State, DynamicsError> {
-        let r = self.respond(x, actuation)?;
-        let mut dx = State::zeros();
-        dx.fixed_rows_mut::<4>(0).copy_from(&x.fixed_rows::<4>(4));
-        dx.fixed_rows_mut::<4>(4).copy_from(&r.qdd);
-        Ok(dx)
+        Ok(Self::derivative_from(x, &self.respond(x, actuation)?))
+    }
+
+    /// ẋ = (q̇, q̈) from the response at x.
+    #[inline]
+    pub fn derivative_from(x: &State, r: &Response) -> State {
+        State::from([
+            x[4], x[5], x[6], x[7], r.qdd[0], r.qdd[1], r.qdd[2], r.qdd[3],
+        ])
     }
 }

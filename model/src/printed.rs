@@ -12,8 +12,8 @@
 
 use nalgebra::{Matrix4, Vector4};
 
+use crate::coordinates::{BETA, PSI, THETA, XI};
 use crate::params::RobotParams;
-use crate::robot::{BETA, PSI, THETA, XI};
 
 /// Sines, cosines and the paper's abbreviations P and N at one configuration.
 #[derive(Clone, Copy)]

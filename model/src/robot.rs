@@ -8,14 +8,11 @@
 use nalgebra::{Matrix2x4, Matrix4, Matrix4x2, Vector2, Vector4};
 use serde::{Deserialize, Serialize};
 
+use crate::linear::Lu4;
 use crate::params::RobotParams;
 use crate::{consistent, printed};
 
-/// Index of each coordinate in q.
-pub const THETA: usize = 0;
-pub const PSI: usize = 1;
-pub const BETA: usize = 2;
-pub const XI: usize = 3;
+pub use crate::coordinates::{BETA, PSI, THETA, XI};
 
 /// Which equations of motion describe the robot.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -25,6 +22,17 @@ pub enum Variant {
     Printed,
     /// The first-principles model of shared/spec/consistent-model.md.
     Consistent,
+}
+
+impl Variant {
+    /// The variant of the FMUs' `model` parameter: 2 = consistent, anything else (1) = printed.
+    pub fn from_number(model: i32) -> Self {
+        if model == 2 {
+            Self::Consistent
+        } else {
+            Self::Printed
+        }
+    }
 }
 
 /// The robot without its motors.
@@ -98,8 +106,7 @@ impl Robot {
         torque: &Vector2<f64>,
     ) -> Result<Vector4<f64>, DynamicsError> {
         let (m, h) = self.mass_matrix_and_bias(q, qd);
-        let rhs = self.torque_matrix() * torque - h;
-        solve_accelerations(&m, &rhs)
+        solve_accelerations(&m, &(generalized_forces(torque) - h))
     }
 
     /// Diagonal entries of the mass matrix for β and ξ at q = 0 (printed: A22 and A33;
@@ -111,36 +118,47 @@ impl Robot {
     }
 }
 
-/// Relative size of an LU pivot (against the largest entry) below which the matrix counts as
-/// singular.
-pub const SINGULAR_PIVOT: f64 = 1e-12;
+pub use crate::linear::SINGULAR_PIVOT;
+
+/// τ = B (T_θ, T_ψ) = (T_θ, T_ψ, −T_ψ, −T_θ), written out (the hot path; [`Robot::torque_matrix`]
+/// is B itself).
+#[inline]
+pub fn generalized_forces(torque: &Vector2<f64>) -> Vector4<f64> {
+    let mut tau = Vector4::zeros();
+    tau[THETA] = torque[0];
+    tau[PSI] = torque[1];
+    tau[BETA] = -torque[1];
+    tau[XI] = -torque[0];
+    tau
+}
 
 /// Solve `a q̈ = rhs` by LU with partial pivoting (stack only). `Err(SingularMassMatrix)` when
-/// a pivot of its LU factorization is below [`SINGULAR_PIVOT`] times its largest entry, `Err(NonFinite)` when `a`, `rhs` or the solution is NaN or infinite.
+/// a pivot of its LU factorization is below [`SINGULAR_PIVOT`] times its largest entry,
+/// `Err(NonFinite)` when `a`, `rhs` or the solution is NaN or infinite.
 pub fn solve_accelerations(
     a: &Matrix4<f64>,
     rhs: &Vector4<f64>,
 ) -> Result<Vector4<f64>, DynamicsError> {
-    if !a.iter().all(|v| v.is_finite()) {
+    if !all_finite(a.as_slice()) {
         return Err(DynamicsError::NonFinite("mass matrix"));
     }
-    if !rhs.iter().all(|v| v.is_finite()) {
+    if !all_finite(rhs.as_slice()) {
         return Err(DynamicsError::NonFinite("generalized forces"));
     }
-    let lu = a.lu();
-    // A pivot that is zero relative to the matrix's scale (or an all-zero matrix) means a
-    // numerically singular matrix.
-    let scale = a.amax();
-    let u = lu.lu_internal();
-    if (0..4).any(|i| u[(i, i)].abs() <= SINGULAR_PIVOT * scale) {
-        return Err(DynamicsError::SingularMassMatrix);
-    }
-    let qdd = lu.solve(rhs).ok_or(DynamicsError::SingularMassMatrix)?;
-    if qdd.iter().all(|v| v.is_finite()) {
+    let qdd = Lu4::factor(a)
+        .map_err(|_| DynamicsError::SingularMassMatrix)?
+        .solve(rhs);
+    if all_finite(qdd.as_slice()) {
         Ok(qdd)
     } else {
         Err(DynamicsError::NonFinite("accelerations"))
     }
+}
+
+/// One branch-free pass: `v · 0` is 0 for a finite v and NaN for ±inf and NaN.
+#[inline]
+pub fn all_finite(values: &[f64]) -> bool {
+    values.iter().fold(0.0, |acc, v| acc + v * 0.0) == 0.0
 }
 
 /// Why the equations of motion could not be solved.

@@ -408,3 +408,84 @@ fn larger_systems() {
         assert!((y[2 * i] - (2.0 * w).cos()).abs() < 1e-9);
     }
 }
+
+#[test]
+fn an_event_is_located_on_the_dense_output() {
+    // y = (cos t, -sin t): y0 crosses zero at t = pi/2; stop when -y0 > 0, whatever the interval.
+    let event = |y: &Vector2<f64>| -y[0];
+    for t1 in [2.0, 10.0, 1e6] {
+        let mut integ = dopri(1e-8, 1e-10);
+        let mut y = Vector2::new(1.0, 0.0);
+        let finish = integ
+            .integrate_until(0.0, t1, &mut y, &mut None, oscillator(1.0), event)
+            .unwrap();
+        let t = finish.event.expect("the crossing is found");
+        println!(
+            "t1 = {t1}: crossing at {t} (pi/2 + {:.3e}), y = {y:?}, {:?}",
+            t - std::f64::consts::FRAC_PI_2,
+            finish.stats
+        );
+        assert!((t - std::f64::consts::FRAC_PI_2).abs() < 1e-8);
+        assert!(event(&y) > 0.0 && y[0] > -1e-8, "{y:?}");
+        assert!(
+            (y[1] + 1.0).abs() < 1e-7,
+            "the dense output at the crossing: {y:?}"
+        );
+    }
+}
+
+#[test]
+fn the_event_time_does_not_depend_on_how_the_interval_is_cut() {
+    let f = |_t: f64, y: &Vector2<f64>| -> Result<Vector2<f64>, Never> {
+        Ok(Vector2::new(y[1], -y[0].sin()))
+    };
+    let event = |y: &Vector2<f64>| y[0].abs() - 1.0;
+    // The crossing is located to 1e-10 s on each run's own trajectory; the two runs take
+    // different steps, so their trajectories differ by the global error, about 1.6e-9 s in the
+    // crossing time at rtol = 1e-8: a 1e-9 s agreement needs a tighter tolerance.
+    let run = |h: f64| {
+        let mut integ = dopri(1e-10, 1e-12);
+        let mut y = Vector2::new(0.1, 1.2);
+        let mut k = 0u32;
+        loop {
+            let t0 = f64::from(k) * h;
+            let r = integ
+                .integrate_until(t0, t0 + h, &mut y, &mut None, f, event)
+                .unwrap();
+            if let Some(t) = r.event {
+                return t;
+            }
+            k += 1;
+        }
+    };
+    let (fine, coarse) = (run(1e-3), run(1e6));
+    println!(
+        "h = 1 ms: {fine}; h = 1e6 s: {coarse}; difference {:.3e}",
+        coarse - fine
+    );
+    assert!((fine - coarse).abs() < 1e-9);
+}
+
+#[test]
+fn fsal_passed_back_saves_one_evaluation_and_changes_nothing() {
+    let mut a = dopri(1e-9, 1e-12);
+    let mut b = a;
+    let (mut ya, mut yb) = (Vector2::new(1.0, 0.0), Vector2::new(1.0, 0.0));
+    let mut fsal = None;
+    let (mut na, mut nb) = (0, 0);
+    for k in 0..50 {
+        let (t0, t1) = (f64::from(k) * 0.01, f64::from(k + 1) * 0.01);
+        na += a
+            .integrate(t0, t1, &mut ya, oscillator(2.0))
+            .unwrap()
+            .rhs_evals;
+        let r = b
+            .integrate_until(t0, t1, &mut yb, &mut fsal, oscillator(2.0), |_| -1.0)
+            .unwrap();
+        assert!(fsal.is_some());
+        nb += r.stats.rhs_evals;
+        assert_eq!(ya, yb, "bit for bit");
+    }
+    println!("evaluations without reuse {na}, with {nb}");
+    assert_eq!(na - nb, 49);
+}

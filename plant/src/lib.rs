@@ -6,15 +6,17 @@
 
 mod variables;
 
-use fmu::{Logger, Model, ModelInfo, StepOutcome};
+use fmu::{Category, Logger, Model, ModelInfo, StepOutcome};
 use model_description::{DefaultExperiment, Description};
 use nalgebra::Vector2;
+use robot_variables::blame::{blame, explain, num};
 use robot_variables::{Coordinates, HasCoordinates, HasMotors, HasRobot};
 use serde::{Deserialize, Serialize};
-use unicycle_model::integrator::Dopri5;
+use unicycle_model::coordinates::{BETA, XI};
+use unicycle_model::integrator::{Dopri5, Failure, Finish, IntegratorError, Stats};
 use unicycle_model::params::{MotorParams, RobotParams};
-use unicycle_model::plant::{Actuation, Plant, State};
-use unicycle_model::robot::{Robot, Variant};
+use unicycle_model::plant::{Actuation, Plant, Response, State};
+use unicycle_model::robot::{DynamicsError, Robot, Variant};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
@@ -34,6 +36,34 @@ pub struct Outputs {
     pub i2: f64,
 }
 
+/// The integrator's work since initialization (Integer outputs, saturating at i32::MAX), so a
+/// user can see what a tolerance costs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Work {
+    pub n_steps: i32,
+    pub n_rejected: i32,
+    pub n_rhs: i32,
+}
+
+impl Work {
+    fn add(&mut self, s: &Stats) {
+        let add = |n: &mut i32, k: u64| *n = n.saturating_add(i32::try_from(k).unwrap_or(i32::MAX));
+        add(&mut self.n_steps, s.accepted);
+        add(&mut self.n_rejected, s.rejected);
+        add(&mut self.n_rhs, s.rhs_evals);
+    }
+}
+
+/// The last stage of the previous step, f(t, x) for the inputs then held: the first stage of the
+/// next step when nothing changed in between (same time, state and inputs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fsal {
+    t: f64,
+    x: Coordinates,
+    inputs: Inputs,
+    derivative: State,
+}
+
 /// Everything an instance holds; its serde form is the FMU state.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PlantFmu {
@@ -49,6 +79,11 @@ pub struct PlantFmu {
     pub inputs: Inputs,
     pub x: Coordinates,
     pub out: Outputs,
+    #[serde(default)]
+    pub work: Work,
+    /// A cache, not state: recomputed when absent.
+    #[serde(skip)]
+    pub fsal: Option<Fsal>,
 }
 
 impl Default for PlantFmu {
@@ -66,19 +101,16 @@ impl Default for PlantFmu {
             inputs: Inputs::default(),
             x: Coordinates::default(),
             out: Outputs::default(),
+            work: Work::default(),
+            fsal: None,
         }
     }
 }
 
 impl PlantFmu {
     pub fn plant(&self) -> Plant {
-        let variant = if self.model == 2 {
-            Variant::Consistent
-        } else {
-            Variant::Printed
-        };
         Plant {
-            robot: Robot::new(variant, self.robot),
+            robot: Robot::new(Variant::from_number(self.model), self.robot),
             motors: self.motors,
         }
     }
@@ -97,31 +129,80 @@ impl PlantFmu {
         }
     }
 
-    fn update_outputs(&mut self, plant: &Plant, x: &State, t: f64) -> Result<(), String> {
-        let r = plant
-            .respond(x, &self.actuation_at(t))
-            .map_err(|e| e.to_string())?;
+    fn set_outputs(&mut self, r: &Response) {
         self.out = Outputs {
             T_theta_applied: r.wheel_torque[0],
             T_psi_applied: r.wheel_torque[1],
             i1: r.current[0],
             i2: r.current[1],
         };
-        Ok(())
     }
 
-    fn fallen(&self, x: &State) -> Option<String> {
-        let deg = |a: f64| a.to_degrees();
-        if x[2].abs() > self.fall_angle || x[3].abs() > self.fall_angle {
-            Some(format!(
-                "the robot fell: beta = {:.2} deg, xi = {:.2} deg, fall_angle = {:.2} deg",
-                deg(x[2]),
-                deg(x[3]),
-                deg(self.fall_angle)
-            ))
-        } else {
-            None
+    /// The response at the current state and time t; a failure explained by the variable the
+    /// master set.
+    fn initial_response(&self, t: f64) -> Result<Response, String> {
+        let respond = |p: &Self| p.plant().respond(&p.x.to_state(), &p.actuation_at(t));
+        respond(self).map_err(|e| {
+            let culprit = blame(&variables::variables(), self, &Self::default(), |p| {
+                respond(p).is_ok()
+            });
+            explain(&e.to_string(), culprit)
+        })
+    }
+
+    /// The variable the master set that makes the step from `time` fail after `attempted`
+    /// integrator steps: with it put back, the same integration gets past that point.
+    fn blame_step(&self, time: f64, t1: f64, attempted: u64) -> Option<(&'static str, f64)> {
+        if attempted > 1000 {
+            return None; // too costly to replay; the message names the quantity only
         }
+        let gets_past = |p: &Self| {
+            let mut integrator = self.integrator;
+            integrator.config.max_steps = attempted + 1;
+            let plant = p.plant();
+            let mut y = p.x.to_state();
+            match integrator.integrate(time, t1, &mut y, |t, x| {
+                plant.derivative(x, &p.actuation_at(t))
+            }) {
+                Ok(_) | Err(IntegratorError::TooManySteps { .. }) => true,
+                Err(_) => false,
+            }
+        };
+        blame(&variables::variables(), self, &Self::default(), gets_past)
+    }
+
+    /// How far the robot is past falling: > 0 when |beta| or |xi| exceeds fall_angle.
+    fn fall_margin(&self, x: &State) -> f64 {
+        (x[BETA].abs() - self.fall_angle).max(x[XI].abs() - self.fall_angle)
+    }
+
+    fn fall_message(&self, x: &State, t: f64) -> String {
+        let (name, angle) = if x[BETA].abs() - self.fall_angle >= x[XI].abs() - self.fall_angle {
+            ("beta", x[BETA])
+        } else {
+            ("xi", x[XI])
+        };
+        let deg = angle.abs().to_degrees();
+        let deg = if deg.is_finite() {
+            format!(" ({} deg)", num(deg))
+        } else {
+            String::new()
+        };
+        format!(
+            "the robot fell at t = {} s: |{name}| = {} rad{deg} passed fall_angle = {} rad",
+            num(t),
+            num(angle.abs()),
+            num(self.fall_angle)
+        )
+    }
+
+    /// Stop at (t, x) short of the communication point: the state and the outputs there.
+    fn stop_at(&mut self, plant: &Plant, x: &State, t: f64, reason: String) -> StepOutcome {
+        self.x = Coordinates::from_state(x);
+        if let Ok(r) = plant.respond(x, &self.actuation_at(t)) {
+            self.set_outputs(&r);
+        }
+        StepOutcome::Discarded { reached: t, reason }
     }
 }
 
@@ -151,14 +232,18 @@ impl Model for PlantFmu {
         if self.model == 2 && self.robot.r >= self.robot.R {
             return Err(format!(
                 "model 2 needs r < R (the roller centre lies inside the wheel), got r = {} m, R = {} m",
-                self.robot.r, self.robot.R
+                num(self.robot.r),
+                num(self.robot.R)
             ));
         }
         self.integrator.config.h_max = (self.h_max > 0.0).then_some(self.h_max);
         self.integrator.reset();
-        let x = self.x.to_state();
-        self.update_outputs(&self.plant(), &x, start_time)
+        self.work = Work::default();
+        self.fsal = None;
+        let r = self
+            .initial_response(start_time)
             .map_err(|e| format!("the initial state cannot be evaluated: {e}"))?;
+        self.set_outputs(&r);
         log.event(&format!(
             "initial state {:?}, actuation {}, model {}",
             self.x, self.actuation, self.model
@@ -166,37 +251,93 @@ impl Model for PlantFmu {
         Ok(())
     }
 
-    fn do_step(&mut self, time: f64, step: f64, _log: &Logger) -> Result<StepOutcome, String> {
+    fn do_step(&mut self, time: f64, step: f64, log: &Logger) -> Result<StepOutcome, String> {
         let plant = self.plant();
         let mut x = self.x.to_state();
+        if self.fall_margin(&x) > 0.0 {
+            return Ok(StepOutcome::Discarded {
+                reached: time,
+                reason: self.fall_message(&x, time),
+            });
+        }
         let t1 = time + step;
         let mut integrator = self.integrator;
-        let result = integrator.integrate(time, t1, &mut x, |t, x| {
-            plant.derivative(x, &self.actuation_at(t))
-        });
-        if let Err(e) = result {
-            return Ok(StepOutcome::Discarded {
-                reached: time,
-                reason: e.to_string(),
-            });
+        let mut fsal = self
+            .fsal
+            .filter(|c| c.t == time && c.x == self.x && c.inputs == self.inputs)
+            .map(|c| c.derivative);
+        let mut last = None;
+        let result: Result<Finish, Failure<DynamicsError>> = integrator.integrate_until(
+            time,
+            t1,
+            &mut x,
+            &mut fsal,
+            |t, x| {
+                let r = plant.respond(x, &self.actuation_at(t))?;
+                last = Some(r);
+                Ok(Plant::derivative_from(x, &r))
+            },
+            |x| self.fall_margin(x),
+        );
+        self.fsal = None;
+        match result {
+            Ok(Finish { stats, event: None }) => {
+                self.work.add(&stats);
+                self.integrator = integrator;
+                self.x = Coordinates::from_state(&x);
+                // The last evaluation is the step's last stage, at (t1, x(t1)).
+                if let Some(r) = last {
+                    self.set_outputs(&r);
+                }
+                if let Some(derivative) = fsal {
+                    self.fsal = Some(Fsal {
+                        t: t1,
+                        x: self.x,
+                        inputs: self.inputs,
+                        derivative,
+                    });
+                }
+                if log.enabled(Category::Events) {
+                    log.event(&format!(
+                        "step to t = {}: {} steps, {} rejected, {} right-hand sides",
+                        num(t1),
+                        stats.accepted,
+                        stats.rejected,
+                        stats.rhs_evals
+                    ));
+                }
+                Ok(StepOutcome::Completed)
+            }
+            Ok(Finish {
+                stats,
+                event: Some(t),
+            }) => {
+                self.work.add(&stats);
+                self.integrator = integrator;
+                let reason = self.fall_message(&x, t);
+                Ok(self.stop_at(&plant, &x, t, reason))
+            }
+            Err(Failure { t, stats, error }) => {
+                self.work.add(&stats);
+                let what = match &error {
+                    IntegratorError::Rhs { error, .. } => error.to_string(),
+                    other => other.to_string(),
+                };
+                let culprit = match error {
+                    IntegratorError::Rhs { .. }
+                    | IntegratorError::NonFiniteErrorEstimate { .. } => {
+                        self.blame_step(time, t1, stats.accepted + stats.rejected)
+                    }
+                    _ => None,
+                };
+                let reason = format!(
+                    "{} (last finite state at t = {} s)",
+                    explain(&what, culprit),
+                    num(t)
+                );
+                Ok(self.stop_at(&plant, &x, t, reason))
+            }
         }
-        if let Some(reason) = self.fallen(&x) {
-            return Ok(StepOutcome::Discarded {
-                reached: time,
-                reason,
-            });
-        }
-        let previous = self.out;
-        if let Err(e) = self.update_outputs(&plant, &x, t1) {
-            self.out = previous;
-            return Ok(StepOutcome::Discarded {
-                reached: time,
-                reason: e,
-            });
-        }
-        self.integrator = integrator;
-        self.x = Coordinates::from_state(&x);
-        Ok(StepOutcome::Completed)
     }
 }
 

@@ -40,6 +40,10 @@ pub fn variables() -> Vec<Var<PlantFmu>> {
         Var::output("T_psi_applied", "N.m", "Torque actually applied to the small wheels", real!(S: out.T_psi_applied)).depends_on(INPUTS),
         Var::output("i1", "A", "Armature current of motor 1 (0 in the torque strategy)", real!(S: out.i1)).depends_on(INPUTS),
         Var::output("i2", "A", "Armature current of motor 2 (0 in the torque strategy)", real!(S: out.i2)).depends_on(INPUTS),
+        // The integrator's work, cumulative since initialization.
+        Var::output("n_steps", "", "Accepted integrator steps since initialization", integer!(S: work.n_steps)),
+        Var::output("n_rejected", "", "Rejected integrator steps since initialization (error estimate above the tolerance)", integer!(S: work.n_rejected)),
+        Var::output("n_rhs", "", "Evaluations of the equations of motion by the integrator since initialization", integer!(S: work.n_rhs)),
     ]);
     vars
 }

@@ -4,6 +4,8 @@
 #![forbid(unsafe_code)]
 #![allow(non_snake_case)]
 
+pub mod blame;
+
 use model_description::{Access, Check, Var};
 use serde::{Deserialize, Serialize};
 use unicycle_model::params::{MotorParams, RobotParams};

@@ -8,6 +8,7 @@ mod variables;
 
 use fmu::{Logger, Model, ModelInfo, StepOutcome};
 use model_description::{DefaultExperiment, Description};
+use robot_variables::blame::{blame, explain, num};
 use robot_variables::{
     Coordinates, HasCoordinates, HasMotors, HasReferences, HasRobot, References,
 };
@@ -123,12 +124,10 @@ impl Default for AfFmu {
 impl AfFmu {
     /// The gains g1, g2 in use: set by hand, or from the nominal model at upright.
     pub fn gains(&self) -> [f64; 2] {
-        let variant = if self.model == 2 {
-            Variant::Consistent
-        } else {
-            Variant::Printed
-        };
-        let nominal = nominal_gains(&Robot::new(variant, self.robot), &self.motors);
+        let nominal = nominal_gains(
+            &Robot::new(Variant::from_number(self.model), self.robot),
+            &self.motors,
+        );
         [
             if self.cfg.g1 > 0.0 {
                 self.cfg.g1
@@ -193,7 +192,7 @@ impl AfFmu {
     }
 
     /// The control law with the current f̂ and inputs.
-    fn update_outputs(&mut self) -> Result<(), String> {
+    fn law(&mut self) -> Result<Outputs, String> {
         let (s, s_dot, s_ref) = self.signals();
         let c = self
             .controller
@@ -202,7 +201,7 @@ impl AfFmu {
         let o = c
             .output(s, s_dot, s_ref)
             .map_err(|e| format!("adaptive fuzzy law failed: {e}"))?;
-        self.out = Outputs {
+        Ok(Outputs {
             v1: o.v_sat[0],
             v2: o.v_sat[1],
             F1_hat: o.f_hat[0],
@@ -211,8 +210,25 @@ impl AfFmu {
             v2_unsat: o.v_unsat[1],
             saturated1: o.saturated[0],
             saturated2: o.saturated[1],
-        };
-        Ok(())
+        })
+    }
+
+    fn update_outputs(&mut self) -> Result<(), String> {
+        match self.law() {
+            Ok(out) => {
+                self.out = out;
+                Ok(())
+            }
+            Err(e) => Err(self.explained(&e, |p| p.clone().law().is_ok())),
+        }
+    }
+
+    /// `what` failed: name the parameter or input the master set without which `works` passes.
+    fn explained(&self, what: &str, works: impl Fn(&Self) -> bool) -> String {
+        explain(
+            what,
+            blame(&variables::variables(), self, &Self::default(), works),
+        )
     }
 }
 
@@ -273,10 +289,17 @@ impl Model for AfFmu {
     }
 
     fn initialize(&mut self, _start_time: f64, log: &Logger) -> Result<(), String> {
-        self.controller = Some(self.build()?);
+        self.controller = Some(
+            self.build()
+                .map_err(|e| self.explained(&e, |p| p.build().is_ok()))?,
+        );
         self.update_outputs()?;
         let g = self.gains();
-        log.event(&format!("g1 = {} V.s2/rad, g2 = {} V.s2/rad", g[0], g[1]));
+        log.event(&format!(
+            "g1 = {} V.s2/rad, g2 = {} V.s2/rad",
+            num(g[0]),
+            num(g[1])
+        ));
         Ok(())
     }
 
@@ -287,8 +310,15 @@ impl Model for AfFmu {
             .controller
             .as_mut()
             .ok_or("the controller is not initialized")?;
-        c.adapt(s, s_dot, s_ref, step)
-            .map_err(|e| format!("adaptation failed: {e}"))?;
+        if let Err(e) = c.adapt(s, s_dot, s_ref, step) {
+            let adapts = |p: &Self| {
+                let (s, s_dot, s_ref) = p.signals();
+                let mut c = p.controller.clone();
+                c.as_mut()
+                    .is_some_and(|c| c.adapt(s, s_dot, s_ref, step).is_ok())
+            };
+            return Err(self.explained(&format!("adaptation failed: {e}"), adapts));
+        }
         Ok(StepOutcome::Completed)
     }
 }

@@ -5,6 +5,7 @@
 
 use fmu::{Logger, Model, ModelInfo, StepOutcome};
 use model_description::{integer, real, Check, DefaultExperiment, Description, Var};
+use robot_variables::blame::{blame, explain};
 use robot_variables::{
     controller_inputs, model_switch, robot_parameters, Coordinates, HasCoordinates, HasReferences,
     HasRobot, References, CONTROLLER_INPUTS,
@@ -117,13 +118,9 @@ fn variables() -> Vec<Var<S>> {
 }
 
 impl FlFmu {
-    fn law(&mut self) -> Result<(), String> {
-        let variant = if self.model == 2 {
-            Variant::Consistent
-        } else {
-            Variant::Printed
-        };
-        let robot = Robot::new(variant, self.robot);
+    /// The torques for the current inputs.
+    fn torques(&self) -> Result<[f64; 2], String> {
+        let robot = Robot::new(Variant::from_number(self.model), self.robot);
         let g = &self.gains;
         let gains = FlGains {
             kp: [g.kp1, g.kp2],
@@ -137,7 +134,17 @@ impl FlFmu {
             &gains,
             limit,
         )
-        .map_err(|e| format!("feedback linearization failed at {:?}: {e}", self.x))?;
+        .map_err(|e| format!("feedback linearization failed: {e}"))?;
+        Ok([t[0], t[1]])
+    }
+
+    fn law(&mut self) -> Result<(), String> {
+        let t = self.torques().map_err(|e| {
+            let culprit = blame(&variables(), self, &Self::default(), |p| {
+                p.torques().is_ok()
+            });
+            explain(&e, culprit)
+        })?;
         self.T_theta = t[0];
         self.T_psi = t[1];
         Ok(())

@@ -476,6 +476,9 @@ impl AdaptiveFuzzy {
         };
         for i in 0..2 {
             let o = self.loops[i].evaluate(s[i], s_dot[i], s_ref[i])?;
+            if !(o.f_hat.is_finite() && o.v_unsat.is_finite()) {
+                return Err(AfError::NonFinite("the control voltage"));
+            }
             out.f_hat[i] = o.f_hat;
             out.v_unsat[i] = o.v_unsat;
             out.v_sat[i] = o.v_unsat.clamp(-self.v_max, self.v_max);

@@ -15,8 +15,10 @@
 use nalgebra::{Matrix2, Matrix4x3, Vector2};
 use serde::{Deserialize, Serialize};
 
+use crate::coordinates::{BETA, XI};
+use crate::linear::Lu4;
 use crate::plant::State;
-use crate::robot::{Robot, BETA, SINGULAR_PIVOT, XI};
+use crate::robot::Robot;
 
 /// PD gains of the two decoupled loops; index 0 = β (roll) loop, 1 = ξ (pitch) loop.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -96,18 +98,13 @@ pub fn torque(
     }
     let b = robot.torque_matrix();
 
-    // One LU of M for both M⁻¹B and M⁻¹h.
-    // Same singularity criterion as the plant: a pivot below SINGULAR_PIVOT · max |M_ij|.
-    let lu = m.lu();
-    let scale = m.amax();
-    let u = lu.lu_internal();
-    if scale <= 0.0 || (0..4).any(|i| u[(i, i)].abs() <= SINGULAR_PIVOT * scale) {
-        return Err(FlError::Singular);
-    }
-    let mut rhs = Matrix4x3::zeros();
-    rhs.fixed_columns_mut::<2>(0).copy_from(&b);
-    rhs.set_column(2, &h);
-    let sol = lu.solve(&rhs).ok_or(FlError::Singular)?;
+    // One LU of M for both M⁻¹B and M⁻¹h, with the plant's singularity criterion.
+    let lu = Lu4::factor(&m).map_err(|_| FlError::Singular)?;
+    let sol = Matrix4x3::from_columns(&[
+        lu.solve(&b.column(0).into_owned()),
+        lu.solve(&b.column(1).into_owned()),
+        lu.solve(&h),
+    ]);
 
     // s̈ = P T − k (rows β, ξ).
     let rows = [BETA, XI];

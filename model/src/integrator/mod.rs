@@ -15,8 +15,10 @@
 //!   size search. The state is `Serialize`/`Deserialize`, so a co-simulation FMU can save and restore
 //!   it and reproduce a run bit for bit.
 //!
-//! FSAL is used within one call only: the right-hand side may change between calls (new inputs),
-//! so every call starts with a fresh evaluation at `(t0, y0)`.
+//! FSAL is used within one call; across calls only when the caller passes the last stage back
+//! ([`Dopri5::integrate_until`]), since the right-hand side may change between calls (new inputs).
+//! A stop condition (event function) is checked at every accepted step and its crossing located
+//! on the step's dense output (Hairer's continuous extension of order 4).
 //!
 //! # Default tolerances
 //! `rtol = 1e-8`, `atol = 1e-10` ([`DopriConfig::default`]). For the robot (angles of order 0.1–1
@@ -25,8 +27,14 @@
 //! 1e-8 relative; DOPRI5's global error over a few hundred steps stays of the same order). The
 //! tests in `model/tests/integrator.rs` check the error against analytic solutions.
 
+mod controller;
+mod dense;
+
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
+
+use controller::{StepController, Verdict};
+pub use dense::DenseStep;
 
 /// Tuning of the integrator. All fields are plain data and serializable.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -215,6 +223,27 @@ const E5: f64 = -17253.0 / 339200.0;
 const E6: f64 = 22.0 / 525.0;
 const E7: f64 = -1.0 / 40.0;
 
+/// How [`Dopri5::integrate_until`] ended without an error.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Finish {
+    pub stats: Stats,
+    /// `Some(t)` when the event function turned positive: `t` is the located crossing (the
+    /// first time found with g > 0, within the requested accuracy) and the state is the dense
+    /// output there. `None` when the end of the interval was reached.
+    pub event: Option<f64>,
+}
+
+/// How [`Dopri5::integrate_until`] failed: the state holds the last accepted state, at `t`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Failure<E> {
+    pub t: f64,
+    pub stats: Stats,
+    pub error: IntegratorError<E>,
+}
+
+/// Accuracy in time to which an event's crossing is located.
+pub const EVENT_TIME_TOLERANCE: f64 = 1e-10;
+
 impl Dopri5 {
     pub fn new(config: DopriConfig) -> Self {
         Self {
@@ -236,21 +265,50 @@ impl Dopri5 {
         t0: f64,
         t1: f64,
         y: &mut SVector<f64, N>,
-        mut rhs: F,
+        rhs: F,
     ) -> Result<Stats, IntegratorError<E>>
     where
         F: FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
     {
+        self.integrate_until(t0, t1, y, &mut None, rhs, |_| f64::NEG_INFINITY)
+            .map(|f| f.stats)
+            .map_err(|f| f.error)
+    }
+
+    /// [`integrate`](Self::integrate) with a stop condition and first-same-as-last reuse across
+    /// calls.
+    ///
+    /// * `event(y) > 0` (or NaN) means "stop": it is checked at every accepted step, and when it
+    ///   turns positive its crossing is located on the step's dense output to within
+    ///   [`EVENT_TIME_TOLERANCE`]; `y` is then the state there and [`Finish::event`] its time.
+    /// * `fsal`: `Some(f(t0, y))` saves the first evaluation; the caller guarantees that it is the
+    ///   derivative of this very problem at (t0, y). On a normal return it holds f(t1, y(t1))
+    ///   (the last stage, computed anyway), otherwise `None`.
+    pub fn integrate_until<const N: usize, E, F, G>(
+        &mut self,
+        t0: f64,
+        t1: f64,
+        y: &mut SVector<f64, N>,
+        fsal: &mut Option<SVector<f64, N>>,
+        mut rhs: F,
+        event: G,
+    ) -> Result<Finish, Failure<E>>
+    where
+        F: FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
+        G: Fn(&SVector<f64, N>) -> f64,
+    {
+        let start = fsal.take();
+        let mut stats = Stats::default();
+        let fail = |t: f64, stats: Stats, error| Failure { t, stats, error };
         let cfg = self.config;
-        cfg.validate()?;
+        cfg.validate().map_err(|e| fail(t0, stats, e))?;
         if !(t0.is_finite() && t1.is_finite() && t0 < t1) {
-            return Err(IntegratorError::InvalidInterval { t0, t1 });
+            return Err(fail(t0, stats, IntegratorError::InvalidInterval { t0, t1 }));
         }
         if y.iter().any(|v| !v.is_finite()) {
-            return Err(IntegratorError::NonFiniteInitialState);
+            return Err(fail(t0, stats, IntegratorError::NonFiniteInitialState));
         }
 
-        let mut stats = Stats::default();
         let h_max = cfg.h_max.unwrap_or(f64::INFINITY);
         let mut t = t0;
         let mut f = |t: f64, y: &SVector<f64, N>, stats: &mut Stats| {
@@ -258,27 +316,23 @@ impl Dopri5 {
             rhs(t, y).map_err(|error| IntegratorError::Rhs { t, error })
         };
 
-        let mut k1 = f(t, y, &mut stats)?;
+        let mut k1 = match start {
+            Some(k) => k,
+            None => f(t, y, &mut stats).map_err(|e| fail(t, stats, e))?,
+        };
         let mut h = match self.state.h_proposal {
             Some(h) if h.is_finite() && h > 0.0 => h,
-            _ => initial_step(&cfg, t, t1 - t0, y, &k1, &mut f, &mut stats)?,
+            _ => initial_step(&cfg, t, t1 - t0, y, &k1, &mut f, &mut stats)
+                .map_err(|e| fail(t, stats, e))?,
         }
         .min(h_max);
-        let mut err_old = if self.state.err_old.is_finite() && self.state.err_old > 0.0 {
-            self.state.err_old
-        } else {
-            1e-4
-        };
-
-        let expo1 = 0.2 - cfg.beta * 0.75;
-        let facc1 = 1.0 / cfg.fac_min;
-        let facc2 = 1.0 / cfg.fac_max;
-        let mut rejected_last = false;
+        let mut g_old = event(y);
+        let mut control = StepController::new(&cfg, self.state.err_old);
         let mut steps = 0u64;
 
         loop {
             if steps >= cfg.max_steps {
-                return Err(IntegratorError::TooManySteps { t, steps });
+                return Err(fail(t, stats, IntegratorError::TooManySteps { t, steps }));
             }
             steps += 1;
 
@@ -291,92 +345,148 @@ impl Dopri5 {
             }
             let t_new = if last { t1 } else { t + h };
             if t_new == t {
-                return Err(IntegratorError::StepSizeUnderflow { t, h });
+                return Err(fail(t, stats, IntegratorError::StepSizeUnderflow { t, h }));
             }
 
-            let y1 = *y + k1 * (A21 * h);
-            let k2 = f(t + C2 * h, &y1, &mut stats)?;
-            let y1 = *y + (k1 * A31 + k2 * A32) * h;
-            let k3 = f(t + C3 * h, &y1, &mut stats)?;
-            let y1 = *y + (k1 * A41 + k2 * A42 + k3 * A43) * h;
-            let k4 = f(t + C4 * h, &y1, &mut stats)?;
-            let y1 = *y + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h;
-            let k5 = f(t + C5 * h, &y1, &mut stats)?;
-            let y1 = *y + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h;
-            let k6 = f(t_new, &y1, &mut stats)?;
-            let y_new = *y + (k1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h;
-            let k7 = f(t_new, &y_new, &mut stats)?;
-
-            let e = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
-            let mut sum = 0.0;
-            for i in 0..N {
-                let sc = cfg.atol + cfg.rtol * y[i].abs().max(y_new[i].abs());
-                let r = e[i] / sc;
-                sum += r * r;
-            }
-            let err = if N == 0 { 0.0 } else { (sum / N as f64).sqrt() };
+            let stage =
+                stages(t, h, t_new, y, &k1, &mut f, &mut stats).map_err(|e| fail(t, stats, e))?;
+            let err = error_norm(&cfg, y, &stage.y_new, &stage.error);
             if !err.is_finite() {
-                return Err(IntegratorError::NonFiniteErrorEstimate { t, h });
+                return Err(fail(
+                    t,
+                    stats,
+                    IntegratorError::NonFiniteErrorEstimate { t, h },
+                ));
             }
 
-            // PI step-size controller of DOPRI5.
-            let fac11 = err.powf(expo1);
-            let fac_raw = fac11 / err_old.powf(cfg.beta) / cfg.safety; // = h / h_opt
-            let fac = fac_raw.min(facc1).max(facc2);
-            let mut h_new = h / fac;
-
-            if err <= 1.0 {
-                // Accept. A step shortened to land on t1 does not update the controller's memory
-                // (its error says little about the natural step).
-                let shortened = h < h_unclipped;
-                if !shortened {
-                    err_old = err.max(1e-4);
-                }
-                stats.accepted += 1;
-                *y = y_new;
-                k1 = k7; // FSAL
-                t = t_new;
-                if h_new.abs() > h_max {
-                    h_new = h_max;
-                }
-                if rejected_last {
-                    h_new = h_new.min(h);
-                }
-                rejected_last = false;
-                if last {
-                    // A shortened last step says little about the natural step size, except
-                    // when its error shows the unclipped proposal was too large: remember the
-                    // unclipped proposal, bounded by the asymptotic estimate
-                    // h · safety · err^(−1/5) (independent of h when err ∝ h⁵).
-                    let proposal = if shortened {
-                        let h_opt = if err > 0.0 {
-                            h * cfg.safety * err.powf(-0.2)
+            let shortened = h < h_unclipped;
+            match control.judge(h, err, shortened) {
+                Verdict::Accept { h_next } => {
+                    stats.accepted += 1;
+                    let g_new = event(&stage.y_new);
+                    if !(g_new <= 0.0) && g_old <= 0.0 {
+                        let dense = DenseStep::new(t, h, y, &stage.y_new, stage.k());
+                        let theta = dense.locate(&event, g_old, g_new, EVENT_TIME_TOLERANCE);
+                        *y = if theta >= 1.0 {
+                            stage.y_new
                         } else {
-                            f64::INFINITY
+                            dense.at(theta)
                         };
-                        h_new.max(h_unclipped).min(h_opt)
-                    } else {
-                        h_new
+                        self.state = IntegratorState {
+                            h_proposal: Some(h_next),
+                            err_old: control.err_old,
+                        };
+                        let t_event = if theta >= 1.0 { t_new } else { t + theta * h };
+                        return Ok(Finish {
+                            stats,
+                            event: Some(t_event),
+                        });
                     }
-                    .min(h_max);
-                    self.state = IntegratorState {
-                        h_proposal: Some(proposal),
-                        err_old,
-                    };
-                    return Ok(stats);
+                    g_old = g_new;
+                    *y = stage.y_new;
+                    k1 = stage.k7; // FSAL
+                    t = t_new;
+                    if last {
+                        let proposal = if shortened {
+                            control.proposal_after_shortened(h, h_unclipped, h_next, err)
+                        } else {
+                            h_next
+                        };
+                        self.state = IntegratorState {
+                            h_proposal: Some(proposal),
+                            err_old: control.err_old,
+                        };
+                        *fsal = Some(k1);
+                        return Ok(Finish { stats, event: None });
+                    }
+                    h = h_next;
                 }
-            } else {
-                // Reject.
-                h_new = h / facc1.min(fac11 / cfg.safety);
-                rejected_last = true;
-                stats.rejected += 1;
-                let h_min = 1e-14 * t.abs().max(t1.abs());
-                if h_new < h_min || t + h_new == t {
-                    return Err(IntegratorError::StepSizeUnderflow { t, h: h_new });
+                Verdict::Reject { h_next } => {
+                    stats.rejected += 1;
+                    let h_min = 1e-14 * t.abs().max(t1.abs());
+                    if h_next < h_min || t + h_next == t {
+                        return Err(fail(
+                            t,
+                            stats,
+                            IntegratorError::StepSizeUnderflow { t, h: h_next },
+                        ));
+                    }
+                    h = h_next;
                 }
             }
-            h = h_new;
         }
+    }
+}
+
+/// The stages of one Dormand–Prince step and what they give.
+struct Stages<const N: usize> {
+    k: [SVector<f64, N>; 5],
+    y_new: SVector<f64, N>,
+    k7: SVector<f64, N>,
+    /// The embedded error estimate ê (not yet scaled).
+    error: SVector<f64, N>,
+}
+
+impl<const N: usize> Stages<N> {
+    /// k1, k3..k7 for the dense output (k2 does not enter it).
+    fn k(&self) -> [&SVector<f64, N>; 6] {
+        let k = &self.k;
+        [&k[0], &k[1], &k[2], &k[3], &k[4], &self.k7]
+    }
+}
+
+/// One step of size h from (t, y) with f(t, y) = k1; t_new = t + h (exactly t1 on the last step).
+fn stages<const N: usize, E, F>(
+    t: f64,
+    h: f64,
+    t_new: f64,
+    y: &SVector<f64, N>,
+    k1: &SVector<f64, N>,
+    f: &mut F,
+    stats: &mut Stats,
+) -> Result<Stages<N>, IntegratorError<E>>
+where
+    F: FnMut(f64, &SVector<f64, N>, &mut Stats) -> Result<SVector<f64, N>, IntegratorError<E>>,
+{
+    let k1 = *k1;
+    let y1 = *y + k1 * (A21 * h);
+    let k2 = f(t + C2 * h, &y1, stats)?;
+    let y1 = *y + (k1 * A31 + k2 * A32) * h;
+    let k3 = f(t + C3 * h, &y1, stats)?;
+    let y1 = *y + (k1 * A41 + k2 * A42 + k3 * A43) * h;
+    let k4 = f(t + C4 * h, &y1, stats)?;
+    let y1 = *y + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h;
+    let k5 = f(t + C5 * h, &y1, stats)?;
+    let y1 = *y + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h;
+    let k6 = f(t_new, &y1, stats)?;
+    let y_new = *y + (k1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h;
+    let k7 = f(t_new, &y_new, stats)?;
+    let error = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
+    Ok(Stages {
+        k: [k1, k3, k4, k5, k6],
+        y_new,
+        k7,
+        error,
+    })
+}
+
+/// Hairer's mixed norm `sqrt((1/N) Σ (ê_i / sc_i)²)`, `sc_i = atol + rtol · max(|y0_i|, |y1_i|)`.
+fn error_norm<const N: usize>(
+    cfg: &DopriConfig,
+    y0: &SVector<f64, N>,
+    y1: &SVector<f64, N>,
+    e: &SVector<f64, N>,
+) -> f64 {
+    let mut sum = 0.0;
+    for i in 0..N {
+        let sc = cfg.atol + cfg.rtol * y0[i].abs().max(y1[i].abs());
+        let r = e[i] / sc;
+        sum += r * r;
+    }
+    if N == 0 {
+        0.0
+    } else {
+        (sum / N as f64).sqrt()
     }
 }
 

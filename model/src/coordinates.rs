@@ -1,0 +1,12 @@
+//! The generalized coordinates q = (θ, ψ, β, ξ) in the paper's state order: the index of each in
+//! q (and, offset by 4, of its rate in the state x = (q, q̇)). Their own module so that the model
+//! variants and the interface over them all depend on it, not on each other.
+
+/// Wheel (big wheel) angle θ.
+pub const THETA: usize = 0;
+/// Small-wheel (roller) angle ψ.
+pub const PSI: usize = 1;
+/// Roll angle β.
+pub const BETA: usize = 2;
+/// Pitch angle ξ.
+pub const XI: usize = 3;

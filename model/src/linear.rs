@@ -1,0 +1,88 @@
+//! LU factorization of the 4×4 (mass) matrices with partial pivoting, written out for the
+//! hot path of the right-hand side. It performs the same operations in the same order as
+//! nalgebra's `LU` (reciprocal of the pivot, row-wise updates, then forward and backward
+//! substitution), so the solutions are bit for bit those of `Matrix4::lu().solve`, at a fraction of
+//! the instructions: no generic views, no permutation sequence, the singularity check while
+//! factorizing. The printed mass matrix is not symmetric, so Cholesky would not serve both
+//! variants.
+
+use nalgebra::{Matrix4, Vector4};
+
+/// Relative size of an LU pivot (against the largest entry) below which the matrix counts as
+/// singular.
+pub const SINGULAR_PIVOT: f64 = 1e-12;
+
+/// The matrix is numerically singular (or all zero).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Singular;
+
+/// `P A = L U`, L unit lower triangular, stored in one array (row-major).
+#[derive(Clone, Copy, Debug)]
+pub struct Lu4 {
+    lu: [[f64; 4]; 4],
+    /// Row swapped with row i at step i.
+    swap: [usize; 4],
+}
+
+impl Lu4 {
+    /// Factorize `a`; `Err(Singular)` when a pivot is at most [`SINGULAR_PIVOT`] times the largest
+    /// |a_ij| (so an all-zero matrix is singular too). NaN entries give `Err(Singular)` as well.
+    pub fn factor(a: &Matrix4<f64>) -> Result<Self, Singular> {
+        let mut lu = [[0.0; 4]; 4];
+        let mut scale = 0.0f64;
+        for (i, row) in lu.iter_mut().enumerate() {
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = a[(i, j)];
+                scale = scale.max(v.abs());
+            }
+        }
+        let tiny = SINGULAR_PIVOT * scale;
+        let mut swap = [0; 4];
+        for i in 0..4 {
+            let mut piv = i;
+            for r in i + 1..4 {
+                if lu[r][i].abs() > lu[piv][i].abs() {
+                    piv = r;
+                }
+            }
+            // `!(x > tiny)` rather than `x <= tiny`: a NaN pivot is singular too.
+            if !(lu[piv][i].abs() > tiny) {
+                return Err(Singular);
+            }
+            lu.swap(i, piv);
+            swap[i] = piv;
+            let inv = 1.0 / lu[i][i];
+            for r in i + 1..4 {
+                lu[r][i] *= inv;
+                let l = lu[r][i];
+                for k in i + 1..4 {
+                    lu[r][k] += -lu[i][k] * l;
+                }
+            }
+        }
+        Ok(Self { lu, swap })
+    }
+
+    /// The solution x of `a x = b`.
+    pub fn solve(&self, b: &Vector4<f64>) -> Vector4<f64> {
+        let lu = &self.lu;
+        let mut x = [b[0], b[1], b[2], b[3]];
+        for (i, &s) in self.swap.iter().enumerate() {
+            x.swap(i, s);
+        }
+        for i in 0..3 {
+            let c = x[i];
+            for r in i + 1..4 {
+                x[r] += -c * lu[r][i];
+            }
+        }
+        for i in (0..4).rev() {
+            let c = x[i] / lu[i][i];
+            x[i] = c;
+            for r in 0..i {
+                x[r] += -c * lu[r][i];
+            }
+        }
+        Vector4::new(x[0], x[1], x[2], x[3])
+    }
+}
