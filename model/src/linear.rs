@@ -33,11 +33,16 @@ impl Lu4 {
         for (i, row) in lu.iter_mut().enumerate() {
             for (j, v) in row.iter_mut().enumerate() {
                 *v = a[(i, j)];
-                scale = scale.max(v.abs());
+                // Plain comparison (not f64::max): NaN entries are caught by the pivot test.
+                let m = v.abs();
+                if m > scale {
+                    scale = m;
+                }
             }
         }
         let tiny = SINGULAR_PIVOT * scale;
         let mut swap = [0; 4];
+        #[allow(clippy::needless_range_loop)] // index loops unroll; iterator chains cost more here
         for i in 0..4 {
             let mut piv = i;
             for r in i + 1..4 {
@@ -68,7 +73,9 @@ impl Lu4 {
         let lu = &self.lu;
         let mut x = [b[0], b[1], b[2], b[3]];
         for (i, &s) in self.swap.iter().enumerate() {
-            x.swap(i, s);
+            if s != i {
+                x.swap(i, s);
+            }
         }
         for i in 0..3 {
             let c = x[i];
