@@ -50,8 +50,9 @@ impl Lu4 {
                     piv = r;
                 }
             }
-            // `!(x > tiny)` rather than `x <= tiny`: a NaN pivot is singular too.
-            if !(lu[piv][i].abs() > tiny) {
+            // A NaN pivot is singular too.
+            let pivot = lu[piv][i].abs();
+            if pivot <= tiny || pivot.is_nan() {
                 return Err(Singular);
             }
             lu.swap(i, piv);

@@ -364,7 +364,7 @@ impl Dopri5 {
                 Verdict::Accept { h_next } => {
                     stats.accepted += 1;
                     let g_new = event(&stage.y_new);
-                    if !(g_new <= 0.0) && g_old <= 0.0 {
+                    if (g_new > 0.0 || g_new.is_nan()) && g_old <= 0.0 {
                         let dense = DenseStep::new(t, h, y, &stage.y_new, stage.k());
                         let theta = dense.locate(&event, g_old, g_new, EVENT_TIME_TOLERANCE);
                         *y = if theta >= 1.0 {
