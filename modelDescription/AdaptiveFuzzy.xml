@@ -1,7 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AdaptiveFuzzy" guid="{7e83049d-57ed-e3af-176d-e5f8b5f3d65e}" description="Indirect adaptive fuzzy controller of the single-wheel robot (voltage strategy, Fateh and Keighobadi section 4)" version="0.1.0" generationTool="unicycle-fmu model-description" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AdaptiveFuzzy" guid="{addece8f-cae1-712f-4725-658daba62156}" description="Indirect adaptive fuzzy controller of the single-wheel robot (voltage strategy, Fateh and Keighobadi section 4)" author="The unicycle-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 the unicycle-fmu authors" license="MIT OR Apache-2.0" generationTool="unicycle-fmu model-description" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AdaptiveFuzzy" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
     </Unit>
@@ -72,24 +75,24 @@
       <Real unit="1/s" start="40" min="0"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="gamma1" valueReference="4" description="Adaptation gain of the roll loop (0 = no adaptation)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1000" min="0"/>
+    <ScalarVariable name="gamma1" valueReference="4" description="Adaptation gain of the roll loop (0 = no adaptation); a number in the law&apos;s SI units (rad, s, V)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1000" min="0"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="gamma2" valueReference="5" description="Adaptation gain of the pitch loop (0 = no adaptation)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="20" min="0"/>
+    <ScalarVariable name="gamma2" valueReference="5" description="Adaptation gain of the pitch loop (0 = no adaptation); a number in the law&apos;s SI units (rad, s, V)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="20" min="0"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="Q11" valueReference="6" description="Q of the Lyapunov equation A&apos;S + SA = -Q, entry (1,1) (both loops)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2000" min="0"/>
+    <ScalarVariable name="Q11" valueReference="6" description="Q of the Lyapunov equation A&apos;S + SA = -Q, entry (1,1) (both loops); Q is a weight in the law&apos;s SI units (rad, s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="2000" min="0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="Q12" valueReference="7" description="Q entry (1,2) = (2,1)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="10"/>
+      <Real unit="1" start="10"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="Q22" valueReference="8" description="Q entry (2,2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="398" min="0"/>
+      <Real unit="1" start="398" min="0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="v_max" valueReference="9" description="Voltage limit of both motors" causality="parameter" variability="fixed" initial="exact">
@@ -136,7 +139,7 @@
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="fuzzy_inputs" valueReference="20" description="What the fuzzy systems read: 1 = each loop&apos;s angle and rate (beta, beta_dot) and (xi, xi_dot); 2 = its tracking error and error rate (e, e_dot), e = ref - angle (the mf_* angle/rate sets then partition e and e_dot)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fuzzy_inputs" valueReference="20" description="Integer switch, what the fuzzy systems read: 1 = each loop&apos;s angle and rate (beta, beta_dot) and (xi, xi_dot); 2 = its tracking error and error rate (e, e_dot), e = ref - angle (the mf_* angle/rate sets then partition e and e_dot)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 22 -->
@@ -152,7 +155,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="model" valueReference="24" description="Nominal model for g1, g2: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="model" valueReference="24" description="Integer switch, nominal model for g1, g2: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 26 -->
@@ -229,7 +232,7 @@
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="n_gear" valueReference="43" description="Gear ratio n (the paper&apos;s r): wheel rate = -n x motor shaft speed" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.26" min="0"/>
+      <Real unit="1" start="0.26" min="0"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="theta" valueReference="44" description="Rotation angle of the big wheel" causality="input" variability="continuous">
@@ -306,14 +309,14 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="55" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="56" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="57" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="58" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="59" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="60" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="61" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="62" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="55"/>

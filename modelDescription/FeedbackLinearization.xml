@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FeedbackLinearization" guid="{1ec06e00-b9cc-6fe9-98ad-40f506d742be}" description="Feedback-linearization controller of the single-wheel robot (torque strategy, Fateh and Keighobadi section 3)" version="0.1.0" generationTool="unicycle-fmu model-description" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FeedbackLinearization" guid="{f2160cd0-b6c6-0f3b-ab27-678f1a33f99e}" description="Feedback-linearization controller of the single-wheel robot (torque strategy, Fateh and Keighobadi section 3)" author="The unicycle-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 the unicycle-fmu authors" license="MIT OR Apache-2.0" generationTool="unicycle-fmu model-description" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FeedbackLinearization" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s">
@@ -61,7 +61,7 @@
       <Real unit="N.m" start="0" min="0"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="model" valueReference="5" description="Internal model of the law: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="model" valueReference="5" description="Integer switch, internal model of the law: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 7 -->
@@ -167,8 +167,8 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="30" dependencies="20 21 22 23 24 25 26 27 28 29"/>
-      <Unknown index="31" dependencies="20 21 22 23 24 25 26 27 28 29"/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="30"/>

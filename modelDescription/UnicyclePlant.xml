@@ -1,7 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="UnicyclePlant" guid="{c110754e-f113-86a4-79b3-2c61f45412bd}" description="Electrical single-wheel robot (Fateh and Keighobadi): 4-DOF omni-wheel unicycle with two DC motors, torque or voltage strategy" version="0.1.0" generationTool="unicycle-fmu model-description" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="UnicyclePlant" guid="{71768249-6f88-0717-0883-37f99d0a2702}" description="Electrical single-wheel robot (Fateh and Keighobadi): 4-DOF omni-wheel unicycle with two DC motors, torque or voltage strategy" author="The unicycle-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 the unicycle-fmu authors" license="MIT OR Apache-2.0" generationTool="unicycle-fmu model-description" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="UnicyclePlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
     <Unit name="A">
       <BaseUnit A="1"/>
     </Unit>
@@ -53,7 +56,7 @@
     <Category name="logEvents" description="Initialization and step summaries: initial state, integrator statistics"/>
     <Category name="logCalls" description="Every fmi2 function call with its arguments (very verbose; enable explicitly)"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="1" tolerance="0.00000001" stepSize="0.001"/>
+  <DefaultExperiment startTime="0" stopTime="0.3" tolerance="0.00000001" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="M" valueReference="0" description="Big wheel mass" causality="parameter" variability="fixed" initial="exact">
@@ -129,14 +132,14 @@
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="n_gear" valueReference="18" description="Gear ratio n (the paper&apos;s r): wheel rate = -n x motor shaft speed" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.26" min="0"/>
+      <Real unit="1" start="0.26" min="0"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="actuation" valueReference="19" description="1 = torque strategy (inputs T_theta, T_psi); 2 = voltage strategy (inputs v1, v2 drive the DC motors)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="actuation" valueReference="19" description="Integer switch: 1 = torque strategy (inputs T_theta, T_psi); 2 = voltage strategy (inputs v1, v2 drive the DC motors)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="model" valueReference="20" description="1 = equations of motion as printed in the paper; 2 = physically consistent variant (motors act on relative angles)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="model" valueReference="20" description="Integer switch: 1 = equations of motion as printed in the paper; 2 = physically consistent variant (motors act on relative angles)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 22 -->
@@ -153,11 +156,11 @@
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="rtol" valueReference="24" description="Relative tolerance of the Dormand-Prince 5(4) integrator" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.00000001" min="0.00000000000001" max="1"/>
+      <Real unit="1" start="0.00000001" min="0.00000000000001" max="1"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="atol" valueReference="25" description="Absolute tolerance of the integrator (rad, rad/s)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0000000001" min="0.0000000000000001" max="1"/>
+    <ScalarVariable name="atol" valueReference="25" description="Absolute tolerance of the integrator (on angles in rad and rates in rad/s alike)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0000000001" min="0.0000000000000001" max="1"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="h_max" valueReference="26" description="Largest internal integrator step; 0 = limited only by the communication step" causality="parameter" variability="fixed" initial="exact">
@@ -188,35 +191,35 @@
       <Real unit="V" start="0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="theta" valueReference="33" description="Rotation angle of the big wheel" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="theta" valueReference="33" description="Rotation angle of the big wheel; the run starts from this start value unless parameter theta_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="psi" valueReference="34" description="Rotation angle of the small wheels" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="psi" valueReference="34" description="Rotation angle of the small wheels; the run starts from this start value unless parameter psi_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="beta" valueReference="35" description="Roll: left-right lean" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="beta" valueReference="35" description="Roll: left-right lean; the run starts from this start value unless parameter beta_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="xi" valueReference="36" description="Pitch: forward-back lean" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="xi" valueReference="36" description="Pitch: forward-back lean; the run starts from this start value unless parameter xi_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="theta_dot" valueReference="37" description="Rate of theta" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="theta_dot" valueReference="37" description="Rate of theta; the run starts from this start value unless parameter theta_dot_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="psi_dot" valueReference="38" description="Rate of psi" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="psi_dot" valueReference="38" description="Rate of psi; the run starts from this start value unless parameter psi_dot_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="beta_dot" valueReference="39" description="Roll rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="beta_dot" valueReference="39" description="Roll rate; the run starts from this start value unless parameter beta_dot_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="xi_dot" valueReference="40" description="Pitch rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="xi_dot" valueReference="40" description="Pitch rate; the run starts from this start value unless parameter xi_dot_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
     <!-- index 42 -->
@@ -235,6 +238,38 @@
     <ScalarVariable name="i2" valueReference="44" description="Armature current of motor 2 (0 in the torque strategy)" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="theta_0" valueReference="45" description="Initial value of theta (Rotation angle of the big wheel); when nonzero it wins over the start value of output theta, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="psi_0" valueReference="46" description="Initial value of psi (Rotation angle of the small wheels); when nonzero it wins over the start value of output psi, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="beta_0" valueReference="47" description="Initial value of beta (Roll: left-right lean); when nonzero it wins over the start value of output beta, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="xi_0" valueReference="48" description="Initial value of xi (Pitch: forward-back lean); when nonzero it wins over the start value of output xi, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="theta_dot_0" valueReference="49" description="Initial value of theta_dot (Rate of theta); when nonzero it wins over the start value of output theta_dot, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="psi_dot_0" valueReference="50" description="Initial value of psi_dot (Rate of psi); when nonzero it wins over the start value of output psi_dot, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="beta_dot_0" valueReference="51" description="Initial value of beta_dot (Roll rate); when nonzero it wins over the start value of output beta_dot, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="xi_dot_0" valueReference="52" description="Initial value of xi_dot (Pitch rate); when nonzero it wins over the start value of output xi_dot, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -246,12 +281,20 @@
       <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies="28 29 30 31 32 33"/>
-      <Unknown index="43" dependencies="28 29 30 31 32 33"/>
-      <Unknown index="44" dependencies="28 29 30 31 32 33"/>
-      <Unknown index="45" dependencies="28 29 30 31 32 33"/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
       <Unknown index="42"/>
       <Unknown index="43"/>
       <Unknown index="44"/>

@@ -10,6 +10,8 @@ use std::process::Command;
 
 use fmu::loader::Library;
 
+mod ssp;
+
 struct FmuCrate {
     package: String,
     lib_name: String,
@@ -123,6 +125,7 @@ fn run() -> Result<(), String> {
         write_fmu(&path, &id, &xml, &html, &library)?;
         println!("fmu-pack: {} -> {}", c.package, path.display());
     }
+    ssp::write_ssp_files(&target)?;
     Ok(())
 }
 

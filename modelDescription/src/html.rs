@@ -3,7 +3,7 @@
 use std::fmt::Write;
 
 use crate::xml::escape;
-use crate::{Description, Value};
+use crate::Description;
 
 pub fn documentation_html<S>(d: &Description<S>) -> String {
     let info = &d.info;
@@ -24,20 +24,16 @@ pub fn documentation_html<S>(d: &Description<S>) -> String {
     h.push_str("\n<h2>Variables</h2>\n<table><tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>description</th></tr>\n");
     for (vr, v) in d.variables.iter().enumerate() {
         let start = if v.has_start() {
-            match v.get(&d.defaults) {
-                Value::Real(x) => x.to_string(),
-                Value::Integer(x) => x.to_string(),
-                Value::Boolean(x) => x.to_string(),
-            }
+            v.get(&d.defaults).to_string()
         } else {
             String::new()
         };
         let _ = writeln!(
             h,
-            "<tr><td><code>{}</code></td><td>{vr}</td><td>{:?}</td><td>{:?}</td><td>{}</td><td>{start}</td><td>{}</td></tr>",
+            "<tr><td><code>{}</code></td><td>{vr}</td><td>{}</td><td>{}</td><td>{}</td><td>{start}</td><td>{}</td></tr>",
             escape(v.name),
-            v.causality,
-            v.variability,
+            v.causality.fmi_name(),
+            v.variability.fmi_name(),
             v.unit.unwrap_or(""),
             escape(v.description)
         );

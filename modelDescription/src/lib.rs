@@ -6,19 +6,24 @@
 //! the FMI runtime (`fmu`) uses it for the get/set dispatch.
 #![forbid(unsafe_code)]
 
+mod access;
 mod committed;
 mod guid;
 mod html;
+mod kinds;
+pub mod metadata;
+pub mod ssp;
 mod units;
 mod variable;
 mod xml;
 
+pub use access::{Access, Scalar};
 pub use committed::{check_committed, committed_path};
 pub use guid::guid_of;
 pub use html::documentation_html;
+pub use kinds::{Causality, Initial, Value, ValueType, Variability};
 pub use units::{unit_definition, UnitDefinition};
-pub use variable::{Access, Causality, Check, Initial, Value, ValueType, Var, Variability};
-pub use xml::model_description_xml;
+pub use variable::{Check, Var};
 
 /// Everything in modelDescription.xml that is not a variable.
 #[derive(Clone, Debug)]

@@ -15,6 +15,12 @@ pub(crate) const BASE_NAMES: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd",
 const DEG: f64 = 57.295_779_513_082_32;
 
 const UNITS: &[UnitDefinition] = &[
+    // Dimensionless numbers: ratios, tolerances, gains of the adaptive law.
+    UnitDefinition {
+        name: "1",
+        base: [0, 0, 0, 0, 0, 0, 0, 0],
+        display: &[],
+    },
     UnitDefinition {
         name: "rad",
         base: [0, 0, 0, 0, 0, 0, 0, 1],

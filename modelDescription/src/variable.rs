@@ -1,95 +1,6 @@
 //! The declaration of one FMU variable.
 
-/// FMI 2.0 causality.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Local,
-}
-
-/// FMI 2.0 variability.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Variability {
-    Constant,
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-/// FMI 2.0 `initial` attribute.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Initial {
-    Exact,
-    Approx,
-    Calculated,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ValueType {
-    Real,
-    Integer,
-    Boolean,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Value {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-}
-
-/// How the runtime reads and writes the variable in the model's state `S`.
-pub enum Access<S> {
-    Real {
-        get: fn(&S) -> f64,
-        set: fn(&mut S, f64),
-    },
-    Integer {
-        get: fn(&S) -> i32,
-        set: fn(&mut S, i32),
-    },
-    Boolean {
-        get: fn(&S) -> bool,
-        set: fn(&mut S, bool),
-    },
-}
-
-/// Accessors of a Real field of the state type: `real!(MyState: params.mass)`.
-#[macro_export]
-macro_rules! real {
-    ($state:ty : $($field:ident).+) => {
-        $crate::Access::Real {
-            get: |s: &$state| s.$($field).+,
-            set: |s: &mut $state, v: f64| s.$($field).+ = v,
-        }
-    };
-}
-
-/// Accessors of an Integer field.
-#[macro_export]
-macro_rules! integer {
-    ($state:ty : $($field:ident).+) => {
-        $crate::Access::Integer {
-            get: |s: &$state| s.$($field).+,
-            set: |s: &mut $state, v: i32| s.$($field).+ = v,
-        }
-    };
-}
-
-/// Accessors of a Boolean field.
-#[macro_export]
-macro_rules! boolean {
-    ($state:ty : $($field:ident).+) => {
-        $crate::Access::Boolean {
-            get: |s: &$state| s.$($field).+,
-            set: |s: &mut $state, v: bool| s.$($field).+ = v,
-        }
-    };
-}
+use crate::{Access, Causality, Initial, Value, ValueType, Variability};
 
 /// Which values a master may set.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -118,8 +29,6 @@ pub struct Var<S> {
     pub display_unit: Option<&'static str>,
     pub check: Check,
     pub access: Access<S>,
-    /// For outputs: the inputs (by name) the value depends on; empty means none.
-    pub dependencies: Vec<&'static str>,
 }
 
 impl<S> Var<S> {
@@ -144,7 +53,6 @@ impl<S> Var<S> {
             display_unit: None,
             check: if discrete { Check::Any } else { Check::Finite },
             access,
-            dependencies: Vec::new(),
         }
     }
 
@@ -176,8 +84,9 @@ impl<S> Var<S> {
         }
     }
 
-    /// An output whose start value a master may set before initialization (a state).
-    pub fn state_output(
+    /// An output with a start value a master may set before initialization, which the model
+    /// replaces by the value it computes in initialization (FMI initial="approx").
+    pub fn approx_output(
         name: &'static str,
         unit: &'static str,
         description: &'static str,
@@ -185,7 +94,7 @@ impl<S> Var<S> {
     ) -> Self {
         Self {
             causality: Causality::Output,
-            initial: Some(Initial::Exact),
+            initial: Some(Initial::Approx),
             ..Self::new(name, unit, description, access)
         }
     }
@@ -211,16 +120,6 @@ impl<S> Var<S> {
 
     pub fn display_unit(mut self, unit: &'static str) -> Self {
         self.display_unit = Some(unit);
-        self
-    }
-
-    pub fn tunable(mut self) -> Self {
-        self.variability = Variability::Tunable;
-        self
-    }
-
-    pub fn depends_on(mut self, inputs: &[&'static str]) -> Self {
-        self.dependencies = inputs.to_vec();
         self
     }
 
@@ -254,7 +153,7 @@ impl<S> Var<S> {
 
     /// Whether `value` is admissible for this variable, with the reason if not.
     pub fn validate(&self, value: Value) -> Result<(), String> {
-        let refuse = |why: &str| Err(format!("{} = {} refused: {why}", self.name, show(value)));
+        let refuse = |why: &str| Err(format!("{} = {value} refused: {why}", self.name));
         match (self.value_type(), value) {
             (ValueType::Real, Value::Real(_))
             | (ValueType::Integer, Value::Integer(_))
@@ -326,12 +225,6 @@ impl<S> Var<S> {
         if self.description.is_empty() {
             return Err(format!("variable {} has no description", self.name));
         }
-        if !self.dependencies.is_empty() && self.causality != C::Output {
-            return Err(format!(
-                "variable {}: only outputs have dependencies",
-                self.name
-            ));
-        }
         Ok(())
     }
 
@@ -350,13 +243,5 @@ impl<S> Var<S> {
     pub fn settable_while_stepping(&self) -> bool {
         self.causality == Causality::Input
             || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
-    }
-}
-
-fn show(v: Value) -> String {
-    match v {
-        Value::Real(x) => format!("{x}"),
-        Value::Integer(x) => format!("{x}"),
-        Value::Boolean(x) => format!("{x}"),
     }
 }

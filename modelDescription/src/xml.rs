@@ -3,12 +3,7 @@
 use std::fmt::Write;
 
 use crate::units::{unit_definition, BASE_NAMES};
-use crate::{Causality, Description, Initial, Value, Variability};
-
-/// The modelDescription.xml of `d`.
-pub fn model_description_xml<S>(d: &Description<S>) -> String {
-    d.xml()
-}
+use crate::{metadata, Causality, Description, Initial, ValueType, Var};
 
 pub(crate) fn escape(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
@@ -25,208 +20,197 @@ pub(crate) fn escape(s: &str) -> String {
     out
 }
 
-fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-    }
-}
-
-fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
-fn initial(i: Initial) -> &'static str {
-    match i {
-        Initial::Exact => "exact",
-        Initial::Approx => "approx",
-        Initial::Calculated => "calculated",
-    }
-}
-
 pub(crate) fn render<S>(d: &Description<S>, guid: &str) -> String {
-    let info = &d.info;
     let mut x = String::new();
-    let w = &mut x;
+    header(&mut x, d, guid);
+    unit_definitions(&mut x, &used_units(&d.variables));
+    log_categories(&mut x, d.info.log_categories);
+    default_experiment(&mut x, d);
+    model_variables(&mut x, d);
+    model_structure(&mut x, &d.variables);
+    x.push_str("</fmiModelDescription>\n");
+    x
+}
+
+fn header<S>(w: &mut String, d: &Description<S>, guid: &str) {
+    let info = &d.info;
     let _ = writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     let _ = writeln!(
         w,
-        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" version="{}" generationTool="unicycle-fmu model-description" variableNamingConvention="flat" numberOfEventIndicators="0">"#,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{guid}" description="{}" author="{}" version="{}" copyright="{}" license="{}" generationTool="unicycle-fmu model-description" generationDateAndTime="{}" variableNamingConvention="flat" numberOfEventIndicators="0">"#,
         escape(info.model_name),
-        guid,
         escape(info.description),
-        escape(info.version)
+        escape(metadata::AUTHOR),
+        escape(info.version),
+        escape(metadata::COPYRIGHT),
+        escape(metadata::LICENSE),
+        metadata::GENERATION_DATE_AND_TIME,
     );
     let _ = writeln!(
         w,
         r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
         info.model_identifier
     );
+}
 
-    let mut units: Vec<&str> = d.variables.iter().filter_map(|v| v.unit).collect();
+/// The units of `variables`, sorted, each once.
+pub(crate) fn used_units<S>(variables: &[Var<S>]) -> Vec<&'static str> {
+    let mut units: Vec<&str> = variables.iter().filter_map(|v| v.unit).collect();
     units.sort_unstable();
     units.dedup();
-    if !units.is_empty() {
-        let _ = writeln!(w, "  <UnitDefinitions>");
-        for u in units.iter().filter_map(|u| unit_definition(u)) {
-            let _ = writeln!(w, r#"    <Unit name="{}">"#, escape(u.name));
-            let exps: String = BASE_NAMES
-                .iter()
-                .zip(u.base)
-                .filter(|(_, e)| *e != 0)
-                .map(|(n, e)| format!(r#" {n}="{e}""#))
-                .collect();
-            let _ = writeln!(w, "      <BaseUnit{exps}/>");
-            for (name, factor) in u.display {
-                let _ = writeln!(
-                    w,
-                    r#"      <DisplayUnit name="{}" factor="{factor}"/>"#,
-                    escape(name)
-                );
-            }
-            let _ = writeln!(w, "    </Unit>");
-        }
-        let _ = writeln!(w, "  </UnitDefinitions>");
-    }
+    units
+}
 
-    if !info.log_categories.is_empty() {
-        let _ = writeln!(w, "  <LogCategories>");
-        for (name, desc) in info.log_categories {
+/// The SI base-unit exponents of `unit` as XML attributes (` kg="1" m="2"`).
+pub(crate) fn base_unit_attributes(unit: &str) -> String {
+    let Some(u) = unit_definition(unit) else {
+        return String::new();
+    };
+    BASE_NAMES
+        .iter()
+        .zip(u.base)
+        .filter(|(_, e)| *e != 0)
+        .map(|(n, e)| format!(r#" {n}="{e}""#))
+        .collect()
+}
+
+fn unit_definitions(w: &mut String, units: &[&str]) {
+    if units.is_empty() {
+        return;
+    }
+    let _ = writeln!(w, "  <UnitDefinitions>");
+    for u in units.iter().filter_map(|u| unit_definition(u)) {
+        let _ = writeln!(w, r#"    <Unit name="{}">"#, escape(u.name));
+        let _ = writeln!(w, "      <BaseUnit{}/>", base_unit_attributes(u.name));
+        for (name, factor) in u.display {
             let _ = writeln!(
                 w,
-                r#"    <Category name="{}" description="{}"/>"#,
-                escape(name),
-                escape(desc)
+                r#"      <DisplayUnit name="{}" factor="{factor}"/>"#,
+                escape(name)
             );
         }
-        let _ = writeln!(w, "  </LogCategories>");
+        let _ = writeln!(w, "    </Unit>");
     }
+    let _ = writeln!(w, "  </UnitDefinitions>");
+}
 
-    let e = &info.default_experiment;
+fn log_categories(w: &mut String, categories: &[(&str, &str)]) {
+    if categories.is_empty() {
+        return;
+    }
+    let _ = writeln!(w, "  <LogCategories>");
+    for (name, desc) in categories {
+        let _ = writeln!(
+            w,
+            r#"    <Category name="{}" description="{}"/>"#,
+            escape(name),
+            escape(desc)
+        );
+    }
+    let _ = writeln!(w, "  </LogCategories>");
+}
+
+fn default_experiment<S>(w: &mut String, d: &Description<S>) {
+    let e = &d.info.default_experiment;
     let _ = writeln!(
         w,
         r#"  <DefaultExperiment startTime="{}" stopTime="{}" tolerance="{}" stepSize="{}"/>"#,
         e.start_time, e.stop_time, e.tolerance, e.step_size
     );
+}
 
+fn model_variables<S>(w: &mut String, d: &Description<S>) {
     let _ = writeln!(w, "  <ModelVariables>");
     for (vr, v) in d.variables.iter().enumerate() {
         let _ = writeln!(w, "    <!-- index {} -->", vr + 1);
-        let _ = write!(
-            w,
-            r#"    <ScalarVariable name="{}" valueReference="{vr}" description="{}" causality="{}" variability="{}""#,
-            escape(v.name),
-            escape(v.description),
-            causality(v.causality),
-            variability(v.variability)
-        );
-        // Inputs carry no `initial`; neither does a parameter's default (exact) need spelling out,
-        // but writing it keeps every combination explicit for readers and validators.
-        if let Some(i) = v.initial.filter(|_| v.causality != Causality::Input) {
-            let _ = write!(w, r#" initial="{}""#, initial(i));
-        }
-        let _ = writeln!(w, ">");
-        let mut attrs = String::new();
-        if let Some(u) = v.unit {
-            let _ = write!(attrs, r#" unit="{}""#, escape(u));
-        }
-        if let Some(u) = v.display_unit {
-            let _ = write!(attrs, r#" displayUnit="{}""#, escape(u));
-        }
-        if v.has_start() {
-            match v.get(&d.defaults) {
-                Value::Real(s) => {
-                    let _ = write!(attrs, r#" start="{s}""#);
-                }
-                Value::Integer(s) => {
-                    let _ = write!(attrs, r#" start="{s}""#);
-                }
-                Value::Boolean(s) => {
-                    let _ = write!(attrs, r#" start="{s}""#);
-                }
-            }
-        }
-        let (min, max) = v.bounds();
-        let tag = match v.value_type() {
-            crate::ValueType::Real => "Real",
-            crate::ValueType::Integer => "Integer",
-            crate::ValueType::Boolean => "Boolean",
-        };
-        if tag != "Boolean" {
-            let int = tag == "Integer";
-            for (name, bound) in [("min", min), ("max", max)] {
-                if let Some(b) = bound {
-                    if int {
-                        let _ = write!(attrs, r#" {name}="{}""#, b as i64);
-                    } else {
-                        let _ = write!(attrs, r#" {name}="{b}""#);
-                    }
-                }
-            }
-        }
-        let _ = writeln!(w, "      <{tag}{attrs}/>");
-        let _ = writeln!(w, "    </ScalarVariable>");
+        scalar_variable(w, vr, v, &d.defaults);
     }
     let _ = writeln!(w, "  </ModelVariables>");
+}
 
-    let index_of = |name: &str| {
-        d.variables
-            .iter()
-            .position(|v| v.name == name)
-            .map(|i| i + 1)
-            .unwrap_or_else(|| panic!("dependency on unknown variable {name}"))
-    };
-    let outputs: Vec<_> = d
-        .variables
-        .iter()
-        .enumerate()
+fn scalar_variable<S>(w: &mut String, vr: usize, v: &Var<S>, defaults: &S) {
+    let _ = write!(
+        w,
+        r#"    <ScalarVariable name="{}" valueReference="{vr}" description="{}" causality="{}" variability="{}""#,
+        escape(v.name),
+        escape(v.description),
+        v.causality.fmi_name(),
+        v.variability.fmi_name()
+    );
+    // Inputs carry no `initial`; a parameter's (exact) is written anyway, so that every
+    // combination stands explicit for readers and validators.
+    if let Some(i) = v.initial.filter(|_| v.causality != Causality::Input) {
+        let _ = write!(w, r#" initial="{}""#, i.fmi_name());
+    }
+    let _ = writeln!(w, ">");
+    let mut attrs = String::new();
+    if let Some(u) = v.unit {
+        let _ = write!(attrs, r#" unit="{}""#, escape(u));
+    }
+    if let Some(u) = v.display_unit {
+        let _ = write!(attrs, r#" displayUnit="{}""#, escape(u));
+    }
+    if v.has_start() {
+        let _ = write!(attrs, r#" start="{}""#, v.get(defaults));
+    }
+    let (min, max) = v.bounds();
+    let ty = v.value_type();
+    if ty != ValueType::Boolean {
+        for (name, bound) in [("min", min), ("max", max)] {
+            match bound {
+                Some(b) if ty == ValueType::Integer => {
+                    let _ = write!(attrs, r#" {name}="{}""#, b as i64);
+                }
+                Some(b) => {
+                    let _ = write!(attrs, r#" {name}="{b}""#);
+                }
+                None => {}
+            }
+        }
+    }
+    let _ = writeln!(w, "      <{}{attrs}/>", ty.fmi_name());
+    let _ = writeln!(w, "    </ScalarVariable>");
+}
+
+/// Outputs and InitialUnknowns (1-based indices into ModelVariables).
+///
+/// FMI 2.0.4 defines an output's `dependencies` "at Communication Points (CoSimulation)": what the
+/// output is a function of there, an empty list meaning it depends on none of the knowns (an
+/// absent attribute would mean all of them). Every output of this project's FMUs is computed in
+/// fmi2DoStep (and fmi2ExitInitializationMode) only; setting an input between two steps does not
+/// change it until the next step. So no output has a direct dependency: `dependencies=""` (a
+/// master may read and set in any order; tests/test_model_structure.py checks it on the FMUs).
+/// During initialization the calculated outputs do follow every known (inputs, parameters and
+/// exact start values: the runtime recomputes them on a read after a set), which an
+/// InitialUnknown without `dependencies` states.
+fn model_structure<S>(w: &mut String, variables: &[Var<S>]) {
+    let indexed = || variables.iter().enumerate().map(|(i, v)| (i + 1, v));
+    let outputs: Vec<usize> = indexed()
         .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, _)| i)
         .collect();
-    let initial_unknowns: Vec<_> = d
-        .variables
-        .iter()
-        .enumerate()
+    let initial_unknowns: Vec<usize> = indexed()
         .filter(|(_, v)| {
             (v.causality == Causality::Output
                 && matches!(v.initial, Some(Initial::Calculated | Initial::Approx)))
                 || v.causality == Causality::CalculatedParameter
         })
+        .map(|(i, _)| i)
         .collect();
     let _ = writeln!(w, "  <ModelStructure>");
     if !outputs.is_empty() {
         let _ = writeln!(w, "    <Outputs>");
-        for (i, v) in &outputs {
-            let deps: Vec<String> = v
-                .dependencies
-                .iter()
-                .map(|n| index_of(n).to_string())
-                .collect();
-            let _ = writeln!(
-                w,
-                r#"      <Unknown index="{}" dependencies="{}"/>"#,
-                i + 1,
-                deps.join(" ")
-            );
+        for i in &outputs {
+            let _ = writeln!(w, r#"      <Unknown index="{i}" dependencies=""/>"#);
         }
         let _ = writeln!(w, "    </Outputs>");
     }
     if !initial_unknowns.is_empty() {
         let _ = writeln!(w, "    <InitialUnknowns>");
-        for (i, _) in &initial_unknowns {
-            let _ = writeln!(w, r#"      <Unknown index="{}"/>"#, i + 1);
+        for i in &initial_unknowns {
+            let _ = writeln!(w, r#"      <Unknown index="{i}"/>"#);
         }
         let _ = writeln!(w, "    </InitialUnknowns>");
     }
     let _ = writeln!(w, "  </ModelStructure>");
-    let _ = writeln!(w, "</fmiModelDescription>");
-    x
 }

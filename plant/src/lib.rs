@@ -9,7 +9,7 @@ mod variables;
 use fmu::{Logger, Model, ModelInfo, StepOutcome};
 use model_description::{DefaultExperiment, Description};
 use nalgebra::Vector2;
-use robot_variables::{Coordinates, HasCoordinates, HasMotors, HasRobot};
+use robot_variables::{Coordinates, InitialState};
 use serde::{Deserialize, Serialize};
 use unicycle_model::integrator::Dopri5;
 use unicycle_model::params::{MotorParams, RobotParams};
@@ -48,6 +48,8 @@ pub struct PlantFmu {
     pub integrator: Dopri5,
     pub inputs: Inputs,
     pub x: Coordinates,
+    /// The initial state as the master gave it (parameters `*_0`, start values of the outputs).
+    pub initial: InitialState,
     pub out: Outputs,
 }
 
@@ -65,6 +67,7 @@ impl Default for PlantFmu {
             integrator: Dopri5::default(),
             inputs: Inputs::default(),
             x: Coordinates::default(),
+            initial: InitialState::default(),
             out: Outputs::default(),
         }
     }
@@ -136,7 +139,8 @@ impl Model for PlantFmu {
             version: env!("CARGO_PKG_VERSION"),
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
-                stop_time: 1.0,
+                // From upright with zero inputs the printed-model robot falls at 0.325 s.
+                stop_time: 0.3,
                 tolerance: 1e-8,
                 step_size: 1e-3,
             },
@@ -156,6 +160,7 @@ impl Model for PlantFmu {
         }
         self.integrator.config.h_max = (self.h_max > 0.0).then_some(self.h_max);
         self.integrator.reset();
+        self.x = self.initial.resolve();
         let x = self.x.to_state();
         self.update_outputs(&self.plant(), &x, start_time)
             .map_err(|e| format!("the initial state cannot be evaluated: {e}"))?;
@@ -200,32 +205,12 @@ impl Model for PlantFmu {
     }
 }
 
-impl HasRobot for PlantFmu {
-    fn robot(&self) -> &RobotParams {
-        &self.robot
-    }
-    fn robot_mut(&mut self) -> &mut RobotParams {
-        &mut self.robot
-    }
-}
-
-impl HasMotors for PlantFmu {
-    fn motors(&self) -> &MotorParams {
-        &self.motors
-    }
-    fn motors_mut(&mut self) -> &mut MotorParams {
-        &mut self.motors
-    }
-}
-
-impl HasCoordinates for PlantFmu {
-    fn coordinates(&self) -> &Coordinates {
-        &self.x
-    }
-    fn coordinates_mut(&mut self) -> &mut Coordinates {
-        &mut self.x
-    }
-}
+robot_variables::impl_parts!(PlantFmu {
+    robot: robot,
+    motors: motors,
+    coordinates: x,
+    initial_state: initial
+});
 
 fmu::export_fmi2!(PlantFmu);
 

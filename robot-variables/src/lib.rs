@@ -6,7 +6,7 @@
 
 use model_description::{Access, Check, Var};
 use serde::{Deserialize, Serialize};
-use unicycle_model::params::{MotorParams, RobotParams};
+pub use unicycle_model::params::{MotorParams, RobotParams};
 use unicycle_model::plant::State;
 
 /// A model state that holds robot parameters.
@@ -31,6 +31,65 @@ pub trait HasCoordinates {
 pub trait HasReferences {
     fn references(&self) -> &References;
     fn references_mut(&mut self) -> &mut References;
+}
+
+/// The two ways a master gives the plant its initial state: the `*_0` parameters (for tools
+/// that set only parameters, such as libcosim's SSP loader) and the start values of the state
+/// outputs (initial="approx"). Per coordinate a nonzero parameter wins; a parameter left at 0
+/// leaves the output's start value in force.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct InitialState {
+    pub parameters: Coordinates,
+    pub starts: Coordinates,
+}
+
+impl InitialState {
+    /// The state the run starts from.
+    pub fn resolve(&self) -> Coordinates {
+        let p = self.parameters.to_state();
+        let s = self.starts.to_state();
+        Coordinates::from_state(&p.zip_map(&s, |p, s| if p != 0.0 { p } else { s }))
+    }
+}
+
+/// A plant state that holds [`InitialState`].
+pub trait HasInitialState {
+    fn initial_state(&self) -> &InitialState;
+    fn initial_state_mut(&mut self) -> &mut InitialState;
+}
+
+/// Implements the `Has*` traits of a model state by naming the field that holds each part:
+/// `impl_parts!(PlantFmu { robot: robot, motors: motors, coordinates: x })`.
+#[macro_export]
+macro_rules! impl_parts {
+    ($ty:ty { $($part:ident : $field:ident),* $(,)? }) => {
+        $( $crate::impl_parts!(@part $ty, $part, $field); )*
+    };
+    (@part $ty:ty, robot, $field:ident) => {
+        $crate::impl_parts!(@impl $ty, HasRobot, robot, robot_mut, $crate::RobotParams, $field);
+    };
+    (@part $ty:ty, motors, $field:ident) => {
+        $crate::impl_parts!(@impl $ty, HasMotors, motors, motors_mut, $crate::MotorParams, $field);
+    };
+    (@part $ty:ty, coordinates, $field:ident) => {
+        $crate::impl_parts!(@impl $ty, HasCoordinates, coordinates, coordinates_mut, $crate::Coordinates, $field);
+    };
+    (@part $ty:ty, initial_state, $field:ident) => {
+        $crate::impl_parts!(@impl $ty, HasInitialState, initial_state, initial_state_mut, $crate::InitialState, $field);
+    };
+    (@part $ty:ty, references, $field:ident) => {
+        $crate::impl_parts!(@impl $ty, HasReferences, references, references_mut, $crate::References, $field);
+    };
+    (@impl $ty:ty, $trait:ident, $get:ident, $get_mut:ident, $target:ty, $field:ident) => {
+        impl $crate::$trait for $ty {
+            fn $get(&self) -> &$target {
+                &self.$field
+            }
+            fn $get_mut(&mut self) -> &mut $target {
+                &mut self.$field
+            }
+        }
+    };
 }
 
 /// The references of roll and pitch, held constant between steps.
@@ -95,12 +154,13 @@ impl Coordinates {
     }
 }
 
+/// Accessors of a field of one part of the state: `field_access!(robot, robot_mut, M)`.
 macro_rules! field_access {
-    ($trait:ident, $get:ident, $get_mut:ident, $field:ident) => {
-        Access::Real {
-            get: |s: &S| s.$get().$field,
-            set: |s: &mut S, v: f64| s.$get_mut().$field = v,
-        }
+    ($get:ident, $get_mut:ident, $field:ident) => {
+        Access::of(
+            |s: &S| s.$get().$field,
+            |s: &mut S, v: f64| s.$get_mut().$field = v,
+        )
     };
 }
 
@@ -109,13 +169,7 @@ pub fn robot_parameters<S: HasRobot>() -> Vec<Var<S>> {
     use Check::*;
     macro_rules! p {
         ($name:literal, $f:ident, $unit:literal, $check:expr, $desc:literal) => {
-            Var::parameter(
-                $name,
-                $unit,
-                $desc,
-                field_access!(HasRobot, robot, robot_mut, $f),
-            )
-            .check($check)
+            Var::parameter($name, $unit, $desc, field_access!(robot, robot_mut, $f)).check($check)
         };
     }
     vec![
@@ -170,13 +224,7 @@ pub fn motor_parameters<S: HasMotors>() -> Vec<Var<S>> {
     use Check::*;
     macro_rules! p {
         ($name:literal, $f:ident, $unit:literal, $check:expr, $desc:literal) => {
-            Var::parameter(
-                $name,
-                $unit,
-                $desc,
-                field_access!(HasMotors, motors, motors_mut, $f),
-            )
-            .check($check)
+            Var::parameter($name, $unit, $desc, field_access!(motors, motors_mut, $f)).check($check)
         };
     }
     vec![
@@ -206,7 +254,7 @@ pub fn motor_parameters<S: HasMotors>() -> Vec<Var<S>> {
         p!(
             "n_gear",
             n_gear,
-            "",
+            "1",
             Positive,
             "Gear ratio n (the paper's r): wheel rate = -n x motor shaft speed"
         ),
@@ -218,8 +266,37 @@ pub fn model_switch<S>(access: Access<S>, what: &'static str) -> Var<S> {
     Var::parameter("model", "", what, access).check(Check::IntRange(1, 2))
 }
 
-/// The robot's coordinates as Vars built by `make` (state outputs for the plant, inputs for the
-/// controllers), with the plant's names, units and display units.
+/// Calls `$m!(name, field, unit, display unit, description)` for every coordinate, in the paper's
+/// order, and collects the results.
+macro_rules! each_coordinate {
+    ($m:ident) => {
+        vec![
+            $m!(
+                "theta",
+                theta,
+                "rad",
+                "deg",
+                "Rotation angle of the big wheel"
+            ),
+            $m!(
+                "psi",
+                psi,
+                "rad",
+                "deg",
+                "Rotation angle of the small wheels"
+            ),
+            $m!("beta", beta, "rad", "deg", "Roll: left-right lean"),
+            $m!("xi", xi, "rad", "deg", "Pitch: forward-back lean"),
+            $m!("theta_dot", theta_dot, "rad/s", "deg/s", "Rate of theta"),
+            $m!("psi_dot", psi_dot, "rad/s", "deg/s", "Rate of psi"),
+            $m!("beta_dot", beta_dot, "rad/s", "deg/s", "Roll rate"),
+            $m!("xi_dot", xi_dot, "rad/s", "deg/s", "Pitch rate"),
+        ]
+    };
+}
+
+/// The robot's coordinates as Vars built by `make` (inputs for the controllers), with the plant's
+/// names, units and display units.
 pub fn coordinates<S: HasCoordinates>(
     make: fn(&'static str, &'static str, &'static str, Access<S>) -> Var<S>,
 ) -> Vec<Var<S>> {
@@ -229,33 +306,65 @@ pub fn coordinates<S: HasCoordinates>(
                 $name,
                 $unit,
                 $desc,
-                field_access!(HasCoordinates, coordinates, coordinates_mut, $f),
+                field_access!(coordinates, coordinates_mut, $f),
             )
             .display_unit($display)
         };
     }
-    vec![
-        c!(
-            "theta",
-            theta,
-            "rad",
-            "deg",
-            "Rotation angle of the big wheel"
-        ),
-        c!(
-            "psi",
-            psi,
-            "rad",
-            "deg",
-            "Rotation angle of the small wheels"
-        ),
-        c!("beta", beta, "rad", "deg", "Roll: left-right lean"),
-        c!("xi", xi, "rad", "deg", "Pitch: forward-back lean"),
-        c!("theta_dot", theta_dot, "rad/s", "deg/s", "Rate of theta"),
-        c!("psi_dot", psi_dot, "rad/s", "deg/s", "Rate of psi"),
-        c!("beta_dot", beta_dot, "rad/s", "deg/s", "Roll rate"),
-        c!("xi_dot", xi_dot, "rad/s", "deg/s", "Pitch rate"),
-    ]
+    each_coordinate!(c)
+}
+
+/// The plant's state outputs. initial="approx": the start value is where the run starts unless the
+/// parameter `*_0` of the coordinate is nonzero (see [`InitialState`]); the model computes the
+/// actual initial value in initialization.
+pub fn state_outputs<S: HasCoordinates + HasInitialState>() -> Vec<Var<S>> {
+    macro_rules! c {
+        ($name:literal, $f:ident, $unit:literal, $display:literal, $desc:literal) => {
+            Var::approx_output(
+                $name,
+                $unit,
+                concat!(
+                    $desc,
+                    "; the run starts from this start value unless parameter ",
+                    $name,
+                    "_0 is nonzero (then that wins)"
+                ),
+                Access::of(
+                    |s: &S| s.coordinates().$f,
+                    |s: &mut S, v: f64| s.initial_state_mut().starts.$f = v,
+                ),
+            )
+            .display_unit($display)
+        };
+    }
+    each_coordinate!(c)
+}
+
+/// The plant's initial-state parameters `theta_0` .. `xi_dot_0` (see [`InitialState`]).
+pub fn initial_state_parameters<S: HasInitialState>() -> Vec<Var<S>> {
+    macro_rules! c {
+        ($name:literal, $f:ident, $unit:literal, $display:literal, $desc:literal) => {
+            Var::parameter(
+                concat!($name, "_0"),
+                $unit,
+                concat!(
+                    "Initial value of ",
+                    $name,
+                    " (",
+                    $desc,
+                    "); when nonzero it wins over the start value of output ",
+                    $name,
+                    ", 0 leaves that start value in force"
+                ),
+                Access::of(
+                    |s: &S| s.initial_state().parameters.$f,
+                    |s: &mut S, v: f64| s.initial_state_mut().parameters.$f = v,
+                ),
+            )
+            .display_unit($display)
+        };
+    }
+    each_coordinate!(c)
 }
 
 /// The controllers' inputs ([`CONTROLLER_INPUTS`]): the robot's state and the two references.
@@ -266,14 +375,14 @@ pub fn controller_inputs<S: HasCoordinates + HasReferences>() -> Vec<Var<S>> {
             "beta_ref",
             "rad",
             "Roll reference (held constant between steps)",
-            field_access!(HasReferences, references, references_mut, beta_ref),
+            field_access!(references, references_mut, beta_ref),
         )
         .display_unit("deg"),
         Var::input(
             "xi_ref",
             "rad",
             "Pitch reference (held constant between steps)",
-            field_access!(HasReferences, references, references_mut, xi_ref),
+            field_access!(references, references_mut, xi_ref),
         )
         .display_unit("deg"),
     ]);

@@ -8,9 +8,7 @@ mod variables;
 
 use fmu::{Logger, Model, ModelInfo, StepOutcome};
 use model_description::{DefaultExperiment, Description};
-use robot_variables::{
-    Coordinates, HasCoordinates, HasMotors, HasReferences, HasRobot, References,
-};
+use robot_variables::{Coordinates, References};
 use serde::{Deserialize, Serialize};
 use unicycle_model::control::adaptive_fuzzy::{
     nominal_gains, AdaptiveFuzzy, FuzzyInputs, LoopConfig, PAPER_Q, PAPER_V_MAX,
@@ -216,41 +214,12 @@ impl AfFmu {
     }
 }
 
-impl HasRobot for AfFmu {
-    fn robot(&self) -> &RobotParams {
-        &self.robot
-    }
-    fn robot_mut(&mut self) -> &mut RobotParams {
-        &mut self.robot
-    }
-}
-
-impl HasMotors for AfFmu {
-    fn motors(&self) -> &MotorParams {
-        &self.motors
-    }
-    fn motors_mut(&mut self) -> &mut MotorParams {
-        &mut self.motors
-    }
-}
-
-impl HasReferences for AfFmu {
-    fn references(&self) -> &References {
-        &self.refs
-    }
-    fn references_mut(&mut self) -> &mut References {
-        &mut self.refs
-    }
-}
-
-impl HasCoordinates for AfFmu {
-    fn coordinates(&self) -> &Coordinates {
-        &self.x
-    }
-    fn coordinates_mut(&mut self) -> &mut Coordinates {
-        &mut self.x
-    }
-}
+robot_variables::impl_parts!(AfFmu {
+    robot: robot,
+    motors: motors,
+    references: refs,
+    coordinates: x
+});
 
 impl Model for AfFmu {
     fn description() -> Description<Self> {

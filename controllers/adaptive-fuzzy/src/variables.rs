@@ -1,9 +1,7 @@
 //! The AdaptiveFuzzy FMU's variables, declared once.
 
-use model_description::{boolean, integer, real, Check, Var};
-use robot_variables::{
-    controller_inputs, model_switch, motor_parameters, robot_parameters, CONTROLLER_INPUTS,
-};
+use model_description::{field, Check, Var};
+use robot_variables::{controller_inputs, model_switch, motor_parameters, robot_parameters};
 
 use crate::AfFmu;
 
@@ -12,48 +10,48 @@ type S = AfFmu;
 pub fn variables() -> Vec<Var<S>> {
     use Check::*;
     let mut v = vec![
-        Var::parameter("kp1", "1/s2", "Proportional gain of the roll (beta) loop", real!(S: cfg.kp1)).check(Positive),
-        Var::parameter("kd1", "1/s", "Derivative gain of the roll (beta) loop", real!(S: cfg.kd1)).check(Positive),
-        Var::parameter("kp2", "1/s2", "Proportional gain of the pitch (xi) loop", real!(S: cfg.kp2)).check(Positive),
-        Var::parameter("kd2", "1/s", "Derivative gain of the pitch (xi) loop", real!(S: cfg.kd2)).check(Positive),
-        Var::parameter("gamma1", "", "Adaptation gain of the roll loop (0 = no adaptation)", real!(S: cfg.gamma1)).check(NonNegative),
-        Var::parameter("gamma2", "", "Adaptation gain of the pitch loop (0 = no adaptation)", real!(S: cfg.gamma2)).check(NonNegative),
-        Var::parameter("Q11", "", "Q of the Lyapunov equation A'S + SA = -Q, entry (1,1) (both loops)", real!(S: cfg.q11)).check(Positive),
-        Var::parameter("Q12", "", "Q entry (1,2) = (2,1)", real!(S: cfg.q12)),
-        Var::parameter("Q22", "", "Q entry (2,2)", real!(S: cfg.q22)).check(Positive),
-        Var::parameter("v_max", "V", "Voltage limit of both motors", real!(S: cfg.v_max)).check(Positive),
-        Var::parameter("g1", "V.s2/rad", "Gain g1 of v1 = F1 + g1 beta_ddot; 0 = computed from the nominal parameters (R_a/k_m n A22 at upright)", real!(S: cfg.g1)).check(NonNegative),
-        Var::parameter("g2", "V.s2/rad", "Gain g2 of v2 = F2 + g2 xi_ddot; 0 = computed from the nominal parameters (R_a/k_m n A33 at upright)", real!(S: cfg.g2)).check(NonNegative),
-        Var::parameter("mf_sets_angle", "", "Number of Gaussian fuzzy sets on the angle input (beta for loop 1, xi for loop 2)", integer!(S: cfg.mf_sets_angle)).check(IntRange(1, 64)),
-        Var::parameter("mf_sets_rate", "", "Number of Gaussian fuzzy sets on the rate input (beta_dot, xi_dot)", integer!(S: cfg.mf_sets_rate)).check(IntRange(1, 64)),
-        Var::parameter("mf_span_angle", "rad", "Angle set centres are spread evenly on [-span, span]", real!(S: cfg.mf_span_angle)).check(NonNegative).display_unit("deg"),
-        Var::parameter("mf_span_rate", "rad/s", "Rate set centres are spread evenly on [-span, span]", real!(S: cfg.mf_span_rate)).check(NonNegative),
-        Var::parameter("mf_sigma_angle", "rad", "Width of the angle sets; 0 = the spacing of the centres", real!(S: cfg.mf_sigma_angle)).check(NonNegative),
-        Var::parameter("mf_sigma_rate", "rad/s", "Width of the rate sets; 0 = the spacing of the centres", real!(S: cfg.mf_sigma_rate)).check(NonNegative),
+        Var::parameter("kp1", "1/s2", "Proportional gain of the roll (beta) loop", field!(S: cfg.kp1)).check(Positive),
+        Var::parameter("kd1", "1/s", "Derivative gain of the roll (beta) loop", field!(S: cfg.kd1)).check(Positive),
+        Var::parameter("kp2", "1/s2", "Proportional gain of the pitch (xi) loop", field!(S: cfg.kp2)).check(Positive),
+        Var::parameter("kd2", "1/s", "Derivative gain of the pitch (xi) loop", field!(S: cfg.kd2)).check(Positive),
+        Var::parameter("gamma1", "1", "Adaptation gain of the roll loop (0 = no adaptation); a number in the law's SI units (rad, s, V)", field!(S: cfg.gamma1)).check(NonNegative),
+        Var::parameter("gamma2", "1", "Adaptation gain of the pitch loop (0 = no adaptation); a number in the law's SI units (rad, s, V)", field!(S: cfg.gamma2)).check(NonNegative),
+        Var::parameter("Q11", "1", "Q of the Lyapunov equation A'S + SA = -Q, entry (1,1) (both loops); Q is a weight in the law's SI units (rad, s)", field!(S: cfg.q11)).check(Positive),
+        Var::parameter("Q12", "1", "Q entry (1,2) = (2,1)", field!(S: cfg.q12)),
+        Var::parameter("Q22", "1", "Q entry (2,2)", field!(S: cfg.q22)).check(Positive),
+        Var::parameter("v_max", "V", "Voltage limit of both motors", field!(S: cfg.v_max)).check(Positive),
+        Var::parameter("g1", "V.s2/rad", "Gain g1 of v1 = F1 + g1 beta_ddot; 0 = computed from the nominal parameters (R_a/k_m n A22 at upright)", field!(S: cfg.g1)).check(NonNegative),
+        Var::parameter("g2", "V.s2/rad", "Gain g2 of v2 = F2 + g2 xi_ddot; 0 = computed from the nominal parameters (R_a/k_m n A33 at upright)", field!(S: cfg.g2)).check(NonNegative),
+        Var::parameter("mf_sets_angle", "", "Number of Gaussian fuzzy sets on the angle input (beta for loop 1, xi for loop 2)", field!(S: cfg.mf_sets_angle)).check(IntRange(1, 64)),
+        Var::parameter("mf_sets_rate", "", "Number of Gaussian fuzzy sets on the rate input (beta_dot, xi_dot)", field!(S: cfg.mf_sets_rate)).check(IntRange(1, 64)),
+        Var::parameter("mf_span_angle", "rad", "Angle set centres are spread evenly on [-span, span]", field!(S: cfg.mf_span_angle)).check(NonNegative).display_unit("deg"),
+        Var::parameter("mf_span_rate", "rad/s", "Rate set centres are spread evenly on [-span, span]", field!(S: cfg.mf_span_rate)).check(NonNegative),
+        Var::parameter("mf_sigma_angle", "rad", "Width of the angle sets; 0 = the spacing of the centres", field!(S: cfg.mf_sigma_angle)).check(NonNegative),
+        Var::parameter("mf_sigma_rate", "rad/s", "Width of the rate sets; 0 = the spacing of the centres", field!(S: cfg.mf_sigma_rate)).check(NonNegative),
         Var::parameter(
             "mf_centre_angle",
             "rad",
             "Centre of the angle partition: set centres lie on [centre - span, centre + span]",
-            real!(S: cfg.mf_centre_angle),
+            field!(S: cfg.mf_centre_angle),
         )
         .display_unit("deg"),
         Var::parameter(
             "mf_centre_rate",
             "rad/s",
             "Centre of the rate partition",
-            real!(S: cfg.mf_centre_rate),
+            field!(S: cfg.mf_centre_rate),
         ),
         Var::parameter(
             "fuzzy_inputs",
             "",
-            "What the fuzzy systems read: 1 = each loop's angle and rate (beta, beta_dot) and (xi, xi_dot); 2 = its tracking error and error rate (e, e_dot), e = ref - angle (the mf_* angle/rate sets then partition e and e_dot)",
-            integer!(S: cfg.fuzzy_inputs),
+            "Integer switch, what the fuzzy systems read: 1 = each loop's angle and rate (beta, beta_dot) and (xi, xi_dot); 2 = its tracking error and error rate (e, e_dot), e = ref - angle (the mf_* angle/rate sets then partition e and e_dot)",
+            field!(S: cfg.fuzzy_inputs),
         )
         .check(IntRange(1, 2)),
-        Var::parameter("f_hat_init", "V", "Initial value of every fuzzy consequent (both loops)", real!(S: cfg.f_hat_init)),
-        Var::parameter("projection_bound", "V", "Robust modification: keep every consequent within +-bound; 0 = off", real!(S: cfg.projection_bound)).check(NonNegative),
-        Var::parameter("freeze_when_saturated", "", "Robust modification: no adaptation while the loop's voltage saturates", boolean!(S: cfg.freeze_when_saturated)),
-        model_switch(integer!(S: model), "Nominal model for g1, g2: 1 = equations as printed in the paper; 2 = physically consistent variant"),
+        Var::parameter("f_hat_init", "V", "Initial value of every fuzzy consequent (both loops)", field!(S: cfg.f_hat_init)),
+        Var::parameter("projection_bound", "V", "Robust modification: keep every consequent within +-bound; 0 = off", field!(S: cfg.projection_bound)).check(NonNegative),
+        Var::parameter("freeze_when_saturated", "", "Robust modification: no adaptation while the loop's voltage saturates", field!(S: cfg.freeze_when_saturated)),
+        model_switch(field!(S: model), "Integer switch, nominal model for g1, g2: 1 = equations as printed in the paper; 2 = physically consistent variant"),
     ];
     v.extend(robot_parameters::<S>());
     v.extend(motor_parameters::<S>());
@@ -63,58 +61,50 @@ pub fn variables() -> Vec<Var<S>> {
             "v1",
             "V",
             "Voltage of motor 1 (roll actuator), after the limiter",
-            real!(S: out.v1),
-        )
-        .depends_on(CONTROLLER_INPUTS),
+            field!(S: out.v1),
+        ),
         Var::output(
             "v2",
             "V",
             "Voltage of motor 2 (pitch actuator), after the limiter",
-            real!(S: out.v2),
-        )
-        .depends_on(CONTROLLER_INPUTS),
+            field!(S: out.v2),
+        ),
         Var::output(
             "F1_hat",
             "V",
             "Fuzzy estimate F1_hat of the roll loop",
-            real!(S: out.F1_hat),
-        )
-        .depends_on(CONTROLLER_INPUTS),
+            field!(S: out.F1_hat),
+        ),
         Var::output(
             "F2_hat",
             "V",
             "Fuzzy estimate F2_hat of the pitch loop",
-            real!(S: out.F2_hat),
-        )
-        .depends_on(CONTROLLER_INPUTS),
+            field!(S: out.F2_hat),
+        ),
         Var::output(
             "v1_unsat",
             "V",
             "Voltage of motor 1 before the limiter",
-            real!(S: out.v1_unsat),
-        )
-        .depends_on(CONTROLLER_INPUTS),
+            field!(S: out.v1_unsat),
+        ),
         Var::output(
             "v2_unsat",
             "V",
             "Voltage of motor 2 before the limiter",
-            real!(S: out.v2_unsat),
-        )
-        .depends_on(CONTROLLER_INPUTS),
+            field!(S: out.v2_unsat),
+        ),
         Var::output(
             "saturated1",
             "",
             "Whether v1 is limited to +-v_max",
-            boolean!(S: out.saturated1),
-        )
-        .depends_on(CONTROLLER_INPUTS),
+            field!(S: out.saturated1),
+        ),
         Var::output(
             "saturated2",
             "",
             "Whether v2 is limited to +-v_max",
-            boolean!(S: out.saturated2),
-        )
-        .depends_on(CONTROLLER_INPUTS),
+            field!(S: out.saturated2),
+        ),
     ]);
     v
 }

@@ -4,11 +4,8 @@
 #![allow(non_snake_case)]
 
 use fmu::{Logger, Model, ModelInfo, StepOutcome};
-use model_description::{integer, real, Check, DefaultExperiment, Description, Var};
-use robot_variables::{
-    controller_inputs, model_switch, robot_parameters, Coordinates, HasCoordinates, HasReferences,
-    HasRobot, References, CONTROLLER_INPUTS,
-};
+use model_description::{field, Check, DefaultExperiment, Description, Var};
+use robot_variables::{controller_inputs, model_switch, robot_parameters, Coordinates, References};
 use serde::{Deserialize, Serialize};
 use unicycle_model::control::feedback_linearization::{torque, FlGains};
 use unicycle_model::params::RobotParams;
@@ -56,44 +53,23 @@ impl Default for FlFmu {
     }
 }
 
-impl HasRobot for FlFmu {
-    fn robot(&self) -> &RobotParams {
-        &self.robot
-    }
-    fn robot_mut(&mut self) -> &mut RobotParams {
-        &mut self.robot
-    }
-}
-
-impl HasReferences for FlFmu {
-    fn references(&self) -> &References {
-        &self.refs
-    }
-    fn references_mut(&mut self) -> &mut References {
-        &mut self.refs
-    }
-}
-
-impl HasCoordinates for FlFmu {
-    fn coordinates(&self) -> &Coordinates {
-        &self.x
-    }
-    fn coordinates_mut(&mut self) -> &mut Coordinates {
-        &mut self.x
-    }
-}
+robot_variables::impl_parts!(FlFmu {
+    robot: robot,
+    references: refs,
+    coordinates: x
+});
 
 type S = FlFmu;
 
 fn variables() -> Vec<Var<S>> {
     use Check::*;
     let mut v = vec![
-        Var::parameter("kp1", "1/s2", "Proportional gain of the roll (beta) loop", real!(S: gains.kp1)).check(Positive),
-        Var::parameter("kd1", "1/s", "Derivative gain of the roll (beta) loop", real!(S: gains.kd1)).check(Positive),
-        Var::parameter("kp2", "1/s2", "Proportional gain of the pitch (xi) loop", real!(S: gains.kp2)).check(Positive),
-        Var::parameter("kd2", "1/s", "Derivative gain of the pitch (xi) loop", real!(S: gains.kd2)).check(Positive),
-        Var::parameter("torque_limit", "N.m", "Clamp each output torque to +-torque_limit; 0 = no limit", real!(S: torque_limit)).check(NonNegative),
-        model_switch(integer!(S: model), "Internal model of the law: 1 = equations as printed in the paper; 2 = physically consistent variant"),
+        Var::parameter("kp1", "1/s2", "Proportional gain of the roll (beta) loop", field!(S: gains.kp1)).check(Positive),
+        Var::parameter("kd1", "1/s", "Derivative gain of the roll (beta) loop", field!(S: gains.kd1)).check(Positive),
+        Var::parameter("kp2", "1/s2", "Proportional gain of the pitch (xi) loop", field!(S: gains.kp2)).check(Positive),
+        Var::parameter("kd2", "1/s", "Derivative gain of the pitch (xi) loop", field!(S: gains.kd2)).check(Positive),
+        Var::parameter("torque_limit", "N.m", "Clamp each output torque to +-torque_limit; 0 = no limit", field!(S: torque_limit)).check(NonNegative),
+        model_switch(field!(S: model), "Integer switch, internal model of the law: 1 = equations as printed in the paper; 2 = physically consistent variant"),
     ];
     v.extend(robot_parameters::<S>());
     v.extend(controller_inputs::<S>());
@@ -102,16 +78,14 @@ fn variables() -> Vec<Var<S>> {
             "T_theta",
             "N.m",
             "Torque on the big wheel",
-            real!(S: T_theta),
-        )
-        .depends_on(CONTROLLER_INPUTS),
+            field!(S: T_theta),
+        ),
         Var::output(
             "T_psi",
             "N.m",
             "Torque on the small wheels",
-            real!(S: T_psi),
-        )
-        .depends_on(CONTROLLER_INPUTS),
+            field!(S: T_psi),
+        ),
     ]);
     v
 }

@@ -196,6 +196,10 @@ impl Var {
     pub fn is_output(&self) -> bool {
         self.causality == "output"
     }
+    /// An output whose start value is a guess the FMU replaces in initialization.
+    pub fn is_approx_output(&self) -> bool {
+        self.is_output() && self.effective_initial() == Some("approx")
+    }
     /// FMI 2.0 CS: settable in state Instantiated.
     pub fn settable_instantiated(&self) -> bool {
         self.variability != "constant"

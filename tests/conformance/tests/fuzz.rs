@@ -96,7 +96,13 @@ struct Model<'a> {
 impl<'a> Model<'a> {
     fn fresh_snapshot(vars: &Vars) -> Snapshot {
         let mut known = HashMap::new();
-        for v in vars.list.iter().filter(|v| v.start.is_some()) {
+        // An output with initial="approx" starts from a guess the FMU replaces in initialization
+        // (FMI 2.0.4): its value is not known from what was set.
+        for v in vars
+            .list
+            .iter()
+            .filter(|v| v.start.is_some() && !v.is_approx_output())
+        {
             let val = match v.ty {
                 Type::Real => Val::Real(v.start_real()),
                 Type::Integer => Val::Integer(v.start_integer()),
@@ -959,7 +965,9 @@ impl Fuzzer<'_> {
         let ok = self.judge(check, name, &desc, got, Self::expected(legal));
         if ok && legal {
             for (vr, v) in vrs.iter().zip(values).take(n) {
-                self.model.now.known.insert(*vr, v);
+                if !vars.by_vr(*vr).is_some_and(|v| v.is_approx_output()) {
+                    self.model.now.known.insert(*vr, v);
+                }
             }
             if phase == InitializationMode {
                 self.model.now.outputs_current = false;

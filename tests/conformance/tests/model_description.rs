@@ -541,11 +541,7 @@ fn the_checker_catches_broken_descriptions() {
         ),
         (
             "missing output in ModelStructure",
-            good.replacen(
-                r#"<Unknown index="31" dependencies="20 21 22 23 24 25 26 27 28 29"/>"#,
-                "",
-                1,
-            ),
+            good.replacen(r#"<Unknown index="31" dependencies=""/>"#, "", 1),
         ),
         (
             "no description",
