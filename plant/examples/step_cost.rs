@@ -9,7 +9,7 @@
 //! model (PlantFmu::do_step, without the FMI shim). Cases: torque T = (−45, 3) N m or voltage
 //! v = (3, −2) V, printed or consistent model, from β = ξ = 0.1 rad.
 
-use fmu::{Logger, Model, StepOutcome};
+use fmu::{CoSimulation, Logger, StepOutcome};
 use unicycle_plant::PlantFmu;
 
 fn main() {

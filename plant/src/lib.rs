@@ -10,7 +10,7 @@ use fmu::{Category, CoSimulation, Logger, ModelInfo, StepOutcome};
 use model_description::{DefaultExperiment, Description};
 use nalgebra::Vector2;
 use robot_variables::blame::{blame, explain, num};
-use robot_variables::{Coordinates, HasCoordinates, HasMotors, HasRobot};
+use robot_variables::{Coordinates, InitialState};
 use serde::{Deserialize, Serialize};
 use unicycle_model::coordinates::{BETA, XI};
 use unicycle_model::integrator::{Dopri5, Failure, Finish, IntegratorError, Stats};
@@ -78,6 +78,8 @@ pub struct PlantFmu {
     pub integrator: Dopri5,
     pub inputs: Inputs,
     pub x: Coordinates,
+    /// The initial state as the master gave it (parameters `*_0`, start values of the outputs).
+    pub initial: InitialState,
     pub out: Outputs,
     #[serde(default)]
     pub work: Work,
@@ -100,6 +102,7 @@ impl Default for PlantFmu {
             integrator: Dopri5::default(),
             inputs: Inputs::default(),
             x: Coordinates::default(),
+            initial: InitialState::default(),
             out: Outputs::default(),
             work: Work::default(),
             fsal: None,
@@ -141,7 +144,10 @@ impl PlantFmu {
     /// The response at the current state and time t; a failure explained by the variable the
     /// master set.
     fn initial_response(&self, t: f64) -> Result<Response, String> {
-        let respond = |p: &Self| p.plant().respond(&p.x.to_state(), &p.actuation_at(t));
+        let respond = |p: &Self| {
+            let x = p.initial.resolve().to_state();
+            p.plant().respond(&x, &p.actuation_at(t))
+        };
         respond(self).map_err(|e| {
             let culprit = blame(&variables::variables(), self, &Self::default(), |p| {
                 respond(p).is_ok()
@@ -217,7 +223,8 @@ impl CoSimulation for PlantFmu {
             version: env!("CARGO_PKG_VERSION"),
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
-                stop_time: 1.0,
+                // From upright with zero inputs the printed-model robot falls at 0.325 s.
+                stop_time: 0.3,
                 tolerance: 1e-8,
                 step_size: 1e-3,
             },
@@ -238,6 +245,7 @@ impl CoSimulation for PlantFmu {
         }
         self.integrator.config.h_max = (self.h_max > 0.0).then_some(self.h_max);
         self.integrator.reset();
+        self.x = self.initial.resolve();
         self.work = Work::default();
         self.fsal = None;
         let r = self
@@ -350,32 +358,12 @@ impl CoSimulation for PlantFmu {
     }
 }
 
-impl HasRobot for PlantFmu {
-    fn robot(&self) -> &RobotParams {
-        &self.robot
-    }
-    fn robot_mut(&mut self) -> &mut RobotParams {
-        &mut self.robot
-    }
-}
-
-impl HasMotors for PlantFmu {
-    fn motors(&self) -> &MotorParams {
-        &self.motors
-    }
-    fn motors_mut(&mut self) -> &mut MotorParams {
-        &mut self.motors
-    }
-}
-
-impl HasCoordinates for PlantFmu {
-    fn coordinates(&self) -> &Coordinates {
-        &self.x
-    }
-    fn coordinates_mut(&mut self) -> &mut Coordinates {
-        &mut self.x
-    }
-}
+robot_variables::impl_parts!(PlantFmu {
+    robot: robot,
+    motors: motors,
+    coordinates: x,
+    initial_state: initial
+});
 
 fmu::export_fmi2!(PlantFmu);
 

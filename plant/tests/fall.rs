@@ -1,7 +1,7 @@
 //! A fall inside one long communication step is found by the integrator (checked at every
 //! accepted step, located on the dense output): the same crossing time whatever the step.
 
-use fmu::{Logger, Model, StepOutcome};
+use fmu::{CoSimulation, Logger, StepOutcome};
 use unicycle_plant::PlantFmu;
 
 fn tilted(model: i32) -> PlantFmu {
