@@ -7,11 +7,15 @@ scripts/setup.sh
 
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
-# The FMUs first: the Rust conformance tests and the Python suite load the built libraries.
-cargo run --release -p fmu-pack
+# The FMUs first, for every platform (tests/test_platforms.py checks the cross binaries): the Rust
+# conformance tests and the Python suite load the built libraries.
+pack_start=$SECONDS
+cargo run --release -p fmu-pack -- --all-platforms
+echo "test: fmu-pack --all-platforms took $((SECONDS - pack_start)) s"
 cargo build --release -p cosim-master
 cargo test --workspace
-for f in target/fmu/*.fmu; do
+for f in target/fmu/*.fmu target/fmu/aarch64-linux-fmi2/*.fmu; do
+  [ -e "$f" ] || continue
   echo "fmpy validate $f"
   .venv/bin/python -m fmpy validate "$f"
 done

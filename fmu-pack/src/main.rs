@@ -1,128 +1,176 @@
-//! `cargo run --release -p fmu-pack`: builds every FMU crate of the workspace (each cdylib that
-//! depends on the `fmu` runtime) in release mode and writes target/fmu/<modelIdentifier>.fmu with
-//! modelDescription.xml (taken from the built library itself, so binary and XML cannot disagree),
-//! binaries/linux64/<modelIdentifier>.so and documentation/index.html.
+//! `cargo run --release -p fmu-pack [-- --all-platforms]`: builds every FMU crate of the
+//! workspace (each cdylib that depends on the `fmu` runtime) and writes
+//! target/fmu/<modelIdentifier>.fmu with modelDescription.xml and documentation/index.html (printed
+//! by the crate's own `*-describe` program from its declarations) and one stripped library per
+//! platform. By default only the host platform (fast); `--all-platforms` cross-builds linux64
+//! (glibc 2.17), win64, darwin64, aarch64-darwin and aarch64-linux, and also writes
+//! target/fmu/aarch64-linux-fmi2/ (the aarch64 library under binaries/linux64, where FMI 2.0
+//! importers on aarch64 Linux look). target/fmu/platforms.json records what was built and why a
+//! platform was skipped, for the tests.
 #![forbid(unsafe_code)]
 
-use std::io::Write;
+mod archive;
+mod cargo_build;
+mod describe;
+mod platforms;
+mod workspace;
+
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
-use fmu::loader::Library;
+use archive::Binary;
+use platforms::Platform;
+use workspace::Workspace;
 
-struct FmuCrate {
-    package: String,
-    lib_name: String,
+/// A platform's outcome: the folder holding its built libraries, or why it was skipped.
+#[derive(Clone)]
+struct Built {
+    platform: Platform,
+    result: Result<PathBuf, String>,
+    /// Why the host's own build stands in for the cross build of the same platform.
+    fallback: Option<String>,
 }
 
-fn cargo() -> String {
-    std::env::var("CARGO").unwrap_or_else(|_| "cargo".into())
-}
+const USAGE: &str = "usage: fmu-pack [--all-platforms]";
 
-fn metadata() -> Result<(Vec<FmuCrate>, PathBuf), String> {
-    let out = Command::new(cargo())
-        .args(["metadata", "--format-version", "1", "--no-deps"])
-        .output()
-        .map_err(|e| format!("cannot run cargo metadata: {e}"))?;
-    if !out.status.success() {
-        return Err(String::from_utf8_lossy(&out.stderr).into_owned());
-    }
-    let meta: serde_json::Value = serde_json::from_slice(&out.stdout).map_err(|e| e.to_string())?;
-    let target = PathBuf::from(
-        meta["target_directory"]
-            .as_str()
-            .ok_or("no target_directory")?,
-    );
-    let mut crates = Vec::new();
-    for p in meta["packages"].as_array().ok_or("no packages")? {
-        let uses_runtime = p["dependencies"]
-            .as_array()
-            .is_some_and(|d| d.iter().any(|d| d["name"] == "fmu"));
-        let cdylib = p["targets"].as_array().and_then(|ts| {
-            ts.iter().find(|t| {
-                t["crate_types"]
-                    .as_array()
-                    .is_some_and(|c| c.iter().any(|c| c == "cdylib"))
-            })
-        });
-        if let (true, Some(t)) = (uses_runtime, cdylib) {
-            crates.push(FmuCrate {
-                package: p["name"].as_str().unwrap_or_default().to_string(),
-                lib_name: t["name"].as_str().unwrap_or_default().replace('-', "_"),
-            });
+fn all_platforms_requested() -> Result<bool, String> {
+    let mut all = false;
+    for arg in std::env::args().skip(1) {
+        match arg.as_str() {
+            "--all-platforms" => all = true,
+            "-h" | "--help" => return Err(USAGE.into()),
+            other => return Err(format!("unknown argument {other}; {USAGE}")),
         }
     }
-    crates.sort_by(|a, b| a.package.cmp(&b.package));
-    Ok((crates, target))
+    Ok(all)
 }
 
-fn model_identifier(xml: &str) -> Result<String, String> {
-    let key = "modelIdentifier=\"";
-    let start = xml
-        .find(key)
-        .ok_or("no modelIdentifier in the model description")?
-        + key.len();
-    let end = xml[start..]
-        .find('"')
-        .ok_or("unterminated modelIdentifier")?
-        + start;
-    Ok(xml[start..end].to_string())
-}
-
-fn write_fmu(path: &Path, id: &str, xml: &str, html: &str, library: &Path) -> Result<(), String> {
-    let binary = std::fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
-    let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut zip = zip::ZipWriter::new(file);
-    let options = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated)
-        .unix_permissions(0o644);
-    let entries: [(String, &[u8]); 3] = [
-        ("modelDescription.xml".into(), xml.as_bytes()),
-        (format!("binaries/linux64/{id}.so"), &binary),
-        ("documentation/index.html".into(), html.as_bytes()),
-    ];
-    for (name, bytes) in entries {
-        let opts = if name.ends_with(".so") {
-            options.unix_permissions(0o755)
-        } else {
-            options
+/// Every platform; where a cross tool is missing the platform is skipped, except the host's,
+/// whose native build (newer glibc) stands in so the FMUs still load here.
+fn build_all(ws: &Workspace, host: Built) -> Result<Vec<Built>, String> {
+    let mut built = Vec::new();
+    for p in platforms::ALL {
+        let b = match cargo_build::missing_tool(ws, &p) {
+            None => Built {
+                platform: p,
+                result: Ok(cargo_build::build_target(ws, &p)?),
+                fallback: None,
+            },
+            Some(reason) if p.folder == host.platform.folder => Built {
+                fallback: Some(reason),
+                ..host.clone()
+            },
+            Some(reason) => Built {
+                platform: p,
+                result: Err(reason),
+                fallback: None,
+            },
         };
-        zip.start_file(name.as_str(), opts)
-            .map_err(|e| e.to_string())?;
-        zip.write_all(bytes).map_err(|e| e.to_string())?;
+        built.push(b);
     }
-    zip.finish().map_err(|e| e.to_string())?;
-    Ok(())
+    Ok(built)
+}
+
+fn binaries(built: &[Built], c: &workspace::FmuCrate, id: &str) -> Vec<Binary> {
+    built
+        .iter()
+        .filter_map(|b| {
+            let dir = b.result.as_ref().ok()?;
+            Some(Binary {
+                entry: b.platform.entry(id),
+                file: cargo_build::library(dir, &b.platform, c),
+            })
+        })
+        .collect()
+}
+
+/// The aarch64 library again under binaries/linux64, for FMI 2.0 importers on aarch64 Linux.
+fn aarch64_linux_fmi2(built: &[Built], c: &workspace::FmuCrate, id: &str) -> Option<Vec<Binary>> {
+    let b = built
+        .iter()
+        .find(|b| b.platform.folder == "aarch64-linux")?;
+    let dir = b.result.as_ref().ok()?;
+    Some(vec![Binary {
+        entry: format!("binaries/linux64/{id}.so"),
+        file: cargo_build::library(dir, &b.platform, c),
+    }])
+}
+
+fn write_manifest(out_dir: &Path, built: &[Built]) -> Result<(), String> {
+    let mut m = serde_json::Map::new();
+    for b in built {
+        let entry = match &b.result {
+            Ok(_) => serde_json::json!({
+                "built": true,
+                "target": b.platform.target_arg(),
+                "fallback": b.fallback,
+            }),
+            Err(reason) => serde_json::json!({"built": false, "reason": reason}),
+        };
+        m.insert(b.platform.folder.to_string(), entry);
+    }
+    let path = out_dir.join("platforms.json");
+    let text = serde_json::to_string_pretty(&m).map_err(|e| e.to_string())?;
+    std::fs::write(&path, text + "\n").map_err(|e| format!("{}: {e}", path.display()))
+}
+
+fn report(built: &[Built]) {
+    for b in built {
+        if let Some(reason) = &b.fallback {
+            eprintln!(
+                "fmu-pack: WARNING: {} IS THE HOST BUILD ({}), NOT THE CROSS BUILD: {reason}",
+                b.platform.folder,
+                b.platform.target_arg()
+            );
+        }
+        if let Err(reason) = &b.result {
+            eprintln!(
+                "fmu-pack: WARNING: {} NOT BUILT, the .fmu files lack binaries/{}: {reason}",
+                b.platform.folder, b.platform.folder
+            );
+        }
+    }
+}
+
+fn pack(ws: &Workspace, host_dir: &Path, built: &[Built]) -> Result<(), String> {
+    let out_dir = ws.target.join("fmu");
+    let variant_dir = out_dir.join("aarch64-linux-fmi2");
+    std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
+    for c in &ws.crates {
+        let texts = describe::texts(host_dir, c)?;
+        let id = texts.model_identifier.clone();
+        let path = out_dir.join(format!("{id}.fmu"));
+        archive::write_fmu(&path, &texts, &binaries(built, c, &id))?;
+        println!("fmu-pack: {} -> {}", c.package, path.display());
+        if let Some(bins) = aarch64_linux_fmi2(built, c, &id) {
+            std::fs::create_dir_all(&variant_dir).map_err(|e| e.to_string())?;
+            let path = variant_dir.join(format!("{id}.fmu"));
+            archive::write_fmu(&path, &texts, &bins)?;
+            println!(
+                "fmu-pack: {} (aarch64 Linux, FMI 2.0 importers) -> {}",
+                c.package,
+                path.display()
+            );
+        }
+    }
+    write_manifest(&out_dir, built)
 }
 
 fn run() -> Result<(), String> {
-    let (crates, target) = metadata()?;
-    if crates.is_empty() {
-        return Err("no FMU crates found in the workspace".into());
-    }
-    let mut build = Command::new(cargo());
-    build.args(["build", "--release", "--lib"]);
-    for c in &crates {
-        build.args(["-p", &c.package]);
-    }
-    let status = build
-        .status()
-        .map_err(|e| format!("cannot run cargo build: {e}"))?;
-    if !status.success() {
-        return Err("cargo build of the FMU crates failed".into());
-    }
-    let out_dir = target.join("fmu");
-    std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
-    for c in &crates {
-        let library = target.join("release").join(format!("lib{}.so", c.lib_name));
-        let lib = Library::open(&library)?;
-        let xml = lib.call_text_function("unicycle_fmu_model_description")?;
-        let html = lib.call_text_function("unicycle_fmu_documentation")?;
-        let id = model_identifier(&xml)?;
-        let path = out_dir.join(format!("{id}.fmu"));
-        write_fmu(&path, &id, &xml, &html, &library)?;
-        println!("fmu-pack: {} -> {}", c.package, path.display());
-    }
+    let all = all_platforms_requested()?;
+    let ws = workspace::discover()?;
+    let host_dir = cargo_build::build_host(&ws)?;
+    let host = Built {
+        platform: platforms::host()?,
+        result: Ok(host_dir.clone()),
+        fallback: None,
+    };
+    let built = if all {
+        build_all(&ws, host)?
+    } else {
+        vec![host]
+    };
+    pack(&ws, &host_dir, &built)?;
+    report(&built);
     Ok(())
 }
 

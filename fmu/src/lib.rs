@@ -8,6 +8,7 @@
 pub mod abi;
 mod engine;
 mod export;
+#[cfg(unix)]
 pub mod loader;
 mod logger;
 pub mod resource;

@@ -7,6 +7,7 @@
 #![forbid(unsafe_code)]
 
 mod committed;
+mod describe;
 mod guid;
 mod html;
 mod units;
@@ -14,6 +15,7 @@ mod variable;
 mod xml;
 
 pub use committed::{check_committed, committed_path};
+pub use describe::describe_main;
 pub use guid::guid_of;
 pub use html::documentation_html;
 pub use units::{unit_definition, UnitDefinition};

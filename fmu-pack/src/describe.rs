@@ -1,0 +1,43 @@
+//! What goes into an .fmu besides binaries, asked from the FMU crate's own `*-describe` program
+//! (built for the host from the same declarations as the libraries), so the packer neither loads
+//! a library nor reads XML.
+
+use std::path::Path;
+use std::process::Command;
+
+use crate::workspace::FmuCrate;
+
+pub struct Texts {
+    pub model_identifier: String,
+    pub xml: String,
+    pub html: String,
+}
+
+fn ask(program: &Path, what: &str) -> Result<String, String> {
+    let out = Command::new(program)
+        .arg(what)
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", program.display()))?;
+    if !out.status.success() {
+        return Err(format!(
+            "{} {what} failed: {}",
+            program.display(),
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    String::from_utf8(out.stdout).map_err(|_| format!("{} {what}: not UTF-8", program.display()))
+}
+
+/// The texts of FMU crate `c`, whose describe program lies in `host_dir`.
+pub fn texts(host_dir: &Path, c: &FmuCrate) -> Result<Texts, String> {
+    let program = host_dir.join(format!(
+        "{}{}",
+        c.describe_bin,
+        std::env::consts::EXE_SUFFIX
+    ));
+    Ok(Texts {
+        model_identifier: ask(&program, "model-identifier")?,
+        xml: ask(&program, "model-description")?,
+        html: ask(&program, "documentation")?,
+    })
+}

@@ -1,0 +1,115 @@
+//! The platforms an .fmu carries: the folder under binaries/, the Rust target, the tool that
+//! builds it and the name of the library it produces.
+
+/// How a platform's libraries are built.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Builder {
+    /// `cargo build --target T`, the linker from .cargo/config.toml (mingw-w64 for Windows).
+    Cargo,
+    /// `cargo zigbuild --target T[.glibc]`: zig links against an old glibc (Linux) or produces
+    /// Mach-O dylibs without a macOS SDK.
+    Zig,
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct Platform {
+    /// Folder under binaries/ (FMI 2.0.4 section 2.3; aarch64-linux is the FMI 3.0 tuple the
+    /// standard points to for platforms it does not name).
+    pub folder: &'static str,
+    pub target: &'static str,
+    /// Appended to the target for zigbuild: the glibc version to link against.
+    pub glibc: Option<&'static str>,
+    pub builder: Builder,
+    pub prefix: &'static str,
+    pub extension: &'static str,
+}
+
+/// glibc 2.17 (2012): RHEL 7, Debian 8, Ubuntu 14.04 and everything newer load the binaries.
+const GLIBC: Option<&str> = Some("2.17");
+
+pub const ALL: [Platform; 5] = [
+    Platform {
+        folder: "linux64",
+        target: "x86_64-unknown-linux-gnu",
+        glibc: GLIBC,
+        builder: Builder::Zig,
+        prefix: "lib",
+        extension: "so",
+    },
+    Platform {
+        folder: "win64",
+        target: "x86_64-pc-windows-gnu",
+        glibc: None,
+        builder: Builder::Cargo,
+        prefix: "",
+        extension: "dll",
+    },
+    Platform {
+        folder: "darwin64",
+        target: "x86_64-apple-darwin",
+        glibc: None,
+        builder: Builder::Zig,
+        prefix: "lib",
+        extension: "dylib",
+    },
+    Platform {
+        folder: "aarch64-darwin",
+        target: "aarch64-apple-darwin",
+        glibc: None,
+        builder: Builder::Zig,
+        prefix: "lib",
+        extension: "dylib",
+    },
+    Platform {
+        folder: "aarch64-linux",
+        target: "aarch64-unknown-linux-gnu",
+        glibc: GLIBC,
+        builder: Builder::Zig,
+        prefix: "lib",
+        extension: "so",
+    },
+];
+
+impl Platform {
+    /// The `--target` argument (zigbuild takes the glibc version as a suffix).
+    pub fn target_arg(&self) -> String {
+        match (self.builder, self.glibc) {
+            (Builder::Zig, Some(v)) => format!("{}.{v}", self.target),
+            _ => self.target.to_string(),
+        }
+    }
+
+    /// File name of the built library of crate `lib_name` (underscored).
+    pub fn built_name(&self, lib_name: &str) -> String {
+        format!("{}{lib_name}.{}", self.prefix, self.extension)
+    }
+
+    /// binaries/<folder>/<modelIdentifier>.<ext> inside the .fmu.
+    pub fn entry(&self, model_identifier: &str) -> String {
+        format!(
+            "binaries/{}/{model_identifier}.{}",
+            self.folder, self.extension
+        )
+    }
+}
+
+/// The platform this packer runs on, built natively (no cross tools needed).
+pub fn host() -> Result<Platform, String> {
+    match (std::env::consts::OS, std::env::consts::ARCH) {
+        ("linux", "x86_64") => Ok(native(ALL[0])),
+        ("linux", "aarch64") => Ok(native(ALL[4])),
+        ("windows", "x86_64") => Ok(native(ALL[1])),
+        ("macos", "x86_64") => Ok(native(ALL[2])),
+        ("macos", "aarch64") => Ok(native(ALL[3])),
+        (os, arch) => Err(format!("no FMI platform folder for {arch} {os}")),
+    }
+}
+
+/// A host build: plain cargo against the host's own C library.
+fn native(p: Platform) -> Platform {
+    Platform {
+        glibc: None,
+        builder: Builder::Cargo,
+        ..p
+    }
+}

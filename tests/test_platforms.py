@@ -1,0 +1,358 @@
+"""Every platform an .fmu carries (fmu-pack --all-platforms): binary sizes, the glibc baseline of
+the Linux binaries, the DLLs the Windows binary imports, the Mach-O headers and exports of the
+macOS binaries, and closed loops of the Windows binaries under Wine and of the aarch64 Linux
+binaries under qemu-user, compared with the native linux64 run. One C driver
+(tests/platform-driver/driver.c) runs the loop on every platform. A platform fmu-pack did not build
+(target/fmu/platforms.json says why), or a tool that is missing here, makes the tests that need it
+report themselves skipped with the reason."""
+
+import json
+import math
+import os
+import re
+import shutil
+import struct
+import subprocess
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import read_model_description
+from fmpy.validation import validate_fmu
+
+from conftest import BUILD_HINT, FMU_DIR, REPO_ROOT, REQUIRED_FMUS, STATE_NAMES
+
+DRIVER_SOURCE = REPO_ROOT / "tests" / "platform-driver" / "driver.c"
+PRNG_SOURCE = REPO_ROOT / "tests" / "platform-driver" / "bcryptprimitives.c"
+FOLDERS = ("linux64", "win64", "darwin64", "aarch64-darwin", "aarch64-linux")
+EXTENSION = {"linux64": "so", "aarch64-linux": "so", "win64": "dll", "darwin64": "dylib", "aarch64-darwin": "dylib"}
+MAX_BINARY_BYTES = 1_000_000
+FMI2_FUNCTIONS = """fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate fmi2FreeInstance
+fmi2SetupExperiment fmi2EnterInitializationMode fmi2ExitInitializationMode fmi2Terminate fmi2Reset
+fmi2GetReal fmi2GetInteger fmi2GetBoolean fmi2GetString fmi2SetReal fmi2SetInteger fmi2SetBoolean
+fmi2SetString fmi2GetFMUstate fmi2SetFMUstate fmi2FreeFMUstate fmi2SerializedFMUstateSize
+fmi2SerializeFMUstate fmi2DeSerializeFMUstate fmi2GetDirectionalDerivative
+fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives fmi2DoStep fmi2CancelStep fmi2GetStatus
+fmi2GetRealStatus fmi2GetIntegerStatus fmi2GetBooleanStatus fmi2GetStringStatus""".split()
+# DLLs every Windows installation has (Rust's std needs these; bcryptprimitives since Windows 10).
+WINDOWS_SYSTEM_DLLS = {"kernel32.dll", "ntdll.dll", "advapi32.dll", "bcryptprimitives.dll", "ws2_32.dll",
+                       "userenv.dll", "msvcrt.dll", "bcrypt.dll", "shell32.dll", "ole32.dll"}
+LOOP_SECONDS, H = 1.0, 1e-3
+# Experiment 5-1 (FeedbackLinearization, torque strategy) and the voltage-strategy loop of 5-2
+# (AdaptiveFuzzy), each for 1 s.
+LOOPS = {
+    "FeedbackLinearization": ({"beta": math.radians(22.5), "xi": math.radians(22.5)}, {}, ("T_theta", "T_psi")),
+    "AdaptiveFuzzy": ({"beta": math.radians(11.0), "xi": math.radians(11.0), "actuation": 2, "model": 1,
+                       "d_amplitude": 10.0, "d_omega": math.pi}, {"model": 1}, ("v1", "v2")),
+}
+
+
+@pytest.fixture(scope="module")
+def manifest() -> dict:
+    path = FMU_DIR / "platforms.json"
+    if not path.is_file():
+        pytest.fail(f"{path} is missing: {BUILD_HINT}", pytrace=False)
+    return json.loads(path.read_text())
+
+
+def need_platform(manifest: dict, folder: str) -> None:
+    entry = manifest.get(folder)
+    if entry is None:
+        pytest.skip(f"{folder} not packed: target/fmu was built by `fmu-pack` without --all-platforms")
+    if not entry["built"]:
+        pytest.skip(f"{folder} not built by fmu-pack: {entry['reason']}")
+
+
+def need_tool(name: str, *alternatives: str) -> str:
+    for candidate in (name, *alternatives):
+        found = shutil.which(candidate)
+        if found:
+            return found
+    pytest.skip(f"{name} not found here (scripts/setup.sh installs it)")
+
+
+def binary_bytes(model_id: str, folder: str) -> bytes:
+    with zipfile.ZipFile(FMU_DIR / f"{model_id}.fmu") as z:
+        return z.read(f"binaries/{folder}/{model_id}.{EXTENSION[folder]}")
+
+
+def extract(model_id: str, folder: str, directory: Path, name: str) -> Path:
+    path = directory / name
+    path.write_bytes(binary_bytes(model_id, folder))
+    return path
+
+
+@pytest.mark.parametrize("folder", FOLDERS)
+@pytest.mark.parametrize("model_id", REQUIRED_FMUS)
+def test_every_fmu_carries_a_binary_of_at_most_1_mb(manifest, model_id, folder):
+    need_platform(manifest, folder)
+    size = len(binary_bytes(model_id, folder))
+    print(f"{model_id} binaries/{folder}: {size} bytes")
+    assert 0 < size <= MAX_BINARY_BYTES
+
+
+def test_no_debug_information_in_the_fmus():
+    for model_id in REQUIRED_FMUS:
+        with zipfile.ZipFile(FMU_DIR / f"{model_id}.fmu") as z:
+            names = z.namelist()
+        assert not [n for n in names if n.endswith((".pdb", ".dSYM", ".debug", ".dwp"))], names
+
+
+def elf_section_names(data: bytes) -> list[str]:
+    """Section names of a little-endian 64-bit ELF file."""
+    assert data[:4] == b"\x7fELF" and data[4] == 2 and data[5] == 1, "not a 64-bit little-endian ELF"
+    shoff, = struct.unpack_from("<Q", data, 0x28)
+    shentsize, shnum, shstrndx = struct.unpack_from("<HHH", data, 0x3A)
+    def header(i):
+        return struct.unpack_from("<IIQQQQ", data, shoff + i * shentsize)
+    strtab_offset = header(shstrndx)[4]
+    names = []
+    for i in range(shnum):
+        start = strtab_offset + header(i)[0]
+        names.append(data[start:data.index(b"\0", start)].decode())
+    return names
+
+
+@pytest.mark.parametrize("folder", ("linux64", "aarch64-linux"))
+@pytest.mark.parametrize("model_id", REQUIRED_FMUS)
+def test_linux_binaries_need_glibc_2_17_at_most_and_carry_no_debug_sections(manifest, model_id, folder, tmp_path):
+    need_platform(manifest, folder)
+    if not manifest[folder]["target"].endswith(".2.17"):
+        pytest.skip(f"{folder} is the host build ({manifest[folder]['target']}), not the glibc 2.17 one: "
+                    f"{manifest[folder].get('fallback') or 'fmu-pack ran without --all-platforms'}")
+    readelf = need_tool("readelf")
+    path = extract(model_id, folder, tmp_path, "lib.so")
+    data = path.read_bytes()
+    machine, = struct.unpack_from("<H", data, 0x12)
+    assert machine == {"linux64": 62, "aarch64-linux": 183}[folder]  # EM_X86_64, EM_AARCH64
+    assert not [s for s in elf_section_names(data) if s.startswith(".debug")]
+    out = subprocess.run([readelf, "--version-info", "-W", str(path)], capture_output=True, text=True, check=True).stdout
+    versions = {tuple(int(x) for x in m.groups() if x) for m in re.finditer(r"Name: GLIBC_(\d+)\.(\d+)(?:\.(\d+))?", out)}
+    assert versions, out
+    print(f"{model_id} {folder}: highest GLIBC_ version required {'.'.join(map(str, max(versions)))}")
+    assert max(versions) <= (2, 17)
+
+
+def pe_imported_dlls(data: bytes) -> set[str]:
+    """The DLL names in a PE32+ file's import directory."""
+    pe, = struct.unpack_from("<I", data, 0x3C)
+    assert data[pe:pe + 4] == b"PE\0\0"
+    machine, nsections, _, _, _, optsize, _ = struct.unpack_from("<HHIIIHH", data, pe + 4)
+    assert machine == 0x8664, hex(machine)  # x86-64
+    opt = pe + 24
+    assert struct.unpack_from("<H", data, opt)[0] == 0x20B  # PE32+
+    import_rva, = struct.unpack_from("<I", data, opt + 112 + 8)  # data directory 1
+    sections = [struct.unpack_from("<8sIIII", data, opt + optsize + 40 * i) for i in range(nsections)]
+
+    def offset(rva):
+        for _, vsize, vaddr, rawsize, rawptr in sections:
+            if vaddr <= rva < vaddr + max(vsize, rawsize):
+                return rva - vaddr + rawptr
+        raise ValueError(hex(rva))
+
+    dlls, at = set(), offset(import_rva)
+    while True:
+        name_rva = struct.unpack_from("<IIIII", data, at)[3]
+        if name_rva == 0:
+            return dlls
+        start = offset(name_rva)
+        dlls.add(data[start:data.index(b"\0", start)].decode().lower())
+        at += 20
+
+
+def pe_exports(data: bytes) -> set[str]:
+    pe, = struct.unpack_from("<I", data, 0x3C)
+    nsections, = struct.unpack_from("<H", data, pe + 6)
+    optsize, = struct.unpack_from("<H", data, pe + 20)
+    opt = pe + 24
+    export_rva, = struct.unpack_from("<I", data, opt + 112)
+    sections = [struct.unpack_from("<8sIIII", data, opt + optsize + 40 * i) for i in range(nsections)]
+
+    def offset(rva):
+        for _, vsize, vaddr, rawsize, rawptr in sections:
+            if vaddr <= rva < vaddr + max(vsize, rawsize):
+                return rva - vaddr + rawptr
+        raise ValueError(hex(rva))
+
+    d = offset(export_rva)
+    nnames, = struct.unpack_from("<I", data, d + 24)
+    names_rva, = struct.unpack_from("<I", data, d + 32)
+    out = set()
+    for i in range(nnames):
+        start = offset(struct.unpack_from("<I", data, offset(names_rva) + 4 * i)[0])
+        out.add(data[start:data.index(b"\0", start)].decode())
+    return out
+
+
+@pytest.mark.parametrize("model_id", REQUIRED_FMUS)
+def test_win64_dll_imports_only_system_dlls_and_exports_every_fmi2_function(manifest, model_id):
+    need_platform(manifest, "win64")
+    data = binary_bytes(model_id, "win64")
+    dlls = pe_imported_dlls(data)
+    print(f"{model_id} win64 imports {sorted(dlls)}")
+    assert dlls and dlls <= WINDOWS_SYSTEM_DLLS | {d for d in dlls if d.startswith("api-ms-win-")}, dlls
+    missing = set(FMI2_FUNCTIONS) - pe_exports(data)
+    assert not missing, missing
+
+
+MACHO_CPU = {"darwin64": 0x01000007, "aarch64-darwin": 0x0100000C}  # CPU_TYPE_X86_64, CPU_TYPE_ARM64
+
+
+def macho_dylib_exports(data: bytes, cpu: int) -> set[str]:
+    """Checks a thin 64-bit Mach-O dylib of CPU type `cpu` and returns its defined external
+    symbols (LC_SYMTAB), without the leading underscore."""
+    magic, cputype, _, filetype, ncmds, _, _, _ = struct.unpack_from("<IiiIIIII", data, 0)
+    assert magic == 0xFEEDFACF, hex(magic)
+    assert cputype == cpu, hex(cputype)
+    assert filetype == 6, filetype  # MH_DYLIB
+    at, symbols = 32, set()
+    for _ in range(ncmds):
+        cmd, size = struct.unpack_from("<II", data, at)
+        if cmd == 0x2:  # LC_SYMTAB
+            symoff, nsyms, stroff, _ = struct.unpack_from("<IIII", data, at + 8)
+            for i in range(nsyms):
+                strx, ntype, nsect, _, _ = struct.unpack_from("<IBBhQ", data, symoff + 16 * i)
+                if ntype & 0x01 and ntype & 0x0E == 0x0E:  # N_EXT, N_SECT
+                    start = stroff + strx
+                    symbols.add(data[start:data.index(b"\0", start)].decode())
+        at += size
+    return {s[1:] for s in symbols if s.startswith("_")}
+
+
+@pytest.mark.parametrize("folder", ("darwin64", "aarch64-darwin"))
+@pytest.mark.parametrize("model_id", REQUIRED_FMUS)
+def test_macos_binary_is_a_dylib_of_its_architecture_exporting_every_fmi2_function(manifest, model_id, folder):
+    """macOS binaries are built but cannot run here: their headers and exports are checked."""
+    need_platform(manifest, folder)
+    exports = macho_dylib_exports(binary_bytes(model_id, folder), MACHO_CPU[folder])
+    fmi2 = sorted(e for e in exports if e.startswith("fmi2"))
+    print(f"{model_id} {folder}: {len(fmi2)} fmi2 exports")
+    missing = set(FMI2_FUNCTIONS) - exports
+    assert not missing, missing
+
+
+def test_the_aarch64_linux_fmi2_variant_validates_and_carries_the_aarch64_binary(manifest):
+    need_platform(manifest, "aarch64-linux")
+    for model_id in REQUIRED_FMUS:
+        path = FMU_DIR / "aarch64-linux-fmi2" / f"{model_id}.fmu"
+        assert validate_fmu(str(path)) == [], path
+        with zipfile.ZipFile(path) as z:
+            linux64 = z.read(f"binaries/linux64/{model_id}.so")
+        assert linux64 == binary_bytes(model_id, "aarch64-linux")
+        assert struct.unpack_from("<H", linux64, 0x12)[0] == 183  # EM_AARCH64
+
+
+# --------------------------------------------------------------------------------------------
+# Closed loops through the C driver
+
+
+def driver_items(controller: str) -> list[str]:
+    """Start values and connections of the loop, by value reference from the model descriptions."""
+    plant_sets, ctrl_sets, outputs = LOOPS[controller]
+    md = {m: read_model_description(str(FMU_DIR / f"{m}.fmu")) for m in ("UnicyclePlant", controller)}
+    var = {m: {v.name: v for v in d.modelVariables} for m, d in md.items()}
+    items = []
+    for who, model, sets in (("p", "UnicyclePlant", plant_sets), ("c", controller, ctrl_sets)):
+        for name, value in sets.items():
+            v = var[model][name]
+            kind = {"Real": "r", "Integer": "i"}[v.type]
+            items.append(f"{who}:{kind}:{v.valueReference}={value!r}")
+    items += [f"x:{var['UnicyclePlant'][n].valueReference}={var[controller][n].valueReference}" for n in STATE_NAMES]
+    items += [f"u:{var[controller][n].valueReference}={var['UnicyclePlant'][n].valueReference}" for n in outputs]
+    return items
+
+
+def guid(model_id: str) -> str:
+    return read_model_description(str(FMU_DIR / f"{model_id}.fmu")).guid
+
+
+def driver_args(controller: str, plant_lib: str, ctrl_lib: str) -> list[str]:
+    return [plant_lib, guid("UnicyclePlant"), ctrl_lib, guid(controller),
+            str(round(LOOP_SECONDS / H)), repr(H), *driver_items(controller)]
+
+
+def parse(stdout: str) -> np.ndarray:
+    rows = np.array([[float(x) for x in line.split(",")] for line in stdout.splitlines()])
+    assert rows.shape == (round(LOOP_SECONDS / H), 1 + len(STATE_NAMES)), rows.shape
+    assert np.all(np.isfinite(rows))
+    return rows
+
+
+def compile_driver(compiler: str, output: Path, *extra: str) -> Path:
+    subprocess.run([compiler, "-O1", "-o", str(output), str(DRIVER_SOURCE), *extra], check=True)
+    return output
+
+
+@pytest.fixture(scope="module")
+def native_loops(manifest, tmp_path_factory) -> dict[str, np.ndarray]:
+    need_platform(manifest, "linux64")
+    d = tmp_path_factory.mktemp("native")
+    driver = compile_driver(need_tool("gcc", "cc"), d / "driver", "-ldl")
+    out = {}
+    for controller in LOOPS:
+        plant = extract("UnicyclePlant", "linux64", d, "plant.so")
+        ctrl = extract(controller, "linux64", d, f"{controller}.so")
+        res = subprocess.run([str(driver), *driver_args(controller, str(plant), str(ctrl))],
+                             capture_output=True, text=True, timeout=120)
+        assert res.returncode == 0, res.stderr
+        out[controller] = parse(res.stdout)
+    return out
+
+
+def test_native_driver_loop_matches_the_paper_experiment(native_loops):
+    """The driver's loop is experiment 5-1: after 1 s the lean has decayed from 22.5 deg."""
+    rows = native_loops["FeedbackLinearization"]
+    beta = rows[:, 1 + STATE_NAMES.index("beta")]
+    print(f"native 5-1: beta(1 s) = {math.degrees(beta[-1]):.4f} deg")
+    assert abs(beta[-1]) < math.radians(22.5) * 0.5
+
+
+def compare(native: np.ndarray, other: np.ndarray, label: str) -> None:
+    assert np.array_equal(native[:, 0], other[:, 0])
+    angles = [1 + STATE_NAMES.index(n) for n in ("theta", "psi", "beta", "xi")]
+    d = np.max(np.abs(native[:, angles] - other[:, angles]))
+    print(f"{label}: max angle difference to linux64 {d:.3g} rad over {len(native)} steps")
+    assert d <= 1e-9
+
+
+@pytest.mark.parametrize("controller", LOOPS)
+def test_aarch64_linux_binaries_under_qemu_equal_native(manifest, native_loops, controller, tmp_path):
+    need_platform(manifest, "aarch64-linux")
+    qemu = need_tool("qemu-aarch64", "qemu-aarch64-static")
+    sysroot = Path("/usr/aarch64-linux-gnu")
+    if not (sysroot / "lib").is_dir():
+        pytest.skip(f"{sysroot} missing (Debian: gcc-aarch64-linux-gnu brings the aarch64 C library)")
+    driver = compile_driver(need_tool("aarch64-linux-gnu-gcc"), tmp_path / "driver", "-ldl")
+    plant = extract("UnicyclePlant", "aarch64-linux", tmp_path, "plant.so")
+    ctrl = extract(controller, "aarch64-linux", tmp_path, f"{controller}.so")
+    res = subprocess.run([qemu, "-L", str(sysroot), str(driver), *driver_args(controller, str(plant), str(ctrl))],
+                         capture_output=True, text=True, timeout=600)
+    assert res.returncode == 0, res.stderr
+    compare(native_loops[controller], parse(res.stdout), f"aarch64-linux under qemu, {controller}")
+
+
+@pytest.fixture(scope="module")
+def wine(manifest, tmp_path_factory) -> tuple[list[str], Path, dict]:
+    """A fresh Wine prefix and a folder with the Windows driver and the ProcessPrng stand-in."""
+    need_platform(manifest, "win64")
+    wine = need_tool("wine64", "wine", "/usr/lib/wine/wine64")
+    cc = need_tool("x86_64-w64-mingw32-gcc")
+    d = tmp_path_factory.mktemp("win64")
+    compile_driver(cc, d / "driver.exe")
+    subprocess.run([cc, "-O1", "-shared", "-o", str(d / "bcryptprimitives.dll"), str(PRNG_SOURCE), "-ladvapi32"],
+                   check=True)
+    env = dict(os.environ, WINEPREFIX=str(d / "prefix"), WINEDEBUG="-all",
+               WINEDLLOVERRIDES="mscoree,mshtml=;bcryptprimitives=n")
+    return [wine], d, env
+
+
+@pytest.mark.parametrize("controller", LOOPS)
+def test_win64_binaries_under_wine_equal_native(wine, native_loops, controller):
+    command, d, env = wine
+    for model_id, name in (("UnicyclePlant", "plant.dll"), (controller, f"{controller}.dll")):
+        extract(model_id, "win64", d, name)
+    res = subprocess.run([*command, "driver.exe", *driver_args(controller, "plant.dll", f"{controller}.dll")],
+                         cwd=d, env=env, capture_output=True, text=True, timeout=600)
+    assert res.returncode == 0, res.stderr[-3000:]
+    compare(native_loops[controller], parse(res.stdout.replace("\r", "")), f"win64 under Wine, {controller}")
