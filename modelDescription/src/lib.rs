@@ -8,6 +8,7 @@
 
 mod access;
 mod committed;
+mod describe;
 mod guid;
 mod html;
 mod kinds;
@@ -20,6 +21,7 @@ mod xml;
 
 pub use access::{Access, Scalar};
 pub use committed::{check_committed, committed_path};
+pub use describe::describe_main;
 pub use guid::guid_of;
 pub use html::documentation_html;
 pub use kinds::{Causality, Initial, Value, ValueType, Variability};
