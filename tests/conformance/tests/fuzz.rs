@@ -255,7 +255,8 @@ fn random_value(rng: &mut Rng, v: &Var, valid: bool) -> Option<Val> {
         })),
         Type::Integer => {
             if valid {
-                let mut options = vec![v.start_integer()];
+                // Integer outputs (the plant's integrator counters) have no start value.
+                let mut options = vec![if v.start.is_some() { v.start_integer() } else { 0 }];
                 options.extend(v.min.map(|m| m as i32));
                 options.extend(v.max.map(|m| m as i32));
                 Some(Val::Integer(*rng.pick(&options)))
