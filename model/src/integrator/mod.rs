@@ -301,13 +301,7 @@ impl Dopri5 {
         let mut stats = Stats::default();
         let fail = |t: f64, stats: Stats, error| Failure { t, stats, error };
         let cfg = self.config;
-        cfg.validate().map_err(|e| fail(t0, stats, e))?;
-        if !(t0.is_finite() && t1.is_finite() && t0 < t1) {
-            return Err(fail(t0, stats, IntegratorError::InvalidInterval { t0, t1 }));
-        }
-        if y.iter().any(|v| !v.is_finite()) {
-            return Err(fail(t0, stats, IntegratorError::NonFiniteInitialState));
-        }
+        check_arguments(&cfg, t0, t1, y).map_err(|e| fail(t0, stats, e))?;
 
         let h_max = cfg.h_max.unwrap_or(f64::INFINITY);
         let mut t = t0;
@@ -365,18 +359,12 @@ impl Dopri5 {
                     stats.accepted += 1;
                     let g_new = event(&stage.y_new);
                     if (g_new > 0.0 || g_new.is_nan()) && g_old <= 0.0 {
-                        let dense = DenseStep::new(t, h, y, &stage.y_new, stage.k());
-                        let theta = dense.locate(&event, g_old, g_new, EVENT_TIME_TOLERANCE);
-                        *y = if theta >= 1.0 {
-                            stage.y_new
-                        } else {
-                            dense.at(theta)
-                        };
                         self.state = IntegratorState {
                             h_proposal: Some(h_next),
                             err_old: control.err_old,
                         };
-                        let t_event = if theta >= 1.0 { t_new } else { t + theta * h };
+                        let t_event =
+                            locate_crossing(t, h, t_new, y, &stage, &event, [g_old, g_new]);
                         return Ok(Finish {
                             stats,
                             event: Some(t_event),
@@ -415,6 +403,45 @@ impl Dopri5 {
                 }
             }
         }
+    }
+}
+
+fn check_arguments<const N: usize, E>(
+    cfg: &DopriConfig,
+    t0: f64,
+    t1: f64,
+    y: &SVector<f64, N>,
+) -> Result<(), IntegratorError<E>> {
+    cfg.validate()?;
+    if !(t0.is_finite() && t1.is_finite() && t0 < t1) {
+        return Err(IntegratorError::InvalidInterval { t0, t1 });
+    }
+    if y.iter().any(|v| !v.is_finite()) {
+        return Err(IntegratorError::NonFiniteInitialState);
+    }
+    Ok(())
+}
+
+/// The event of the accepted step from (t, y) to (t_new, stage.y_new), where g went from
+/// g[0] ≤ 0 to g[1] > 0: `y` becomes the dense output at the located crossing, whose time is
+/// returned.
+fn locate_crossing<const N: usize>(
+    t: f64,
+    h: f64,
+    t_new: f64,
+    y: &mut SVector<f64, N>,
+    stage: &Stages<N>,
+    event: &impl Fn(&SVector<f64, N>) -> f64,
+    g: [f64; 2],
+) -> f64 {
+    let dense = DenseStep::new(t, h, y, &stage.y_new, stage.k());
+    let theta = dense.locate(event, g[0], g[1], EVENT_TIME_TOLERANCE);
+    if theta >= 1.0 {
+        *y = stage.y_new;
+        t_new
+    } else {
+        *y = dense.at(theta);
+        t + theta * h
     }
 }
 

@@ -256,7 +256,11 @@ fn random_value(rng: &mut Rng, v: &Var, valid: bool) -> Option<Val> {
         Type::Integer => {
             if valid {
                 // Integer outputs (the plant's integrator counters) have no start value.
-                let mut options = vec![if v.start.is_some() { v.start_integer() } else { 0 }];
+                let mut options = vec![if v.start.is_some() {
+                    v.start_integer()
+                } else {
+                    0
+                }];
                 options.extend(v.min.map(|m| m as i32));
                 options.extend(v.max.map(|m| m as i32));
                 Some(Val::Integer(*rng.pick(&options)))
