@@ -489,3 +489,33 @@ fn fsal_passed_back_saves_one_evaluation_and_changes_nothing() {
     println!("evaluations without reuse {na}, with {nb}");
     assert_eq!(na - nb, 49);
 }
+
+#[test]
+fn a_failure_reports_the_last_accepted_state_and_its_time() {
+    // The right-hand side turns NaN for t > 0.3: the integration stops at the last accepted
+    // state, before 0.3 and after the start, and says when.
+    let mut integ = dopri(1e-8, 1e-10);
+    let mut y = Vector1::new(1.0);
+    let r = integ.integrate_until(
+        0.0,
+        1e6,
+        &mut y,
+        &mut None,
+        |t, y: &Vector1<f64>| Ok::<_, Never>(if t > 0.3 { Vector1::new(f64::NAN) } else { -y }),
+        |_| -1.0,
+    );
+    let failure = r.unwrap_err();
+    println!(
+        "stopped at t = {}, y = {}, {:?}",
+        failure.t, y[0], failure.error
+    );
+    assert!(0.0 < failure.t && failure.t <= 0.3, "{}", failure.t);
+    assert!(
+        (y[0] - (-failure.t).exp()).abs() < 1e-7,
+        "y is the state at failure.t"
+    );
+    assert!(matches!(
+        failure.error,
+        IntegratorError::NonFiniteErrorEstimate { .. }
+    ));
+}
