@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Benchmarks (not part of the test command): builds the FMUs, the master and its fmu_steps
+# example, then prints scripts/bench.py's table. Extra arguments go to bench.py
+# (--no-criterion skips the criterion bench of the model, slow to build the first time).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cargo run --release -p fmu-pack
+cargo build --release -p cosim-master --bins --examples
+.venv/bin/python scripts/bench.py "$@"
