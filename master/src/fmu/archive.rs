@@ -10,11 +10,18 @@ use anyhow::{Context, Result};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::traits::FmiImport;
 
+use super::cache;
+
 type Archive = zip::ZipArchive<BufReader<File>>;
 
 /// Read the archive, parse its modelDescription.xml with the `fmi` crate and extract the shared
-/// library the crate will load (its own platform-folder rule) and the resources.
+/// library the crate will load (its own platform-folder rule, through the binary cache when
+/// there is one) and the resources.
 pub fn open(path: &Path) -> Result<Fmi2Import> {
+    open_with_cache(path, cache::default_dir().as_deref())
+}
+
+pub fn open_with_cache(path: &Path, cache_dir: Option<&Path>) -> Result<Fmi2Import> {
     let file = File::open(path).with_context(|| format!("cannot open {}", path.display()))?;
     let mut zip = zip::ZipArchive::new(BufReader::new(file)).context("not a zip archive")?;
     let mut xml = String::new();
@@ -29,7 +36,18 @@ pub fn open(path: &Path) -> Result<Fmi2Import> {
     let import = Fmi2Import::new(dir, &xml).context("cannot parse modelDescription.xml")?;
     if let Some(cs) = &import.model_description().co_simulation {
         let library = import.shared_lib_path(&cs.model_identifier)?;
-        extract(&mut zip, &zip_name(&library), import.archive_path())?;
+        let name = zip_name(&library);
+        let target = import.archive_path().join(&library);
+        // Any trouble with the cache (read-only home, full disk): extract as without one.
+        let cached = cache_dir.is_some_and(|dir| {
+            cache::place(&mut zip, &name, &target, dir).unwrap_or_else(|_| {
+                let _ = std::fs::remove_file(&target);
+                false
+            })
+        });
+        if !cached {
+            extract(&mut zip, &name, import.archive_path())?;
+        }
     }
     let resources: Vec<String> = zip
         .file_names()
@@ -131,7 +149,7 @@ mod tests {
                 ("resources/table.txt", "1 2 3"),
             ],
         );
-        let import = open(&path).unwrap();
+        let import = open_with_cache(&path, None).unwrap();
         let mut expected = vec![library, "resources/table.txt".to_owned()];
         expected.sort();
         assert_eq!(files_under(import.archive_path()), expected);
@@ -147,8 +165,52 @@ mod tests {
                 ("resources/../../escaped.txt", "x"),
             ],
         );
-        let err = format!("{:#}", open(&path).unwrap_err());
+        let err = format!("{:#}", open_with_cache(&path, None).unwrap_err());
         assert!(err.contains("leaves the FMU's directory"), "{err}");
         std::fs::remove_file(path).unwrap();
+    }
+
+    #[test]
+    fn the_binary_comes_from_the_cache_and_a_rebuilt_one_gets_its_own_entry() {
+        let here = Fmi2Import::new(tempfile::tempdir().unwrap(), XML).unwrap();
+        let library = here.shared_lib_path("M").unwrap();
+        let name = zip_name(&library);
+        let cache = tempfile::tempdir().unwrap();
+        let first = archive(
+            "cache-1",
+            &[("modelDescription.xml", XML), (&name, "build 1")],
+        );
+        let read = |import: &Fmi2Import| {
+            let p = import.archive_path().join(&library);
+            (
+                std::fs::read_to_string(&p).unwrap(),
+                std::fs::canonicalize(&p).unwrap(),
+            )
+        };
+        let a = open_with_cache(&first, Some(cache.path())).unwrap();
+        let (text, entry) = read(&a);
+        assert_eq!(text, "build 1");
+        assert!(
+            entry.starts_with(std::fs::canonicalize(cache.path()).unwrap()),
+            "{entry:?}"
+        );
+        let b = open_with_cache(&first, Some(cache.path())).unwrap();
+        assert_eq!(
+            read(&b),
+            (text, entry.clone()),
+            "the same bytes reuse the entry"
+        );
+        let second = archive(
+            "cache-2",
+            &[("modelDescription.xml", XML), (&name, "build 2")],
+        );
+        let c = open_with_cache(&second, Some(cache.path())).unwrap();
+        let (text, other) = read(&c);
+        assert_eq!(text, "build 2");
+        assert_ne!(other, entry, "other bytes, other entry");
+        assert_eq!(std::fs::read_dir(cache.path()).unwrap().count(), 2);
+        for p in [first, second] {
+            std::fs::remove_file(p).unwrap();
+        }
     }
 }

@@ -11,6 +11,7 @@
 //! its [`logger`], each with the reason it is sound.
 
 mod archive;
+mod cache;
 mod describe;
 mod logger;
 
