@@ -82,31 +82,9 @@ impl FmuSlave {
             stepFinished: None,
             componentEnvironment: env.as_ptr(),
         });
-        let c_name = CString::new(mid.clone()).context("modelIdentifier contains NUL")?;
-        let c_guid = CString::new(md.guid.clone()).context("guid contains NUL")?;
-        let c_res = CString::new(import.canonical_resource_path_string())
-            .context("resource path contains NUL")?;
-        // SAFETY: the strings are NUL-terminated and outlive the call; `callbacks` and `env` are
-        // boxed and kept in the returned FmuSlave for as long as the instance lives, as FMI
-        // requires of the callback struct and componentEnvironment.
-        let component = unsafe {
-            binding.fmi2Instantiate(
-                c_name.as_ptr(),
-                binding::fmi2Type_fmi2CoSimulation,
-                c_guid.as_ptr(),
-                c_res.as_ptr(),
-                &*callbacks,
-                0,
-                0,
-            )
-        };
-        if component.is_null() {
-            bail!(
-                "{}: fmi2Instantiate(\"{mid}\", fmi2CoSimulation, guid {}) returned NULL",
-                path.display(),
-                md.guid
-            );
-        }
+        let resources = import.canonical_resource_path_string();
+        let component = instantiate(&binding, &mid, &md.guid, &resources, &callbacks)
+            .with_context(|| path.display().to_string())?;
         let model_name = md.model_name.clone();
         let can_handle_variable_step = cs
             .can_handle_variable_communication_step_size
@@ -123,6 +101,38 @@ impl FmuSlave {
             _import: import,
         })
     }
+}
+
+/// fmi2Instantiate for co-simulation, invisible, logging off. `callbacks` (and the
+/// componentEnvironment in it) must outlive the instance: the caller keeps both boxed in the
+/// FmuSlave.
+fn instantiate(
+    binding: &binding::Fmi2Binding,
+    mid: &str,
+    guid: &str,
+    resources: &str,
+    callbacks: &binding::fmi2CallbackFunctions,
+) -> Result<binding::fmi2Component> {
+    let c_name = CString::new(mid).context("modelIdentifier contains NUL")?;
+    let c_guid = CString::new(guid).context("guid contains NUL")?;
+    let c_res = CString::new(resources).context("resource path contains NUL")?;
+    // SAFETY: the strings are NUL-terminated and outlive the call; the callback struct outlives
+    // the instance (see above), as FMI requires of it and of the componentEnvironment.
+    let component = unsafe {
+        binding.fmi2Instantiate(
+            c_name.as_ptr(),
+            binding::fmi2Type_fmi2CoSimulation,
+            c_guid.as_ptr(),
+            c_res.as_ptr(),
+            callbacks,
+            0,
+            0,
+        )
+    };
+    if component.is_null() {
+        bail!("fmi2Instantiate(\"{mid}\", fmi2CoSimulation, guid {guid}) returned NULL");
+    }
+    Ok(component)
 }
 
 impl Drop for FmuSlave {
