@@ -228,7 +228,9 @@ def instructions(cmd: list[str]) -> int:
 
 
 def per_step(cmd_long, cmd_short, steps) -> tuple[float, float]:
-    (a, fa), (b, fb) = instructions(cmd_long), instructions(cmd_short)
+    """(total, net of the FMU calls) per step; the short run first, so that both find the
+    FMU binaries in the master's cache."""
+    (b, fb), (a, fa) = instructions(cmd_short), instructions(cmd_long)
     return (a - b) / steps, ((a - fa) - (b - fb)) / steps
 
 
@@ -244,7 +246,7 @@ def main() -> int:
 
     print(f"UnicyclePlant, one {H * 1e3:g} ms step (torque strategy, beta = xi = 0.1 rad, "
           "T = (-45, 3) N m); best of several repeats")
-    rows = [("model called directly (criterion; its own tilted, moving state)", None if args.no_criterion else model_direct()),
+    rows = [("model called directly (criterion mean; its own tilted, moving state)", None if args.no_criterion else model_direct()),
             ("through fmi2DoStep (Rust loop)", through_fmi2dostep()),
             ("through fmpy (FMU2Slave.doStep)", through_fmpy()),
             ("through libcosim (simulate_until)", through_libcosim())]
