@@ -136,8 +136,11 @@ def run_libcosim(descriptions, capfd):
         assert execution.connect_real_variables(plant, pv[name], ctrl, cv[name]) == 0, name
     for name in TORQUES:
         assert execution.connect_real_variables(ctrl, cv[name], plant, pv[name]) == 0, name
+    # The plant's initial lean through its parameters beta_0, xi_0: libcosim sets initial values
+    # again in initialization mode, where FMI 2.0 allows no set of the state outputs (their
+    # initial is "approx").
     for name in ("beta", "xi"):
-        assert execution.real_initial_value(plant, pv[name], INITIAL)
+        assert execution.real_initial_value(plant, pv[name + "_0"], INITIAL)
         assert execution.real_initial_value(ctrl, cv[name], INITIAL)
     observer = CosimObserver.create_time_series(STEPS + 10)
     assert execution.add_observer(observer)

@@ -14,103 +14,37 @@ pub(crate) const BASE_NAMES: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd",
 
 const DEG: f64 = 57.295_779_513_082_32;
 
+/// A unit without display units.
+const fn si(name: &'static str, base: [i8; 8]) -> UnitDefinition {
+    UnitDefinition {
+        name,
+        base,
+        display: &[],
+    }
+}
+
+#[rustfmt::skip]
 const UNITS: &[UnitDefinition] = &[
     // Dimensionless numbers: ratios, tolerances, gains of the adaptive law.
-    UnitDefinition {
-        name: "1",
-        base: [0, 0, 0, 0, 0, 0, 0, 0],
-        display: &[],
-    },
-    UnitDefinition {
-        name: "rad",
-        base: [0, 0, 0, 0, 0, 0, 0, 1],
-        display: &[("deg", DEG)],
-    },
-    UnitDefinition {
-        name: "rad/s",
-        base: [0, 0, -1, 0, 0, 0, 0, 1],
-        display: &[("deg/s", DEG)],
-    },
-    UnitDefinition {
-        name: "rad/s2",
-        base: [0, 0, -2, 0, 0, 0, 0, 1],
-        display: &[],
-    },
-    UnitDefinition {
-        name: "N.m",
-        base: [1, 2, -2, 0, 0, 0, 0, 0],
-        display: &[],
-    },
-    UnitDefinition {
-        name: "V",
-        base: [1, 2, -3, -1, 0, 0, 0, 0],
-        display: &[],
-    },
-    UnitDefinition {
-        name: "A",
-        base: [0, 0, 0, 1, 0, 0, 0, 0],
-        display: &[],
-    },
-    UnitDefinition {
-        name: "kg",
-        base: [1, 0, 0, 0, 0, 0, 0, 0],
-        display: &[],
-    },
-    UnitDefinition {
-        name: "m",
-        base: [0, 1, 0, 0, 0, 0, 0, 0],
-        display: &[],
-    },
-    UnitDefinition {
-        name: "kg.m2",
-        base: [1, 2, 0, 0, 0, 0, 0, 0],
-        display: &[],
-    },
-    UnitDefinition {
-        name: "m/s2",
-        base: [0, 1, -2, 0, 0, 0, 0, 0],
-        display: &[],
-    },
-    UnitDefinition {
-        name: "s",
-        base: [0, 0, 1, 0, 0, 0, 0, 0],
-        display: &[],
-    },
-    UnitDefinition {
-        name: "1/s",
-        base: [0, 0, -1, 0, 0, 0, 0, 0],
-        display: &[],
-    },
-    UnitDefinition {
-        name: "1/s2",
-        base: [0, 0, -2, 0, 0, 0, 0, 0],
-        display: &[],
-    },
-    UnitDefinition {
-        name: "Ohm",
-        base: [1, 2, -3, -2, 0, 0, 0, 0],
-        display: &[],
-    },
-    UnitDefinition {
-        name: "N.m/A",
-        base: [1, 2, -2, -1, 0, 0, 0, 0],
-        display: &[],
-    },
-    UnitDefinition {
-        name: "V.s/rad",
-        base: [1, 2, -2, -1, 0, 0, 0, -1],
-        display: &[],
-    },
-    UnitDefinition {
-        name: "N.m.s/rad",
-        base: [1, 2, -1, 0, 0, 0, 0, -1],
-        display: &[],
-    },
-    UnitDefinition {
-        name: "V.s2/rad",
-        base: [1, 2, -1, -1, 0, 0, 0, -1],
-        display: &[],
-    },
+    si("1", [0, 0, 0, 0, 0, 0, 0, 0]),
+    UnitDefinition { name: "rad", base: [0, 0, 0, 0, 0, 0, 0, 1], display: &[("deg", DEG)] },
+    UnitDefinition { name: "rad/s", base: [0, 0, -1, 0, 0, 0, 0, 1], display: &[("deg/s", DEG)] },
+    si("rad/s2", [0, 0, -2, 0, 0, 0, 0, 1]),
+    si("N.m", [1, 2, -2, 0, 0, 0, 0, 0]),
+    si("V", [1, 2, -3, -1, 0, 0, 0, 0]),
+    si("A", [0, 0, 0, 1, 0, 0, 0, 0]),
+    si("kg", [1, 0, 0, 0, 0, 0, 0, 0]),
+    si("m", [0, 1, 0, 0, 0, 0, 0, 0]),
+    si("kg.m2", [1, 2, 0, 0, 0, 0, 0, 0]),
+    si("m/s2", [0, 1, -2, 0, 0, 0, 0, 0]),
+    si("s", [0, 0, 1, 0, 0, 0, 0, 0]),
+    si("1/s", [0, 0, -1, 0, 0, 0, 0, 0]),
+    si("1/s2", [0, 0, -2, 0, 0, 0, 0, 0]),
+    si("Ohm", [1, 2, -3, -2, 0, 0, 0, 0]),
+    si("N.m/A", [1, 2, -2, -1, 0, 0, 0, 0]),
+    si("V.s/rad", [1, 2, -2, -1, 0, 0, 0, -1]),
+    si("N.m.s/rad", [1, 2, -1, 0, 0, 0, 0, -1]),
+    si("V.s2/rad", [1, 2, -1, -1, 0, 0, 0, -1]),
 ];
 
 /// The definition of unit `name`, if the project knows it.

@@ -31,6 +31,28 @@ pub struct Var<S> {
     pub access: Access<S>,
 }
 
+/// `pub fn $name(name, unit, description, access) -> Var` with the given causality, initial and
+/// (when not the type's default) variability.
+macro_rules! constructor {
+    ($(#[$doc:meta])* $name:ident, $causality:expr, $initial:expr, $variability:expr) => {
+        $(#[$doc])*
+        pub fn $name(
+            name: &'static str,
+            unit: &'static str,
+            description: &'static str,
+            access: Access<S>,
+        ) -> Self {
+            let mut v = Self::new(name, unit, description, access);
+            v.causality = $causality;
+            v.initial = $initial;
+            if let Some(variability) = $variability {
+                v.variability = variability;
+            }
+            v
+        }
+    };
+}
+
 impl<S> Var<S> {
     fn new(
         name: &'static str,
@@ -56,61 +78,22 @@ impl<S> Var<S> {
         }
     }
 
-    /// A fixed parameter (set before initialization ends).
-    pub fn parameter(
-        name: &'static str,
-        unit: &'static str,
-        description: &'static str,
-        access: Access<S>,
-    ) -> Self {
-        Self {
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: Some(Initial::Exact),
-            ..Self::new(name, unit, description, access)
-        }
+    constructor! {
+        /// A fixed parameter (set before initialization ends).
+        parameter, Causality::Parameter, Some(Initial::Exact), Some(Variability::Fixed)
     }
-
-    /// An input, held constant over each communication step.
-    pub fn input(
-        name: &'static str,
-        unit: &'static str,
-        description: &'static str,
-        access: Access<S>,
-    ) -> Self {
-        Self {
-            causality: Causality::Input,
-            ..Self::new(name, unit, description, access)
-        }
+    constructor! {
+        /// An input, held constant over each communication step.
+        input, Causality::Input, None, None
     }
-
-    /// An output with a start value a master may set before initialization, which the model
-    /// replaces by the value it computes in initialization (FMI initial="approx").
-    pub fn approx_output(
-        name: &'static str,
-        unit: &'static str,
-        description: &'static str,
-        access: Access<S>,
-    ) -> Self {
-        Self {
-            causality: Causality::Output,
-            initial: Some(Initial::Approx),
-            ..Self::new(name, unit, description, access)
-        }
+    constructor! {
+        /// An output with a start value a master may set before initialization, which the model
+        /// replaces by the value it computes in initialization (FMI initial="approx").
+        approx_output, Causality::Output, Some(Initial::Approx), None
     }
-
-    /// An output computed by the model.
-    pub fn output(
-        name: &'static str,
-        unit: &'static str,
-        description: &'static str,
-        access: Access<S>,
-    ) -> Self {
-        Self {
-            causality: Causality::Output,
-            initial: Some(Initial::Calculated),
-            ..Self::new(name, unit, description, access)
-        }
+    constructor! {
+        /// An output computed by the model.
+        output, Causality::Output, Some(Initial::Calculated), None
     }
 
     pub fn check(mut self, check: Check) -> Self {

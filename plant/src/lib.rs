@@ -160,7 +160,6 @@ impl Model for PlantFmu {
         }
         self.integrator.config.h_max = (self.h_max > 0.0).then_some(self.h_max);
         self.integrator.reset();
-        self.x = self.initial.resolve();
         let x = self.x.to_state();
         self.update_outputs(&self.plant(), &x, start_time)
             .map_err(|e| format!("the initial state cannot be evaluated: {e}"))?;

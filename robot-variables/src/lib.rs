@@ -9,34 +9,44 @@ use serde::{Deserialize, Serialize};
 pub use unicycle_model::params::{MotorParams, RobotParams};
 use unicycle_model::plant::State;
 
-/// A model state that holds robot parameters.
-pub trait HasRobot {
-    fn robot(&self) -> &RobotParams;
-    fn robot_mut(&mut self) -> &mut RobotParams;
+/// `pub trait $trait { fn $get(&self) -> &$target; fn $get_mut(&mut self) -> &mut $target; }`:
+/// a model state that holds one part the shared declarations read and write.
+macro_rules! part_trait {
+    ($(#[$doc:meta])* $trait:ident, $get:ident, $get_mut:ident, $target:ty) => {
+        $(#[$doc])*
+        pub trait $trait {
+            fn $get(&self) -> &$target;
+            fn $get_mut(&mut self) -> &mut $target;
+        }
+    };
 }
 
-/// A model state that holds motor parameters.
-pub trait HasMotors {
-    fn motors(&self) -> &MotorParams;
-    fn motors_mut(&mut self) -> &mut MotorParams;
-}
-
-/// A model state that holds the robot's coordinates (as outputs or as inputs).
-pub trait HasCoordinates {
-    fn coordinates(&self) -> &Coordinates;
-    fn coordinates_mut(&mut self) -> &mut Coordinates;
-}
-
-/// A controller state that holds the references of the two controlled angles.
-pub trait HasReferences {
-    fn references(&self) -> &References;
-    fn references_mut(&mut self) -> &mut References;
-}
+part_trait!(
+    /// A model state that holds robot parameters.
+    HasRobot, robot, robot_mut, RobotParams
+);
+part_trait!(
+    /// A model state that holds motor parameters.
+    HasMotors, motors, motors_mut, MotorParams
+);
+part_trait!(
+    /// A model state that holds the robot's coordinates (as outputs or as inputs).
+    HasCoordinates, coordinates, coordinates_mut, Coordinates
+);
+part_trait!(
+    /// A controller state that holds the references of the two controlled angles.
+    HasReferences, references, references_mut, References
+);
+part_trait!(
+    /// A plant state that holds [`InitialState`].
+    HasInitialState, initial_state, initial_state_mut, InitialState
+);
 
 /// The two ways a master gives the plant its initial state: the `*_0` parameters (for tools
 /// that set only parameters, such as libcosim's SSP loader) and the start values of the state
 /// outputs (initial="approx"). Per coordinate a nonzero parameter wins; a parameter left at 0
-/// leaves the output's start value in force.
+/// leaves the output's start value in force. Every set of either writes the resolved value into
+/// the state, so the state outputs read it at once (also in initialization mode).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct InitialState {
     pub parameters: Coordinates,
@@ -50,12 +60,6 @@ impl InitialState {
         let s = self.starts.to_state();
         Coordinates::from_state(&p.zip_map(&s, |p, s| if p != 0.0 { p } else { s }))
     }
-}
-
-/// A plant state that holds [`InitialState`].
-pub trait HasInitialState {
-    fn initial_state(&self) -> &InitialState;
-    fn initial_state_mut(&mut self) -> &mut InitialState;
 }
 
 /// Implements the `Has*` traits of a model state by naming the field that holds each part:
@@ -98,20 +102,6 @@ pub struct References {
     pub beta_ref: f64,
     pub xi_ref: f64,
 }
-
-/// The inputs of every controller: the plant's state outputs by name, then the references.
-pub const CONTROLLER_INPUTS: &[&str] = &[
-    "theta",
-    "psi",
-    "beta",
-    "xi",
-    "theta_dot",
-    "psi_dot",
-    "beta_dot",
-    "xi_dot",
-    "beta_ref",
-    "xi_ref",
-];
 
 /// The state in the paper's order, under the FMU variable names.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -164,100 +154,46 @@ macro_rules! field_access {
     };
 }
 
+/// A parameter stored in one part of the state: `param!(robot, robot_mut; "M", M, "kg", Positive,
+/// "Big wheel mass")`.
+macro_rules! param {
+    ($get:ident, $get_mut:ident; $name:literal, $f:ident, $unit:literal, $check:expr, $desc:literal) => {
+        Var::parameter($name, $unit, $desc, field_access!($get, $get_mut, $f)).check($check)
+    };
+}
+
 /// The robot parameters of paper Table 1 (names of shared/spec/model.md).
+#[rustfmt::skip]
 pub fn robot_parameters<S: HasRobot>() -> Vec<Var<S>> {
     use Check::*;
-    macro_rules! p {
-        ($name:literal, $f:ident, $unit:literal, $check:expr, $desc:literal) => {
-            Var::parameter($name, $unit, $desc, field_access!(robot, robot_mut, $f)).check($check)
-        };
-    }
     vec![
-        p!("M", M, "kg", Positive, "Big wheel mass"),
-        p!("m", m, "kg", Positive, "Mass of one of the 32 small wheels"),
-        p!("m_s", m_s, "kg", Positive, "Seat plus rider mass"),
-        p!("R", R, "m", Positive, "Big wheel radius"),
-        p!("r", r, "m", Positive, "Small wheel radius"),
-        p!(
-            "L",
-            L,
-            "m",
-            Positive,
-            "Distance from the wheel centre to the seat's centre of mass"
-        ),
-        p!(
-            "I_Bz",
-            I_Bz,
-            "kg.m2",
-            NonNegative,
-            "Big wheel inertia about z (paper I_WBigz)"
-        ),
-        p!(
-            "I_Bx",
-            I_Bx,
-            "kg.m2",
-            NonNegative,
-            "Big wheel inertia about x (paper I_WBigx)"
-        ),
-        p!(
-            "I_wx",
-            I_wx,
-            "kg.m2",
-            NonNegative,
-            "Small wheel inertia about x (paper I_Wsmallx, as printed)"
-        ),
-        p!(
-            "I_wz",
-            I_wz,
-            "kg.m2",
-            NonNegative,
-            "Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)"
-        ),
-        p!("I_Sx", I_Sx, "kg.m2", NonNegative, "Seat inertia about x"),
-        p!("I_Sz", I_Sz, "kg.m2", NonNegative, "Seat inertia about z"),
-        p!("g", g, "m/s2", NonNegative, "Gravitational acceleration"),
+        param!(robot, robot_mut; "M", M, "kg", Positive, "Big wheel mass"),
+        param!(robot, robot_mut; "m", m, "kg", Positive, "Mass of one of the 32 small wheels"),
+        param!(robot, robot_mut; "m_s", m_s, "kg", Positive, "Seat plus rider mass"),
+        param!(robot, robot_mut; "R", R, "m", Positive, "Big wheel radius"),
+        param!(robot, robot_mut; "r", r, "m", Positive, "Small wheel radius"),
+        param!(robot, robot_mut; "L", L, "m", Positive, "Distance from the wheel centre to the seat's centre of mass"),
+        param!(robot, robot_mut; "I_Bz", I_Bz, "kg.m2", NonNegative, "Big wheel inertia about z (paper I_WBigz)"),
+        param!(robot, robot_mut; "I_Bx", I_Bx, "kg.m2", NonNegative, "Big wheel inertia about x (paper I_WBigx)"),
+        param!(robot, robot_mut; "I_wx", I_wx, "kg.m2", NonNegative, "Small wheel inertia about x (paper I_Wsmallx, as printed)"),
+        param!(robot, robot_mut; "I_wz", I_wz, "kg.m2", NonNegative, "Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)"),
+        param!(robot, robot_mut; "I_Sx", I_Sx, "kg.m2", NonNegative, "Seat inertia about x"),
+        param!(robot, robot_mut; "I_Sz", I_Sz, "kg.m2", NonNegative, "Seat inertia about z"),
+        param!(robot, robot_mut; "g", g, "m/s2", NonNegative, "Gravitational acceleration"),
     ]
 }
 
 /// The motor parameters of paper Table 2 (both motors are identical).
+#[rustfmt::skip]
 pub fn motor_parameters<S: HasMotors>() -> Vec<Var<S>> {
     use Check::*;
-    macro_rules! p {
-        ($name:literal, $f:ident, $unit:literal, $check:expr, $desc:literal) => {
-            Var::parameter($name, $unit, $desc, field_access!(motors, motors_mut, $f)).check($check)
-        };
-    }
     vec![
-        p!(
-            "k_m",
-            k_m,
-            "N.m/A",
-            Positive,
-            "Motor torque constant (both motors)"
-        ),
-        p!(
-            "k_b",
-            k_b,
-            "V.s/rad",
-            NonNegative,
-            "Motor back-EMF constant"
-        ),
-        p!(
-            "B_m",
-            B_m,
-            "N.m.s/rad",
-            NonNegative,
-            "Motor viscous friction"
-        ),
-        p!("J_m", J_m, "kg.m2", NonNegative, "Motor rotor inertia"),
-        p!("R_a", R_a, "Ohm", Positive, "Motor armature resistance"),
-        p!(
-            "n_gear",
-            n_gear,
-            "1",
-            Positive,
-            "Gear ratio n (the paper's r): wheel rate = -n x motor shaft speed"
-        ),
+        param!(motors, motors_mut; "k_m", k_m, "N.m/A", Positive, "Motor torque constant (both motors)"),
+        param!(motors, motors_mut; "k_b", k_b, "V.s/rad", NonNegative, "Motor back-EMF constant"),
+        param!(motors, motors_mut; "B_m", B_m, "N.m.s/rad", NonNegative, "Motor viscous friction"),
+        param!(motors, motors_mut; "J_m", J_m, "kg.m2", NonNegative, "Motor rotor inertia"),
+        param!(motors, motors_mut; "R_a", R_a, "Ohm", Positive, "Motor armature resistance"),
+        param!(motors, motors_mut; "n_gear", n_gear, "1", Positive, "Gear ratio n (the paper's r): wheel rate = -n x motor shaft speed"),
     ]
 }
 
@@ -331,7 +267,10 @@ pub fn state_outputs<S: HasCoordinates + HasInitialState>() -> Vec<Var<S>> {
                 ),
                 Access::of(
                     |s: &S| s.coordinates().$f,
-                    |s: &mut S, v: f64| s.initial_state_mut().starts.$f = v,
+                    |s: &mut S, v: f64| {
+                        s.initial_state_mut().starts.$f = v;
+                        s.coordinates_mut().$f = s.initial_state().resolve().$f;
+                    },
                 ),
             )
             .display_unit($display)
@@ -341,7 +280,7 @@ pub fn state_outputs<S: HasCoordinates + HasInitialState>() -> Vec<Var<S>> {
 }
 
 /// The plant's initial-state parameters `theta_0` .. `xi_dot_0` (see [`InitialState`]).
-pub fn initial_state_parameters<S: HasInitialState>() -> Vec<Var<S>> {
+pub fn initial_state_parameters<S: HasCoordinates + HasInitialState>() -> Vec<Var<S>> {
     macro_rules! c {
         ($name:literal, $f:ident, $unit:literal, $display:literal, $desc:literal) => {
             Var::parameter(
@@ -358,7 +297,10 @@ pub fn initial_state_parameters<S: HasInitialState>() -> Vec<Var<S>> {
                 ),
                 Access::of(
                     |s: &S| s.initial_state().parameters.$f,
-                    |s: &mut S, v: f64| s.initial_state_mut().parameters.$f = v,
+                    |s: &mut S, v: f64| {
+                        s.initial_state_mut().parameters.$f = v;
+                        s.coordinates_mut().$f = s.initial_state().resolve().$f;
+                    },
                 ),
             )
             .display_unit($display)
@@ -367,7 +309,7 @@ pub fn initial_state_parameters<S: HasInitialState>() -> Vec<Var<S>> {
     each_coordinate!(c)
 }
 
-/// The controllers' inputs ([`CONTROLLER_INPUTS`]): the robot's state and the two references.
+/// The controllers' inputs: the robot's state (the plant's outputs by name) and the two references.
 pub fn controller_inputs<S: HasCoordinates + HasReferences>() -> Vec<Var<S>> {
     let mut v = coordinates::<S>(Var::input);
     v.extend([

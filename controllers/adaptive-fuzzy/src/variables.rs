@@ -7,6 +7,7 @@ use crate::AfFmu;
 
 type S = AfFmu;
 
+#[rustfmt::skip] // a declaration table: one variable a line
 pub fn variables() -> Vec<Var<S>> {
     use Check::*;
     let mut v = vec![
@@ -57,54 +58,14 @@ pub fn variables() -> Vec<Var<S>> {
     v.extend(motor_parameters::<S>());
     v.extend(controller_inputs::<S>());
     v.extend([
-        Var::output(
-            "v1",
-            "V",
-            "Voltage of motor 1 (roll actuator), after the limiter",
-            field!(S: out.v1),
-        ),
-        Var::output(
-            "v2",
-            "V",
-            "Voltage of motor 2 (pitch actuator), after the limiter",
-            field!(S: out.v2),
-        ),
-        Var::output(
-            "F1_hat",
-            "V",
-            "Fuzzy estimate F1_hat of the roll loop",
-            field!(S: out.F1_hat),
-        ),
-        Var::output(
-            "F2_hat",
-            "V",
-            "Fuzzy estimate F2_hat of the pitch loop",
-            field!(S: out.F2_hat),
-        ),
-        Var::output(
-            "v1_unsat",
-            "V",
-            "Voltage of motor 1 before the limiter",
-            field!(S: out.v1_unsat),
-        ),
-        Var::output(
-            "v2_unsat",
-            "V",
-            "Voltage of motor 2 before the limiter",
-            field!(S: out.v2_unsat),
-        ),
-        Var::output(
-            "saturated1",
-            "",
-            "Whether v1 is limited to +-v_max",
-            field!(S: out.saturated1),
-        ),
-        Var::output(
-            "saturated2",
-            "",
-            "Whether v2 is limited to +-v_max",
-            field!(S: out.saturated2),
-        ),
+        Var::output("v1", "V", "Voltage of motor 1 (roll actuator), after the limiter", field!(S: out.v1)),
+        Var::output("v2", "V", "Voltage of motor 2 (pitch actuator), after the limiter", field!(S: out.v2)),
+        Var::output("F1_hat", "V", "Fuzzy estimate F1_hat of the roll loop", field!(S: out.F1_hat)),
+        Var::output("F2_hat", "V", "Fuzzy estimate F2_hat of the pitch loop", field!(S: out.F2_hat)),
+        Var::output("v1_unsat", "V", "Voltage of motor 1 before the limiter", field!(S: out.v1_unsat)),
+        Var::output("v2_unsat", "V", "Voltage of motor 2 before the limiter", field!(S: out.v2_unsat)),
+        Var::output("saturated1", "", "Whether v1 is limited to +-v_max", field!(S: out.saturated1)),
+        Var::output("saturated2", "", "Whether v2 is limited to +-v_max", field!(S: out.saturated2)),
     ]);
     v
 }
