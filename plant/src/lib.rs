@@ -144,10 +144,7 @@ impl PlantFmu {
     /// The response at the current state and time t; a failure explained by the variable the
     /// master set.
     fn initial_response(&self, t: f64) -> Result<Response, String> {
-        let respond = |p: &Self| {
-            let x = p.initial.resolve().to_state();
-            p.plant().respond(&x, &p.actuation_at(t))
-        };
+        let respond = |p: &Self| p.plant().respond(&p.x.to_state(), &p.actuation_at(t));
         respond(self).map_err(|e| {
             let culprit = blame(&variables::variables(), self, &Self::default(), |p| {
                 respond(p).is_ok()
@@ -245,7 +242,6 @@ impl CoSimulation for PlantFmu {
         }
         self.integrator.config.h_max = (self.h_max > 0.0).then_some(self.h_max);
         self.integrator.reset();
-        self.x = self.initial.resolve();
         self.work = Work::default();
         self.fsal = None;
         let r = self
