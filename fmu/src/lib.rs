@@ -7,7 +7,8 @@
 //! Unsafe code in the project lives in three places: this crate (the C types in [`abi`], the
 //! pointer checks and panic guards of the exported functions in [`shims`], the logger call), the
 //! importer crate `fmu-host` (dlopen, calls into an FMU, its C logger shim) and the Rust master's
-//! `master/src/fmu.rs` (calls through the `fmi` crate). The model crates forbid it.
+//! `master/src/fmu.rs` (calls through the `fmi` crate), plus the counting allocator of the test
+//! `plant/tests/no_allocation.rs`. The model crates forbid it.
 #![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod abi;

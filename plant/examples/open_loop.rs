@@ -17,7 +17,7 @@
 //! step (the robot fell, ...) the rows so far are printed, the reason goes to stderr and the exit
 //! code is 2.
 
-use fmu::{Logger, Model, StepOutcome};
+use fmu::{CoSimulation, Logger, StepOutcome};
 use unicycle_plant::PlantFmu;
 
 const USAGE: &str = "usage: open_loop [--actuation 1|2] [--model 1|2] [--t-end S] [--h S] \

@@ -4,7 +4,7 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use fmu::{Logger, Model};
+use fmu::{CoSimulation, Logger};
 use unicycle_plant::PlantFmu;
 
 struct Counting;
