@@ -388,6 +388,19 @@ pub fn initialize(inst: &Instance) {
     );
 }
 
+/// A new FMU state of `inst` (fmi2GetFMUstate asserted fmi2OK).
+#[track_caller]
+pub fn new_state(inst: &Instance) -> FmuState {
+    let mut state = None;
+    expect(
+        inst,
+        inst.get_fmu_state(&mut state),
+        Status::Ok,
+        "fmi2GetFMUstate",
+    );
+    state.expect("fmi2GetFMUstate gave no state")
+}
+
 /// Asserts that the instance's logger saw no rule violation and that no message in the process
 /// went to an unknown componentEnvironment.
 #[track_caller]

@@ -63,8 +63,7 @@ fn freed_and_foreign_fmu_states_are_refused_with_a_message() {
     let _serial = serial();
     for (id, _) in FMUS {
         let inst = ready_at(id, 0.0);
-        let mut state = None;
-        expect(&inst, inst.get_fmu_state(&mut state), Status::Ok, "get");
+        let mut state = Some(new_state(&inst));
         let address = state.as_ref().unwrap().address();
         expect(&inst, inst.free_fmu_state(&mut state), Status::Ok, "free");
         let freed = FmuState::forge(address, &inst);
@@ -84,54 +83,26 @@ fn freed_and_foreign_fmu_states_are_refused_with_a_message() {
             "size of a freed state",
         );
         // A state of another FMU, and one of another instance of this FMU.
-        let foreign = ready_at(other(id), 0.0);
-        let mut theirs = None;
-        expect(
-            &foreign,
-            foreign.get_fmu_state(&mut theirs),
-            Status::Ok,
-            "get",
-        );
-        let forged = FmuState::forge(theirs.as_ref().unwrap().address(), &inst);
-        refused_saying(
-            &inst,
-            inst.set_fmu_state(&forged),
-            &words,
-            "another FMU's state",
-        );
-        let sibling = ready_at(id, 0.0);
-        let mut mine = None;
-        expect(
-            &sibling,
-            sibling.get_fmu_state(&mut mine),
-            Status::Ok,
-            "get",
-        );
-        let forged = FmuState::forge(mine.as_ref().unwrap().address(), &inst);
-        refused_saying(
-            &inst,
-            inst.set_fmu_state(&forged),
-            &words,
-            "a sibling's state",
-        );
+        for (owner, what) in [
+            (ready_at(other(id), 0.0), "another FMU's state"),
+            (ready_at(id, 0.0), "a sibling's state"),
+        ] {
+            let mut theirs = Some(new_state(&owner));
+            let forged = FmuState::forge(theirs.as_ref().unwrap().address(), &inst);
+            refused_saying(&inst, inst.set_fmu_state(&forged), &words, what);
+            expect(
+                &owner,
+                owner.free_fmu_state(&mut theirs),
+                Status::Ok,
+                "free",
+            );
+        }
         // Everything still works.
         expect(
             &inst,
             inst.do_step(0.0, H, true),
             Status::Ok,
             "fmi2DoStep after",
-        );
-        expect(
-            &foreign,
-            foreign.free_fmu_state(&mut theirs),
-            Status::Ok,
-            "free",
-        );
-        expect(
-            &sibling,
-            sibling.free_fmu_state(&mut mine),
-            Status::Ok,
-            "free",
         );
         assert_log_clean(&inst);
     }
@@ -268,9 +239,7 @@ fn deserializing_into_an_existing_state_reuses_it() {
     let _serial = serial();
     for (id, _) in FMUS {
         let inst = ready_at(id, 0.0);
-        let mut state = None;
-        expect(&inst, inst.get_fmu_state(&mut state), Status::Ok, "get");
-        let mut state = state.unwrap();
+        let mut state = new_state(&inst);
         let bytes = inst.serialize_fmu_state(&state).unwrap();
         let address = state.address();
         for _ in 0..100 {
@@ -318,8 +287,7 @@ fn forge(id: &str, model: Option<i32>, name: &str, marker: f64, forged: f64) -> 
     expect(&inst, s, Status::Ok, name);
     initialize(&inst);
     expect(&inst, inst.do_step(0.0, H, true), Status::Ok, "one step");
-    let mut state = None;
-    expect(&inst, inst.get_fmu_state(&mut state), Status::Ok, "get");
+    let mut state = Some(new_state(&inst));
     let mut bytes = inst.serialize_fmu_state(state.as_ref().unwrap()).unwrap();
     let pattern = marker.to_le_bytes();
     let at: Vec<usize> = (0..bytes.len() - 8)
@@ -388,8 +356,7 @@ fn an_undecodable_payload_is_refused_in_the_fmus_own_words() {
     let _serial = serial();
     for (id, _) in FMUS {
         let inst = ready_at(id, 0.0);
-        let mut state = None;
-        expect(&inst, inst.get_fmu_state(&mut state), Status::Ok, "get");
+        let mut state = Some(new_state(&inst));
         let mut bytes = inst.serialize_fmu_state(state.as_ref().unwrap()).unwrap();
         inst.free_fmu_state(&mut state);
         // The payload starts after magic, version, GUID length, GUID and payload length; its

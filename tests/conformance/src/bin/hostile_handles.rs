@@ -28,55 +28,36 @@ fn other(id: &str) -> &'static str {
     FMUS.iter().map(|(i, _)| *i).find(|i| *i != id).unwrap()
 }
 
+/// set, size and free of the state at `address` are all refused by `inst`.
+fn refused_everywhere(id: &str, inst: &Instance, address: usize, what: &str) -> Result<(), String> {
+    let forged = FmuState::forge(address, inst);
+    let size = inst.serialized_fmu_state_size(&forged).0;
+    check(
+        id,
+        &format!("set {what}"),
+        inst.set_fmu_state(&forged),
+        Status::Error,
+    )?;
+    check(id, &format!("size of {what}"), size, Status::Error)?;
+    let freed = inst.free_fmu_state(&mut Some(forged));
+    check(id, &format!("free {what}"), freed, Status::Error)
+}
+
 fn state_freed_twice(id: &str) -> Result<(), String> {
     let inst = ready(id);
-    let mut state = None;
-    check(id, "get", inst.get_fmu_state(&mut state), Status::Ok)?;
+    let mut state = Some(new_state(&inst));
     let address = state.as_ref().unwrap().address();
     check(id, "free", inst.free_fmu_state(&mut state), Status::Ok)?;
-    let mut again = Some(FmuState::forge(address, &inst));
-    check(
-        id,
-        "free again",
-        inst.free_fmu_state(&mut again),
-        Status::Error,
-    )?;
-    let freed = FmuState::forge(address, &inst);
-    check(id, "set freed", inst.set_fmu_state(&freed), Status::Error)?;
-    check(
-        id,
-        "size of freed",
-        inst.serialized_fmu_state_size(&freed).0,
-        Status::Error,
-    )?;
+    refused_everywhere(id, &inst, address, "a freed state")?;
     check(id, "step after", inst.do_step(0.0, H, true), Status::Ok)
 }
 
 fn state_of_another_fmu(id: &str) -> Result<(), String> {
     let inst = ready(id);
     let foreign = ready(other(id));
-    let mut theirs = None;
-    check(
-        id,
-        "get theirs",
-        foreign.get_fmu_state(&mut theirs),
-        Status::Ok,
-    )?;
-    let forged = FmuState::forge(theirs.as_ref().unwrap().address(), &inst);
-    check(id, "set theirs", inst.set_fmu_state(&forged), Status::Error)?;
-    check(
-        id,
-        "serialize theirs",
-        inst.serialized_fmu_state_size(&forged).0,
-        Status::Error,
-    )?;
-    let mut forged = Some(forged);
-    check(
-        id,
-        "free theirs",
-        inst.free_fmu_state(&mut forged),
-        Status::Error,
-    )?;
+    let mut theirs = Some(new_state(&foreign));
+    let address = theirs.as_ref().unwrap().address();
+    refused_everywhere(id, &inst, address, "another FMU's state")?;
     check(id, "free", foreign.free_fmu_state(&mut theirs), Status::Ok)
 }
 
@@ -115,9 +96,7 @@ fn freed_component(id: &str) -> Result<(), String> {
 
 fn deserialize_into_a_state(id: &str) -> Result<(), String> {
     let inst = ready(id);
-    let mut state = None;
-    check(id, "get", inst.get_fmu_state(&mut state), Status::Ok)?;
-    let mut state = state.unwrap();
+    let mut state = new_state(&inst);
     let bytes = inst
         .serialize_fmu_state(&state)
         .map_err(|s| format!("{id}: {s:?}"))?;
