@@ -444,58 +444,43 @@ fn instantiate_refuses_bad_arguments_with_a_message() {
                 sink.violations()
             );
         };
-        let sink = LogSink::new();
         let wrong_guid = guid.replace(|c: char| c.is_ascii_hexdigit(), "0");
         assert_ne!(wrong_guid, guid);
-        check(
-            "wrong GUID",
-            InstantiateArgs {
-                guid: Some(&wrong_guid),
-                ..args(&guid, &sink)
-            },
-            &sink,
-            "GUID",
-        );
-        let sink = LogSink::new();
-        check(
-            "NULL GUID",
-            InstantiateArgs {
-                guid: None,
-                ..args(&guid, &sink)
-            },
-            &sink,
-            "GUID",
-        );
-        let sink = LogSink::new();
-        check(
-            "Model Exchange",
-            InstantiateArgs {
-                fmu_type: 0,
-                ..args(&guid, &sink)
-            },
-            &sink,
-            "co-simulation only",
-        );
-        let sink = LogSink::new();
-        check(
-            "fmuType 7",
-            InstantiateArgs {
-                fmu_type: 7,
-                ..args(&guid, &sink)
-            },
-            &sink,
-            "co-simulation only",
-        );
-        let sink = LogSink::new();
-        check(
-            "NULL instanceName",
-            InstantiateArgs {
-                instance_name: None,
-                ..args(&guid, &sink)
-            },
-            &sink,
-            "instanceName",
-        );
+        type Change = for<'a> fn(InstantiateArgs<'a>, &'a str) -> InstantiateArgs<'a>;
+        let cases: [(&str, Change, &str); 5] = [
+            (
+                "wrong GUID",
+                |a, g| InstantiateArgs { guid: Some(g), ..a },
+                "GUID",
+            ),
+            (
+                "NULL GUID",
+                |a, _| InstantiateArgs { guid: None, ..a },
+                "GUID",
+            ),
+            (
+                "Model Exchange",
+                |a, _| InstantiateArgs { fmu_type: 0, ..a },
+                "co-simulation only",
+            ),
+            (
+                "fmuType 7",
+                |a, _| InstantiateArgs { fmu_type: 7, ..a },
+                "co-simulation only",
+            ),
+            (
+                "NULL instanceName",
+                |a, _| InstantiateArgs {
+                    instance_name: None,
+                    ..a
+                },
+                "instanceName",
+            ),
+        ];
+        for (what, change, needle) in cases {
+            let sink = LogSink::new();
+            check(what, change(args(&guid, &sink), &wrong_guid), &sink, needle);
+        }
         // Without a way to log, still NULL and no crash.
         for callbacks in [Callbacks::Null, Callbacks::NoLogger] {
             let a = InstantiateArgs {
