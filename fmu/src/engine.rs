@@ -97,14 +97,6 @@ impl<M: CoSimulation> Instance<M> {
         }
     }
 
-    pub fn phase(&self) -> Phase {
-        self.core.phase
-    }
-
-    pub fn model(&self) -> &M {
-        &self.core.model
-    }
-
     pub(crate) fn setup_experiment(
         &mut self,
         tolerance: Option<f64>,

@@ -22,7 +22,7 @@ pub mod shims;
 mod snapshot;
 mod step_shims;
 
-pub use engine::{Instance, Phase};
+pub use engine::Phase;
 pub use logger::{Category, Logger};
 pub use model_description::{documentation_html, Description, ModelInfo, Num};
 
