@@ -121,7 +121,7 @@ unsafe fn text(p: fmi2String) -> Option<String> {
 }
 
 /// "beta [vr 2] = 0.3, xi [vr 3] = 0.1" for logCalls (no " = " where `value` gives "").
-fn listing<M: CoSimulation>(
+pub(crate) fn listing<M: CoSimulation>(
     inst: &Instance<M>,
     vrs: &Result<&[u32]>,
     value: impl Fn(usize) -> String,
@@ -477,56 +477,6 @@ pub unsafe fn get_boolean<M: CoSimulation>(
             },
         )
     }
-}
-
-/// fmi2GetString / fmi2SetString: this FMU has no String variable.
-///
-/// # Safety
-/// FMI 2.0 pointer rules.
-unsafe fn no_strings<M: CoSimulation>(
-    c: fmi2Component,
-    function: &Function,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-) -> fmi2Status {
-    // SAFETY: FMI 2.0: NULL or `nvr` value references.
-    let vrs = unsafe { slice(vr, nvr, "vr") };
-    guarded::<M>(
-        c,
-        function,
-        |inst| listing(inst, &vrs, |_| String::new()),
-        |_| match vrs.clone()?.first() {
-            None => Ok(fmi2OK),
-            Some(vr) => Err(format!(
-                "{}: value reference {vr} is not a String variable (this FMU has none)",
-                function.name
-            )),
-        },
-    )
-}
-
-/// # Safety
-/// FMI 2.0 pointer rules.
-pub unsafe fn get_string<M: CoSimulation>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    _value: *mut fmi2String,
-) -> fmi2Status {
-    // SAFETY: forwarded.
-    unsafe { no_strings::<M>(c, &legal::fmi2GetString, vr, nvr) }
-}
-
-/// # Safety
-/// FMI 2.0 pointer rules.
-pub unsafe fn set_string<M: CoSimulation>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    _value: *const fmi2String,
-) -> fmi2Status {
-    // SAFETY: forwarded.
-    unsafe { no_strings::<M>(c, &legal::fmi2SetString, vr, nvr) }
 }
 
 /// fmi2SetReal / Integer / Boolean.

@@ -1,4 +1,5 @@
-//! The shims of the FMU-state, step and status functions (see `shims.rs` for the pattern). An
+//! The shims of the FMU-state, step, status and String functions (see `shims.rs` for the
+//! pattern). An
 //! FMU state is a box owned by its instance and found by the address the importer holds, so a
 //! freed, foreign or made-up state pointer is refused without being read.
 
@@ -9,7 +10,7 @@ use model_description::Num;
 use crate::abi::*;
 use crate::engine::{Instance, Result};
 use crate::legal::{self, Function};
-use crate::shims::{guarded, slice, slice_mut};
+use crate::shims::{guarded, listing, slice, slice_mut};
 use crate::snapshot::StateBox;
 use crate::CoSimulation;
 
@@ -352,4 +353,54 @@ pub unsafe fn no_status<M: CoSimulation, T>(
 ) -> fmi2Status {
     // SAFETY: forwarded.
     unsafe { status::<M, T>(c, function, kind, value, |_| None) }
+}
+
+/// fmi2GetString / fmi2SetString: this FMU has no String variable.
+///
+/// # Safety
+/// FMI 2.0 pointer rules.
+unsafe fn no_strings<M: CoSimulation>(
+    c: fmi2Component,
+    function: &Function,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+) -> fmi2Status {
+    // SAFETY: FMI 2.0: NULL or `nvr` value references.
+    let vrs = unsafe { slice(vr, nvr, "vr") };
+    guarded::<M>(
+        c,
+        function,
+        |inst| listing(inst, &vrs, |_| String::new()),
+        |_| match vrs.clone()?.first() {
+            None => Ok(fmi2OK),
+            Some(vr) => Err(format!(
+                "{}: value reference {vr} is not a String variable (this FMU has none)",
+                function.name
+            )),
+        },
+    )
+}
+
+/// # Safety
+/// FMI 2.0 pointer rules.
+pub unsafe fn get_string<M: CoSimulation>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _value: *mut fmi2String,
+) -> fmi2Status {
+    // SAFETY: forwarded.
+    unsafe { no_strings::<M>(c, &legal::fmi2GetString, vr, nvr) }
+}
+
+/// # Safety
+/// FMI 2.0 pointer rules.
+pub unsafe fn set_string<M: CoSimulation>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _value: *const fmi2String,
+) -> fmi2Status {
+    // SAFETY: forwarded.
+    unsafe { no_strings::<M>(c, &legal::fmi2SetString, vr, nvr) }
 }
