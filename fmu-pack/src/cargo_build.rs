@@ -5,6 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
+use crate::macos_sdk;
 use crate::platforms::{Builder, Platform};
 use crate::workspace::{FmuCrate, Workspace};
 
@@ -81,6 +82,11 @@ pub fn missing_tool(ws: &Workspace, p: &Platform) -> Option<String> {
             }
         }
         Builder::Cargo => {}
+        Builder::Lld => {
+            if let Err(e) = macos_sdk::prepare(&ws.target, &path_with_venv(ws)) {
+                return Some(e);
+            }
+        }
         Builder::Zig => {
             let path = path_with_venv(ws);
             if !succeeds(
@@ -108,6 +114,14 @@ pub fn build_target(ws: &Workspace, p: &Platform) -> Result<PathBuf, String> {
     match p.builder {
         Builder::Cargo => cmd.arg("build"),
         Builder::Zig => cmd.arg("zigbuild").env("PATH", path_with_venv(ws)),
+        Builder::Lld => {
+            let (sdk, linker) = macos_sdk::prepare(&ws.target, &path_with_venv(ws))?;
+            let var = format!(
+                "CARGO_TARGET_{}_LINKER",
+                p.target.to_uppercase().replace('-', "_")
+            );
+            cmd.arg("build").env("SDKROOT", sdk).env(var, linker)
+        }
     };
     cmd.args([
         "--profile",

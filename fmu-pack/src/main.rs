@@ -3,7 +3,7 @@
 //! target/fmu/<modelIdentifier>.fmu with modelDescription.xml and documentation/index.html (printed
 //! by the crate's own `*-describe` program from its declarations) and one stripped library per
 //! platform. By default only the host platform (fast); `--all-platforms` cross-builds linux64
-//! (glibc 2.17), win64, darwin64, aarch64-darwin and aarch64-linux, and also writes
+//! (glibc 2.17), win64, darwin64, aarch64-darwin and aarch64-linux (see platforms.rs), and writes
 //! target/fmu/aarch64-linux-fmi2/ (the aarch64 library under binaries/linux64, where FMI 2.0
 //! importers on aarch64 Linux look). target/fmu/platforms.json records what was built and why a
 //! platform was skipped, for the tests.
@@ -12,6 +12,7 @@
 mod archive;
 mod cargo_build;
 mod describe;
+mod macos_sdk;
 mod platforms;
 mod workspace;
 

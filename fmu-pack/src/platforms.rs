@@ -6,9 +6,11 @@
 pub enum Builder {
     /// `cargo build --target T`, the linker from .cargo/config.toml (mingw-w64 for Windows).
     Cargo,
-    /// `cargo zigbuild --target T[.glibc]`: zig links against an old glibc (Linux) or produces
-    /// Mach-O dylibs without a macOS SDK.
+    /// `cargo zigbuild --target T.glibc`: zig links against an old glibc.
     Zig,
+    /// `cargo build --target T` linked by rust-lld's ld64 against libSystem.tbd from zig
+    /// (see macos_sdk.rs): Mach-O dylibs without an Apple SDK.
+    Lld,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -48,7 +50,7 @@ pub const ALL: [Platform; 5] = [
         folder: "darwin64",
         target: "x86_64-apple-darwin",
         glibc: None,
-        builder: Builder::Zig,
+        builder: Builder::Lld,
         prefix: "lib",
         extension: "dylib",
     },
@@ -56,7 +58,7 @@ pub const ALL: [Platform; 5] = [
         folder: "aarch64-darwin",
         target: "aarch64-apple-darwin",
         glibc: None,
-        builder: Builder::Zig,
+        builder: Builder::Lld,
         prefix: "lib",
         extension: "dylib",
     },
@@ -111,5 +113,47 @@ fn native(p: Platform) -> Platform {
         glibc: None,
         builder: Builder::Cargo,
         ..p
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn folders_targets_and_entries_follow_the_standard() {
+        let folders: Vec<_> = ALL.iter().map(|p| p.folder).collect();
+        assert_eq!(
+            folders,
+            [
+                "linux64",
+                "win64",
+                "darwin64",
+                "aarch64-darwin",
+                "aarch64-linux"
+            ]
+        );
+        assert_eq!(ALL[0].target_arg(), "x86_64-unknown-linux-gnu.2.17");
+        assert_eq!(ALL[4].target_arg(), "aarch64-unknown-linux-gnu.2.17");
+        assert_eq!(ALL[1].target_arg(), "x86_64-pc-windows-gnu");
+        assert_eq!(
+            ALL[1].entry("UnicyclePlant"),
+            "binaries/win64/UnicyclePlant.dll"
+        );
+        assert_eq!(
+            ALL[3].built_name("unicycle_plant"),
+            "libunicycle_plant.dylib"
+        );
+        assert_eq!(
+            ALL[4].entry("AdaptiveFuzzy"),
+            "binaries/aarch64-linux/AdaptiveFuzzy.so"
+        );
+    }
+
+    #[test]
+    fn the_host_build_is_plain_cargo_against_the_host_c_library() {
+        let host = host().unwrap();
+        assert_eq!(host.builder, Builder::Cargo);
+        assert_eq!(host.target_arg(), host.target);
     }
 }
