@@ -73,7 +73,7 @@ def dask_throughput(fmu_dir: Path, runs: int, workers: int) -> dict:
     refs = {m: ref_for(fmu_dir / f"{m}.fmu") for m in (PLANT, "FeedbackLinearization", "AdaptiveFuzzy")}
     dask.config.set({"distributed.scheduler.allowed-failures": 1})
     with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                      dashboard_address=None, silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
+                      dashboard_address=None, scheduler_kwargs={"dashboard": False}, silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
         # warm-up: every worker extracts and instantiates the FMUs before the clock starts
         warm = [(0, c) for c in CONFIGS]
         wait([client.submit(run_pairs, warm, {0: ({}, {})}, refs, None, 0.01, 1e-3, 1.0, set(),

@@ -113,11 +113,11 @@ def _client(workers: int, scheduler: str | None):
 
     if scheduler:
         return Client(scheduler), None
-    # A task whose worker dies twice is given up (KilledWorker); the client then re-runs its
-    # pairs one by one, so one lost worker costs a retry and a crashing pair is found quickly.
-    dask.config.set({"distributed.scheduler.allowed-failures": 1})
+    # A task whose worker dies is given up at once (KilledWorker): the client re-runs its
+    # pairs itself (see _drive), so a crashing pair costs two worker deaths, not eight.
+    dask.config.set({"distributed.scheduler.allowed-failures": 0})
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                           dashboard_address=None, silence_logs=logging.ERROR)
+                           dashboard_address=None, scheduler_kwargs={"dashboard": False}, silence_logs=int(os.environ.get("STUDY_LOG_LEVEL", logging.ERROR)))
     return Client(cluster), cluster
 
 
@@ -210,33 +210,41 @@ def _drive(client, spec, out, batches, refs, data, trace_runs, bar) -> None:
 
     def submit(pairs):
         samples = {r: spec.sample(r) for r, _ in pairs}
-        f = client.submit(run_pairs, pairs, samples, refs, data, spec.stop, spec.step,
-                          spec.upright_deg, trace_runs, pure=False)
-        pending[f] = pairs
-        return f
+        return client.submit(run_pairs, pairs, samples, refs, data, spec.stop, spec.step,
+                             spec.upright_deg, trace_runs, pure=False)
 
-    pending: dict = {}
-    ac = as_completed([submit(b) for b in batches])
-    for f in ac:
+    # A worker that dies kills every task it holds, also those queued behind the one that took
+    # it down: their pairs are suspects, re-run one at a time once the rest is done, when a
+    # death can only be their own.
+    pending = {}
+    for b in batches:
+        pending[submit(b)] = b
+    suspects = []
+    for f in as_completed(list(pending)):
         pairs = pending.pop(f)
         try:
-            results = f.result()
+            _write(spec, out, f.result(), bar)
+        except KilledWorker:
+            suspects += pairs
+    for pair in suspects:
+        try:
+            results = submit([pair]).result()
         except KilledWorker as e:
-            if len(pairs) > 1:  # find the pair that takes its worker down
-                for p in pairs:
-                    ac.add(submit([p]))
-                continue
-            results = [({"run": pairs[0][0], "config": pairs[0][1],
-                         **failed_row("crashed", f"the worker process died running it: {e}"),
+            results = [({"run": pair[0], "config": pair[1],
+                         **failed_row("crashed", f"the worker process died running it alone: {e}"),
                          "cost_s": math.nan, "worker_pid": -1}, None)]
-        rows = [r for r, _ in results]
-        df = rows_frame(spec, rows)
-        first, last = min(r["run"] for r in rows), max(r["run"] for r in rows)
-        name = f"part-{first:06d}-{last:06d}-{rows[0]['config']}-{len(rows)}"
-        _write_atomic(df, out / "parts" / f"{name}.parquet")
-        for row, trace in results:
-            if trace is not None:
-                (out / "traces").mkdir(exist_ok=True)
-                pd.DataFrame(trace).to_csv(out / "traces" / f"run-{row['run']:06d}-{row['config']}.csv",
-                                           index=False)
-        bar.update(len(rows))
+        _write(spec, out, results, bar)
+
+
+def _write(spec, out, results, bar) -> None:
+    rows = [r for r, _ in results]
+    df = rows_frame(spec, rows)
+    first, last = min(r["run"] for r in rows), max(r["run"] for r in rows)
+    name = f"part-{first:06d}-{last:06d}-{rows[0]['config']}-{len(rows)}"
+    _write_atomic(df, out / "parts" / f"{name}.parquet")
+    for row, trace in results:
+        if trace is not None:
+            (out / "traces").mkdir(exist_ok=True)
+            pd.DataFrame(trace).to_csv(out / "traces" / f"run-{row['run']:06d}-{row['config']}.csv",
+                                       index=False)
+    bar.update(len(rows))
