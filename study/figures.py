@@ -30,7 +30,7 @@ def success_rate(df: pd.DataFrame, path: Path) -> None:
         lo = np.array([c[0] for c in g["ci95"]])
         hi = np.array([c[1] for c in g["ci95"]])
         color, ls = STYLE.get(config, ("k", "-"))
-        ax.errorbar(g["level_pct"], g["success_rate"], yerr=[g["success_rate"] - lo, hi - g["success_rate"]],
+        ax.errorbar(g["level_pct"], g["success_rate"], yerr=np.maximum(0.0, [g["success_rate"] - lo, hi - g["success_rate"]]),
                     color=color, ls=ls, marker="o", capsize=4, label=f"{config} (n = {g['runs'].iloc[0]} per level)")
     ax.set_xlabel("uncertainty level: every robot and motor parameter uniform ± [%]")
     ax.set_ylabel("success rate (upright at the end)")
@@ -43,6 +43,12 @@ def success_rate(df: pd.DataFrame, path: Path) -> None:
     plt.close(fig)
 
 
+def settled(g: pd.DataFrame, col: str) -> pd.Series:
+    """Settling times of the runs that stayed in the band for at least their last second (a run
+    whose last sample alone is inside the band has a settling time equal to its end)."""
+    return g[col].where(g[col] <= g["end_time"] - 1.0)
+
+
 def settling(df: pd.DataFrame, path: Path) -> None:
     configs = [c for c in STYLE if c in set(df["config"])]
     levels = sorted(df["level"].dropna().unique())
@@ -52,17 +58,17 @@ def settling(df: pd.DataFrame, path: Path) -> None:
         data, labels, pos = [], [], []
         for i, lv in enumerate(levels):
             for j, (col, sym) in enumerate((("settling_beta", "β"), ("settling_xi", "ξ"))):
-                v = g[g["level"] == lv][col].dropna().to_numpy()
+                v = settled(g[g["level"] == lv], col).dropna().to_numpy()
                 data.append(v if len(v) else np.array([np.nan]))
                 labels.append(f"{sym} {lv:g}%")
                 pos.append(3 * i + j)
         ax.boxplot(data, positions=pos, widths=0.8, showfliers=True, flierprops={"markersize": 2})
         ax.set_xticks(pos, labels, rotation=60, fontsize="small")
-        n_settled = int((g["settling_beta"].notna() & g["settling_xi"].notna()).sum())
+        n_settled = int((settled(g, "settling_beta").notna() & settled(g, "settling_xi").notna()).sum())
         ax.set_title(f"{config}\n(both settled in {n_settled} of {len(g)})", fontsize="small")
         ax.grid(True, axis="y", alpha=0.3)
     axes[0][0].set_ylabel("2 % settling time [s]")
-    fig.suptitle("Settling-time distributions (runs that settled)")
+    fig.suptitle("2 % settling times (runs that stayed in the 2 % band for at least their last second)")
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
@@ -82,16 +88,20 @@ def peaks(df: pd.DataFrame, path: Path) -> None:
     a1.legend(fontsize="small")
     a1.set_title("Peak torque (FL commands it, AF's motors deliver it)")
     af = df[df["controller"] == "AF"]
+    vpeak = af[["peak_abs_v1", "peak_abs_v2"]].max(axis=1)
+    at_limit = int((vpeak >= 50.0 - 1e-9).sum())
     for config in ("af-printed", "af-consistent"):
         g = af[af["config"] == config]
         if len(g):
-            a2.scatter(torque[g.index], g[["peak_abs_v1", "peak_abs_v2"]].max(axis=1), s=4, alpha=0.4,
+            a2.scatter(torque[g.index], g["time_saturated"], s=4, alpha=0.4,
                        color="C3" if config == "af-consistent" else "C1", label=config)
     a2.set_xscale("log")
     a2.set_xlabel("peak |applied wheel torque| [N m]")
-    a2.set_ylabel("peak |motor voltage| [V] (limit 50 V)")
+    a2.set_ylabel("time with a motor voltage at the 50 V limit [s]")
     a2.legend(fontsize="small")
-    a2.set_title("AF: peak voltage against peak torque")
+    a2.set_title(f"AF: peak |v| at the 50 V limit in {at_limit} of {len(af)} runs;\n"
+                 f"time saturated against peak torque (median peak |v| {np.median(vpeak):.1f} V)",
+                 fontsize="small")
     for a in (a1, a2):
         a.grid(True, alpha=0.3)
     fig.tight_layout()

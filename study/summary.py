@@ -31,6 +31,9 @@ def summarize(df: pd.DataFrame) -> list[dict]:
     levels = df["level"].fillna(-1.0)
     for (level, config), g in df.groupby([levels, df["config"]], sort=True):
         n, k = len(g), int(g["success"].sum())
+        # settled: inside the 2 % band for at least the run's last second
+        sb = g["settling_beta"].where(g["settling_beta"] <= g["end_time"] - 1.0)
+        sx = g["settling_xi"].where(g["settling_xi"] <= g["end_time"] - 1.0)
         lo, hi = wilson(k, n)
         out.append({
             "level_pct": None if level < 0 else float(level),
@@ -38,9 +41,9 @@ def summarize(df: pd.DataFrame) -> list[dict]:
             "runs": n, "success": k, "success_rate": k / n, "ci95": [lo, hi],
             "fell": int(g["fell"].sum()),
             "outcomes": {str(o): int(c) for o, c in g["outcome"].value_counts().sort_index().items()},
-            "median_settling_beta_s": _med(g["settling_beta"]),
-            "median_settling_xi_s": _med(g["settling_xi"]),
-            "settled_both": int((g["settling_beta"].notna() & g["settling_xi"].notna()).sum()),
+            "median_settling_beta_s": _med(sb),
+            "median_settling_xi_s": _med(sx),
+            "settled_both": int((sb.notna() & sx.notna()).sum()),
             "median_peak_abs_T_theta": _med(g["peak_abs_T_theta"]),
             "median_peak_abs_T_psi": _med(g["peak_abs_T_psi"]),
             "median_peak_abs_v": _med(g[["peak_abs_v1", "peak_abs_v2"]].max(axis=1)),
