@@ -29,6 +29,8 @@ from .spec import SpecError, StudySpec
 from .tasks import failed_row, run_pairs
 
 PACKAGE = Path(__file__).resolve().parent
+#: A suspect pair is recorded as crashed when its worker died each time it ran alone.
+ALONE_TRIES = 2
 
 
 def rows_frame(spec: StudySpec, rows: list[dict]) -> pd.DataFrame:
@@ -114,7 +116,7 @@ def _client(workers: int, scheduler: str | None):
     if scheduler:
         return Client(scheduler), None
     # A task whose worker dies is given up at once (KilledWorker): the client re-runs its
-    # pairs itself (see _drive), so a crashing pair costs two worker deaths, not eight.
+    # pairs itself (see _drive), so a crashing pair costs three worker deaths.
     dask.config.set({"distributed.scheduler.allowed-failures": 0})
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                            dashboard_address=None, scheduler_kwargs={"dashboard": False}, silence_logs=int(os.environ.get("STUDY_LOG_LEVEL", logging.ERROR)))
@@ -227,12 +229,15 @@ def _drive(client, spec, out, batches, refs, data, trace_runs, bar) -> None:
         except KilledWorker:
             suspects += pairs
     for pair in suspects:
-        try:
-            results = submit([pair]).result()
-        except KilledWorker as e:
-            results = [({"run": pair[0], "config": pair[1],
-                         **failed_row("crashed", f"the worker process died running it alone: {e}"),
-                         "cost_s": math.nan, "worker_pid": -1}, None)]
+        for attempt in range(ALONE_TRIES):
+            try:
+                results = submit([pair]).result()
+                break
+            except KilledWorker as e:  # a worker lost under load can also end here: try again
+                results = [({"run": pair[0], "config": pair[1],
+                             **failed_row("crashed", f"the worker process died each of the "
+                                          f"{ALONE_TRIES} times it ran it alone: {e}"),
+                             "cost_s": math.nan, "worker_pid": -1}, None)]
         _write(spec, out, results, bar)
 
 

@@ -67,6 +67,9 @@ def _number(name: str, text: str) -> float:
     return v
 
 
+FIXED = Dist("fixed", (0.0,))
+
+
 def parse_dist(name: str, text: str, nominal: float) -> Dist:
     """uniform:10% (nominal +-10 %), uniform:LO,HI, normal:5% or normal:SIGMA (around the
     nominal value), list:A,B,C (one of them, equally likely), or a plain number."""
@@ -182,8 +185,9 @@ class StudySpec:
         for level in sorted(set(self.levels)) or [None]:
             dists = self.dists(level)
             for n, d in dists.items():
-                _check_range(n, *d.support(), d.text, self.nominal)
-            if consistent:
+                if d.kind != "normal":  # unbounded: checked on the values drawn below
+                    _check_range(n, *d.support(), d.text, self.nominal)
+            if consistent and "normal" not in (dists.get("r", FIXED).kind, dists.get("R", FIXED).kind):
                 r = dists.get("r", Dist("fixed", (self.nominal["r"],)))
                 R = dists.get("R", Dist("fixed", (self.nominal["R"],)))
                 if r.support()[1] >= R.support()[0]:
