@@ -280,21 +280,26 @@ impl<M: CoSimulation> Instance<M> {
 
     /// The arguments of fmi2DoStep against the FMU's time and stopTime.
     fn check_step(&self, t: f64, h: f64) -> Result<()> {
-        let call = format!(
-            "fmi2DoStep(currentCommunicationPoint = {}, communicationStepSize = {})",
-            Num(t),
-            Num(h)
-        );
+        // Only on a refusal: formatting it every step cost ~2,300 instructions per fmi2DoStep.
+        let call = || {
+            format!(
+                "fmi2DoStep(currentCommunicationPoint = {}, communicationStepSize = {})",
+                Num(t),
+                Num(h)
+            )
+        };
         if !(h.is_finite() && h > 0.0) {
             return Err(format!(
-                "{call}: communicationStepSize must be finite and > 0"
+                "{}: communicationStepSize must be finite and > 0",
+                call()
             ));
         }
         let now = self.core.time;
         if !t.is_finite() || !same_time(t, now) {
             return Err(format!(
-                "{call}: currentCommunicationPoint differs from the FMU's time {} by more than \
+                "{}: currentCommunicationPoint differs from the FMU's time {} by more than \
                  the rounding of t = k*h ({} units in the last place)",
+                call(),
                 Num(now),
                 TIME_ULPS
             ));
@@ -302,20 +307,23 @@ impl<M: CoSimulation> Instance<M> {
         let end = t + h;
         if !end.is_finite() {
             return Err(format!(
-                "{call}: the step's end t + h = {} is not finite",
+                "{}: the step's end t + h = {} is not finite",
+                call(),
                 Num(end)
             ));
         }
         if end == t {
             return Err(format!(
-                "{call}: the step does not advance time (t + h == t in double precision)"
+                "{}: the step does not advance time (t + h == t in double precision)",
+                call()
             ));
         }
         if let Some(stop) = self.core.stop_time {
             // stopTimeDefined: the FMU must not be evaluated beyond stopTime.
             if end > stop && !same_time(end, stop) {
                 return Err(format!(
-                    "{call}: the step would end at {}, after stopTime = {}",
+                    "{}: the step would end at {}, after stopTime = {}",
+                    call(),
                     Num(end),
                     Num(stop)
                 ));
