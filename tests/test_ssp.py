@@ -4,11 +4,11 @@ as files against the FMUs they contain, then run by both SSP runners installed h
 - libcosim (libcosimpy's CosimExecution.from_ssp_file): applies the .ssd's parameter sets (only
   parameters: the plant's initial lean is `beta_0`, `xi_0`), passes initial values on during
   initialization and steps Jacobi-style. Its trajectory must equal the project's own Jacobi master
-  (target/release/cosim-master --algorithm jacobi) within 1e-9 rad.
+  (target/release/cosim-master --algorithm jacobi --connections-start initial) within 1e-9 rad.
 - fmpy.ssp (simulate_ssp): ignores the .ssd's bindings, so parameters/fmpy.ssv goes in as its
-  parameter_set; it starts every connector at 0.0, so its first step applies no torque and its
-  second the law at the zero state. It must equal a Jacobi loop with that start within 1e-9 rad
-  and differs from the master only by that start (printed).
+  parameter_set; it sets no input in initialization and starts every connector at 0.0, so its
+  first step applies no torque and its second the law at the zero state. It must equal the master
+  with `--connections-start zero` within 1e-9 rad (and a Python Jacobi loop with that start).
 
 5-1 must stay within 0.2 deg of the analytic response, 5-2 on the consistent model within 1 deg
 after 2 s.
@@ -142,15 +142,16 @@ def test_readme_next_to_the_files_states_the_delay():
 # Runs
 
 
-def run_master(name: str, tmp_path) -> dict[str, np.ndarray]:
-    """The project's Jacobi master on the same system: rows t_0 .. t_N."""
+def run_master(name: str, tmp_path, start: str = "initial") -> dict[str, np.ndarray]:
+    """The project's Jacobi master on the same system, connections starting as `start` (initial
+    or zero): rows t_0 .. t_N."""
     assert MASTER.exists(), f"{MASTER} is missing: run `cargo build --release -p cosim-master`"
     ids = components(name)
-    out = tmp_path / f"{name}-master.csv"
+    out = tmp_path / f"{name}-master-{start}.csv"
     args = [str(MASTER), "--fmu", str(REPO_ROOT / "target" / "fmu" / f"{ids['Controller']}.fmu"),
             "--fmu", str(REPO_ROOT / "target" / "fmu" / f"{ids['Plant']}.fmu"),
-            "--algorithm", "jacobi", "--step", str(H), "--stop", str(SYSTEMS[name]), "--quiet",
-            "--out", str(out), "--set"]
+            "--algorithm", "jacobi", "--connections-start", start, "--step", str(H),
+            "--stop", str(SYSTEMS[name]), "--quiet", "--out", str(out), "--set"]
     for key, value in parameters(name).items():
         comp, var = key.split(".")
         args.append(f"{ids[comp]}.{var}={value}")
@@ -246,7 +247,7 @@ def analytic_5_1(t: np.ndarray, a0: float, wn: float) -> np.ndarray:
 
 @pytest.mark.parametrize("name", SYSTEMS)
 def test_libcosim_equals_the_jacobi_master(name, tmp_path, capfd):
-    master = run_master(name, tmp_path)
+    master = run_master(name, tmp_path, "initial")
     cosim, log = run_libcosim(name, capfd)
     lean = float(parameters(name)["Plant.beta_0"])
     # Only parameters were set, and the run starts from the requested lean: the master's t_0
@@ -262,18 +263,24 @@ def test_libcosim_equals_the_jacobi_master(name, tmp_path, capfd):
 
 
 @pytest.mark.parametrize("name", SYSTEMS)
-def test_fmpy_ssp_runs_each_experiment(name, tmp_path):
+def test_fmpy_ssp_equals_the_jacobi_master_started_at_zero(name, tmp_path):
     fmpy_ssp = run_fmpy_ssp(name)
     zero_start = run_zero_start_jacobi(name, tmp_path)
-    master = run_master(name, tmp_path)
+    master_zero = run_master(name, tmp_path, "zero")
+    master_initial = run_master(name, tmp_path, "initial")
+    lean = float(parameters(name)["Plant.beta_0"])
+    assert master_zero["beta"][0] == lean and master_zero["xi"][0] == lean
     for s in ("beta", "xi"):
-        assert len(fmpy_ssp[s]) == len(zero_start[s]) == len(master[s]) - 1
-        same = np.max(np.abs(fmpy_ssp[s] - zero_start[s]))
-        start = np.max(np.abs(fmpy_ssp[s] - master[s][1:]))
-        print(f"{name} {s}: fmpy.ssp - zero-start Jacobi {same:.3e} rad; fmpy.ssp - Jacobi master "
-              f"{start:.3e} rad = {math.degrees(start):.4f} deg (the zero start)")
-        assert same < 1e-9, f"{name} {s}: fmpy.ssp and the zero-start Jacobi loop differ by {same:.3e}"
-        assert start > 1e-9, "the zero start should be visible"
+        assert len(fmpy_ssp[s]) == len(zero_start[s]) == len(master_zero[s]) - 1
+        same = np.max(np.abs(fmpy_ssp[s] - master_zero[s][1:]))
+        loop = np.max(np.abs(fmpy_ssp[s] - zero_start[s]))
+        other = np.max(np.abs(fmpy_ssp[s] - master_initial[s][1:]))
+        print(f"{name} {s}: fmpy.ssp - master (zero) {same:.3e} rad; fmpy.ssp - Python zero-start "
+              f"Jacobi {loop:.3e} rad; fmpy.ssp - master (initial) {math.degrees(other):.4f} deg")
+        assert same < 1e-9, f"{name} {s}: fmpy.ssp and the master started at zero differ by {same:.3e}"
+        assert loop < 1e-9, f"{name} {s}: fmpy.ssp and the zero-start Jacobi loop differ by {loop:.3e}"
+        # The convention matters: under the other one the runs differ visibly.
+        assert other > 1e-4, f"{name} {s}: the start convention made no difference ({other:.3e})"
 
 
 @pytest.mark.parametrize("name", ["5-1-printed", "5-1-consistent"])

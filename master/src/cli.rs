@@ -11,7 +11,8 @@ cosim-master: FMI 2.0 co-simulation master (Gauss-Seidel or Jacobi, fixed commun
 
 USAGE:
     cosim-master --fmu PATH [--fmu PATH ...] --step H --stop T [--start T0]
-                 [--algorithm gauss-seidel|jacobi] [--set INSTANCE.VAR=VALUE ...]
+                 [--algorithm gauss-seidel|jacobi] [--connections-start initial|zero]
+                 [--set INSTANCE.VAR=VALUE ...]
                  --out CSV [--output-interval DT]
                  [--initial-values CSV] [--quiet]
 
@@ -22,6 +23,11 @@ OPTIONS:
     --stop T          stop time in s (> start)
     --start T0        start time in s [default: 0]
     --algorithm A     gauss-seidel (default; also 'gs') or jacobi
+    --connections-start C
+                      initial (default): in initialization every connected input gets the
+                      initial outputs of its source (as libcosim does); zero: no input is set
+                      in initialization and every FMU's first fmi2DoStep sees 0 (0.0, false)
+                      on each connected input (as fmpy.ssp does)
     --set I.V=VALUE   start value for variable V of instance I, set before
                       fmi2EnterInitializationMode; parsed as the declared type (Real, Integer,
                       Boolean: true/false/1/0). Repeatable; several I.V=VALUE may follow one --set.
@@ -72,6 +78,28 @@ impl std::str::FromStr for Algorithm {
     }
 }
 
+/// What connected inputs hold before the outputs of the first communication step exist.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ConnectionsStart {
+    /// Initial outputs are passed on in initialization (libcosim's convention).
+    #[default]
+    Initial,
+    /// Nothing is passed on in initialization; the first step of every FMU gets zeros
+    /// (fmpy.ssp's convention: its connectors start at 0.0).
+    Zero,
+}
+
+impl std::str::FromStr for ConnectionsStart {
+    type Err = anyhow::Error;
+    fn from_str(s: &str) -> Result<Self> {
+        match s.to_ascii_lowercase().as_str() {
+            "initial" => Ok(ConnectionsStart::Initial),
+            "zero" => Ok(ConnectionsStart::Zero),
+            _ => bail!("unknown --connections-start '{s}' (use initial or zero)"),
+        }
+    }
+}
+
 /// Parsed command line.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Args {
@@ -80,6 +108,7 @@ pub struct Args {
     pub stop: f64,
     pub start: f64,
     pub algorithm: Algorithm,
+    pub connections_start: ConnectionsStart,
     pub sets: Vec<SetRequest>,
     pub out: PathBuf,
     pub quiet: bool,
@@ -139,6 +168,7 @@ where
     let mut stop = None;
     let mut start = None;
     let mut algorithm = None;
+    let mut connections_start = None;
     let mut sets = Vec::new();
     let mut out = None;
     let mut quiet = false;
@@ -181,7 +211,13 @@ where
                     sets.push(SetRequest::parse(&v)?);
                 }
             }
-            "--step" | "--stop" | "--start" | "--algorithm" | "--out" | "--output-interval"
+            "--step"
+            | "--stop"
+            | "--start"
+            | "--algorithm"
+            | "--connections-start"
+            | "--out"
+            | "--output-interval"
             | "--initial-values" => {
                 let v = values(true)?;
                 if v.len() != 1 {
@@ -193,6 +229,9 @@ where
                     "--stop" => stop.replace(parse_time(opt, v)?).is_some(),
                     "--start" => start.replace(parse_time(opt, v)?).is_some(),
                     "--algorithm" => algorithm.replace(v.parse::<Algorithm>()?).is_some(),
+                    "--connections-start" => connections_start
+                        .replace(v.parse::<ConnectionsStart>()?)
+                        .is_some(),
                     "--output-interval" => output_interval.replace(parse_time(opt, v)?).is_some(),
                     "--initial-values" => initial_values.replace(PathBuf::from(v)).is_some(),
                     _ => out.replace(PathBuf::from(v)).is_some(),
@@ -225,6 +264,7 @@ where
         stop,
         start,
         algorithm: algorithm.unwrap_or(Algorithm::GaussSeidel),
+        connections_start: connections_start.unwrap_or_default(),
         sets,
         out,
         quiet,
@@ -293,6 +333,30 @@ mod tests {
                 "{e}"
             );
         }
+    }
+
+    #[test]
+    fn connections_start_is_parsed_and_defaults_to_initial() {
+        let run = |extra: &str| {
+            let cmd = format!("--fmu a.fmu --step 0.1 --stop 1 --out r.csv {extra}");
+            match parse(cmd.split_whitespace()).unwrap() {
+                Command::Run(a) => a.connections_start,
+                Command::Help => panic!("help"),
+            }
+        };
+        assert_eq!(run(""), ConnectionsStart::Initial);
+        assert_eq!(
+            run("--connections-start initial"),
+            ConnectionsStart::Initial
+        );
+        assert_eq!(run("--connections-start=zero"), ConnectionsStart::Zero);
+        let e = parse(
+            "--fmu a.fmu --step 0.1 --stop 1 --out r.csv --connections-start one"
+                .split_whitespace(),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("--connections-start 'one'"), "{e}");
     }
 
     #[test]

@@ -72,8 +72,14 @@ pub fn run_args(args: &Args) -> Result<i32> {
         .map_err(|e| std::io::Error::other(format!("{}: {e}", path.display()))),
         None => Ok(()),
     };
-    let outcome =
-        sim::run_with(&plan, &mut slaves, &mut csv, &mut initialized).with_context(written)?;
+    let outcome = sim::run_from(
+        &plan,
+        args.connections_start,
+        &mut slaves,
+        &mut csv,
+        &mut initialized,
+    )
+    .with_context(written)?;
     csv.finish().with_context(written)?;
     let code = report::outcome(args, grid, &outcome);
     // After fmi2Error/fmi2Fatal only fmi2FreeInstance (or reset) is allowed.

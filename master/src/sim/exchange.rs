@@ -11,7 +11,7 @@ use crate::variables::{Value, VarType};
 pub type CallError = (&'static str, Status);
 
 /// One FMI scalar type: how a slave gets and sets it, and where it lives in [`Ports`].
-pub trait Scalar: Copy + Sized {
+pub trait Scalar: Copy + Sized + Default {
     const GET: &'static str;
     const SET: &'static str;
     fn get<S: Slave>(slave: &mut S, vrs: &[u32], values: &mut [Self]) -> Status;
@@ -205,11 +205,12 @@ impl Exchange {
         read_port(&mut p.boolean, slave, all)
     }
 
-    /// Set FMU f's connected inputs from the latest values of their sources.
-    pub fn feed<S: Slave>(&mut self, f: usize, slave: &mut S) -> Result<(), CallError> {
-        feed_port::<f64, S>(&mut self.ports, f, slave)?;
-        feed_port::<i32, S>(&mut self.ports, f, slave)?;
-        feed_port::<bool, S>(&mut self.ports, f, slave)
+    /// Set FMU f's connected inputs from the latest values of their sources, or with `zero` to
+    /// 0 / 0.0 / false (the `--connections-start zero` convention's first step).
+    pub fn feed<S: Slave>(&mut self, f: usize, slave: &mut S, zero: bool) -> Result<(), CallError> {
+        feed_port::<f64, S>(&mut self.ports, f, slave, zero)?;
+        feed_port::<i32, S>(&mut self.ports, f, slave, zero)?;
+        feed_port::<bool, S>(&mut self.ports, f, slave, zero)
     }
 
     /// The latest value of every result column, into `row` (cleared first).
@@ -247,11 +248,16 @@ fn feed_port<T: Scalar, S: Slave>(
     ports: &mut [Ports],
     f: usize,
     slave: &mut S,
+    zero: bool,
 ) -> Result<(), CallError> {
     // Taken out for the gather (no allocation: an empty Vec is left behind and put back).
     let mut values = std::mem::take(&mut T::port_mut(&mut ports[f]).feed_values);
     for (x, &(src, i)) in values.iter_mut().zip(&T::port(&ports[f]).feed_sources) {
-        *x = T::port(&ports[src]).values[i];
+        *x = if zero {
+            T::default()
+        } else {
+            T::port(&ports[src]).values[i]
+        };
     }
     let port = T::port_mut(&mut ports[f]);
     let status = if values.is_empty() {

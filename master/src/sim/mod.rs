@@ -9,7 +9,7 @@ mod tests;
 use std::fmt;
 
 pub use self::slave::{Slave, Status};
-use crate::cli::{Algorithm, Grid};
+use crate::cli::{Algorithm, ConnectionsStart, Grid};
 use crate::connect::Connection;
 use crate::sets::StartValue;
 use crate::variables::{Causality, FmuInfo, Value, VarType};
@@ -127,6 +127,7 @@ struct Runner<'p, 'a, S: Slave> {
     slaves: &'p mut [S],
     exchange: Exchange,
     row: Vec<Value>,
+    start: ConnectionsStart,
 }
 
 impl<S: Slave> Runner<'_, '_, S> {
@@ -157,9 +158,12 @@ impl<S: Slave> Runner<'_, '_, S> {
         self.io(f, result, time)
     }
 
-    /// Set FMU f's connected inputs from the latest outputs of their sources.
+    /// Set FMU f's connected inputs from the latest outputs of their sources; before the first
+    /// step under [`ConnectionsStart::Zero`], to zero.
     fn feed(&mut self, f: usize, time: Option<f64>) -> Step<()> {
-        let result = self.exchange.feed(f, &mut self.slaves[f]);
+        let g = self.plan.grid;
+        let zero = self.start == ConnectionsStart::Zero && time == Some(g.t0);
+        let result = self.exchange.feed(f, &mut self.slaves[f], zero);
         self.io(f, result, time)
     }
 
@@ -206,9 +210,13 @@ impl<S: Slave> Runner<'_, '_, S> {
         for f in 0..self.slaves.len() {
             self.read(f, true, None)?;
         }
-        for f in 0..self.slaves.len() {
-            self.feed(f, None)?;
-            self.read(f, true, None)?;
+        // Under ConnectionsStart::Zero nothing is passed on here (as fmpy.ssp, which sets no
+        // input before its first step).
+        if self.start == ConnectionsStart::Initial {
+            for f in 0..self.slaves.len() {
+                self.feed(f, None)?;
+                self.read(f, true, None)?;
+            }
         }
         self.each("fmi2ExitInitializationMode", |s| {
             s.exit_initialization_mode()
@@ -288,12 +296,24 @@ pub fn run_with<S: Slave>(
     sink: &mut dyn RowSink,
     initialized: &mut dyn FnMut(&mut [S]) -> std::io::Result<()>,
 ) -> std::io::Result<Outcome> {
+    run_from(plan, ConnectionsStart::Initial, slaves, sink, initialized)
+}
+
+/// [`run_with`] under the given connection start convention.
+pub fn run_from<S: Slave>(
+    plan: &Plan<'_>,
+    start: ConnectionsStart,
+    slaves: &mut [S],
+    sink: &mut dyn RowSink,
+    initialized: &mut dyn FnMut(&mut [S]) -> std::io::Result<()>,
+) -> std::io::Result<Outcome> {
     assert_eq!(plan.fmus.len(), slaves.len());
     let mut r = Runner {
         plan,
         exchange: Exchange::new(plan),
         slaves,
         row: Vec::new(),
+        start,
     };
     if let Err(failure) = r.initialize() {
         let during_step = false;

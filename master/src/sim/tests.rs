@@ -13,6 +13,8 @@ struct Mock {
     steps: Vec<(f64, f64)>,
     discard_from: Option<f64>,
     state: &'static str,
+    /// Every value set on the input (vr 0), with the state it was set in.
+    inputs: Vec<(&'static str, f64)>,
 }
 
 impl Mock {
@@ -24,6 +26,7 @@ impl Mock {
             steps: Vec::new(),
             discard_from: None,
             state: "instantiated",
+            inputs: Vec::new(),
         }
     }
 }
@@ -45,7 +48,10 @@ impl Slave for Mock {
     fn set_real(&mut self, vrs: &[u32], v: &[f64]) -> Status {
         for (&r, &x) in vrs.iter().zip(v) {
             match r {
-                0 => self.u = x,
+                0 => {
+                    self.u = x;
+                    self.inputs.push((self.state, x));
+                }
                 1 => self.y = x,
                 _ => return Status::Error,
             }
@@ -125,6 +131,15 @@ fn simulate_every(
     discard_from: Option<f64>,
     output_every: u64,
 ) -> (Outcome, Rows, Vec<Mock>) {
+    simulate_from(alg, ConnectionsStart::Initial, discard_from, output_every)
+}
+
+fn simulate_from(
+    alg: Algorithm,
+    start: ConnectionsStart,
+    discard_from: Option<f64>,
+    output_every: u64,
+) -> (Outcome, Rows, Vec<Mock>) {
     let fmus = infos();
     let wiring = connect(&fmus).unwrap();
     assert_eq!(wiring.connections.len(), 2);
@@ -149,7 +164,7 @@ fn simulate_every(
         rows.push((t, v.to_vec()));
         Ok(())
     };
-    let outcome = run(&plan, &mut slaves, &mut sink).unwrap();
+    let outcome = run_from(&plan, start, &mut slaves, &mut sink, &mut |_| Ok(())).unwrap();
     (outcome, rows, slaves)
 }
 
@@ -200,6 +215,39 @@ fn jacobi_has_one_step_delay() {
         x += 0.1 * u;
         u = u_next;
     }
+}
+
+#[test]
+fn connections_start_initial_passes_initial_outputs_on_in_initialization() {
+    let (_, rows, slaves) = simulate_from(Algorithm::Jacobi, ConnectionsStart::Initial, None, 1);
+    // K (listed first) gets P's initial x = 1 in initialization and again before its first step.
+    assert_eq!(slaves[0].inputs[..2], [("init", 1.0), ("step", 1.0)]);
+    assert_eq!(slaves[1].inputs[0], ("init", 0.0));
+    assert_eq!(rows[1].1[0], Value::Real(-1.0));
+    assert_eq!(px(&rows[2]), 1.0 - 0.1);
+}
+
+#[test]
+fn connections_start_zero_sets_nothing_in_initialization_and_zeros_first() {
+    let (_, rows, slaves) = simulate_from(Algorithm::Jacobi, ConnectionsStart::Zero, None, 1);
+    // fmpy.ssp's convention: no input set before the first step, which sees 0 on every
+    // connected input; from the second step on the outputs of the previous point.
+    assert_eq!(
+        slaves[0].inputs[..3],
+        [("step", 0.0), ("step", 1.0), ("step", 1.0)]
+    );
+    assert_eq!(
+        slaves[1].inputs[..3],
+        [("step", 0.0), ("step", 0.0), ("step", -1.0)]
+    );
+    assert_eq!(
+        rows[0].1[2],
+        Value::Real(1.0),
+        "the t0 row still holds the initial state"
+    );
+    assert_eq!(rows[1].1[0], Value::Real(0.0));
+    assert_eq!((px(&rows[1]), px(&rows[2])), (1.0, 1.0));
+    assert!((px(&rows[3]) - 0.9).abs() < 1e-15, "{}", px(&rows[3]));
 }
 
 #[test]
