@@ -22,7 +22,7 @@ struct RealTexts {
 }
 
 impl RealTexts {
-    const BITS: u32 = 7;
+    const BITS: u32 = 9;
 
     fn new() -> Self {
         // len 0 marks an empty slot (no Real has an empty text).
