@@ -5,26 +5,27 @@
 //! apart.) A set lookup cannot be optimised away the way a "freed" mark stored into memory about
 //! to be released can.
 
-use std::collections::HashSet;
+use std::collections::BTreeSet;
 use std::sync::{Mutex, MutexGuard};
 
-static LIVE: Mutex<Option<HashSet<usize>>> = Mutex::new(None);
+// A BTreeSet rather than a HashSet: no hashing on every fmi2 call, and a master holds few instances.
+static LIVE: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
 
-fn live() -> MutexGuard<'static, Option<HashSet<usize>>> {
+fn live() -> MutexGuard<'static, BTreeSet<usize>> {
     // A panic while the lock was held cannot leave the set half-updated (insert and remove are
     // single operations), so a poisoned lock is still usable.
     LIVE.lock().unwrap_or_else(|e| e.into_inner())
 }
 
 pub(crate) fn insert(address: usize) {
-    live().get_or_insert_with(HashSet::new).insert(address);
+    live().insert(address);
 }
 
 pub(crate) fn contains(address: usize) -> bool {
-    live().as_ref().is_some_and(|s| s.contains(&address))
+    live().contains(&address)
 }
 
 /// Removes `address`; false if it was not a live instance.
 pub(crate) fn remove(address: usize) -> bool {
-    live().as_mut().is_some_and(|s| s.remove(&address))
+    live().remove(&address)
 }
