@@ -13,9 +13,9 @@ use nalgebra::{Matrix4, Vector4};
 use crate::coordinates::{BETA, PSI, THETA, XI};
 use crate::params::RobotParams;
 
-/// Derived constants of the consistent model.
-#[derive(Clone, Copy)]
-struct Derived {
+/// Derived constants of the consistent model, computed once per parameter set.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Derived {
     /// Wheel (with its rollers) mass m_w = M + 32 m.
     m_w: f64,
     /// Seat + rider mass m_b = m_s.
@@ -30,24 +30,70 @@ struct Derived {
     I_body_pitch: f64,
     I_body_roll: f64,
     I_body_yaw: f64,
+    // Parameter-only prefixes of the terms below, computed once per parameter set (each is the
+    // left-to-right start of its term, so the results are bit for bit those written out).
+    m_w_rho: f64,
+    m_w_rho_rho: f64,
+    m_b_L: f64,
+    two_m_b_L: f64,
+    m_b_RL: f64,
+    neg_m_b_RL: f64,
+    neg_m_b_rL: f64,
+    m_b_gL: f64,
+    m_tt: f64,
+    m_pp: f64,
+    m_xx: f64,
+    body_inertia_diff: f64,
+    p: RobotParams,
 }
 
 impl Derived {
+    /// M(q) and h(q, q̇) with these constants (the trigonometry computed once).
     #[inline]
-    fn new(p: &RobotParams) -> Self {
+    pub fn mass_matrix_and_bias(
+        &self,
+        q: &Vector4<f64>,
+        qd: &Vector4<f64>,
+    ) -> (Matrix4<f64>, Vector4<f64>) {
+        let t = Trig::new(q);
+        (
+            mass_matrix_trig(&self.p, self, &t),
+            bias_trig(&self.p, self, &t, qd),
+        )
+    }
+
+    #[inline]
+    pub fn new(p: &RobotParams) -> Self {
         let m_w = p.M + 32.0 * p.m;
         let m_b = p.m_s;
+        let m_t = m_w + m_b;
+        let rho = p.R - p.r;
+        let (R, r, L) = (p.R, p.r, p.L);
+        let (I_body_roll, I_body_yaw) = (p.I_Sz, p.I_Sz);
         Self {
             m_w,
             m_b,
-            m_t: m_w + m_b,
-            rho: p.R - p.r,
+            m_t,
+            rho,
             I_wheel_spin: p.I_Bz,
             I_wheel_roll: p.I_Bx,
             I_roller: p.I_wx,
             I_body_pitch: p.I_Sx,
-            I_body_roll: p.I_Sz,
-            I_body_yaw: p.I_Sz,
+            I_body_roll,
+            I_body_yaw,
+            m_w_rho: m_w * rho,
+            m_w_rho_rho: m_w * rho * rho,
+            m_b_L: m_b * L,
+            two_m_b_L: 2.0 * m_b * L,
+            m_b_RL: m_b * R * L,
+            neg_m_b_RL: -m_b * R * L,
+            neg_m_b_rL: -m_b * r * L,
+            m_b_gL: m_b * p.g * L,
+            m_tt: p.I_Bz + m_t * R * R,
+            m_pp: p.I_wx + m_t * r * r,
+            m_xx: p.I_Sx + m_b * L * L,
+            body_inertia_diff: I_body_roll - I_body_yaw,
+            p: *p,
         }
     }
 }
@@ -88,9 +134,7 @@ pub fn mass_matrix_and_bias(
     q: &Vector4<f64>,
     qd: &Vector4<f64>,
 ) -> (Matrix4<f64>, Vector4<f64>) {
-    let d = Derived::new(p);
-    let t = Trig::new(q);
-    (mass_matrix_trig(p, &d, &t), bias_trig(p, &d, &t, qd))
+    Derived::new(p).mass_matrix_and_bias(q, qd)
 }
 
 /// Kinetic and potential energy (T, V) of the robot without its motors, computed from the
@@ -123,23 +167,23 @@ pub fn energy(p: &RobotParams, q: &Vector4<f64>, qd: &Vector4<f64>) -> (f64, f64
 }
 
 fn mass_matrix_trig(p: &RobotParams, d: &Derived, t: &Trig) -> Matrix4<f64> {
-    let (R, r, L) = (p.R, p.r, p.L);
+    let (r, L) = (p.r, p.L);
     let Trig { sb, cb, sx, cx } = *t;
     let m_b = d.m_b;
-    let h_xi = d.m_w * d.rho + m_b * (d.rho + L * cx);
+    let h_xi = d.m_w_rho + m_b * (d.rho + L * cx);
     let arm = d.rho + L * cx;
 
-    let m_tt = d.I_wheel_spin + d.m_t * R * R;
-    let m_tx = m_b * R * L * cx;
-    let m_pp = d.I_roller + d.m_t * r * r;
+    let m_tt = d.m_tt;
+    let m_tx = d.m_b_RL * cx;
+    let m_pp = d.m_pp;
     let m_pb = r * h_xi * cb;
-    let m_px = -m_b * r * L * sb * sx;
+    let m_px = d.neg_m_b_rL * sb * sx;
     let m_bb = d.I_wheel_roll
         + d.I_body_roll * cx * cx
         + d.I_body_yaw * sx * sx
-        + d.m_w * d.rho * d.rho
+        + d.m_w_rho_rho
         + m_b * arm * arm;
-    let m_xx = d.I_body_pitch + m_b * L * L;
+    let m_xx = d.m_xx;
 
     let mut m = Matrix4::zeros();
     m[(THETA, THETA)] = m_tt;
@@ -156,18 +200,17 @@ fn mass_matrix_trig(p: &RobotParams, d: &Derived, t: &Trig) -> Matrix4<f64> {
 }
 
 fn bias_trig(p: &RobotParams, d: &Derived, t: &Trig, qd: &Vector4<f64>) -> Vector4<f64> {
-    let (R, r, L, g) = (p.R, p.r, p.L, p.g);
+    let (r, L, g) = (p.r, p.L, p.g);
     let Trig { sb, cb, sx, cx } = *t;
     let (bd, xd) = (qd[BETA], qd[XI]);
-    let m_b = d.m_b;
-    let h_xi = d.m_w * d.rho + m_b * (d.rho + L * cx);
-    let k_xi = (d.I_body_roll - d.I_body_yaw) * cx + m_b * L * (d.rho + L * cx);
+    let h_xi = d.m_w_rho + d.m_b * (d.rho + L * cx);
+    let k_xi = d.body_inertia_diff * cx + d.m_b_L * (d.rho + L * cx);
 
     let mut h = Vector4::zeros();
-    h[THETA] = -m_b * R * L * sx * xd * xd;
-    h[PSI] = -r
-        * (h_xi * sb * bd * bd + 2.0 * m_b * L * sx * cb * bd * xd + m_b * L * cx * sb * xd * xd);
+    h[THETA] = d.neg_m_b_RL * sx * xd * xd;
+    h[PSI] =
+        -r * (h_xi * sb * bd * bd + d.two_m_b_L * sx * cb * bd * xd + d.m_b_L * cx * sb * xd * xd);
     h[BETA] = -2.0 * k_xi * sx * bd * xd - g * h_xi * sb;
-    h[XI] = k_xi * sx * bd * bd - m_b * g * L * sx * cb;
+    h[XI] = k_xi * sx * bd * bd - d.m_b_gL * sx * cb;
     h
 }

@@ -6,7 +6,7 @@ use nalgebra::{Matrix2x4, SVector, Vector2, Vector4};
 use serde::{Deserialize, Serialize};
 
 use crate::params::MotorParams;
-use crate::robot::{solve_accelerations, DynamicsError, Robot};
+use crate::robot::{solve_accelerations, DynamicsError, Equations, Robot};
 
 pub type State = SVector<f64, 8>;
 
@@ -47,11 +47,22 @@ impl Plant {
     /// T = (T_θ, T_ψ) = (−U_2, −U_1) = −P U, so that
     /// (M + (J_m/n²) B P W) q̈ = −B P U0 − h is solved for q̈.
     pub fn respond(&self, x: &State, actuation: &Actuation) -> Result<Response, DynamicsError> {
+        self.respond_with(&self.robot.equations(), x, actuation)
+    }
+
+    /// [`Plant::respond`] with the robot's equations built once by the caller
+    /// (`self.robot.equations()`), for many evaluations at the same parameters.
+    pub fn respond_with(
+        &self,
+        equations: &Equations,
+        x: &State,
+        actuation: &Actuation,
+    ) -> Result<Response, DynamicsError> {
         let q: Vector4<f64> = x.fixed_rows::<4>(0).into_owned();
         let qd: Vector4<f64> = x.fixed_rows::<4>(4).into_owned();
         match actuation {
             Actuation::Torque(torque) => Ok(Response {
-                qdd: self.robot.accelerations(&q, &qd, torque)?,
+                qdd: equations.accelerations(&q, &qd, torque)?,
                 wheel_torque: *torque,
                 current: Vector2::zeros(),
             }),
@@ -70,7 +81,7 @@ impl Plant {
                 let pw = Matrix2x4::from_rows(&[w.row(1), w.row(0)]);
                 let j = mp.J_m / (n * n);
                 let b = self.robot.torque_matrix();
-                let (m, h) = self.robot.mass_matrix_and_bias(&q, &qd);
+                let (m, h) = equations.mass_matrix_and_bias(&q, &qd);
                 let a = m + b * pw * j;
                 let qdd = solve_accelerations(&a, &(b * t0 - h))?;
                 let wheel_torque = t0 - pw * qdd * j;

@@ -51,17 +51,175 @@ impl Trig {
     }
 }
 
+/// The parameter-only products and sums of the printed equations, computed once per parameter
+/// set instead of at every evaluation. Each is a left-to-right prefix (or a whole parenthesised
+/// group) of a printed term, so the evaluations give bit for bit the same numbers as the terms
+/// written out in full.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Coeffs {
+    p: RobotParams,
+    mR2: f64,
+    ms_L: f64,
+    ms_LL: f64,
+    ms_Lr: f64,
+    ms_LR: f64,
+    two_ms_L: f64,
+    two_ms_Lr: f64,
+    two_ms_LR: f64,
+    ms_g: f64,
+    ms_gL: f64,
+    LL: f64,
+    LR: f64,
+    c031_mRr: f64,
+    c062_mRr: f64,
+    c117_mRr: f64,
+    c1171_mRr: f64,
+    c2342_mRr: f64,
+    c038_mR2: f64,
+    c117_mR2: f64,
+    c213_mR2: f64,
+    c234_mR2: f64,
+    c585_mR2: f64,
+    c2927_mR2: f64,
+    c3313_mR2: f64,
+    c3513_mR2: f64,
+    c6626_mR2: f64,
+    neg_c1171_mR2: f64,
+    neg_c426_mR2: f64,
+    c585_Iwx: f64,
+    c213_Iwz: f64,
+    neg_c213_Iwz: f64,
+    m213_Rr: f64,
+    m32_Rg: f64,
+    m32_rg: f64,
+    m32_gR: f64,
+    /// a11: 2 M R r + 66.26 m R r + 2 m_s R r.
+    a11_lead: f64,
+    /// a11: I_Sx − I_Sz + I_Bx − I_Bz.
+    inertia_diff: f64,
+    /// a11: M R² + 51.22 m R² + m_s R².
+    a11_cb: f64,
+    /// The constant terms of a11, in their printed order.
+    c32_Iwx: f64,
+    c15_mR2: f64,
+    M_rr: f64,
+    c32_mrr: f64,
+    ms_rr: f64,
+    /// a22: I_Bz + 31 I_wz and (M + 15.96 m + m_s) R².
+    a22_sb2: f64,
+    a22_const: f64,
+    a33: f64,
+    a44: f64,
+    /// h1: the two constant groups of the β̇ θ̇ sβ term.
+    h1_bt_cb: f64,
+    h1_bt_const: f64,
+    /// h2: M R r + 2.13 m R r − 5.85 m R² + m_s R r and the cβ group of the θ̇² sβ term.
+    h2_tt_const: f64,
+    h2_tt_cb: f64,
+}
+
+impl Coeffs {
+    pub fn new(p: &RobotParams) -> Self {
+        let RobotParams {
+            M,
+            m,
+            m_s,
+            R,
+            r,
+            L,
+            I_Bz,
+            I_Bx,
+            I_wx,
+            I_wz,
+            I_Sx,
+            I_Sz,
+            g,
+        } = *p;
+        let mRr = m * R * r;
+        let mR2 = m * R * R;
+        let m32 = M + 32.0 * m + m_s;
+        Self {
+            p: *p,
+            mR2,
+            ms_L: m_s * L,
+            ms_LL: m_s * L * L,
+            ms_Lr: m_s * L * r,
+            ms_LR: m_s * L * R,
+            two_ms_L: 2.0 * m_s * L,
+            two_ms_Lr: 2.0 * m_s * L * r,
+            two_ms_LR: 2.0 * m_s * L * R,
+            ms_g: m_s * g,
+            ms_gL: m_s * g * L,
+            LL: L * L,
+            LR: L * R,
+            c031_mRr: 31.0 * mRr,
+            c062_mRr: 62.0 * mRr,
+            c117_mRr: 11.7 * mRr,
+            c1171_mRr: 11.71 * mRr,
+            c2342_mRr: 23.42 * mRr,
+            c038_mR2: 0.38 * mR2,
+            c117_mR2: 11.7 * mR2,
+            c213_mR2: 2.13 * mR2,
+            c234_mR2: 23.4 * mR2,
+            c585_mR2: 5.85 * mR2,
+            c2927_mR2: 29.27 * mR2,
+            c3313_mR2: 33.13 * mR2,
+            c3513_mR2: 35.13 * mR2,
+            c6626_mR2: 66.26 * mR2,
+            neg_c1171_mR2: -11.71 * mR2,
+            neg_c426_mR2: -4.26 * mR2,
+            c585_Iwx: 5.85 * I_wx,
+            c213_Iwz: 2.13 * I_wz,
+            neg_c213_Iwz: -2.13 * I_wz,
+            m213_Rr: (M + 2.13 * m + m_s) * R * r,
+            m32_Rg: m32 * R * g,
+            m32_rg: m32 * r * g,
+            m32_gR: m32 * g * R,
+            a11_lead: 2.0 * M * R * r + 66.26 * mRr + 2.0 * m_s * R * r,
+            inertia_diff: I_Sx - I_Sz + I_Bx - I_Bz,
+            a11_cb: M * R * R + 51.22 * mR2 + m_s * R * R,
+            c32_Iwx: 32.0 * I_wx,
+            c15_mR2: 15.0 * mR2,
+            M_rr: M * r * r,
+            c32_mrr: 32.0 * m * r * r,
+            ms_rr: m_s * r * r,
+            a22_sb2: I_Bz + 31.0 * I_wz,
+            a22_const: (M + 15.96 * m + m_s) * R * R,
+            a33: m_s * L * L + I_Sx,
+            a44: M * r * r + 32.0 * m * r * r + m_s * r * r + 16.96 * I_wz + 15.04 * I_wx,
+            h1_bt_cb: -2.0 * M * R * R - 2.0 * m_s * R * R - 102.45 * mR2 + 2.0 * I_Bz
+                - 2.0 * I_Bx
+                - 2.0 * I_Sx
+                + 2.0 * I_Sz,
+            h1_bt_const: 2.0 * M * R * r - 66.26 * mRr + 2.0 * m_s * R * r,
+            h2_tt_const: M * R * r + 2.13 * mRr - 5.85 * mR2 + m_s * R * r,
+            h2_tt_cb: M * R * R + 18.09 * mR2 + m_s * R * R + I_Sx - I_Sz + I_Bx - I_Bz,
+        }
+    }
+
+    /// M(q) and h(q, q̇) with these coefficients (the trigonometry computed once).
+    #[inline]
+    pub fn mass_matrix_and_bias(
+        &self,
+        q: &Vector4<f64>,
+        qd: &Vector4<f64>,
+    ) -> (Matrix4<f64>, Vector4<f64>) {
+        let t = Trig::new(q);
+        (mass_matrix_trig(self, &t), bias_trig(self, &t, qd))
+    }
+}
+
 /// Mass matrix in canonical order (rows: equations of θ, ψ, β, ξ; columns: θ̈, ψ̈, β̈, ξ̈).
 /// Not symmetric in general (the printed A12 and A21 differ, for instance).
 #[inline]
 pub fn mass_matrix(p: &RobotParams, q: &Vector4<f64>) -> Matrix4<f64> {
-    mass_matrix_trig(p, &Trig::new(q))
+    mass_matrix_trig(&Coeffs::new(p), &Trig::new(q))
 }
 
 /// Velocity and gravity terms h(q, q̇) in canonical order (θ, ψ, β, ξ).
 #[inline]
 pub fn bias(p: &RobotParams, q: &Vector4<f64>, qd: &Vector4<f64>) -> Vector4<f64> {
-    bias_trig(p, &Trig::new(q), qd)
+    bias_trig(&Coeffs::new(p), &Trig::new(q), qd)
 }
 
 /// Both [`mass_matrix`] and [`bias`], sharing the trigonometry.
@@ -71,26 +229,14 @@ pub fn mass_matrix_and_bias(
     q: &Vector4<f64>,
     qd: &Vector4<f64>,
 ) -> (Matrix4<f64>, Vector4<f64>) {
-    let t = Trig::new(q);
-    (mass_matrix_trig(p, &t), bias_trig(p, &t, qd))
+    Coeffs::new(p).mass_matrix_and_bias(q, qd)
 }
 
-fn mass_matrix_trig(p: &RobotParams, t: &Trig) -> Matrix4<f64> {
+fn mass_matrix_trig(c: &Coeffs, t: &Trig) -> Matrix4<f64> {
     let RobotParams {
-        M,
-        m,
-        m_s,
-        R,
-        r,
-        L,
-        I_Bz,
-        I_Bx,
-        I_wx,
-        I_wz,
-        I_Sx,
-        I_Sz,
-        ..
-    } = *p;
+        I_Bz, I_Sx, I_Sz, ..
+    } = c.p;
+    let mR2 = c.mR2;
     let Trig {
         st,
         ct,
@@ -101,55 +247,46 @@ fn mass_matrix_trig(p: &RobotParams, t: &Trig) -> Matrix4<f64> {
         P,
         N,
     } = *t;
-    let mRr = m * R * r;
-    let mR2 = m * R * R;
     let cb2 = cb * cb;
     let cx2 = cx * cx;
     let sb2 = sb * sb;
 
-    let a11 = (2.0 * M * R * r
-        + 66.26 * mRr
-        + 2.0 * m_s * R * r
-        + 2.0 * m_s * L * r * cx
-        + (I_Sx - I_Sz + I_Bx - I_Bz) * cb)
-        * cb
-        + (M * R * R + 51.22 * mR2 + m_s * R * R) * cb
-        + (m_s * L * L * cx2 + 2.0 * m_s * L * R * cx) * cb
+    let a11 = (c.a11_lead + c.two_ms_Lr * cx + c.inertia_diff * cb) * cb
+        + c.a11_cb * cb
+        + (c.ms_LL * cx2 + c.two_ms_LR * cx) * cb
         + I_Bz
-        + 32.0 * I_wx
+        + c.c32_Iwx
         + I_Sz
-        + 15.0 * mR2
-        + M * r * r
-        + 32.0 * m * r * r
-        + m_s * L * L
-        + m_s * r * r
-        - m_s * L * L * cx2;
-    let a12 = (-11.71 * mR2 * P * cb2 + 31.0 * mRr * N - 0.38 * mR2
-        + 33.13 * mR2 * N * cb
-        + 5.85 * mR2 * P
-        + m_s * L * R * sx)
+        + c.c15_mR2
+        + c.M_rr
+        + c.c32_mrr
+        + c.ms_LL
+        + c.ms_rr
+        - c.ms_LL * cx2;
+    let a12 = (c.neg_c1171_mR2 * P * cb2 + c.c031_mRr * N - c.c038_mR2
+        + c.c3313_mR2 * N * cb
+        + c.c585_mR2 * P
+        + c.ms_LR * sx)
         * sb;
-    let a13 = m_s * (L * L + L * R * cx) * cb + I_Sx * cb + m_s * L * r * cx;
-    let a14 = (11.71 * mRr * cb + 5.85 * I_wx) * sb;
+    let a13 = c.p.m_s * (c.LL + c.LR * cx) * cb + I_Sx * cb + c.ms_Lr * cx;
+    let a14 = (c.c1171_mRr * cb + c.c585_Iwx) * sb;
 
-    let a21 = m_s * L * R * sx * sb + 31.0 * mRr * N * sb + 33.13 * mR2 * N * sb * cb
-        - 0.38 * mR2 * sb
-        + 5.85 * mR2 * P * sb
-        - 11.7 * mR2 * P * cb2 * sb;
-    let a22 = (I_Bz + 31.0 * I_wz + mR2 * (66.26 * ct * ct + 4.26 * st * ct)) * sb2
-        + (M + 15.96 * m + m_s) * R * R;
+    let a21 = c.ms_LR * sx * sb + c.c031_mRr * N * sb + c.c3313_mR2 * N * sb * cb - c.c038_mR2 * sb
+        + c.c585_mR2 * P * sb
+        - c.c117_mR2 * P * cb2 * sb;
+    let a22 = (c.a22_sb2 + mR2 * (66.26 * ct * ct + 4.26 * st * ct)) * sb2 + c.a22_const;
     let a23 = 0.0;
-    let a24 = -2.13 * I_wz + (M + 2.13 * m + m_s) * R * r * cb;
+    let a24 = c.neg_c213_Iwz + c.m213_Rr * cb;
 
-    let a31 = m_s * L * r * cx + m_s * L * R * cx * cb + m_s * L * L * cb + I_Sx * cb;
+    let a31 = c.ms_Lr * cx + c.ms_LR * cx * cb + c.ms_LL * cb + I_Sx * cb;
     let a32 = 0.0;
-    let a33 = m_s * L * L + I_Sx;
-    let a34 = -m_s * L * r * sx * sb;
+    let a33 = c.a33;
+    let a34 = -c.ms_Lr * sx * sb;
 
-    let a41 = (11.7 * mRr * cb + 5.85 * I_wx) * sb;
-    let a42 = (M + 2.13 * m + m_s) * R * r * cb - 2.13 * I_wz;
-    let a43 = -m_s * L * r * sx * sb;
-    let a44 = M * r * r + 32.0 * m * r * r + m_s * r * r + 16.96 * I_wz + 15.04 * I_wx;
+    let a41 = (c.c117_mRr * cb + c.c585_Iwx) * sb;
+    let a42 = c.m213_Rr * cb - c.c213_Iwz;
+    let a43 = -c.ms_Lr * sx * sb;
+    let a44 = c.a44;
 
     let mut a = Matrix4::zeros();
     // Paper rows/columns (θ, β, ξ, ψ) → canonical indices.
@@ -168,22 +305,9 @@ fn mass_matrix_trig(p: &RobotParams, t: &Trig) -> Matrix4<f64> {
     a
 }
 
-fn bias_trig(p: &RobotParams, t: &Trig, qd: &Vector4<f64>) -> Vector4<f64> {
-    let RobotParams {
-        M,
-        m,
-        m_s,
-        R,
-        r,
-        L,
-        I_Bz,
-        I_Bx,
-        I_wx,
-        I_Sx,
-        I_Sz,
-        g,
-        ..
-    } = *p;
+fn bias_trig(c: &Coeffs, t: &Trig, qd: &Vector4<f64>) -> Vector4<f64> {
+    let RobotParams { R, r, L, I_Sx, .. } = c.p;
+    let mR2 = c.mR2;
     let Trig {
         st,
         ct,
@@ -198,69 +322,59 @@ fn bias_trig(p: &RobotParams, t: &Trig, qd: &Vector4<f64>) -> Vector4<f64> {
     let pd = qd[PSI];
     let bd = qd[BETA];
     let xd = qd[XI];
-    let mRr = m * R * r;
-    let mR2 = m * R * R;
     let cb2 = cb * cb;
     let ct2 = ct * ct;
     let sb2 = sb * sb;
     let stct = st * ct;
-    let m32 = M + 32.0 * m + m_s;
 
-    let h1 = 2.0 * m_s * L * (L * cx * sb2 - (R * cb + r) * cb) * td * xd * sx
-        - m_s * L * (r + R * cb) * xd * xd * sx
-        + ((-2.0 * M * R * R - 2.0 * m_s * R * R - 102.45 * mR2 + 2.0 * I_Bz
-            - 2.0 * I_Bx
-            - 2.0 * I_Sx
-            + 2.0 * I_Sz)
-            * cb
-            - (2.0 * M * R * r - 66.26 * mRr + 2.0 * m_s * R * r)
-            - 2.0 * m_s * L * (r + 2.0 * R * cb + L * cx * cb) * cx)
+    let h1 = c.two_ms_L * (L * cx * sb2 - (R * cb + r) * cb) * td * xd * sx
+        - c.ms_L * (r + R * cb) * xd * xd * sx
+        + (c.h1_bt_cb * cb - c.h1_bt_const - c.two_ms_L * (r + 2.0 * R * cb + L * cx * cb) * cx)
             * bd
             * td
             * sb
-        + (29.27 * mR2 * P + 31.0 * mRr * N - 0.38 * mR2 - 35.13 * mR2 * P * cb2) * bd * bd * cb
-        + (2.13 * mR2 * sb2
-            + m_s * L * R * sx * cb
-            + 33.13 * mR2 * stct
+        + (c.c2927_mR2 * P + c.c031_mRr * N - c.c038_mR2 - c.c3513_mR2 * P * cb2) * bd * bd * cb
+        + (c.c213_mR2 * sb2
+            + c.ms_LR * sx * cb
+            + c.c3313_mR2 * stct
             + mR2 * (-62.0 * cb2 + 28.86) * ct2)
             * bd
             * bd
-        - 11.7 * mRr * bd * pd
-        + (23.42 * mRr * cb + 5.85 * I_wx) * bd * pd * cb
-        - (I_Sx + m_s * L * L) * bd * xd * sb
-        + m_s * g * L * cx * cb * ct
-        + m32 * R * g * ct * cb
-        - m_s * g * L * sx * st
-        + m32 * r * g * ct;
+        - c.c117_mRr * bd * pd
+        + (c.c2342_mRr * cb + c.c585_Iwx) * bd * pd * cb
+        // I_Sx + m_s L² as printed; a33 is the same sum in the other (exactly equal) order.
+        - c.a33 * bd * xd * sb
+        + c.ms_gL * cx * cb * ct
+        + c.m32_Rg * ct * cb
+        - c.ms_gL * sx * st
+        + c.m32_rg * ct;
 
-    let h2 = (11.7 * mRr - 23.42 * mRr * cb2 - 5.85 * I_wx * cb) * td * pd
-        + ((62.0 * mRr + 66.26 * mR2 * cb) * P
-            + m_s * L * (2.0 * R * cb + r) * cx
-            + m_s * L * L * cx * cx * cb
-            - 23.4 * mR2 * (ct2 - stct) * cb2
-            + (M * R * r + 2.13 * mRr - 5.85 * mR2 + m_s * R * r)
-            + 11.7 * mR2 * (ct2 + cb2 - stct)
-            + (M * R * R + 18.09 * mR2 + m_s * R * R + I_Sx - I_Sz + I_Bx - I_Bz) * cb)
+    let h2 = (c.c117_mRr - c.c2342_mRr * cb2 - c.c585_Iwx * cb) * td * pd
+        + ((c.c062_mRr + c.c6626_mR2 * cb) * P
+            + c.ms_L * (2.0 * R * cb + r) * cx
+            + c.ms_LL * cx * cx * cb
+            - c.c234_mR2 * (ct2 - stct) * cb2
+            + c.h2_tt_const
+            + c.c117_mR2 * (ct2 + cb2 - stct)
+            + c.h2_tt_cb * cb)
             * td
             * td
             * sb
         + mR2 * (66.26 * ct2 + 4.26 * stct) * bd * bd * cb * sb
-        + (2.0 * m_s * L * R * cx + I_Sx + m_s * L * L) * td * xd * sb
-        + m_s * L * r * xd * pd * sx * cb
-        + (-4.26 * mR2 * sb2 + mR2 * (8.53 * ct2 - 132.5 * stct) * sb2) * bd * td
-        - m32 * g * R * st * sb
-        - m_s * g * L * cx * sb * st;
+        + (c.two_ms_LR * cx + I_Sx + c.ms_LL) * td * xd * sb
+        + c.ms_Lr * xd * pd * sx * cb
+        + (c.neg_c426_mR2 * sb2 + mR2 * (8.53 * ct2 - 132.5 * stct) * sb2) * bd * td
+        - c.m32_gR * st * sb
+        - c.ms_gL * cx * sb * st;
 
-    let h3 = -(2.0 * m_s * L * R * cx + m_s * L * L + I_Sx) * bd * td * sb
-        - m_s * L * L * td * td * sx * cx * sb2
-        + m_s * L * td * td * sx * cb * (r + R * cb)
-        - m_s * L * r * pd * bd * sx * cb
-        + m_s * g * (L * cx * ct - L * sx * cb * st);
+    let h3 = -(c.two_ms_LR * cx + c.ms_LL + I_Sx) * bd * td * sb
+        - c.ms_LL * td * td * sx * cx * sb2
+        + c.ms_L * td * td * sx * cb * (r + R * cb)
+        - c.ms_Lr * pd * bd * sx * cb
+        + c.ms_g * (L * cx * ct - L * sx * cb * st);
 
-    let h4 = -(M + 2.13 * m + m_s) * R * r * bd * bd * sb
-        - m_s * L * r * xd * xd * cx * sb
-        - m_s * L * r * bd * xd * sx * cb
-        + (23.42 * mRr * cb2 - 11.7 * mRr + 5.85 * I_wx * cb) * bd * td;
+    let h4 = -c.m213_Rr * bd * bd * sb - c.ms_Lr * xd * xd * cx * sb - c.ms_Lr * bd * xd * sx * cb
+        + (c.c2342_mRr * cb2 - c.c117_mRr + c.c585_Iwx * cb) * bd * td;
 
     let mut h = Vector4::zeros();
     h[THETA] = h1;

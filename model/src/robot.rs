@@ -69,9 +69,15 @@ impl Robot {
         q: &Vector4<f64>,
         qd: &Vector4<f64>,
     ) -> (Matrix4<f64>, Vector4<f64>) {
+        self.equations().mass_matrix_and_bias(q, qd)
+    }
+
+    /// The equations of this variant with their parameter-only coefficients computed now: build
+    /// them once for many evaluations at the same parameters (an integration step).
+    pub fn equations(&self) -> Equations {
         match self.variant {
-            Variant::Printed => printed::mass_matrix_and_bias(&self.params, q, qd),
-            Variant::Consistent => consistent::mass_matrix_and_bias(&self.params, q, qd),
+            Variant::Printed => Equations::Printed(printed::Coeffs::new(&self.params)),
+            Variant::Consistent => Equations::Consistent(consistent::Derived::new(&self.params)),
         }
     }
 
@@ -105,8 +111,7 @@ impl Robot {
         qd: &Vector4<f64>,
         torque: &Vector2<f64>,
     ) -> Result<Vector4<f64>, DynamicsError> {
-        let (m, h) = self.mass_matrix_and_bias(q, qd);
-        solve_accelerations(&m, &(generalized_forces(torque) - h))
+        self.equations().accelerations(q, qd, torque)
     }
 
     /// Diagonal entries of the mass matrix for β and ξ at q = 0 (printed: A22 and A33;
@@ -115,6 +120,41 @@ impl Robot {
     pub fn nominal_roll_pitch_inertia(&self) -> (f64, f64) {
         let m = self.mass_matrix(&Vector4::zeros());
         (m[(BETA, BETA)], m[(XI, XI)])
+    }
+}
+
+/// One variant's equations of motion with their parameter-only coefficients precomputed
+/// ([`Robot::equations`]); the results are bit for bit those of the [`Robot`] methods.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Equations {
+    Printed(printed::Coeffs),
+    Consistent(consistent::Derived),
+}
+
+impl Equations {
+    /// M(q) and h(q, q̇).
+    #[inline]
+    pub fn mass_matrix_and_bias(
+        &self,
+        q: &Vector4<f64>,
+        qd: &Vector4<f64>,
+    ) -> (Matrix4<f64>, Vector4<f64>) {
+        match self {
+            Self::Printed(c) => c.mass_matrix_and_bias(q, qd),
+            Self::Consistent(d) => d.mass_matrix_and_bias(q, qd),
+        }
+    }
+
+    /// q̈ for given wheel torques (T_θ, T_ψ), as [`Robot::accelerations`].
+    #[inline]
+    pub fn accelerations(
+        &self,
+        q: &Vector4<f64>,
+        qd: &Vector4<f64>,
+        torque: &Vector2<f64>,
+    ) -> Result<Vector4<f64>, DynamicsError> {
+        let (m, h) = self.mass_matrix_and_bias(q, qd);
+        solve_accelerations(&m, &(generalized_forces(torque) - h))
     }
 }
 
@@ -132,26 +172,35 @@ pub fn generalized_forces(torque: &Vector2<f64>) -> Vector4<f64> {
     tau
 }
 
-/// Solve `a q̈ = rhs` by LU with partial pivoting (stack only). `Err(SingularMassMatrix)` when
-/// a pivot of its LU factorization is below [`SINGULAR_PIVOT`] times its largest entry,
-/// `Err(NonFinite)` when `a`, `rhs` or the solution is NaN or infinite.
+/// Solve `a q̈ = rhs` by LU with partial pivoting (stack only). `Err(NonFinite)` when `a`, `rhs`
+/// or the solution is NaN or infinite (checked in that order, so the message names the first),
+/// `Err(SingularMassMatrix)` when a pivot of its LU factorization is below [`SINGULAR_PIVOT`]
+/// times its largest entry.
+///
+/// The inputs are checked only when the fast path fails: an infinite entry of `a` makes its
+/// largest entry infinite and so every pivot "small" (the factorization fails), and a NaN or
+/// infinite entry of `a` or `rhs` reaches the solution through the arithmetic (the only
+/// comparisons are in the pivot search and cannot drop an entry), so a finite solution from a
+/// successful factorization means finite inputs.
 pub fn solve_accelerations(
     a: &Matrix4<f64>,
     rhs: &Vector4<f64>,
 ) -> Result<Vector4<f64>, DynamicsError> {
+    if let Ok(lu) = Lu4::factor(a) {
+        let qdd = lu.solve(rhs);
+        if all_finite(qdd.as_slice()) {
+            return Ok(qdd);
+        }
+    }
     if !all_finite(a.as_slice()) {
         return Err(DynamicsError::NonFinite("mass matrix"));
     }
     if !all_finite(rhs.as_slice()) {
         return Err(DynamicsError::NonFinite("generalized forces"));
     }
-    let qdd = Lu4::factor(a)
-        .map_err(|_| DynamicsError::SingularMassMatrix)?
-        .solve(rhs);
-    if all_finite(qdd.as_slice()) {
-        Ok(qdd)
-    } else {
-        Err(DynamicsError::NonFinite("accelerations"))
+    match Lu4::factor(a) {
+        Err(_) => Err(DynamicsError::SingularMassMatrix),
+        Ok(_) => Err(DynamicsError::NonFinite("accelerations")),
     }
 }
 

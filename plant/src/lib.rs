@@ -253,6 +253,8 @@ impl Model for PlantFmu {
 
     fn do_step(&mut self, time: f64, step: f64, log: &Logger) -> Result<StepOutcome, String> {
         let plant = self.plant();
+        // Parameter-only coefficients once per communication step, not per right-hand side.
+        let equations = plant.robot.equations();
         let mut x = self.x.to_state();
         if self.fall_margin(&x) > 0.0 {
             return Ok(StepOutcome::Discarded {
@@ -273,7 +275,7 @@ impl Model for PlantFmu {
             &mut x,
             &mut fsal,
             |t, x| {
-                let r = plant.respond(x, &self.actuation_at(t))?;
+                let r = plant.respond_with(&equations, x, &self.actuation_at(t))?;
                 last = Some(r);
                 Ok(Plant::derivative_from(x, &r))
             },
