@@ -16,6 +16,61 @@ pub const SINGULAR_PIVOT: f64 = 1e-12;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Singular;
 
+/// The solution x of `a x = b` by Gaussian elimination with partial pivoting on `[a | b]`: the
+/// operations of [`Lu4::factor`] followed by [`Lu4::solve`], in the same order on the same
+/// numbers (the row swaps and the forward substitution applied to `b` as each column is
+/// eliminated), so bit for bit their result, without storing L or the permutation (the plant's
+/// right-hand side solves one system per factorization). `Err(Singular)` as [`Lu4::factor`].
+pub fn solve4(a: &Matrix4<f64>, b: &Vector4<f64>) -> Result<Vector4<f64>, Singular> {
+    let mut u = [[0.0; 4]; 4];
+    let mut scale = 0.0f64;
+    for (i, row) in u.iter_mut().enumerate() {
+        for (j, v) in row.iter_mut().enumerate() {
+            *v = a[(i, j)];
+            let m = v.abs();
+            if m > scale {
+                scale = m;
+            }
+        }
+    }
+    let tiny = SINGULAR_PIVOT * scale;
+    let mut x = [b[0], b[1], b[2], b[3]];
+    #[allow(clippy::needless_range_loop)] // index loops unroll; iterator chains cost more here
+    for i in 0..4 {
+        let mut piv = i;
+        for r in i + 1..4 {
+            if u[r][i].abs() > u[piv][i].abs() {
+                piv = r;
+            }
+        }
+        let pivot = u[piv][i].abs();
+        if pivot <= tiny || pivot.is_nan() {
+            return Err(Singular);
+        }
+        if piv != i {
+            u.swap(i, piv);
+            x.swap(i, piv);
+        }
+        let inv = 1.0 / u[i][i];
+        let c = x[i];
+        for r in i + 1..4 {
+            let l = u[r][i] * inv;
+            for k in i + 1..4 {
+                u[r][k] += -u[i][k] * l;
+            }
+            x[r] += -c * l;
+        }
+    }
+    for i in (0..4).rev() {
+        let c = x[i] / u[i][i];
+        x[i] = c;
+        for r in 0..i {
+            x[r] += -c * u[r][i];
+        }
+    }
+    Ok(Vector4::new(x[0], x[1], x[2], x[3]))
+}
+
 /// `P A = L U`, L unit lower triangular, stored in one array (row-major).
 #[derive(Clone, Copy, Debug)]
 pub struct Lu4 {

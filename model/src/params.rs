@@ -21,6 +21,16 @@ pub struct RobotParams {
     pub g: f64,
 }
 
+impl RobotParams {
+    /// All parameters in declaration order.
+    pub fn to_array(&self) -> [f64; 13] {
+        [
+            self.M, self.m, self.m_s, self.R, self.r, self.L, self.I_Bz, self.I_Bx, self.I_wx,
+            self.I_wz, self.I_Sx, self.I_Sz, self.g,
+        ]
+    }
+}
+
 impl Default for RobotParams {
     fn default() -> Self {
         Self {

@@ -232,6 +232,7 @@ pub fn mass_matrix_and_bias(
     Coeffs::new(p).mass_matrix_and_bias(q, qd)
 }
 
+#[inline(always)]
 fn mass_matrix_trig(c: &Coeffs, t: &Trig) -> Matrix4<f64> {
     let RobotParams {
         I_Bz, I_Sx, I_Sz, ..
@@ -305,6 +306,7 @@ fn mass_matrix_trig(c: &Coeffs, t: &Trig) -> Matrix4<f64> {
     a
 }
 
+#[inline(always)]
 fn bias_trig(c: &Coeffs, t: &Trig, qd: &Vector4<f64>) -> Vector4<f64> {
     let RobotParams { R, r, L, I_Sx, .. } = c.p;
     let mR2 = c.mR2;

@@ -8,7 +8,7 @@
 use nalgebra::{Matrix2x4, Matrix4, Matrix4x2, Vector2, Vector4};
 use serde::{Deserialize, Serialize};
 
-use crate::linear::Lu4;
+use crate::linear::{solve4, Lu4};
 use crate::params::RobotParams;
 use crate::{consistent, printed};
 
@@ -126,6 +126,7 @@ impl Robot {
 /// One variant's equations of motion with their parameter-only coefficients precomputed
 /// ([`Robot::equations`]); the results are bit for bit those of the [`Robot`] methods.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[allow(clippy::large_enum_variant)] // one per plant instance, in its cache; a Box would allocate
 pub enum Equations {
     Printed(printed::Coeffs),
     Consistent(consistent::Derived),
@@ -158,6 +159,53 @@ impl Equations {
     }
 }
 
+/// [`Robot::equations`] remembered for the robot they were built for, rebuilt only when the
+/// variant or a parameter changed (bit for bit: a parameter set to −0.0 instead of 0.0 counts as
+/// changed). A cache, not state: it equals any other cache.
+#[derive(Clone, Copy, Debug)]
+pub struct EquationsCache {
+    variant: Variant,
+    bits: [u64; 13],
+    equations: Equations,
+}
+
+impl Default for EquationsCache {
+    fn default() -> Self {
+        let robot = Robot::default();
+        Self {
+            variant: robot.variant,
+            bits: robot.params.to_array().map(f64::to_bits),
+            equations: robot.equations(),
+        }
+    }
+}
+
+impl PartialEq for EquationsCache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl EquationsCache {
+    /// Make the cache hold the equations of `robot`.
+    pub fn refresh(&mut self, robot: &Robot) {
+        let bits = robot.params.to_array().map(f64::to_bits);
+        if self.variant != robot.variant || self.bits != bits {
+            *self = Self {
+                variant: robot.variant,
+                bits,
+                equations: robot.equations(),
+            };
+        }
+    }
+
+    /// The equations of the robot of the last [`EquationsCache::refresh`], borrowed (they are
+    /// some hundred bytes: a copy per step costs).
+    pub fn current(&self) -> &Equations {
+        &self.equations
+    }
+}
+
 pub use crate::linear::SINGULAR_PIVOT;
 
 /// τ = B (T_θ, T_ψ) = (T_θ, T_ψ, −T_ψ, −T_θ), written out (the hot path; [`Robot::torque_matrix`]
@@ -186,8 +234,7 @@ pub fn solve_accelerations(
     a: &Matrix4<f64>,
     rhs: &Vector4<f64>,
 ) -> Result<Vector4<f64>, DynamicsError> {
-    if let Ok(lu) = Lu4::factor(a) {
-        let qdd = lu.solve(rhs);
+    if let Ok(qdd) = solve4(a, rhs) {
         if all_finite(qdd.as_slice()) {
             return Ok(qdd);
         }

@@ -16,7 +16,7 @@ use unicycle_model::coordinates::{BETA, XI};
 use unicycle_model::integrator::{Dopri5, Failure, Finish, IntegratorError, Stats};
 use unicycle_model::params::{MotorParams, RobotParams};
 use unicycle_model::plant::{Actuation, Plant, Response, State};
-use unicycle_model::robot::{DynamicsError, Robot, Variant};
+use unicycle_model::robot::{DynamicsError, EquationsCache, Robot, Variant};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
@@ -84,6 +84,9 @@ pub struct PlantFmu {
     /// A cache, not state: recomputed when absent.
     #[serde(skip)]
     pub fsal: Option<Fsal>,
+    /// A cache, not state: the equations' parameter-only coefficients.
+    #[serde(skip)]
+    pub equations: EquationsCache,
 }
 
 impl Default for PlantFmu {
@@ -103,6 +106,7 @@ impl Default for PlantFmu {
             out: Outputs::default(),
             work: Work::default(),
             fsal: None,
+            equations: EquationsCache::default(),
         }
     }
 }
@@ -253,8 +257,9 @@ impl Model for PlantFmu {
 
     fn do_step(&mut self, time: f64, step: f64, log: &Logger) -> Result<StepOutcome, String> {
         let plant = self.plant();
-        // Parameter-only coefficients once per communication step, not per right-hand side.
-        let equations = plant.robot.equations();
+        // Parameter-only coefficients once per parameter set, not per right-hand side.
+        self.equations.refresh(&plant.robot);
+        let equations = self.equations.current();
         let mut x = self.x.to_state();
         if self.fall_margin(&x) > 0.0 {
             return Ok(StepOutcome::Discarded {
@@ -275,7 +280,7 @@ impl Model for PlantFmu {
             &mut x,
             &mut fsal,
             |t, x| {
-                let r = plant.respond_with(&equations, x, &self.actuation_at(t))?;
+                let r = plant.respond_with(equations, x, &self.actuation_at(t))?;
                 last = Some(r);
                 Ok(Plant::derivative_from(x, &r))
             },
