@@ -9,6 +9,7 @@
 mod committed;
 mod guid;
 mod html;
+mod number;
 mod units;
 mod variable;
 mod xml;
@@ -16,6 +17,7 @@ mod xml;
 pub use committed::{check_committed, committed_path};
 pub use guid::guid_of;
 pub use html::documentation_html;
+pub use number::Num;
 pub use units::{unit_definition, UnitDefinition};
 pub use variable::{Access, Causality, Check, Initial, Value, ValueType, Var, Variability};
 pub use xml::model_description_xml;

@@ -7,9 +7,9 @@
 mod variables;
 
 use fmu::{Category, Logger, Model, ModelInfo, StepOutcome};
-use model_description::{DefaultExperiment, Description};
+use model_description::{DefaultExperiment, Description, Num};
 use nalgebra::Vector2;
-use robot_variables::blame::{blame, explain, num};
+use robot_variables::blame::{blame, explain};
 use robot_variables::{Coordinates, HasCoordinates, HasMotors, HasRobot};
 use serde::{Deserialize, Serialize};
 use unicycle_model::coordinates::{BETA, XI};
@@ -188,15 +188,15 @@ impl PlantFmu {
         };
         let deg = angle.abs().to_degrees();
         let deg = if deg.is_finite() {
-            format!(" ({} deg)", num(deg))
+            format!(" ({} deg)", Num(deg))
         } else {
             String::new()
         };
         format!(
             "the robot fell at t = {} s: |{name}| = {} rad{deg} passed fall_angle = {} rad",
-            num(t),
-            num(angle.abs()),
-            num(self.fall_angle)
+            Num(t),
+            Num(angle.abs()),
+            Num(self.fall_angle)
         )
     }
 
@@ -236,8 +236,8 @@ impl Model for PlantFmu {
         if self.model == 2 && self.robot.r >= self.robot.R {
             return Err(format!(
                 "model 2 needs r < R (the roller centre lies inside the wheel), got r = {} m, R = {} m",
-                num(self.robot.r),
-                num(self.robot.R)
+                Num(self.robot.r),
+                Num(self.robot.R)
             ));
         }
         self.integrator.config.h_max = (self.h_max > 0.0).then_some(self.h_max);
@@ -307,7 +307,7 @@ impl Model for PlantFmu {
                 if log.enabled(Category::Events) {
                     log.event(&format!(
                         "step to t = {}: {} steps, {} rejected, {} right-hand sides",
-                        num(t1),
+                        Num(t1),
                         stats.accepted,
                         stats.rejected,
                         stats.rhs_evals
@@ -340,7 +340,7 @@ impl Model for PlantFmu {
                 let reason = format!(
                     "{} (last finite state at t = {} s)",
                     explain(&what, culprit),
-                    num(t)
+                    Num(t)
                 );
                 Ok(self.stop_at(&plant, &x, t, reason))
             }

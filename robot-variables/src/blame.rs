@@ -2,19 +2,7 @@
 //! non-finite or singular result, the master wants to know which value it set caused it, not
 //! which internal quantity overflowed.
 
-use model_description::{Causality, Initial, Value, Var};
-
-/// A real number as a person reads it: shortest round-trip digits, with an exponent when the
-/// plain form would be long (1e308, 1e-300, 5e-324 instead of hundreds of digits).
-/// (A local helper until the runtime's one is merged.)
-pub fn num(x: f64) -> String {
-    let a = x.abs();
-    if a != 0.0 && a.is_finite() && !(1e-4..1e16).contains(&a) {
-        format!("{x:e}")
-    } else {
-        format!("{x}")
-    }
-}
+use model_description::{Causality, Initial, Num, Value, Var};
 
 /// The first parameter, input or state the master set (a Real whose value differs from `reference`)
 /// without which `works` succeeds: each is put back to its reference value in turn, and the first
@@ -50,7 +38,7 @@ pub fn explain(what: &str, culprit: Option<(&'static str, f64)>) -> String {
     match culprit {
         Some((name, x)) => format!(
             "{what} with {name} = {}: the value must keep the equations finite and solvable",
-            num(x)
+            Num(x)
         ),
         None => what.to_string(),
     }
@@ -58,18 +46,27 @@ pub fn explain(what: &str, culprit: Option<(&'static str, f64)>) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::num;
+    use super::explain;
 
+    /// The culprit's value is written by the project's one number format (model_description::Num).
     #[test]
-    fn numbers_print_short() {
-        assert_eq!(num(1e308), "1e308");
-        assert_eq!(num(-1e308), "-1e308");
-        assert_eq!(num(1e-300), "1e-300");
-        assert_eq!(num(5e-324), "5e-324");
-        assert_eq!(num(0.25), "0.25");
-        assert_eq!(num(0.1 + 0.2), "0.30000000000000004");
-        assert_eq!(num(0.0), "0");
-        assert_eq!(num(f64::INFINITY), "inf");
-        assert_eq!(num(15.02), "15.02");
+    fn the_culprit_value_prints_short() {
+        for (x, text) in [
+            (1e308, "1e308"),
+            (-1e308, "-1e308"),
+            (1e-300, "1e-300"),
+            (5e-324, "5e-324"),
+            (0.1, "0.1"),
+            (22.5, "22.5"),
+            (0.1 + 0.2, "0.30000000000000004"),
+            (f64::INFINITY, "inf"),
+        ] {
+            assert_eq!(
+                explain("M is not finite", Some(("beta", x))),
+                format!(
+                    "M is not finite with beta = {text}: the value must keep the equations finite and solvable"
+                )
+            );
+        }
     }
 }

@@ -7,8 +7,8 @@
 mod variables;
 
 use fmu::{Logger, Model, ModelInfo, StepOutcome};
-use model_description::{DefaultExperiment, Description};
-use robot_variables::blame::{blame, explain, num};
+use model_description::{DefaultExperiment, Description, Num};
+use robot_variables::blame::{blame, explain};
 use robot_variables::{
     Coordinates, HasCoordinates, HasMotors, HasReferences, HasRobot, References,
 };
@@ -297,8 +297,8 @@ impl Model for AfFmu {
         let g = self.gains();
         log.event(&format!(
             "g1 = {} V.s2/rad, g2 = {} V.s2/rad",
-            num(g[0]),
-            num(g[1])
+            Num(g[0]),
+            Num(g[1])
         ));
         Ok(())
     }
