@@ -29,12 +29,14 @@
 
 mod controller;
 mod dense;
+mod plan;
 
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 use controller::{StepController, Verdict};
 pub use dense::DenseStep;
+use plan::{retry_step, StepPlan};
 
 /// Tuning of the integrator. All fields are plain data and serializable.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -303,23 +305,14 @@ impl Dopri5 {
         let cfg = self.config;
         check_arguments(&cfg, t0, t1, y).map_err(|e| fail(t0, stats, e))?;
 
-        let h_max = cfg.h_max.unwrap_or(f64::INFINITY);
         let mut t = t0;
         let mut f = |t: f64, y: &SVector<f64, N>, stats: &mut Stats| {
             stats.rhs_evals += 1;
             rhs(t, y).map_err(|error| IntegratorError::Rhs { t, error })
         };
-
-        let mut k1 = match start {
-            Some(k) => k,
-            None => f(t, y, &mut stats).map_err(|e| fail(t, stats, e))?,
-        };
-        let mut h = match self.state.h_proposal {
-            Some(h) if h.is_finite() && h > 0.0 => h,
-            _ => initial_step(&cfg, t, t1 - t0, y, &k1, &mut f, &mut stats)
-                .map_err(|e| fail(t, stats, e))?,
-        }
-        .min(h_max);
+        let (mut k1, mut h) = self
+            .first_stage_and_step(t0, t1, y, start, &mut f, &mut stats)
+            .map_err(|e| fail(t0, stats, e))?;
         let mut g_old = event(y);
         let mut control = StepController::new(&cfg, self.state.err_old);
         let mut steps = 0u64;
@@ -330,41 +323,20 @@ impl Dopri5 {
             }
             steps += 1;
 
-            // Land exactly on t1: shorten the last step (Hairer stretches by up to 1 % to avoid
-            // a tiny final step).
-            let h_unclipped = h;
-            let last = t + 1.01 * h >= t1;
-            if last {
-                h = t1 - t;
-            }
-            let t_new = if last { t1 } else { t + h };
-            if t_new == t {
-                return Err(fail(t, stats, IntegratorError::StepSizeUnderflow { t, h }));
-            }
+            let plan = StepPlan::new(t, h, t1).map_err(|e| fail(t, stats, e))?;
+            h = plan.h;
+            let stage = stages(t, h, plan.t_new, y, &k1, &mut f, &mut stats)
+                .map_err(|e| fail(t, stats, e))?;
+            let err = finite_error_norm(&cfg, t, h, y, &stage).map_err(|e| fail(t, stats, e))?;
 
-            let stage =
-                stages(t, h, t_new, y, &k1, &mut f, &mut stats).map_err(|e| fail(t, stats, e))?;
-            let err = error_norm(&cfg, y, &stage.y_new, &stage.error);
-            if !err.is_finite() {
-                return Err(fail(
-                    t,
-                    stats,
-                    IntegratorError::NonFiniteErrorEstimate { t, h },
-                ));
-            }
-
-            let shortened = h < h_unclipped;
-            match control.judge(h, err, shortened) {
+            match control.judge(h, err, plan.shortened()) {
                 Verdict::Accept { h_next } => {
                     stats.accepted += 1;
                     let g_new = event(&stage.y_new);
                     if (g_new > 0.0 || g_new.is_nan()) && g_old <= 0.0 {
-                        self.state = IntegratorState {
-                            h_proposal: Some(h_next),
-                            err_old: control.err_old,
-                        };
+                        self.remember(h_next, &control);
                         let t_event =
-                            locate_crossing(t, h, t_new, y, &stage, &event, [g_old, g_new]);
+                            locate_crossing(t, h, plan.t_new, y, &stage, &event, [g_old, g_new]);
                         return Ok(Finish {
                             stats,
                             event: Some(t_event),
@@ -373,17 +345,14 @@ impl Dopri5 {
                     g_old = g_new;
                     *y = stage.y_new;
                     k1 = stage.k7; // FSAL
-                    t = t_new;
-                    if last {
-                        let proposal = if shortened {
-                            control.proposal_after_shortened(h, h_unclipped, h_next, err)
+                    t = plan.t_new;
+                    if plan.last {
+                        let proposal = if plan.shortened() {
+                            control.proposal_after_shortened(h, plan.h_unclipped, h_next, err)
                         } else {
                             h_next
                         };
-                        self.state = IntegratorState {
-                            h_proposal: Some(proposal),
-                            err_old: control.err_old,
-                        };
+                        self.remember(proposal, &control);
                         *fsal = Some(k1);
                         return Ok(Finish { stats, event: None });
                     }
@@ -391,18 +360,61 @@ impl Dopri5 {
                 }
                 Verdict::Reject { h_next } => {
                     stats.rejected += 1;
-                    let h_min = 1e-14 * t.abs().max(t1.abs());
-                    if h_next < h_min || t + h_next == t {
-                        return Err(fail(
-                            t,
-                            stats,
-                            IntegratorError::StepSizeUnderflow { t, h: h_next },
-                        ));
-                    }
-                    h = h_next;
+                    h = retry_step(t, t1, h_next).map_err(|e| fail(t, stats, e))?;
                 }
             }
         }
+    }
+
+    /// The first stage f(t0, y) (unless given) and the step to try first: the remembered
+    /// proposal or Hairer's estimate, at most h_max.
+    fn first_stage_and_step<const N: usize, E>(
+        &self,
+        t0: f64,
+        t1: f64,
+        y: &SVector<f64, N>,
+        start: Option<SVector<f64, N>>,
+        f: &mut impl FnMut(
+            f64,
+            &SVector<f64, N>,
+            &mut Stats,
+        ) -> Result<SVector<f64, N>, IntegratorError<E>>,
+        stats: &mut Stats,
+    ) -> Result<(SVector<f64, N>, f64), IntegratorError<E>> {
+        let cfg = &self.config;
+        let k1 = match start {
+            Some(k) => k,
+            None => f(t0, y, stats)?,
+        };
+        let h = match self.state.h_proposal {
+            Some(h) if h.is_finite() && h > 0.0 => h,
+            _ => initial_step(cfg, t0, t1 - t0, y, &k1, f, stats)?,
+        };
+        Ok((k1, h.min(cfg.h_max.unwrap_or(f64::INFINITY))))
+    }
+
+    /// Keep the step-size proposal and the controller's memory for the next call.
+    fn remember(&mut self, h_proposal: f64, control: &StepController) {
+        self.state = IntegratorState {
+            h_proposal: Some(h_proposal),
+            err_old: control.err_old,
+        };
+    }
+}
+
+/// The error norm of a step, refused when it is not finite.
+fn finite_error_norm<const N: usize, E>(
+    cfg: &DopriConfig,
+    t: f64,
+    h: f64,
+    y: &SVector<f64, N>,
+    stage: &Stages<N>,
+) -> Result<f64, IntegratorError<E>> {
+    let err = error_norm(cfg, y, &stage.y_new, &stage.error);
+    if err.is_finite() {
+        Ok(err)
+    } else {
+        Err(IntegratorError::NonFiniteErrorEstimate { t, h })
     }
 }
 
