@@ -7,16 +7,16 @@
 mod variables;
 
 use fmu::{Category, CoSimulation, Logger, ModelInfo, StepOutcome};
-use model_description::{DefaultExperiment, Description};
+use model_description::{DefaultExperiment, Description, Num};
 use nalgebra::Vector2;
-use robot_variables::blame::{blame, explain, num};
+use robot_variables::blame::{blame, explain};
 use robot_variables::{Coordinates, InitialState};
 use serde::{Deserialize, Serialize};
 use unicycle_model::coordinates::{BETA, XI};
 use unicycle_model::integrator::{Dopri5, Failure, Finish, IntegratorError, Stats};
 use unicycle_model::params::{MotorParams, RobotParams};
 use unicycle_model::plant::{Actuation, Plant, Response, State};
-use unicycle_model::robot::{DynamicsError, Robot, Variant};
+use unicycle_model::robot::{DynamicsError, EquationsCache, Robot, Variant};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
@@ -86,6 +86,9 @@ pub struct PlantFmu {
     /// A cache, not state: recomputed when absent.
     #[serde(skip)]
     pub fsal: Option<Fsal>,
+    /// A cache, not state: the equations' parameter-only coefficients.
+    #[serde(skip)]
+    pub equations: EquationsCache,
 }
 
 impl Default for PlantFmu {
@@ -106,6 +109,7 @@ impl Default for PlantFmu {
             out: Outputs::default(),
             work: Work::default(),
             fsal: None,
+            equations: EquationsCache::default(),
         }
     }
 }
@@ -187,15 +191,15 @@ impl PlantFmu {
         };
         let deg = angle.abs().to_degrees();
         let deg = if deg.is_finite() {
-            format!(" ({} deg)", num(deg))
+            format!(" ({} deg)", Num(deg))
         } else {
             String::new()
         };
         format!(
             "the robot fell at t = {} s: |{name}| = {} rad{deg} passed fall_angle = {} rad",
-            num(t),
-            num(angle.abs()),
-            num(self.fall_angle)
+            Num(t),
+            Num(angle.abs()),
+            Num(self.fall_angle)
         )
     }
 
@@ -236,8 +240,8 @@ impl CoSimulation for PlantFmu {
         if self.model == 2 && self.robot.r >= self.robot.R {
             return Err(format!(
                 "model 2 needs r < R (the roller centre lies inside the wheel), got r = {} m, R = {} m",
-                num(self.robot.r),
-                num(self.robot.R)
+                Num(self.robot.r),
+                Num(self.robot.R)
             ));
         }
         self.integrator.config.h_max = (self.h_max > 0.0).then_some(self.h_max);
@@ -257,6 +261,9 @@ impl CoSimulation for PlantFmu {
 
     fn do_step(&mut self, time: f64, step: f64, log: &Logger) -> Result<StepOutcome, String> {
         let plant = self.plant();
+        // Parameter-only coefficients once per parameter set, not per right-hand side.
+        self.equations.refresh(&plant.robot);
+        let equations = self.equations.current();
         let mut x = self.x.to_state();
         if self.fall_margin(&x) > 0.0 {
             return Ok(StepOutcome::Discarded {
@@ -277,7 +284,7 @@ impl CoSimulation for PlantFmu {
             &mut x,
             &mut fsal,
             |t, x| {
-                let r = plant.respond(x, &self.actuation_at(t))?;
+                let r = plant.respond_with(equations, x, &self.actuation_at(t))?;
                 last = Some(r);
                 Ok(Plant::derivative_from(x, &r))
             },
@@ -304,7 +311,7 @@ impl CoSimulation for PlantFmu {
                 if log.enabled(Category::Events) {
                     log.event(&format!(
                         "step to t = {}: {} steps, {} rejected, {} right-hand sides",
-                        num(t1),
+                        Num(t1),
                         stats.accepted,
                         stats.rejected,
                         stats.rhs_evals
@@ -337,7 +344,7 @@ impl CoSimulation for PlantFmu {
                 let reason = format!(
                     "{} (last finite state at t = {} s)",
                     explain(&what, culprit),
-                    num(t)
+                    Num(t)
                 );
                 Ok(self.stop_at(&plant, &x, t, reason))
             }
