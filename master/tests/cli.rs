@@ -3,6 +3,8 @@
 
 mod common;
 
+use common::STATES;
+
 use std::path::PathBuf;
 
 use cosim_master::cli::{parse, Algorithm, Args, Command};
@@ -126,17 +128,7 @@ fn var(name: &str, vr: u32, ty: VarType, c: Causality) -> VarInfo {
 fn contract() -> Vec<FmuInfo> {
     use Causality::*;
     use VarType::*;
-    let states = [
-        "theta",
-        "psi",
-        "beta",
-        "xi",
-        "theta_dot",
-        "psi_dot",
-        "beta_dot",
-        "xi_dot",
-    ];
-    let mut ctrl: Vec<VarInfo> = states
+    let mut ctrl: Vec<VarInfo> = STATES
         .iter()
         .enumerate()
         .map(|(i, n)| var(n, i as u32, Real, Input))
@@ -147,7 +139,7 @@ fn contract() -> Vec<FmuInfo> {
     ctrl.push(var("T_psi", 11, Real, Output));
     ctrl.push(var("kp1", 12, Real, Parameter));
     ctrl.push(var("model", 13, Integer, Parameter));
-    let mut plant: Vec<VarInfo> = states
+    let mut plant: Vec<VarInfo> = STATES
         .iter()
         .enumerate()
         .map(|(i, n)| var(n, 100 + i as u32, Real, Output))
@@ -191,19 +183,10 @@ fn connection_rule_on_the_contract() {
             )
         })
         .collect();
-    let mut want: Vec<String> = [
-        "theta",
-        "psi",
-        "beta",
-        "xi",
-        "theta_dot",
-        "psi_dot",
-        "beta_dot",
-        "xi_dot",
-    ]
-    .iter()
-    .map(|s| format!("UnicyclePlant.{s}->FeedbackLinearization.{s}"))
-    .collect();
+    let mut want: Vec<String> = STATES
+        .iter()
+        .map(|s| format!("UnicyclePlant.{s}->FeedbackLinearization.{s}"))
+        .collect();
     want.push("FeedbackLinearization.T_theta->UnicyclePlant.T_theta".into());
     want.push("FeedbackLinearization.T_psi->UnicyclePlant.T_psi".into());
     assert_eq!(names, want);

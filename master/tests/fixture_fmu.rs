@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{fixture_fmu, run, scratch, Csv};
+use common::{fixture_fmu, run, scratch, simulate, Csv};
 
 fn fixtures() -> Option<(String, String)> {
     let gain = fixture_fmu("Gain")?;
@@ -35,25 +35,19 @@ fn closed_loop_gauss_seidel_with_sets() {
     let Some((gain, plant)) = fixtures() else {
         return;
     };
-    let dir = scratch("fixture-gs");
-    let out = dir.join("gs.csv");
-    let (code, stdout, stderr) = run(&[
-        "--fmu",
-        &gain,
-        "--fmu",
-        &plant,
-        "--step",
+    let (code, stdout, stderr, out) = simulate(
+        "fixture-gs",
+        &[&gain, &plant],
         "0.01",
-        "--stop",
         "0.5",
-        "--set",
-        "Plant.a=0.5",
-        "Plant.substeps=4",
-        "Gain.g=2",
-        "--set=Plant.x=-0.25",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+        &[
+            "--set",
+            "Plant.a=0.5",
+            "Plant.substeps=4",
+            "Gain.g=2",
+            "--set=Plant.x=-0.25",
+        ],
+    );
     assert_eq!(code, 0, "stdout:\n{stdout}\nstderr:\n{stderr}");
     assert!(stdout.contains("Gain.u -> Plant.u (Real)"), "{stdout}");
     assert!(stdout.contains("Plant.x -> Gain.x (Real)"), "{stdout}");
@@ -98,25 +92,19 @@ fn jacobi_delays_by_one_step() {
     let Some((gain, plant)) = fixtures() else {
         return;
     };
-    let dir = scratch("fixture-jacobi");
-    let out = dir.join("j.csv");
-    let (code, stdout, stderr) = run(&[
-        "--fmu",
-        &gain,
-        "--fmu",
-        &plant,
-        "--step",
+    let (code, stdout, stderr, out) = simulate(
+        "fixture-jacobi",
+        &[&gain, &plant],
         "0.1",
-        "--stop",
         "1",
-        "--algorithm",
-        "jacobi",
-        "--set",
-        "Plant.substeps=1",
-        "--quiet",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+        &[
+            "--algorithm",
+            "jacobi",
+            "--set",
+            "Plant.substeps=1",
+            "--quiet",
+        ],
+    );
     assert_eq!(code, 0, "{stdout}\n{stderr}");
     assert!(stdout.is_empty(), "--quiet printed: {stdout}");
     let csv = Csv::read(&out);
@@ -134,22 +122,14 @@ fn jacobi_delays_by_one_step() {
 #[test]
 fn discard_is_reported_with_exit_code_3() {
     let Some((_, plant)) = fixtures() else { return };
-    let dir = scratch("fixture-discard");
-    let out = dir.join("d.csv");
     // Open loop, unstable: x' = 3x from x = 1 exceeds 1.5 after ~0.135 s.
-    let (code, stdout, stderr) = run(&[
-        "--fmu",
-        &plant,
-        "--step",
+    let (code, stdout, stderr, out) = simulate(
+        "fixture-discard",
+        &[&plant],
         "0.01",
-        "--stop",
         "1",
-        "--set",
-        "Plant.a=-3",
-        "Plant.limit=1.5",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+        &["--set", "Plant.a=-3", "Plant.limit=1.5"],
+    );
     assert_eq!(code, 3, "{stdout}\n{stderr}");
     assert!(stderr.contains("fmi2Discard"), "{stderr}");
     assert!(

@@ -3,38 +3,20 @@
 
 mod common;
 
-use common::{project_fmu, run, scratch, Csv};
-
-const STATES: [&str; 8] = [
-    "theta",
-    "psi",
-    "beta",
-    "xi",
-    "theta_dot",
-    "psi_dot",
-    "beta_dot",
-    "xi_dot",
-];
+use common::{project_fmu, simulate, Csv, STATES};
 
 #[test]
 fn plant_open_loop() {
     let Some(plant) = project_fmu("UnicyclePlant") else {
         return;
     };
-    let dir = scratch("project-open-loop");
-    let out = dir.join("open.csv");
-    let (code, stdout, stderr) = run(&[
-        "--fmu",
-        plant.to_str().unwrap(),
-        "--set",
-        "UnicyclePlant.beta=0.1",
-        "--step",
+    let (code, stdout, stderr, out) = simulate(
+        "project-open-loop",
+        &[plant.to_str().unwrap()],
         "0.001",
-        "--stop",
         "0.3",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+        &["--set", "UnicyclePlant.beta=0.1"],
+    );
     println!("exit {code}\n{stdout}\n{stderr}");
     assert!(code == 0 || code == 3, "exit {code}: {stderr}");
     if code == 3 {
@@ -70,21 +52,14 @@ fn plant_fall_is_reported_as_discard() {
     let Some(plant) = project_fmu("UnicyclePlant") else {
         return;
     };
-    let dir = scratch("project-fall");
-    let out = dir.join("fall.csv");
     // Open loop the printed model's pitch falls within about a third of a second.
-    let (code, stdout, stderr) = run(&[
-        "--fmu",
-        plant.to_str().unwrap(),
-        "--set",
-        "UnicyclePlant.beta=0.1",
-        "--step",
+    let (code, stdout, stderr, out) = simulate(
+        "project-fall",
+        &[plant.to_str().unwrap()],
         "0.001",
-        "--stop",
         "2",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+        &["--set", "UnicyclePlant.beta=0.1"],
+    );
     println!("exit {code}\n{stdout}\n{stderr}");
     assert_eq!(
         code, 3,
@@ -111,31 +86,25 @@ fn plant_fall_is_reported_as_discard() {
 fn closed_loop_5_1(algorithm: &str, stop: &str) -> Option<(i32, Csv, String)> {
     let ctrl = project_fmu("FeedbackLinearization")?;
     let plant = project_fmu("UnicyclePlant")?;
-    let dir = scratch(&format!("project-5-1-{algorithm}"));
-    let out = dir.join("fl.csv");
     let b0 = 22.5f64.to_radians().to_string();
-    let (code, stdout, stderr) = run(&[
-        "--fmu",
-        ctrl.to_str().unwrap(),
-        "--fmu",
-        plant.to_str().unwrap(),
-        "--step",
+    let (code, stdout, stderr, out) = simulate(
+        &format!("project-5-1-{algorithm}"),
+        &[ctrl.to_str().unwrap(), plant.to_str().unwrap()],
         "0.001",
-        "--stop",
         stop,
-        "--algorithm",
-        algorithm,
-        "--set",
-        "UnicyclePlant.actuation=1",
-        &format!("UnicyclePlant.beta={b0}"),
-        &format!("UnicyclePlant.xi={b0}"),
-        "FeedbackLinearization.kp1=81",
-        "FeedbackLinearization.kd1=18",
-        "FeedbackLinearization.kp2=64",
-        "FeedbackLinearization.kd2=16",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+        &[
+            "--algorithm",
+            algorithm,
+            "--set",
+            "UnicyclePlant.actuation=1",
+            &format!("UnicyclePlant.beta={b0}"),
+            &format!("UnicyclePlant.xi={b0}"),
+            "FeedbackLinearization.kp1=81",
+            "FeedbackLinearization.kd1=18",
+            "FeedbackLinearization.kp2=64",
+            "FeedbackLinearization.kd2=16",
+        ],
+    );
     println!("exit {code}\n{stdout}\n{stderr}");
     assert!(
         stdout.contains("FeedbackLinearization.T_theta -> UnicyclePlant.T_theta"),
@@ -209,26 +178,20 @@ fn adaptive_fuzzy_closed_loop_runs() {
     let Some(plant) = project_fmu("UnicyclePlant") else {
         return;
     };
-    let dir = scratch("project-5-2");
-    let out = dir.join("af.csv");
     let b0 = 11f64.to_radians().to_string();
-    let (code, stdout, stderr) = run(&[
-        "--fmu",
-        ctrl.to_str().unwrap(),
-        "--fmu",
-        plant.to_str().unwrap(),
-        "--step",
+    let (code, stdout, stderr, out) = simulate(
+        "project-5-2",
+        &[ctrl.to_str().unwrap(), plant.to_str().unwrap()],
         "0.001",
-        "--stop",
         "1",
-        "--set",
-        "UnicyclePlant.actuation=2",
-        &format!("UnicyclePlant.beta={b0}"),
-        &format!("UnicyclePlant.xi={b0}"),
-        "UnicyclePlant.d_amplitude=10",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+        &[
+            "--set",
+            "UnicyclePlant.actuation=2",
+            &format!("UnicyclePlant.beta={b0}"),
+            &format!("UnicyclePlant.xi={b0}"),
+            "UnicyclePlant.d_amplitude=10",
+        ],
+    );
     println!("exit {code}\n{stdout}\n{stderr}");
     assert!(code == 0 || code == 3, "exit {code}: {stderr}");
     assert!(

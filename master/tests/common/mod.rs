@@ -5,6 +5,18 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+/// The robot's state names, in the order the FMUs declare them.
+pub const STATES: [&str; 8] = [
+    "theta",
+    "psi",
+    "beta",
+    "xi",
+    "theta_dot",
+    "psi_dot",
+    "beta_dot",
+    "xi_dot",
+];
+
 /// The master binary built by cargo for these tests.
 pub fn master() -> Command {
     Command::new(env!("CARGO_BIN_EXE_cosim-master"))
@@ -25,6 +37,24 @@ pub fn run(args: &[&str]) -> (i32, String, String) {
         String::from_utf8_lossy(&stdout).into_owned(),
         String::from_utf8_lossy(&stderr).into_owned(),
     )
+}
+
+/// Run the master on `fmus` (`--fmu` each) with `--step`, `--stop`, then `extra`, writing its CSV
+/// into a fresh scratch directory `dir`: (exit code, stdout, stderr, CSV path).
+pub fn simulate(
+    dir: &str,
+    fmus: &[&str],
+    step: &str,
+    stop: &str,
+    extra: &[&str],
+) -> (i32, String, String, PathBuf) {
+    let out = scratch(dir).join("out.csv");
+    let mut args: Vec<&str> = fmus.iter().flat_map(|f| ["--fmu", f]).collect();
+    args.extend(["--step", step, "--stop", stop]);
+    args.extend(extra);
+    args.extend(["--out", out.to_str().unwrap()]);
+    let (code, stdout, stderr) = run(&args);
+    (code, stdout, stderr, out)
 }
 
 /// A scratch directory under target/ (removed first if it exists).
