@@ -41,6 +41,8 @@ const SEQUENCES: u64 = 300;
 const CALLS: usize = 40;
 const MAX_STATES: usize = 4;
 
+// Independent oracle of fmu/src/engine.rs's Phase and fmu/src/legal.rs's tables: kept apart on
+// purpose.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 enum Phase {
     Instantiated,
@@ -154,13 +156,16 @@ impl Snapshot {
                 Some(q11 * q22 - q12 * q12 <= 0.0)
             }
             _ => {
-                let poisoned = FL_STATE
+                let state = fl_state(vars);
+                let poisoned = state
                     .iter()
-                    .filter(|n| matches!(self.known.get(&vars.vr(n)), Some(Val::Real(x)) if x.abs() > 1e100))
+                    .filter(
+                        |vr| matches!(self.known.get(vr), Some(Val::Real(x)) if x.abs() > 1e100),
+                    )
                     .count();
                 match poisoned {
                     0 => Some(false),
-                    n if n == FL_STATE.len() => Some(true),
+                    n if n == state.len() => Some(true),
                     _ => None,
                 }
             }
@@ -168,17 +173,13 @@ impl Snapshot {
     }
 }
 
-/// FeedbackLinearization's state inputs.
-const FL_STATE: [&str; 8] = [
-    "theta",
-    "psi",
-    "beta",
-    "xi",
-    "theta_dot",
-    "psi_dot",
-    "beta_dot",
-    "xi_dot",
-];
+/// FeedbackLinearization's state inputs: its Real inputs but the references.
+fn fl_state(vars: &Vars) -> Vec<u32> {
+    real_inputs(vars)
+        .into_iter()
+        .filter(|&vr| !vars.by_vr(vr).is_some_and(|v| v.name.ends_with("_ref")))
+        .collect()
+}
 
 #[derive(Clone, Debug)]
 struct Violation {
@@ -775,14 +776,9 @@ impl Fuzzer<'_> {
                 Some(vec![Val::Real(1e3)]),
             ),
             _ => {
-                let vrs: Vec<u32> = FL_STATE.iter().map(|n| vars.vr(n)).collect();
-                self.set(
-                    check,
-                    Type::Real,
-                    Arrays::Normal,
-                    vrs,
-                    Some(vec![Val::Real(1e200); FL_STATE.len()]),
-                )
+                let vrs = fl_state(vars);
+                let poison = vec![Val::Real(1e200); vrs.len()];
+                self.set(check, Type::Real, Arrays::Normal, vrs, Some(poison))
             }
         }
     }
