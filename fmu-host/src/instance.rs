@@ -59,6 +59,18 @@ macro_rules! call {
     };
 }
 
+/// A `*_raw` getter or setter: `vr` / the value array None = NULL, each checked against `nvr`.
+macro_rules! raw_accessor {
+    ($(#[$doc:meta])* $name:ident: $fmi:ident, $slice:ty, $check:ident, $ptr:ident) => {
+        $(#[$doc])*
+        pub fn $name(&self, vr: Option<&[u32]>, nvr: usize, values: Option<$slice>) -> Status {
+            check_len(&vr, nvr, "vr");
+            $check(&values, nvr, "value");
+            call!(self.$fmi(opt_ptr(vr), nvr, $ptr(values)))
+        }
+    };
+}
+
 impl Instance {
     pub(crate) fn new(
         api: Arc<Fmi2Api>,
@@ -190,28 +202,17 @@ impl Instance {
         }
     }
 
-    /// `vr` / `out` None = NULL.
-    pub fn get_real_raw(&self, vr: Option<&[u32]>, nvr: usize, out: Option<&mut [f64]>) -> Status {
-        check_len(&vr, nvr, "vr");
-        check_len_mut(&out, nvr, "value");
-        call!(self.get_real(opt_ptr(vr), nvr, opt_mut_ptr(out)))
-    }
+    raw_accessor!(
+        /// `vr` / `out` None = NULL.
+        get_real_raw: get_real, &mut [f64], check_len_mut, opt_mut_ptr
+    );
 
     pub fn get_integer(&self, vrs: &[u32], out: &mut [i32]) -> Status {
         assert_eq!(vrs.len(), out.len());
         self.get_integer_raw(Some(vrs), vrs.len(), Some(out))
     }
 
-    pub fn get_integer_raw(
-        &self,
-        vr: Option<&[u32]>,
-        nvr: usize,
-        out: Option<&mut [i32]>,
-    ) -> Status {
-        check_len(&vr, nvr, "vr");
-        check_len_mut(&out, nvr, "value");
-        call!(self.get_integer(opt_ptr(vr), nvr, opt_mut_ptr(out)))
-    }
+    raw_accessor!(get_integer_raw: get_integer, &mut [i32], check_len_mut, opt_mut_ptr);
 
     pub fn get_boolean(&self, vrs: &[u32], out: &mut [bool]) -> Status {
         assert_eq!(vrs.len(), out.len());
@@ -223,17 +224,10 @@ impl Instance {
         s
     }
 
-    /// Booleans as the raw fmi2Boolean integers.
-    pub fn get_boolean_raw(
-        &self,
-        vr: Option<&[u32]>,
-        nvr: usize,
-        out: Option<&mut [i32]>,
-    ) -> Status {
-        check_len(&vr, nvr, "vr");
-        check_len_mut(&out, nvr, "value");
-        call!(self.get_boolean(opt_ptr(vr), nvr, opt_mut_ptr(out)))
-    }
+    raw_accessor!(
+        /// Booleans as the raw fmi2Boolean integers.
+        get_boolean_raw: get_boolean, &mut [i32], check_len_mut, opt_mut_ptr
+    );
 
     /// fmi2GetString; `out` None = a NULL value array. Strings are copied when the call succeeds.
     pub fn get_string_raw(
@@ -260,27 +254,14 @@ impl Instance {
         self.set_real_raw(Some(vrs), vrs.len(), Some(values))
     }
 
-    pub fn set_real_raw(&self, vr: Option<&[u32]>, nvr: usize, values: Option<&[f64]>) -> Status {
-        check_len(&vr, nvr, "vr");
-        check_len(&values, nvr, "value");
-        call!(self.set_real(opt_ptr(vr), nvr, opt_ptr(values)))
-    }
+    raw_accessor!(set_real_raw: set_real, &[f64], check_len, opt_ptr);
 
     pub fn set_integer(&self, vrs: &[u32], values: &[i32]) -> Status {
         assert_eq!(vrs.len(), values.len());
         self.set_integer_raw(Some(vrs), vrs.len(), Some(values))
     }
 
-    pub fn set_integer_raw(
-        &self,
-        vr: Option<&[u32]>,
-        nvr: usize,
-        values: Option<&[i32]>,
-    ) -> Status {
-        check_len(&vr, nvr, "vr");
-        check_len(&values, nvr, "value");
-        call!(self.set_integer(opt_ptr(vr), nvr, opt_ptr(values)))
-    }
+    raw_accessor!(set_integer_raw: set_integer, &[i32], check_len, opt_ptr);
 
     pub fn set_boolean(&self, vrs: &[u32], values: &[bool]) -> Status {
         assert_eq!(vrs.len(), values.len());
@@ -288,17 +269,10 @@ impl Instance {
         self.set_boolean_raw(Some(vrs), vrs.len(), Some(&raw))
     }
 
-    /// Booleans as raw fmi2Boolean integers (any value, to test non-0/1 inputs).
-    pub fn set_boolean_raw(
-        &self,
-        vr: Option<&[u32]>,
-        nvr: usize,
-        values: Option<&[i32]>,
-    ) -> Status {
-        check_len(&vr, nvr, "vr");
-        check_len(&values, nvr, "value");
-        call!(self.set_boolean(opt_ptr(vr), nvr, opt_ptr(values)))
-    }
+    raw_accessor!(
+        /// Booleans as raw fmi2Boolean integers (any value, to test non-0/1 inputs).
+        set_boolean_raw: set_boolean, &[i32], check_len, opt_ptr
+    );
 
     pub fn set_string_raw(
         &self,
