@@ -12,9 +12,22 @@ use crate::logger::Logger;
 use crate::snapshot::StateBox;
 use crate::{CoSimulation, StepOutcome};
 
-/// The states of the FMI 2.0 co-simulation state machine (spec 2.0.4, section 4.2.4).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Phase {
+/// `Phase` and `Phase::ALL` from one list of the states.
+macro_rules! phases {
+    ($($(#[$doc:meta])* $name:ident,)*) => {
+        /// The states of the FMI 2.0 co-simulation state machine (spec 2.0.4, section 4.2.4).
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+        pub enum Phase {
+            $($(#[$doc])* $name,)*
+        }
+
+        impl Phase {
+            pub const ALL: [Phase; [$(stringify!($name)),*].len()] = [$(Phase::$name),*];
+        }
+    };
+}
+
+phases! {
     Instantiated,
     InitializationMode,
     StepComplete,
@@ -26,17 +39,6 @@ pub enum Phase {
 }
 
 use Phase::*;
-
-impl Phase {
-    pub const ALL: [Phase; 6] = [
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        Terminated,
-        Error,
-    ];
-}
 
 /// What an FMU state captures: everything that determines future outputs.
 #[derive(Clone, Serialize, Deserialize)]
