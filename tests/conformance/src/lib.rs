@@ -369,9 +369,9 @@ pub fn expect(inst: &Instance, got: Status, want: Status, what: &str) {
     }
 }
 
-/// setupExperiment(start 0) + enter + exit initialization, asserting fmi2OK.
+/// setupExperiment(start 0) + enter initialization, asserting fmi2OK.
 #[track_caller]
-pub fn initialize(inst: &Instance) {
+pub fn enter_initialization(inst: &Instance) {
     expect(
         inst,
         inst.setup_experiment(None, 0.0, None),
@@ -384,11 +384,28 @@ pub fn initialize(inst: &Instance) {
         Status::Ok,
         "fmi2EnterInitializationMode",
     );
+}
+
+/// setupExperiment(start 0) + enter + exit initialization, asserting fmi2OK.
+#[track_caller]
+pub fn initialize(inst: &Instance) {
+    enter_initialization(inst);
     expect(
         inst,
         inst.exit_initialization_mode(),
         Status::Ok,
         "fmi2ExitInitializationMode",
+    );
+}
+
+/// fmi2FreeFMUstate of `state`, asserted fmi2OK.
+#[track_caller]
+pub fn free_state(inst: &Instance, state: &mut Option<FmuState>) {
+    expect(
+        inst,
+        inst.free_fmu_state(state),
+        Status::Ok,
+        "fmi2FreeFMUstate",
     );
 }
 

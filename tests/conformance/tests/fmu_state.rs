@@ -131,23 +131,13 @@ fn restoring_a_state_repeats_the_outputs_bit_for_bit() {
             later,
             "{id}"
         );
-        expect(
-            &p.inst,
-            p.inst.free_fmu_state(&mut p.state),
-            Status::Ok,
-            "fmi2FreeFMUstate",
-        );
+        free_state(&p.inst, &mut p.state);
         assert!(
             p.state.is_none(),
             "{id}: fmi2FreeFMUstate left the pointer set"
         );
         // Freeing a NULL state is ignored; a NULL FMUstate* is an error.
-        expect(
-            &p.inst,
-            p.inst.free_fmu_state(&mut None),
-            Status::Ok,
-            "fmi2FreeFMUstate(&NULL)",
-        );
+        free_state(&p.inst, &mut None);
         expect(
             &p.inst,
             p.inst.free_fmu_state_null(),
@@ -199,18 +189,8 @@ fn a_serialized_state_continues_bit_for_bit_in_a_fresh_instance() {
             continued, p.reference,
             "{id}: a deserialized state does not continue bit-identically"
         );
-        expect(
-            &other,
-            other.free_fmu_state(&mut restored),
-            Status::Ok,
-            "fmi2FreeFMUstate",
-        );
-        expect(
-            &p.inst,
-            p.inst.free_fmu_state(&mut p.state),
-            Status::Ok,
-            "fmi2FreeFMUstate",
-        );
+        free_state(&other, &mut restored);
+        free_state(&p.inst, &mut p.state);
         assert_log_clean(&other);
     }
 }
@@ -283,18 +263,8 @@ fn corrupt_truncated_and_extended_buffers_are_refused() {
         // The intact buffer still works afterwards.
         let (s, mut ok) = p.inst.deserialize_fmu_state(&bytes);
         expect(&p.inst, s, Status::Ok, "fmi2DeSerializeFMUstate(intact)");
-        expect(
-            &p.inst,
-            p.inst.free_fmu_state(&mut ok),
-            Status::Ok,
-            "fmi2FreeFMUstate",
-        );
-        expect(
-            &p.inst,
-            p.inst.free_fmu_state(&mut p.state),
-            Status::Ok,
-            "fmi2FreeFMUstate",
-        );
+        free_state(&p.inst, &mut ok);
+        free_state(&p.inst, &mut p.state);
         assert_log_clean(&p.inst);
     }
 }

@@ -65,7 +65,7 @@ fn freed_and_foreign_fmu_states_are_refused_with_a_message() {
         let inst = ready_at(id, 0.0);
         let mut state = Some(new_state(&inst));
         let address = state.as_ref().unwrap().address();
-        expect(&inst, inst.free_fmu_state(&mut state), Status::Ok, "free");
+        free_state(&inst, &mut state);
         let freed = FmuState::forge(address, &inst);
         let words = ["not a state this instance handed out"];
         refused_saying(
@@ -90,12 +90,7 @@ fn freed_and_foreign_fmu_states_are_refused_with_a_message() {
             let mut theirs = Some(new_state(&owner));
             let forged = FmuState::forge(theirs.as_ref().unwrap().address(), &inst);
             refused_saying(&inst, inst.set_fmu_state(&forged), &words, what);
-            expect(
-                &owner,
-                owner.free_fmu_state(&mut theirs),
-                Status::Ok,
-                "free",
-            );
+            free_state(&owner, &mut theirs);
         }
         // Everything still works.
         expect(
@@ -397,13 +392,7 @@ fn a_read_that_cannot_be_computed_yet_leaves_the_instance_in_initialization_mode
         Status::Ok,
         "r = 0.5",
     );
-    expect(
-        &inst,
-        inst.setup_experiment(None, 0.0, None),
-        Status::Ok,
-        "setup",
-    );
-    expect(&inst, inst.enter_initialization_mode(), Status::Ok, "enter");
+    enter_initialization(&inst);
     let beta = vars.vr("beta");
     refused_saying(
         &inst,

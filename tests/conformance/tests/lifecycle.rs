@@ -71,18 +71,7 @@ fn assert_start_values(id: &str, inst: &Instance, vars: &Vars) {
 /// run, and compare with a fresh instance.
 #[track_caller]
 fn assert_fresh_after_reset(id: &str, inst: &Instance, vars: &Vars, reference: &[Vec<u64>]) {
-    expect(
-        inst,
-        inst.setup_experiment(None, 0.0, None),
-        Status::Ok,
-        "fmi2SetupExperiment after reset",
-    );
-    expect(
-        inst,
-        inst.enter_initialization_mode(),
-        Status::Ok,
-        "fmi2EnterInitializationMode after reset",
-    );
+    enter_initialization(inst);
     assert_start_values(id, inst, vars);
     expect(
         inst,
@@ -236,13 +225,7 @@ fn provoke_computation_error(id: &str, inst: &Instance, vars: &Vars) -> &'static
                 "model = 2",
             );
             expect(inst, inst.set_real(&[r], &[0.3]), Status::Ok, "r = 0.3 > R");
-            expect(
-                inst,
-                inst.setup_experiment(None, 0.0, None),
-                Status::Ok,
-                "setup",
-            );
-            expect(inst, inst.enter_initialization_mode(), Status::Ok, "enter");
+            enter_initialization(inst);
             expect(
                 inst,
                 inst.exit_initialization_mode(),
@@ -284,13 +267,7 @@ fn provoke_computation_error(id: &str, inst: &Instance, vars: &Vars) -> &'static
 }
 
 fn initialize_expecting_error(inst: &Instance) {
-    expect(
-        inst,
-        inst.setup_experiment(None, 0.0, None),
-        Status::Ok,
-        "setup",
-    );
-    expect(inst, inst.enter_initialization_mode(), Status::Ok, "enter");
+    enter_initialization(inst);
     expect(
         inst,
         inst.exit_initialization_mode(),
@@ -359,12 +336,7 @@ fn reset_and_free_work_after_a_computation_error() {
             Status::Error,
             "fmi2DoStep after restoring an Error state",
         );
-        expect(
-            &inst,
-            inst.free_fmu_state(&mut state),
-            Status::Ok,
-            "fmi2FreeFMUstate",
-        );
+        free_state(&inst, &mut state);
         assert_log_clean(&inst);
         // A second instance is freed straight from the Error state.
         let other = instantiate(&api, "failing2");
@@ -722,13 +694,7 @@ fn getters_in_initialization_mode_follow_the_values_set() {
         let vars = Vars::of(&api);
         let (u, y) = (vars.vr(input), vars.vr(output));
         let inst = instantiate(&api, "init_getters");
-        expect(
-            &inst,
-            inst.setup_experiment(None, 0.0, None),
-            Status::Ok,
-            "setup",
-        );
-        expect(&inst, inst.enter_initialization_mode(), Status::Ok, "enter");
+        enter_initialization(&inst);
         let mut seen = Vec::new();
         for value in [0.05, 0.1, 0.05] {
             expect(&inst, inst.set_real(&[u], &[value]), Status::Ok, input);
