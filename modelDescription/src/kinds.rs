@@ -1,7 +1,8 @@
 //! The FMI 2.0 enumerations of a variable, each with its spelling in modelDescription.xml written
 //! once here (the XML, the documentation page and the SSP files use it).
 
-/// FMI 2.0 causality.
+/// FMI 2.0 causality. The importer's own enum in master/src/variables.rs is an independent
+/// oracle of this one (it reads what the FMUs write): kept apart on purpose.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
     Parameter,

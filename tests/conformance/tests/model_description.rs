@@ -12,6 +12,8 @@ use fmi_schema::fmi2::{
     ScalarVariableElement, Variability,
 };
 
+// Independent oracle of the exporter's spellings (modelDescription/src/kinds.rs), through
+// fmi-schema's enums: kept apart on purpose.
 fn causality_name(c: &Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
@@ -441,17 +443,13 @@ fn check(origin: &str, xml: &str) -> Vec<String> {
     problems
 }
 
-#[test]
-fn committed_model_descriptions_follow_the_fmpy_and_fmil_rules() {
+/// Every FMU's description from `source` (where it came from, its text) passes [`check`].
+fn check_each_fmu(source: impl Fn(&str) -> (String, String)) {
     let mut all = Vec::new();
     for (id, _) in FMUS {
-        let path = conformance::workspace_root()
-            .join("modelDescription")
-            .join(format!("{id}.xml"));
-        let xml =
-            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        for p in check(&path.display().to_string(), &xml) {
-            all.push(format!("{}: {p}", path.display()));
+        let (origin, xml) = source(id);
+        for p in check(&origin, &xml) {
+            all.push(format!("{origin}: {p}"));
         }
     }
     assert!(
@@ -463,20 +461,26 @@ fn committed_model_descriptions_follow_the_fmpy_and_fmil_rules() {
 }
 
 #[test]
+fn committed_model_descriptions_follow_the_fmpy_and_fmil_rules() {
+    check_each_fmu(|id| {
+        let path = conformance::workspace_root()
+            .join("modelDescription")
+            .join(format!("{id}.xml"));
+        let xml =
+            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        (path.display().to_string(), xml)
+    });
+}
+
+#[test]
 fn the_libraries_report_model_descriptions_that_follow_the_rules() {
-    let mut all = Vec::new();
-    for (id, _) in FMUS {
+    check_each_fmu(|id| {
         let api = conformance::api(id);
-        for p in check(&format!("{id} (built library)"), api.model_description()) {
-            all.push(format!("{id}: {p}"));
-        }
-    }
-    assert!(
-        all.is_empty(),
-        "{} problems:\n{}",
-        all.len(),
-        all.join("\n")
-    );
+        (
+            format!("{id} (built library)"),
+            api.model_description().to_owned(),
+        )
+    });
 }
 
 /// The checker itself: each broken variant of a valid description is caught.
