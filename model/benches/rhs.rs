@@ -1,23 +1,14 @@
 //! One right-hand-side evaluation of the plant (`Plant::derivative`), printed variant, at a
 //! tilted moving state, in torque and in voltage mode.
 
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use common::tilted_moving_state;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use nalgebra::Vector2;
-use unicycle_model::plant::{Actuation, Plant, State};
-use unicycle_model::robot::{Robot, Variant, BETA, PSI, THETA, XI};
-
-fn tilted_moving_state() -> State {
-    let mut x = State::zeros();
-    x[THETA] = 0.7;
-    x[PSI] = -0.4;
-    x[BETA] = 0.2;
-    x[XI] = -0.15;
-    x[4 + THETA] = 1.5;
-    x[4 + PSI] = -2.0;
-    x[4 + BETA] = 0.3;
-    x[4 + XI] = -0.8;
-    x
-}
+use unicycle_model::plant::{Actuation, Plant};
+use unicycle_model::robot::{Robot, Variant};
 
 fn rhs(c: &mut Criterion) {
     let x = tilted_moving_state();

@@ -1,29 +1,19 @@
 //! Tests of the feedback-linearization controller (shared/spec/model.md section 3).
 
+mod common;
+
+use common::tilted_moving_state;
 use nalgebra::Vector2;
 use unicycle_model::control::feedback_linearization::{torque, FlError, FlGains};
 use unicycle_model::integrator::{Dopri5, DopriConfig, Stats};
 use unicycle_model::params::RobotParams;
 use unicycle_model::plant::{Actuation, Plant, State};
-use unicycle_model::robot::{DynamicsError, Robot, Variant, BETA, PSI, THETA, XI};
+use unicycle_model::robot::{DynamicsError, Robot, Variant, BETA, THETA, XI};
 
 const VARIANTS: [Variant; 2] = [Variant::Printed, Variant::Consistent];
 
 fn robot(variant: Variant) -> Robot {
     Robot::new(variant, RobotParams::default())
-}
-
-fn tilted_moving_state() -> State {
-    let mut x = State::zeros();
-    x[THETA] = 0.7;
-    x[PSI] = -0.4;
-    x[BETA] = 0.2;
-    x[XI] = -0.15;
-    x[4 + THETA] = 1.5;
-    x[4 + PSI] = -2.0;
-    x[4 + BETA] = 0.3;
-    x[4 + XI] = -0.8;
-    x
 }
 
 #[test]

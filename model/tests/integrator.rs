@@ -1,5 +1,8 @@
 //! Tests of the Dormand–Prince 5(4) integrator.
 
+mod common;
+
+use common::Lcg;
 use nalgebra::{SVector, Vector1, Vector2};
 use serde::{de::DeserializeOwned, Serialize};
 use unicycle_model::integrator::{Dopri5, DopriConfig, IntegratorError, IntegratorState, Stats};
@@ -8,18 +11,6 @@ type Never = std::convert::Infallible;
 
 fn dopri(rtol: f64, atol: f64) -> Dopri5 {
     Dopri5::new(DopriConfig::with_tolerances(rtol, atol))
-}
-
-/// A small deterministic pseudo-random generator (no extra dependency).
-struct Lcg(u64);
-impl Lcg {
-    fn next_f64(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
 }
 
 fn decay(_t: f64, y: &Vector1<f64>) -> Result<Vector1<f64>, Never> {
@@ -40,7 +31,7 @@ fn lands_exactly_on_t1_for_irregular_steps() {
     let mut calls = 0;
     while t < 3.0 {
         // Steps from 1e-9 to 0.1, spread over eight decades, some of them not representable.
-        let dt = 10f64.powf(-9.0 + 8.0 * rng.next_f64()) * (1.0 + 1.0 / 3.0);
+        let dt = 10f64.powf(-9.0 + 8.0 * rng.next(0.0, 1.0)) * (1.0 + 1.0 / 3.0);
         let t1 = t + dt;
         let mut t_max = f64::NEG_INFINITY;
         let mut t_last = f64::NAN;

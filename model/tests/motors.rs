@@ -1,6 +1,9 @@
 //! The DC motors of the voltage strategy (shared/spec/model.md section 2), solved together with
 //! the mechanics.
 
+mod common;
+
+use common::Lcg;
 use nalgebra::{Matrix2x4, SVector, Vector2, Vector4};
 use unicycle_model::consistent;
 use unicycle_model::params::{MotorParams, RobotParams};
@@ -13,27 +16,6 @@ fn plant(variant: Variant) -> Plant {
     Plant {
         robot: Robot::new(variant, RobotParams::default()),
         motors: MotorParams::default(),
-    }
-}
-
-/// Small deterministic generator (64-bit LCG, Knuth's constants), uniform in [lo, hi).
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-    }
-    fn state(&mut self, angle: f64, rate: f64) -> State {
-        State::from_fn(|i, _| {
-            if i < 4 {
-                self.next(-angle, angle)
-            } else {
-                self.next(-rate, rate)
-            }
-        })
     }
 }
 

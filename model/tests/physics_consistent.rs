@@ -1,6 +1,9 @@
 //! The consistent model (shared/spec/consistent-model.md): structure, energy, equilibrium and
 //! linearization.
 
+mod common;
+
+use common::Lcg;
 use nalgebra::{SMatrix, SVector, Vector2, Vector4};
 use unicycle_model::consistent;
 use unicycle_model::params::RobotParams;
@@ -10,26 +13,6 @@ type X = SVector<f64, 8>;
 
 fn robot() -> Robot {
     Robot::new(Variant::Consistent, RobotParams::default())
-}
-
-/// Small deterministic generator (64-bit LCG, Knuth's constants), uniform in [lo, hi).
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-    }
-    fn vec4(&mut self, a: f64) -> Vector4<f64> {
-        Vector4::new(
-            self.next(-a, a),
-            self.next(-a, a),
-            self.next(-a, a),
-            self.next(-a, a),
-        )
-    }
 }
 
 fn total_energy(p: &RobotParams, x: &X) -> f64 {

@@ -2,6 +2,9 @@
 //! the implementation.
 #![allow(non_snake_case)]
 
+mod common;
+
+use common::Lcg;
 use nalgebra::{Matrix4, Vector2, Vector4};
 use unicycle_model::params::RobotParams;
 use unicycle_model::printed;
@@ -12,26 +15,6 @@ const PAPER: [usize; 4] = [THETA, BETA, XI, PSI];
 
 fn robot() -> Robot {
     Robot::new(Variant::Printed, RobotParams::default())
-}
-
-/// Small deterministic generator (64-bit LCG, Knuth's constants), uniform in [lo, hi).
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-    }
-    fn vec4(&mut self, a: f64) -> Vector4<f64> {
-        Vector4::new(
-            self.next(-a, a),
-            self.next(-a, a),
-            self.next(-a, a),
-            self.next(-a, a),
-        )
-    }
 }
 
 fn close(a: f64, b: f64, tol: f64) -> bool {
