@@ -409,6 +409,13 @@ pub fn free_state(inst: &Instance, state: &mut Option<FmuState>) {
     );
 }
 
+/// The library of one FMU and its variables.
+pub fn api_and_vars(model_identifier: &str) -> (Arc<Fmi2Api>, Vars) {
+    let api = api(model_identifier);
+    let vars = Vars::of(&api);
+    (api, vars)
+}
+
 /// A new FMU state of `inst` (fmi2GetFMUstate asserted fmi2OK).
 #[track_caller]
 pub fn new_state(inst: &Instance) -> FmuState {

@@ -75,8 +75,7 @@ type Call<'a> = (&'static str, Box<dyn Fn() -> Status + 'a>);
 #[test]
 fn unsupported_functions_answer_error_with_a_message() {
     for (id, _) in FMUS {
-        let api = api(id);
-        let vars = Vars::of(&api);
+        let (api, vars) = api_and_vars(id);
         let out = vars.real_outputs()[0];
         let input = vars
             .list

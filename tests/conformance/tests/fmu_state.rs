@@ -21,8 +21,7 @@ struct Prepared {
 }
 
 fn prepare(id: &str) -> Prepared {
-    let api = api(id);
-    let vars = Vars::of(&api);
+    let (api, vars) = api_and_vars(id);
     let inputs = real_inputs(&vars);
     let outputs = vars.real_outputs();
     let inst = instantiate(&api, "state");
@@ -38,14 +37,7 @@ fn prepare(id: &str) -> Prepared {
     }
     initialize(&inst);
     run_steps(&inst, &inputs, &outputs, 0.0, H, N1);
-    let mut state = None;
-    expect(
-        &inst,
-        inst.get_fmu_state(&mut state),
-        Status::Ok,
-        "fmi2GetFMUstate",
-    );
-    assert!(state.is_some(), "{id}: fmi2GetFMUstate gave no state");
+    let state = Some(new_state(&inst));
     let (s, time) = inst.get_real_status(2);
     expect(
         &inst,
@@ -297,8 +289,7 @@ fn a_state_serialized_by_another_fmu_is_refused() {
 #[test]
 fn adaptive_fuzzy_estimates_survive_a_restore() {
     // AdaptiveFuzzy alone, beta = 0.1 sin(t) (and its rate) set every step, so f_hat adapts.
-    let api = api("AdaptiveFuzzy");
-    let vars = Vars::of(&api);
+    let (api, vars) = api_and_vars("AdaptiveFuzzy");
     let inst = instantiate(&api, "af");
     initialize(&inst);
     let (beta, beta_dot, f1) = (vars.vr("beta"), vars.vr("beta_dot"), vars.vr("F1_hat"));
@@ -320,13 +311,7 @@ fn adaptive_fuzzy_estimates_survive_a_restore() {
         out
     };
     run(0.0, 50);
-    let mut state = None;
-    expect(
-        &inst,
-        inst.get_fmu_state(&mut state),
-        Status::Ok,
-        "fmi2GetFMUstate",
-    );
+    let mut state = Some(new_state(&inst));
     let bytes = inst.serialize_fmu_state(state.as_ref().unwrap()).unwrap();
     let first = run(0.5, 100);
     let distinct: std::collections::BTreeSet<_> = first.iter().collect();

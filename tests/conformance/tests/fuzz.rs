@@ -1269,8 +1269,7 @@ fn fuzz_sequence(
     reference: &[Vec<u64>],
     stats: &mut Stats,
 ) -> Vec<Violation> {
-    let api = api(id);
-    let vars = Vars::of(&api);
+    let (api, vars) = api_and_vars(id);
     let root = parse_xml(api.model_description()).unwrap();
     let categories: Vec<String> = root
         .child("LogCategories")
@@ -1338,8 +1337,7 @@ fn fuzz_sequence(
 }
 
 fn fuzz(id: &'static str) {
-    let api = api(id);
-    let vars = Vars::of(&api);
+    let (api, vars) = api_and_vars(id);
     let reference = {
         let inst = instantiate(&api, "reference");
         legal_run(&inst, &vars).expect("the legal run works on a fresh instance")

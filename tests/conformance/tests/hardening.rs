@@ -271,8 +271,7 @@ fn resealed(mut bytes: Vec<u8>) -> Vec<u8> {
 /// before initialization (after `model`, if given), and that buffer with the marker replaced by
 /// `forged` and the checksum recomputed.
 fn forge(id: &str, model: Option<i32>, name: &str, marker: f64, forged: f64) -> Vec<u8> {
-    let api = api(id);
-    let vars = Vars::of(&api);
+    let (api, vars) = api_and_vars(id);
     let inst = instantiate(&api, "forger");
     if let Some(m) = model {
         let s = inst.set_integer(&[vars.vr("model")], &[m]);
@@ -377,8 +376,7 @@ fn an_undecodable_payload_is_refused_in_the_fmus_own_words() {
 #[test]
 fn a_read_that_cannot_be_computed_yet_leaves_the_instance_in_initialization_mode() {
     let _serial = serial();
-    let api = api("UnicyclePlant");
-    let vars = Vars::of(&api);
+    let (api, vars) = api_and_vars("UnicyclePlant");
     let inst = instantiate(&api, "early reader");
     expect(
         &inst,
@@ -423,8 +421,7 @@ fn messages_write_reals_shortest_with_an_exponent() {
         (-5e-324, "-5e-324"),
     ];
     for (id, _) in FMUS {
-        let api = api(id);
-        let vars = Vars::of(&api);
+        let (api, vars) = api_and_vars(id);
         let inst = instantiate(&api, "numbers");
         for &(x, text) in cases {
             let got = inst.set_real(&[vars.vr("M")], &[x]);
@@ -449,8 +446,7 @@ fn messages_write_reals_shortest_with_an_exponent() {
 #[test]
 fn log_calls_shows_the_arguments() {
     let _serial = serial();
-    let api = api("UnicyclePlant");
-    let vars = Vars::of(&api);
+    let (api, vars) = api_and_vars("UnicyclePlant");
     let inst = instantiate(&api, "chatty");
     expect(
         &inst,

@@ -35,8 +35,7 @@ fn make(api: &Arc<Fmi2Api>, vars: &Vars, id: &str, k: usize) -> Instance {
 
 /// The outputs of variation k run alone.
 fn alone(id: &str, k: usize) -> Vec<Vec<u64>> {
-    let api = api(id);
-    let vars = Vars::of(&api);
+    let (api, vars) = api_and_vars(id);
     let inst = make(&api, &vars, id, k);
     run_steps(
         &inst,
@@ -51,8 +50,7 @@ fn alone(id: &str, k: usize) -> Vec<Vec<u64>> {
 #[test]
 fn eight_instances_with_different_parameters_stay_independent() {
     for (id, _) in FMUS {
-        let api = api(id);
-        let vars = Vars::of(&api);
+        let (api, vars) = api_and_vars(id);
         let (inputs, outputs) = (real_inputs(&vars), vars.real_outputs());
         let solo: Vec<_> = (0..8).map(|k| alone(id, k)).collect();
         for k in 1..8 {
@@ -101,8 +99,7 @@ fn eight_instances_with_different_parameters_stay_independent() {
 #[test]
 fn instances_created_on_one_thread_step_on_others() {
     for (id, _) in FMUS {
-        let api = api(id);
-        let vars = Vars::of(&api);
+        let (api, vars) = api_and_vars(id);
         let (inputs, outputs) = (real_inputs(&vars), vars.real_outputs());
         let reference = alone(id, 3);
         // Created (and initialized) on this thread, stepped on a worker, checked on a third.
@@ -140,8 +137,7 @@ fn instances_created_on_one_thread_step_on_others() {
 #[test]
 fn four_instances_run_concurrently_on_four_threads() {
     for (id, _) in FMUS {
-        let api = api(id);
-        let vars = Vars::of(&api);
+        let (api, vars) = api_and_vars(id);
         let (inputs, outputs) = (real_inputs(&vars), vars.real_outputs());
         let solo: Vec<_> = (0..4).map(|k| alone(id, k)).collect();
         let barrier = Arc::new(Barrier::new(4));

@@ -11,8 +11,7 @@ const H: f64 = 1e-3;
 
 /// Outputs of a fresh instance after setup, initialization and STEPS steps with the test inputs.
 fn fresh_run(id: &str) -> Vec<Vec<u64>> {
-    let api = api(id);
-    let vars = Vars::of(&api);
+    let (api, vars) = api_and_vars(id);
     let inst = instantiate(&api, "reference");
     initialize(&inst);
     run_steps(
@@ -106,8 +105,7 @@ fn some_parameter(vars: &Vars) -> (&Var, f64) {
 #[test]
 fn reset_restores_start_values_and_fresh_behaviour() {
     for (id, _) in FMUS {
-        let api = api(id);
-        let vars = Vars::of(&api);
+        let (api, vars) = api_and_vars(id);
         let reference = fresh_run(id);
         let inst = instantiate(&api, "reset");
         let (param, value) = some_parameter(&vars);
@@ -158,8 +156,7 @@ fn reset_restores_start_values_and_fresh_behaviour() {
 #[test]
 fn reset_works_after_an_illegal_call() {
     for (id, _) in FMUS {
-        let api = api(id);
-        let vars = Vars::of(&api);
+        let (api, vars) = api_and_vars(id);
         let reference = fresh_run(id);
         let inst = instantiate(&api, "illegal");
         let sink = inst.log().unwrap().clone();
@@ -279,8 +276,7 @@ fn initialize_expecting_error(inst: &Instance) {
 #[test]
 fn reset_and_free_work_after_a_computation_error() {
     for (id, _) in FMUS {
-        let api = api(id);
-        let vars = Vars::of(&api);
+        let (api, vars) = api_and_vars(id);
         let reference = fresh_run(id);
         let inst = instantiate(&api, "failing");
         let sink = inst.log().unwrap().clone();
@@ -309,13 +305,7 @@ fn reset_and_free_work_after_a_computation_error() {
             Status::Error,
             "fmi2EnterInitializationMode in Error",
         );
-        let mut state = None;
-        expect(
-            &inst,
-            inst.get_fmu_state(&mut state),
-            Status::Ok,
-            "fmi2GetFMUstate in Error",
-        );
+        let mut state = Some(new_state(&inst));
         expect(
             &inst,
             inst.reset(),
@@ -690,8 +680,7 @@ fn getters_in_initialization_mode_follow_the_values_set() {
         ("FeedbackLinearization", "beta", "T_theta"),
         ("AdaptiveFuzzy", "beta", "v1_unsat"),
     ] {
-        let api = api(id);
-        let vars = Vars::of(&api);
+        let (api, vars) = api_and_vars(id);
         let (u, y) = (vars.vr(input), vars.vr(output));
         let inst = instantiate(&api, "init_getters");
         enter_initialization(&inst);
