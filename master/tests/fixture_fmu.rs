@@ -3,6 +3,8 @@
 
 mod common;
 
+use std::path::PathBuf;
+
 use common::{fixture_fmu, run, scratch, simulate, Csv};
 
 fn fixtures() -> Option<(String, String)> {
@@ -12,6 +14,17 @@ fn fixtures() -> Option<(String, String)> {
         gain.to_string_lossy().into_owned(),
         plant.to_string_lossy().into_owned(),
     ))
+}
+
+/// Gain and Plant in a loop (`simulate` with both); None if the fixtures are not built.
+fn closed_loop(
+    dir: &str,
+    step: &str,
+    stop: &str,
+    extra: &[&str],
+) -> Option<(i32, String, String, PathBuf)> {
+    let (gain, plant) = fixtures()?;
+    Some(simulate(dir, &[&gain, &plant], step, stop, extra))
 }
 
 /// Expected closed loop: u_k = -g x_k (Gauss-Seidel, no delay), then n Euler substeps of
@@ -32,22 +45,16 @@ fn expected_gs(x0: f64, a: f64, g: f64, n: i32, h: f64, steps: usize) -> Vec<f64
 
 #[test]
 fn closed_loop_gauss_seidel_with_sets() {
-    let Some((gain, plant)) = fixtures() else {
+    let extra = &[
+        "--set",
+        "Plant.a=0.5",
+        "Plant.substeps=4",
+        "Gain.g=2",
+        "--set=Plant.x=-0.25",
+    ];
+    let Some((code, stdout, stderr, out)) = closed_loop("fixture-gs", "0.01", "0.5", extra) else {
         return;
     };
-    let (code, stdout, stderr, out) = simulate(
-        "fixture-gs",
-        &[&gain, &plant],
-        "0.01",
-        "0.5",
-        &[
-            "--set",
-            "Plant.a=0.5",
-            "Plant.substeps=4",
-            "Gain.g=2",
-            "--set=Plant.x=-0.25",
-        ],
-    );
     assert_eq!(code, 0, "stdout:\n{stdout}\nstderr:\n{stderr}");
     assert!(stdout.contains("Gain.u -> Plant.u (Real)"), "{stdout}");
     assert!(stdout.contains("Plant.x -> Gain.x (Real)"), "{stdout}");
@@ -89,22 +96,16 @@ fn closed_loop_gauss_seidel_with_sets() {
 
 #[test]
 fn jacobi_delays_by_one_step() {
-    let Some((gain, plant)) = fixtures() else {
+    let extra = &[
+        "--algorithm",
+        "jacobi",
+        "--set",
+        "Plant.substeps=1",
+        "--quiet",
+    ];
+    let Some((code, stdout, stderr, out)) = closed_loop("fixture-jacobi", "0.1", "1", extra) else {
         return;
     };
-    let (code, stdout, stderr, out) = simulate(
-        "fixture-jacobi",
-        &[&gain, &plant],
-        "0.1",
-        "1",
-        &[
-            "--algorithm",
-            "jacobi",
-            "--set",
-            "Plant.substeps=1",
-            "--quiet",
-        ],
-    );
     assert_eq!(code, 0, "{stdout}\n{stderr}");
     assert!(stdout.is_empty(), "--quiet printed: {stdout}");
     let csv = Csv::read(&out);

@@ -3,21 +3,30 @@
 
 mod common;
 
+use std::path::PathBuf;
+
 use common::{project_fmu, simulate, Csv, STATES};
+
+/// The plant alone, open loop from beta = 0.1, until `stop`; None if it is not built.
+fn open_loop(dir: &str, stop: &str) -> Option<(i32, String, String, PathBuf)> {
+    let plant = project_fmu("UnicyclePlant")?;
+    let plant = plant.to_str().unwrap();
+    let run = simulate(
+        dir,
+        &[plant],
+        "0.001",
+        stop,
+        &["--set", "UnicyclePlant.beta=0.1"],
+    );
+    println!("exit {}\n{}\n{}", run.0, run.1, run.2);
+    Some(run)
+}
 
 #[test]
 fn plant_open_loop() {
-    let Some(plant) = project_fmu("UnicyclePlant") else {
+    let Some((code, _, stderr, out)) = open_loop("project-open-loop", "0.3") else {
         return;
     };
-    let (code, stdout, stderr, out) = simulate(
-        "project-open-loop",
-        &[plant.to_str().unwrap()],
-        "0.001",
-        "0.3",
-        &["--set", "UnicyclePlant.beta=0.1"],
-    );
-    println!("exit {code}\n{stdout}\n{stderr}");
     assert!(code == 0 || code == 3, "exit {code}: {stderr}");
     if code == 3 {
         assert!(stderr.contains("fmi2Discard"), "{stderr}");
@@ -49,18 +58,10 @@ fn plant_open_loop() {
 
 #[test]
 fn plant_fall_is_reported_as_discard() {
-    let Some(plant) = project_fmu("UnicyclePlant") else {
+    // Open loop the printed model's pitch falls within about a third of a second.
+    let Some((code, _, stderr, out)) = open_loop("project-fall", "2") else {
         return;
     };
-    // Open loop the printed model's pitch falls within about a third of a second.
-    let (code, stdout, stderr, out) = simulate(
-        "project-fall",
-        &[plant.to_str().unwrap()],
-        "0.001",
-        "2",
-        &["--set", "UnicyclePlant.beta=0.1"],
-    );
-    println!("exit {code}\n{stdout}\n{stderr}");
     assert_eq!(
         code, 3,
         "a fall must end the run with fmi2Discard: {stderr}"
