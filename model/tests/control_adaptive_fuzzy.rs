@@ -1,7 +1,9 @@
 //! Tests of the indirect adaptive fuzzy controller (shared/spec/model.md section 4).
 
+mod common;
+
+use common::assert_serde;
 use nalgebra::{Matrix2, SVector, Vector2};
-use serde::{de::DeserializeOwned, Serialize};
 use unicycle_model::control::adaptive_fuzzy::{
     nominal_gains, AdaptiveFuzzy, AdaptiveLoop, AdaptiveLoopState, AfError, LoopConfig,
 };
@@ -363,8 +365,6 @@ fn two_loop_output_saturates_at_v_max() {
         );
     }
 }
-
-fn assert_serde<T: Serialize + DeserializeOwned + Clone>() {}
 
 #[test]
 fn state_round_trips() {

@@ -2,9 +2,8 @@
 
 mod common;
 
-use common::Lcg;
+use common::{assert_serde, Lcg};
 use nalgebra::{SVector, Vector1, Vector2};
-use serde::{de::DeserializeOwned, Serialize};
 use unicycle_model::integrator::{Dopri5, DopriConfig, IntegratorError, IntegratorState, Stats};
 
 type Never = std::convert::Infallible;
@@ -211,8 +210,6 @@ fn remembers_step_size_between_calls() {
     integ.reset();
     assert_eq!(integ.state, IntegratorState::default());
 }
-
-fn assert_serde<T: Serialize + DeserializeOwned + Clone>() {}
 
 #[test]
 fn saved_state_reproduces_run_bit_for_bit() {

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::Lcg;
+use common::{maps_at_test_point, Lcg};
 use nalgebra::{SMatrix, SVector, Vector2, Vector4};
 use unicycle_model::consistent;
 use unicycle_model::params::RobotParams;
@@ -209,9 +209,8 @@ fn linearization_at_upright_has_one_unstable_pole_in_pitch_and_one_in_roll() {
 #[test]
 fn torque_and_motor_maps() {
     let rb = robot();
-    let tau = rb.torque_matrix() * Vector2::new(3.0, 5.0);
+    let (tau, w) = maps_at_test_point(&rb);
     assert_eq!(tau, Vector4::new(3.0, 5.0, -5.0, -3.0));
-    let w = rb.motor_rate_map() * Vector4::new(1.0, 2.0, 3.0, 4.0);
     assert_eq!(w, Vector2::new(2.0 - 3.0, 1.0 - 4.0)); // (ψ̇ − β̇, θ̇ − ξ̇)
                                                        // Here B = Wᵀ P: each motor torque does work on the relative angle it turns.
     let b = rb.torque_matrix();

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::Lcg;
+use common::{maps_at_test_point, Lcg};
 use nalgebra::{Matrix4, Vector2, Vector4};
 use unicycle_model::params::RobotParams;
 use unicycle_model::printed;
@@ -314,11 +314,9 @@ fn accelerations_satisfy_the_equations_at_random_states() {
 
 #[test]
 fn torque_and_motor_maps() {
-    let rb = robot();
-    let tau = rb.torque_matrix() * Vector2::new(3.0, 5.0);
+    let (tau, w) = maps_at_test_point(&robot());
     // Printed: eq1 (θ) T_θ, eq2 (β) −T_ψ, eq3 (ξ) −T_θ, eq4 (ψ) T_ψ.
     assert_eq!(tau, Vector4::new(3.0, 5.0, -5.0, -3.0));
-    let w = rb.motor_rate_map() * Vector4::new(1.0, 2.0, 3.0, 4.0);
     assert_eq!(w, Vector2::new(2.0, 1.0)); // (ψ̇, θ̇)
 }
 

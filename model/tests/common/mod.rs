@@ -1,9 +1,20 @@
 //! Helpers shared by the model's tests and benchmarks.
 #![allow(dead_code)]
 
-use nalgebra::Vector4;
+use nalgebra::{Vector2, Vector4};
+use serde::{de::DeserializeOwned, Serialize};
 use unicycle_model::plant::State;
-use unicycle_model::robot::{BETA, PSI, THETA, XI};
+use unicycle_model::robot::{Robot, BETA, PSI, THETA, XI};
+
+/// Compiles only if `T` can be saved in an FMU state.
+pub fn assert_serde<T: Serialize + DeserializeOwned + Clone>() {}
+
+/// The torque map at (T_theta, T_psi) = (3, 5) and the motor-rate map at the rates (1, 2, 3, 4).
+pub fn maps_at_test_point(rb: &Robot) -> (Vector4<f64>, Vector2<f64>) {
+    let tau = rb.torque_matrix() * Vector2::new(3.0, 5.0);
+    let w = rb.motor_rate_map() * Vector4::new(1.0, 2.0, 3.0, 4.0);
+    (tau, w)
+}
 
 /// Small deterministic generator (64-bit LCG, Knuth's constants), uniform in [lo, hi).
 pub struct Lcg(pub u64);
