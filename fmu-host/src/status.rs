@@ -2,7 +2,9 @@
 
 use std::ffi::c_int;
 
-/// An fmi2Status as returned by the library (an out-of-range value is kept, not trusted).
+/// An fmi2Status as returned by the library (an out-of-range value is kept, not trusted). The
+/// master's own Status (master/src/status.rs) is an independent oracle of this importer: kept
+/// apart on purpose.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Status {
     Ok,
