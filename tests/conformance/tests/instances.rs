@@ -33,25 +33,24 @@ fn make(api: &Arc<Fmi2Api>, vars: &Vars, id: &str, k: usize) -> Instance {
     inst
 }
 
+/// One FMU under test: its library, variables, Real inputs and Real outputs.
+fn subject(id: &str) -> (Arc<Fmi2Api>, Vars, Vec<u32>, Vec<u32>) {
+    let (api, vars) = api_and_vars(id);
+    let (inputs, outputs) = (real_inputs(&vars), vars.real_outputs());
+    (api, vars, inputs, outputs)
+}
+
 /// The outputs of variation k run alone.
 fn alone(id: &str, k: usize) -> Vec<Vec<u64>> {
-    let (api, vars) = api_and_vars(id);
+    let (api, vars, inputs, outputs) = subject(id);
     let inst = make(&api, &vars, id, k);
-    run_steps(
-        &inst,
-        &real_inputs(&vars),
-        &vars.real_outputs(),
-        0.0,
-        H,
-        STEPS,
-    )
+    run_steps(&inst, &inputs, &outputs, 0.0, H, STEPS)
 }
 
 #[test]
 fn eight_instances_with_different_parameters_stay_independent() {
     for (id, _) in FMUS {
-        let (api, vars) = api_and_vars(id);
-        let (inputs, outputs) = (real_inputs(&vars), vars.real_outputs());
+        let (api, vars, inputs, outputs) = subject(id);
         let solo: Vec<_> = (0..8).map(|k| alone(id, k)).collect();
         for k in 1..8 {
             assert_ne!(
@@ -99,8 +98,7 @@ fn eight_instances_with_different_parameters_stay_independent() {
 #[test]
 fn instances_created_on_one_thread_step_on_others() {
     for (id, _) in FMUS {
-        let (api, vars) = api_and_vars(id);
-        let (inputs, outputs) = (real_inputs(&vars), vars.real_outputs());
+        let (api, vars, inputs, outputs) = subject(id);
         let reference = alone(id, 3);
         // Created (and initialized) on this thread, stepped on a worker, checked on a third.
         let inst = make(&api, &vars, id, 3);
@@ -137,8 +135,7 @@ fn instances_created_on_one_thread_step_on_others() {
 #[test]
 fn four_instances_run_concurrently_on_four_threads() {
     for (id, _) in FMUS {
-        let (api, vars) = api_and_vars(id);
-        let (inputs, outputs) = (real_inputs(&vars), vars.real_outputs());
+        let (api, vars, inputs, outputs) = subject(id);
         let solo: Vec<_> = (0..4).map(|k| alone(id, k)).collect();
         let barrier = Arc::new(Barrier::new(4));
         let workers: Vec<_> = (0..4)
