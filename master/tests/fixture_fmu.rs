@@ -96,13 +96,7 @@ fn closed_loop_gauss_seidel_with_sets() {
 
 #[test]
 fn jacobi_delays_by_one_step() {
-    let extra = &[
-        "--algorithm",
-        "jacobi",
-        "--set",
-        "Plant.substeps=1",
-        "--quiet",
-    ];
+    let extra = &["--algorithm", "jacobi", "--set=Plant.substeps=1", "--quiet"];
     let Some((code, stdout, stderr, out)) = closed_loop("fixture-jacobi", "0.1", "1", extra) else {
         return;
     };
