@@ -139,36 +139,33 @@ fn deviation(csv: &Csv, t_max: f64) -> (f64, f64) {
     (db, dx)
 }
 
+/// Experiment 5-1 until `stop` s must exit 0: (CSV rows, max deviation of beta and of xi from
+/// the analytic responses in degrees).
+fn deviation_5_1_deg(algorithm: &str, stop: f64) -> Option<(usize, f64, f64)> {
+    let (code, csv, stderr) = closed_loop_5_1(algorithm, &stop.to_string())?;
+    assert_eq!(code, 0, "{stderr}");
+    let (db, dx) = deviation(&csv, stop);
+    let (db, dx) = (db.to_degrees(), dx.to_degrees());
+    println!("5-1 {algorithm} over {stop} s: max |beta - analytic| = {db:.4} deg, max |xi - analytic| = {dx:.4} deg");
+    Some((csv.rows.len(), db, dx))
+}
+
 #[test]
 fn feedback_linearization_follows_the_analytic_response() {
-    let Some((code, csv, stderr)) = closed_loop_5_1("gauss-seidel", "1") else {
+    let Some((rows, db, dx)) = deviation_5_1_deg("gauss-seidel", 1.0) else {
         return;
     };
-    assert_eq!(code, 0, "{stderr}");
-    assert_eq!(csv.rows.len(), 1001);
-    let (db, dx) = deviation(&csv, 1.0);
-    println!(
-        "5-1 over 1 s: max |beta - analytic| = {:.4} deg, max |xi - analytic| = {:.4} deg",
-        db.to_degrees(),
-        dx.to_degrees()
-    );
+    assert_eq!(rows, 1001);
     // Sample-and-hold of the torque over 1 ms adds a small error; 0.5 degree is generous.
-    assert!(db.to_degrees() < 0.5 && dx.to_degrees() < 0.5);
+    assert!(db < 0.5 && dx < 0.5);
 }
 
 #[test]
 fn feedback_linearization_jacobi_runs() {
-    let Some((code, csv, stderr)) = closed_loop_5_1("jacobi", "0.5") else {
+    let Some((_, db, dx)) = deviation_5_1_deg("jacobi", 0.5) else {
         return;
     };
-    assert_eq!(code, 0, "{stderr}");
-    let (db, dx) = deviation(&csv, 0.5);
-    println!(
-        "5-1 Jacobi over 0.5 s: max deviation beta {:.4} deg, xi {:.4} deg",
-        db.to_degrees(),
-        dx.to_degrees()
-    );
-    assert!(db.to_degrees() < 2.0 && dx.to_degrees() < 2.0);
+    assert!(db < 2.0 && dx < 2.0);
 }
 
 #[test]
