@@ -50,8 +50,8 @@ fn motor_and_mechanical_equations_hold_together() {
         let mut rng = Lcg(31);
         for _ in 0..300 {
             let x = rng.state(1.0, 4.0);
-            let v = Vector2::new(rng.next(-50.0, 50.0), rng.next(-50.0, 50.0));
-            let d = Vector2::new(rng.next(-10.0, 10.0), rng.next(-10.0, 10.0));
+            let v = rng.vec2(50.0);
+            let d = rng.vec2(10.0);
             let r = pl.respond(&x, &Actuation::Voltage { v, d }).unwrap();
             let (q, qd) = split(&x);
             let omega = -(w * qd) / n;
@@ -142,8 +142,8 @@ fn voltage_mode_reproduces_torque_mode() {
         let mut rng = Lcg(5);
         for _ in 0..200 {
             let x = rng.state(1.0, 3.0);
-            let t = Vector2::new(rng.next(-40.0, 40.0), rng.next(-40.0, 40.0));
-            let d = Vector2::new(rng.next(-10.0, 10.0), rng.next(-10.0, 10.0));
+            let t = rng.vec2(40.0);
+            let d = rng.vec2(10.0);
             let rt = pl.respond(&x, &Actuation::Torque(t)).unwrap();
             assert_eq!(rt.wheel_torque, t);
             assert_eq!(rt.current, Vector2::zeros());

@@ -300,7 +300,7 @@ fn accelerations_satisfy_the_equations_at_random_states() {
     for _ in 0..500 {
         let q = rng.vec4(3.0);
         let qd = rng.vec4(4.0);
-        let t = Vector2::new(rng.next(-50.0, 50.0), rng.next(-50.0, 50.0));
+        let t = rng.vec2(50.0);
         let qdd = rb.accelerations(&q, &qd, &t).unwrap();
         let m = rb.mass_matrix(&q);
         let res = m * qdd + rb.bias(&q, &qd) - b * t;

@@ -28,6 +28,11 @@ impl Lcg {
         lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
     }
 
+    /// Two values uniform in [-a, a).
+    pub fn vec2(&mut self, a: f64) -> Vector2<f64> {
+        Vector2::new(self.next(-a, a), self.next(-a, a))
+    }
+
     /// Four values uniform in [-a, a).
     pub fn vec4(&mut self, a: f64) -> Vector4<f64> {
         Vector4::new(
