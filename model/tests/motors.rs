@@ -19,6 +19,13 @@ fn plant(variant: Variant) -> Plant {
     }
 }
 
+/// The plant of `variant`, its motors, their gear ratio and the motor-rate map.
+fn motorized(variant: Variant) -> (Plant, MotorParams, f64, Matrix2x4<f64>) {
+    let pl = plant(variant);
+    let mp = pl.motors;
+    (pl, mp, mp.n_gear, rate_map(variant))
+}
+
 fn split(x: &State) -> (Vector4<f64>, Vector4<f64>) {
     (x.fixed_rows::<4>(0).into(), x.fixed_rows::<4>(4).into())
 }
@@ -43,10 +50,7 @@ const ZERO_V: Actuation = Actuation::Voltage {
 #[test]
 fn motor_and_mechanical_equations_hold_together() {
     for variant in VARIANTS {
-        let pl = plant(variant);
-        let mp = pl.motors;
-        let n = mp.n_gear;
-        let w = rate_map(variant);
+        let (pl, mp, n, w) = motorized(variant);
         let mut rng = Lcg(31);
         for _ in 0..300 {
             let x = rng.state(1.0, 4.0);
@@ -81,10 +85,7 @@ fn motor_and_mechanical_equations_hold_together() {
 #[test]
 fn stalled_motors() {
     for variant in VARIANTS {
-        let pl = plant(variant);
-        let mp = pl.motors;
-        let n = mp.n_gear;
-        let w = rate_map(variant);
+        let (pl, _, n, w) = motorized(variant);
         for x in [
             State::zeros(),
             State::from_column_slice(&[0.4, -0.3, 0.1, -0.05, 0.0, 0.0, 0.0, 0.0]),
@@ -135,10 +136,7 @@ fn stalled_motors() {
 #[test]
 fn voltage_mode_reproduces_torque_mode() {
     for variant in VARIANTS {
-        let pl = plant(variant);
-        let mp = pl.motors;
-        let n = mp.n_gear;
-        let w = rate_map(variant);
+        let (pl, mp, n, w) = motorized(variant);
         let mut rng = Lcg(5);
         for _ in 0..200 {
             let x = rng.state(1.0, 3.0);
@@ -170,10 +168,7 @@ fn voltage_mode_reproduces_torque_mode() {
 #[test]
 fn unpowered_motors_only_dissipate() {
     for variant in VARIANTS {
-        let pl = plant(variant);
-        let mp = pl.motors;
-        let n = mp.n_gear;
-        let w = rate_map(variant);
+        let (pl, mp, n, w) = motorized(variant);
         let c = mp.k_m * mp.k_b / mp.R_a + mp.B_m;
         let mut rng = Lcg(77);
         let mut positive_tau_power = 0;
