@@ -92,39 +92,35 @@ pub fn paper_experiments(f: &Fmus) -> Vec<System> {
     };
     let mut out = Vec::new();
     for model in [1, 2] {
-        let consistent = model == 2;
-        let mut plant = vec![("actuation", Value::Integer(1))];
-        plant.extend(lean(22.5));
-        out.push(system(
-            if consistent { "5-1-consistent" } else { "5-1-printed" },
-            model,
-            (f.plant)(),
-            Experiment {
-                what: "Experiment 5-1: feedback linearization, torque strategy, initial lean 22.5 deg",
-                controller: (f.feedback_linearization)(),
-                plant_values: plant,
-                gains: &["kp1", "kd1", "kp2", "kd2"],
-                stop_time: 5.0,
-            },
-        ));
-        let mut plant = vec![
+        let mut fl_plant = vec![("actuation", Value::Integer(1))];
+        fl_plant.extend(lean(22.5));
+        let mut af_plant = vec![
             ("actuation", Value::Integer(2)),
             ("d_amplitude", Value::Real(10.0)),
             ("d_omega", Value::Real(std::f64::consts::PI)),
         ];
-        plant.extend(lean(11.0));
-        out.push(system(
-            if consistent { "5-2-consistent" } else { "5-2-printed" },
-            model,
-            (f.plant)(),
-            Experiment {
+        af_plant.extend(lean(11.0));
+        // (name with the printed equations, with the consistent ones, the experiment)
+        let experiments = [
+            ("5-1-printed", "5-1-consistent", Experiment {
+                what: "Experiment 5-1: feedback linearization, torque strategy, initial lean 22.5 deg",
+                controller: (f.feedback_linearization)(),
+                plant_values: fl_plant,
+                gains: &["kp1", "kd1", "kp2", "kd2"],
+                stop_time: 5.0,
+            }),
+            ("5-2-printed", "5-2-consistent", Experiment {
                 what: "Experiment 5-2: adaptive fuzzy control, voltage strategy, initial lean 11 deg, disturbance 10 sin(pi t) V",
                 controller: (f.adaptive_fuzzy)(),
-                plant_values: plant,
+                plant_values: af_plant,
                 gains: &["kp1", "kd1", "kp2", "kd2", "gamma1", "gamma2", "Q11", "Q12", "Q22", "v_max"],
                 stop_time: 10.0,
-            },
-        ));
+            }),
+        ];
+        for (printed, consistent, e) in experiments {
+            let name = if model == 2 { consistent } else { printed };
+            out.push(system(name, model, (f.plant)(), e));
+        }
     }
     out
 }
