@@ -3,7 +3,9 @@
 
 mod common;
 
-use common::{fixture_fmu, run, scratch, Csv};
+use std::path::PathBuf;
+
+use common::{fixture_fmu, run, scratch, simulate, Csv};
 
 fn fixtures() -> Option<(String, String)> {
     let gain = fixture_fmu("Gain")?;
@@ -12,6 +14,17 @@ fn fixtures() -> Option<(String, String)> {
         gain.to_string_lossy().into_owned(),
         plant.to_string_lossy().into_owned(),
     ))
+}
+
+/// Gain and Plant in a loop (`simulate` with both); None if the fixtures are not built.
+fn closed_loop(
+    dir: &str,
+    step: &str,
+    stop: &str,
+    extra: &[&str],
+) -> Option<(i32, String, String, PathBuf)> {
+    let (gain, plant) = fixtures()?;
+    Some(simulate(dir, &[&gain, &plant], step, stop, extra))
 }
 
 /// Expected closed loop: u_k = -g x_k (Gauss-Seidel, no delay), then n Euler substeps of
@@ -32,28 +45,16 @@ fn expected_gs(x0: f64, a: f64, g: f64, n: i32, h: f64, steps: usize) -> Vec<f64
 
 #[test]
 fn closed_loop_gauss_seidel_with_sets() {
-    let Some((gain, plant)) = fixtures() else {
-        return;
-    };
-    let dir = scratch("fixture-gs");
-    let out = dir.join("gs.csv");
-    let (code, stdout, stderr) = run(&[
-        "--fmu",
-        &gain,
-        "--fmu",
-        &plant,
-        "--step",
-        "0.01",
-        "--stop",
-        "0.5",
+    let extra = &[
         "--set",
         "Plant.a=0.5",
         "Plant.substeps=4",
         "Gain.g=2",
         "--set=Plant.x=-0.25",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    ];
+    let Some((code, stdout, stderr, out)) = closed_loop("fixture-gs", "0.01", "0.5", extra) else {
+        return;
+    };
     assert_eq!(code, 0, "stdout:\n{stdout}\nstderr:\n{stderr}");
     assert!(stdout.contains("Gain.u -> Plant.u (Real)"), "{stdout}");
     assert!(stdout.contains("Plant.x -> Gain.x (Real)"), "{stdout}");
@@ -95,28 +96,10 @@ fn closed_loop_gauss_seidel_with_sets() {
 
 #[test]
 fn jacobi_delays_by_one_step() {
-    let Some((gain, plant)) = fixtures() else {
+    let extra = &["--algorithm", "jacobi", "--set=Plant.substeps=1", "--quiet"];
+    let Some((code, stdout, stderr, out)) = closed_loop("fixture-jacobi", "0.1", "1", extra) else {
         return;
     };
-    let dir = scratch("fixture-jacobi");
-    let out = dir.join("j.csv");
-    let (code, stdout, stderr) = run(&[
-        "--fmu",
-        &gain,
-        "--fmu",
-        &plant,
-        "--step",
-        "0.1",
-        "--stop",
-        "1",
-        "--algorithm",
-        "jacobi",
-        "--set",
-        "Plant.substeps=1",
-        "--quiet",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
     assert_eq!(code, 0, "{stdout}\n{stderr}");
     assert!(stdout.is_empty(), "--quiet printed: {stdout}");
     let csv = Csv::read(&out);
@@ -134,22 +117,14 @@ fn jacobi_delays_by_one_step() {
 #[test]
 fn discard_is_reported_with_exit_code_3() {
     let Some((_, plant)) = fixtures() else { return };
-    let dir = scratch("fixture-discard");
-    let out = dir.join("d.csv");
     // Open loop, unstable: x' = 3x from x = 1 exceeds 1.5 after ~0.135 s.
-    let (code, stdout, stderr) = run(&[
-        "--fmu",
-        &plant,
-        "--step",
+    let (code, stdout, stderr, out) = simulate(
+        "fixture-discard",
+        &[&plant],
         "0.01",
-        "--stop",
         "1",
-        "--set",
-        "Plant.a=-3",
-        "Plant.limit=1.5",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+        &["--set", "Plant.a=-3", "Plant.limit=1.5"],
+    );
     assert_eq!(code, 3, "{stdout}\n{stderr}");
     assert!(stderr.contains("fmi2Discard"), "{stderr}");
     assert!(

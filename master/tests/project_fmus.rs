@@ -3,39 +3,30 @@
 
 mod common;
 
-use common::{project_fmu, run, scratch, Csv};
+use std::path::PathBuf;
 
-const STATES: [&str; 8] = [
-    "theta",
-    "psi",
-    "beta",
-    "xi",
-    "theta_dot",
-    "psi_dot",
-    "beta_dot",
-    "xi_dot",
-];
+use common::{project_fmu, simulate, Csv, STATES};
+
+/// The plant alone, open loop from beta = 0.1, until `stop`; None if it is not built.
+fn open_loop(dir: &str, stop: &str) -> Option<(i32, String, String, PathBuf)> {
+    let plant = project_fmu("UnicyclePlant")?;
+    let plant = plant.to_str().unwrap();
+    let run = simulate(
+        dir,
+        &[plant],
+        "0.001",
+        stop,
+        &["--set", "UnicyclePlant.beta=0.1"],
+    );
+    println!("exit {}\n{}\n{}", run.0, run.1, run.2);
+    Some(run)
+}
 
 #[test]
 fn plant_open_loop() {
-    let Some(plant) = project_fmu("UnicyclePlant") else {
+    let Some((code, _, stderr, out)) = open_loop("project-open-loop", "0.3") else {
         return;
     };
-    let dir = scratch("project-open-loop");
-    let out = dir.join("open.csv");
-    let (code, stdout, stderr) = run(&[
-        "--fmu",
-        plant.to_str().unwrap(),
-        "--set",
-        "UnicyclePlant.beta=0.1",
-        "--step",
-        "0.001",
-        "--stop",
-        "0.3",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    println!("exit {code}\n{stdout}\n{stderr}");
     assert!(code == 0 || code == 3, "exit {code}: {stderr}");
     if code == 3 {
         assert!(stderr.contains("fmi2Discard"), "{stderr}");
@@ -67,25 +58,10 @@ fn plant_open_loop() {
 
 #[test]
 fn plant_fall_is_reported_as_discard() {
-    let Some(plant) = project_fmu("UnicyclePlant") else {
+    // Open loop the printed model's pitch falls within about a third of a second.
+    let Some((code, _, stderr, out)) = open_loop("project-fall", "2") else {
         return;
     };
-    let dir = scratch("project-fall");
-    let out = dir.join("fall.csv");
-    // Open loop the printed model's pitch falls within about a third of a second.
-    let (code, stdout, stderr) = run(&[
-        "--fmu",
-        plant.to_str().unwrap(),
-        "--set",
-        "UnicyclePlant.beta=0.1",
-        "--step",
-        "0.001",
-        "--stop",
-        "2",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    println!("exit {code}\n{stdout}\n{stderr}");
     assert_eq!(
         code, 3,
         "a fall must end the run with fmi2Discard: {stderr}"
@@ -111,31 +87,25 @@ fn plant_fall_is_reported_as_discard() {
 fn closed_loop_5_1(algorithm: &str, stop: &str) -> Option<(i32, Csv, String)> {
     let ctrl = project_fmu("FeedbackLinearization")?;
     let plant = project_fmu("UnicyclePlant")?;
-    let dir = scratch(&format!("project-5-1-{algorithm}"));
-    let out = dir.join("fl.csv");
     let b0 = 22.5f64.to_radians().to_string();
-    let (code, stdout, stderr) = run(&[
-        "--fmu",
-        ctrl.to_str().unwrap(),
-        "--fmu",
-        plant.to_str().unwrap(),
-        "--step",
+    let (code, stdout, stderr, out) = simulate(
+        &format!("project-5-1-{algorithm}"),
+        &[ctrl.to_str().unwrap(), plant.to_str().unwrap()],
         "0.001",
-        "--stop",
         stop,
-        "--algorithm",
-        algorithm,
-        "--set",
-        "UnicyclePlant.actuation=1",
-        &format!("UnicyclePlant.beta={b0}"),
-        &format!("UnicyclePlant.xi={b0}"),
-        "FeedbackLinearization.kp1=81",
-        "FeedbackLinearization.kd1=18",
-        "FeedbackLinearization.kp2=64",
-        "FeedbackLinearization.kd2=16",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+        &[
+            "--algorithm",
+            algorithm,
+            "--set",
+            "UnicyclePlant.actuation=1",
+            &format!("UnicyclePlant.beta={b0}"),
+            &format!("UnicyclePlant.xi={b0}"),
+            "FeedbackLinearization.kp1=81",
+            "FeedbackLinearization.kd1=18",
+            "FeedbackLinearization.kp2=64",
+            "FeedbackLinearization.kd2=16",
+        ],
+    );
     println!("exit {code}\n{stdout}\n{stderr}");
     assert!(
         stdout.contains("FeedbackLinearization.T_theta -> UnicyclePlant.T_theta"),
@@ -169,36 +139,33 @@ fn deviation(csv: &Csv, t_max: f64) -> (f64, f64) {
     (db, dx)
 }
 
+/// Experiment 5-1 until `stop` s must exit 0: (CSV rows, max deviation of beta and of xi from
+/// the analytic responses in degrees).
+fn deviation_5_1_deg(algorithm: &str, stop: f64) -> Option<(usize, f64, f64)> {
+    let (code, csv, stderr) = closed_loop_5_1(algorithm, &stop.to_string())?;
+    assert_eq!(code, 0, "{stderr}");
+    let (db, dx) = deviation(&csv, stop);
+    let (db, dx) = (db.to_degrees(), dx.to_degrees());
+    println!("5-1 {algorithm} over {stop} s: max |beta - analytic| = {db:.4} deg, max |xi - analytic| = {dx:.4} deg");
+    Some((csv.rows.len(), db, dx))
+}
+
 #[test]
 fn feedback_linearization_follows_the_analytic_response() {
-    let Some((code, csv, stderr)) = closed_loop_5_1("gauss-seidel", "1") else {
+    let Some((rows, db, dx)) = deviation_5_1_deg("gauss-seidel", 1.0) else {
         return;
     };
-    assert_eq!(code, 0, "{stderr}");
-    assert_eq!(csv.rows.len(), 1001);
-    let (db, dx) = deviation(&csv, 1.0);
-    println!(
-        "5-1 over 1 s: max |beta - analytic| = {:.4} deg, max |xi - analytic| = {:.4} deg",
-        db.to_degrees(),
-        dx.to_degrees()
-    );
+    assert_eq!(rows, 1001);
     // Sample-and-hold of the torque over 1 ms adds a small error; 0.5 degree is generous.
-    assert!(db.to_degrees() < 0.5 && dx.to_degrees() < 0.5);
+    assert!(db < 0.5 && dx < 0.5);
 }
 
 #[test]
 fn feedback_linearization_jacobi_runs() {
-    let Some((code, csv, stderr)) = closed_loop_5_1("jacobi", "0.5") else {
+    let Some((_, db, dx)) = deviation_5_1_deg("jacobi", 0.5) else {
         return;
     };
-    assert_eq!(code, 0, "{stderr}");
-    let (db, dx) = deviation(&csv, 0.5);
-    println!(
-        "5-1 Jacobi over 0.5 s: max deviation beta {:.4} deg, xi {:.4} deg",
-        db.to_degrees(),
-        dx.to_degrees()
-    );
-    assert!(db.to_degrees() < 2.0 && dx.to_degrees() < 2.0);
+    assert!(db < 2.0 && dx < 2.0);
 }
 
 #[test]
@@ -209,26 +176,20 @@ fn adaptive_fuzzy_closed_loop_runs() {
     let Some(plant) = project_fmu("UnicyclePlant") else {
         return;
     };
-    let dir = scratch("project-5-2");
-    let out = dir.join("af.csv");
     let b0 = 11f64.to_radians().to_string();
-    let (code, stdout, stderr) = run(&[
-        "--fmu",
-        ctrl.to_str().unwrap(),
-        "--fmu",
-        plant.to_str().unwrap(),
-        "--step",
+    let (code, stdout, stderr, out) = simulate(
+        "project-5-2",
+        &[ctrl.to_str().unwrap(), plant.to_str().unwrap()],
         "0.001",
-        "--stop",
         "1",
-        "--set",
-        "UnicyclePlant.actuation=2",
-        &format!("UnicyclePlant.beta={b0}"),
-        &format!("UnicyclePlant.xi={b0}"),
-        "UnicyclePlant.d_amplitude=10",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+        &[
+            "--set",
+            "UnicyclePlant.actuation=2",
+            &format!("UnicyclePlant.beta={b0}"),
+            &format!("UnicyclePlant.xi={b0}"),
+            "UnicyclePlant.d_amplitude=10",
+        ],
+    );
     println!("exit {code}\n{stdout}\n{stderr}");
     assert!(code == 0 || code == 3, "exit {code}: {stderr}");
     assert!(

@@ -1,6 +1,9 @@
 //! The DC motors of the voltage strategy (shared/spec/model.md section 2), solved together with
 //! the mechanics.
 
+mod common;
+
+use common::Lcg;
 use nalgebra::{Matrix2x4, SVector, Vector2, Vector4};
 use unicycle_model::consistent;
 use unicycle_model::params::{MotorParams, RobotParams};
@@ -16,25 +19,11 @@ fn plant(variant: Variant) -> Plant {
     }
 }
 
-/// Small deterministic generator (64-bit LCG, Knuth's constants), uniform in [lo, hi).
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-    }
-    fn state(&mut self, angle: f64, rate: f64) -> State {
-        State::from_fn(|i, _| {
-            if i < 4 {
-                self.next(-angle, angle)
-            } else {
-                self.next(-rate, rate)
-            }
-        })
-    }
+/// The plant of `variant`, its motors, their gear ratio and the motor-rate map.
+fn motorized(variant: Variant) -> (Plant, MotorParams, f64, Matrix2x4<f64>) {
+    let pl = plant(variant);
+    let mp = pl.motors;
+    (pl, mp, mp.n_gear, rate_map(variant))
 }
 
 fn split(x: &State) -> (Vector4<f64>, Vector4<f64>) {
@@ -61,15 +50,12 @@ const ZERO_V: Actuation = Actuation::Voltage {
 #[test]
 fn motor_and_mechanical_equations_hold_together() {
     for variant in VARIANTS {
-        let pl = plant(variant);
-        let mp = pl.motors;
-        let n = mp.n_gear;
-        let w = rate_map(variant);
+        let (pl, mp, n, w) = motorized(variant);
         let mut rng = Lcg(31);
         for _ in 0..300 {
             let x = rng.state(1.0, 4.0);
-            let v = Vector2::new(rng.next(-50.0, 50.0), rng.next(-50.0, 50.0));
-            let d = Vector2::new(rng.next(-10.0, 10.0), rng.next(-10.0, 10.0));
+            let v = rng.vec2(50.0);
+            let d = rng.vec2(10.0);
             let r = pl.respond(&x, &Actuation::Voltage { v, d }).unwrap();
             let (q, qd) = split(&x);
             let omega = -(w * qd) / n;
@@ -99,10 +85,7 @@ fn motor_and_mechanical_equations_hold_together() {
 #[test]
 fn stalled_motors() {
     for variant in VARIANTS {
-        let pl = plant(variant);
-        let mp = pl.motors;
-        let n = mp.n_gear;
-        let w = rate_map(variant);
+        let (pl, _, n, w) = motorized(variant);
         for x in [
             State::zeros(),
             State::from_column_slice(&[0.4, -0.3, 0.1, -0.05, 0.0, 0.0, 0.0, 0.0]),
@@ -153,15 +136,12 @@ fn stalled_motors() {
 #[test]
 fn voltage_mode_reproduces_torque_mode() {
     for variant in VARIANTS {
-        let pl = plant(variant);
-        let mp = pl.motors;
-        let n = mp.n_gear;
-        let w = rate_map(variant);
+        let (pl, mp, n, w) = motorized(variant);
         let mut rng = Lcg(5);
         for _ in 0..200 {
             let x = rng.state(1.0, 3.0);
-            let t = Vector2::new(rng.next(-40.0, 40.0), rng.next(-40.0, 40.0));
-            let d = Vector2::new(rng.next(-10.0, 10.0), rng.next(-10.0, 10.0));
+            let t = rng.vec2(40.0);
+            let d = rng.vec2(10.0);
             let rt = pl.respond(&x, &Actuation::Torque(t)).unwrap();
             assert_eq!(rt.wheel_torque, t);
             assert_eq!(rt.current, Vector2::zeros());
@@ -188,10 +168,7 @@ fn voltage_mode_reproduces_torque_mode() {
 #[test]
 fn unpowered_motors_only_dissipate() {
     for variant in VARIANTS {
-        let pl = plant(variant);
-        let mp = pl.motors;
-        let n = mp.n_gear;
-        let w = rate_map(variant);
+        let (pl, mp, n, w) = motorized(variant);
         let c = mp.k_m * mp.k_b / mp.R_a + mp.B_m;
         let mut rng = Lcg(77);
         let mut positive_tau_power = 0;

@@ -1,6 +1,9 @@
 //! The consistent model (shared/spec/consistent-model.md): structure, energy, equilibrium and
 //! linearization.
 
+mod common;
+
+use common::{maps_at_test_point, Lcg};
 use nalgebra::{SMatrix, SVector, Vector2, Vector4};
 use unicycle_model::consistent;
 use unicycle_model::params::RobotParams;
@@ -10,26 +13,6 @@ type X = SVector<f64, 8>;
 
 fn robot() -> Robot {
     Robot::new(Variant::Consistent, RobotParams::default())
-}
-
-/// Small deterministic generator (64-bit LCG, Knuth's constants), uniform in [lo, hi).
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-    }
-    fn vec4(&mut self, a: f64) -> Vector4<f64> {
-        Vector4::new(
-            self.next(-a, a),
-            self.next(-a, a),
-            self.next(-a, a),
-            self.next(-a, a),
-        )
-    }
 }
 
 fn total_energy(p: &RobotParams, x: &X) -> f64 {
@@ -226,9 +209,8 @@ fn linearization_at_upright_has_one_unstable_pole_in_pitch_and_one_in_roll() {
 #[test]
 fn torque_and_motor_maps() {
     let rb = robot();
-    let tau = rb.torque_matrix() * Vector2::new(3.0, 5.0);
+    let (tau, w) = maps_at_test_point(&rb);
     assert_eq!(tau, Vector4::new(3.0, 5.0, -5.0, -3.0));
-    let w = rb.motor_rate_map() * Vector4::new(1.0, 2.0, 3.0, 4.0);
     assert_eq!(w, Vector2::new(2.0 - 3.0, 1.0 - 4.0)); // (ψ̇ − β̇, θ̇ − ξ̇)
                                                        // Here B = Wᵀ P: each motor torque does work on the relative angle it turns.
     let b = rb.torque_matrix();

@@ -2,6 +2,9 @@
 //! the implementation.
 #![allow(non_snake_case)]
 
+mod common;
+
+use common::{maps_at_test_point, Lcg};
 use nalgebra::{Matrix4, Vector2, Vector4};
 use unicycle_model::params::RobotParams;
 use unicycle_model::printed;
@@ -12,26 +15,6 @@ const PAPER: [usize; 4] = [THETA, BETA, XI, PSI];
 
 fn robot() -> Robot {
     Robot::new(Variant::Printed, RobotParams::default())
-}
-
-/// Small deterministic generator (64-bit LCG, Knuth's constants), uniform in [lo, hi).
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-    }
-    fn vec4(&mut self, a: f64) -> Vector4<f64> {
-        Vector4::new(
-            self.next(-a, a),
-            self.next(-a, a),
-            self.next(-a, a),
-            self.next(-a, a),
-        )
-    }
 }
 
 fn close(a: f64, b: f64, tol: f64) -> bool {
@@ -317,7 +300,7 @@ fn accelerations_satisfy_the_equations_at_random_states() {
     for _ in 0..500 {
         let q = rng.vec4(3.0);
         let qd = rng.vec4(4.0);
-        let t = Vector2::new(rng.next(-50.0, 50.0), rng.next(-50.0, 50.0));
+        let t = rng.vec2(50.0);
         let qdd = rb.accelerations(&q, &qd, &t).unwrap();
         let m = rb.mass_matrix(&q);
         let res = m * qdd + rb.bias(&q, &qd) - b * t;
@@ -331,11 +314,9 @@ fn accelerations_satisfy_the_equations_at_random_states() {
 
 #[test]
 fn torque_and_motor_maps() {
-    let rb = robot();
-    let tau = rb.torque_matrix() * Vector2::new(3.0, 5.0);
+    let (tau, w) = maps_at_test_point(&robot());
     // Printed: eq1 (θ) T_θ, eq2 (β) −T_ψ, eq3 (ξ) −T_θ, eq4 (ψ) T_ψ.
     assert_eq!(tau, Vector4::new(3.0, 5.0, -5.0, -3.0));
-    let w = rb.motor_rate_map() * Vector4::new(1.0, 2.0, 3.0, 4.0);
     assert_eq!(w, Vector2::new(2.0, 1.0)); // (ψ̇, θ̇)
 }
 

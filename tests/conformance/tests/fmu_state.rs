@@ -21,8 +21,7 @@ struct Prepared {
 }
 
 fn prepare(id: &str) -> Prepared {
-    let api = api(id);
-    let vars = Vars::of(&api);
+    let (api, vars) = api_and_vars(id);
     let inputs = real_inputs(&vars);
     let outputs = vars.real_outputs();
     let inst = instantiate(&api, "state");
@@ -38,14 +37,7 @@ fn prepare(id: &str) -> Prepared {
     }
     initialize(&inst);
     run_steps(&inst, &inputs, &outputs, 0.0, H, N1);
-    let mut state = None;
-    expect(
-        &inst,
-        inst.get_fmu_state(&mut state),
-        Status::Ok,
-        "fmi2GetFMUstate",
-    );
-    assert!(state.is_some(), "{id}: fmi2GetFMUstate gave no state");
+    let state = Some(new_state(&inst));
     let (s, time) = inst.get_real_status(2);
     expect(
         &inst,
@@ -131,23 +123,13 @@ fn restoring_a_state_repeats_the_outputs_bit_for_bit() {
             later,
             "{id}"
         );
-        expect(
-            &p.inst,
-            p.inst.free_fmu_state(&mut p.state),
-            Status::Ok,
-            "fmi2FreeFMUstate",
-        );
+        free_state(&p.inst, &mut p.state);
         assert!(
             p.state.is_none(),
             "{id}: fmi2FreeFMUstate left the pointer set"
         );
         // Freeing a NULL state is ignored; a NULL FMUstate* is an error.
-        expect(
-            &p.inst,
-            p.inst.free_fmu_state(&mut None),
-            Status::Ok,
-            "fmi2FreeFMUstate(&NULL)",
-        );
+        free_state(&p.inst, &mut None);
         expect(
             &p.inst,
             p.inst.free_fmu_state_null(),
@@ -199,18 +181,8 @@ fn a_serialized_state_continues_bit_for_bit_in_a_fresh_instance() {
             continued, p.reference,
             "{id}: a deserialized state does not continue bit-identically"
         );
-        expect(
-            &other,
-            other.free_fmu_state(&mut restored),
-            Status::Ok,
-            "fmi2FreeFMUstate",
-        );
-        expect(
-            &p.inst,
-            p.inst.free_fmu_state(&mut p.state),
-            Status::Ok,
-            "fmi2FreeFMUstate",
-        );
+        free_state(&other, &mut restored);
+        free_state(&p.inst, &mut p.state);
         assert_log_clean(&other);
     }
 }
@@ -283,18 +255,8 @@ fn corrupt_truncated_and_extended_buffers_are_refused() {
         // The intact buffer still works afterwards.
         let (s, mut ok) = p.inst.deserialize_fmu_state(&bytes);
         expect(&p.inst, s, Status::Ok, "fmi2DeSerializeFMUstate(intact)");
-        expect(
-            &p.inst,
-            p.inst.free_fmu_state(&mut ok),
-            Status::Ok,
-            "fmi2FreeFMUstate",
-        );
-        expect(
-            &p.inst,
-            p.inst.free_fmu_state(&mut p.state),
-            Status::Ok,
-            "fmi2FreeFMUstate",
-        );
+        free_state(&p.inst, &mut ok);
+        free_state(&p.inst, &mut p.state);
         assert_log_clean(&p.inst);
     }
 }
@@ -327,8 +289,7 @@ fn a_state_serialized_by_another_fmu_is_refused() {
 #[test]
 fn adaptive_fuzzy_estimates_survive_a_restore() {
     // AdaptiveFuzzy alone, beta = 0.1 sin(t) (and its rate) set every step, so f_hat adapts.
-    let api = api("AdaptiveFuzzy");
-    let vars = Vars::of(&api);
+    let (api, vars) = api_and_vars("AdaptiveFuzzy");
     let inst = instantiate(&api, "af");
     initialize(&inst);
     let (beta, beta_dot, f1) = (vars.vr("beta"), vars.vr("beta_dot"), vars.vr("F1_hat"));
@@ -350,13 +311,7 @@ fn adaptive_fuzzy_estimates_survive_a_restore() {
         out
     };
     run(0.0, 50);
-    let mut state = None;
-    expect(
-        &inst,
-        inst.get_fmu_state(&mut state),
-        Status::Ok,
-        "fmi2GetFMUstate",
-    );
+    let mut state = Some(new_state(&inst));
     let bytes = inst.serialize_fmu_state(state.as_ref().unwrap()).unwrap();
     let first = run(0.5, 100);
     let distinct: std::collections::BTreeSet<_> = first.iter().collect();

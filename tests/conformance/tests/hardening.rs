@@ -65,7 +65,7 @@ fn freed_and_foreign_fmu_states_are_refused_with_a_message() {
         let inst = ready_at(id, 0.0);
         let mut state = Some(new_state(&inst));
         let address = state.as_ref().unwrap().address();
-        expect(&inst, inst.free_fmu_state(&mut state), Status::Ok, "free");
+        free_state(&inst, &mut state);
         let freed = FmuState::forge(address, &inst);
         let words = ["not a state this instance handed out"];
         refused_saying(
@@ -90,12 +90,7 @@ fn freed_and_foreign_fmu_states_are_refused_with_a_message() {
             let mut theirs = Some(new_state(&owner));
             let forged = FmuState::forge(theirs.as_ref().unwrap().address(), &inst);
             refused_saying(&inst, inst.set_fmu_state(&forged), &words, what);
-            expect(
-                &owner,
-                owner.free_fmu_state(&mut theirs),
-                Status::Ok,
-                "free",
-            );
+            free_state(&owner, &mut theirs);
         }
         // Everything still works.
         expect(
@@ -276,8 +271,7 @@ fn resealed(mut bytes: Vec<u8>) -> Vec<u8> {
 /// before initialization (after `model`, if given), and that buffer with the marker replaced by
 /// `forged` and the checksum recomputed.
 fn forge(id: &str, model: Option<i32>, name: &str, marker: f64, forged: f64) -> Vec<u8> {
-    let api = api(id);
-    let vars = Vars::of(&api);
+    let (api, vars) = api_and_vars(id);
     let inst = instantiate(&api, "forger");
     if let Some(m) = model {
         let s = inst.set_integer(&[vars.vr("model")], &[m]);
@@ -382,8 +376,7 @@ fn an_undecodable_payload_is_refused_in_the_fmus_own_words() {
 #[test]
 fn a_read_that_cannot_be_computed_yet_leaves_the_instance_in_initialization_mode() {
     let _serial = serial();
-    let api = api("UnicyclePlant");
-    let vars = Vars::of(&api);
+    let (api, vars) = api_and_vars("UnicyclePlant");
     let inst = instantiate(&api, "early reader");
     expect(
         &inst,
@@ -397,13 +390,7 @@ fn a_read_that_cannot_be_computed_yet_leaves_the_instance_in_initialization_mode
         Status::Ok,
         "r = 0.5",
     );
-    expect(
-        &inst,
-        inst.setup_experiment(None, 0.0, None),
-        Status::Ok,
-        "setup",
-    );
-    expect(&inst, inst.enter_initialization_mode(), Status::Ok, "enter");
+    enter_initialization(&inst);
     let beta = vars.vr("beta");
     refused_saying(
         &inst,
@@ -434,8 +421,7 @@ fn messages_write_reals_shortest_with_an_exponent() {
         (-5e-324, "-5e-324"),
     ];
     for (id, _) in FMUS {
-        let api = api(id);
-        let vars = Vars::of(&api);
+        let (api, vars) = api_and_vars(id);
         let inst = instantiate(&api, "numbers");
         for &(x, text) in cases {
             let got = inst.set_real(&[vars.vr("M")], &[x]);
@@ -460,8 +446,7 @@ fn messages_write_reals_shortest_with_an_exponent() {
 #[test]
 fn log_calls_shows_the_arguments() {
     let _serial = serial();
-    let api = api("UnicyclePlant");
-    let vars = Vars::of(&api);
+    let (api, vars) = api_and_vars("UnicyclePlant");
     let inst = instantiate(&api, "chatty");
     expect(
         &inst,

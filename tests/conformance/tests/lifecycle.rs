@@ -11,8 +11,7 @@ const H: f64 = 1e-3;
 
 /// Outputs of a fresh instance after setup, initialization and STEPS steps with the test inputs.
 fn fresh_run(id: &str) -> Vec<Vec<u64>> {
-    let api = api(id);
-    let vars = Vars::of(&api);
+    let (api, vars) = api_and_vars(id);
     let inst = instantiate(&api, "reference");
     initialize(&inst);
     run_steps(
@@ -71,18 +70,7 @@ fn assert_start_values(id: &str, inst: &Instance, vars: &Vars) {
 /// run, and compare with a fresh instance.
 #[track_caller]
 fn assert_fresh_after_reset(id: &str, inst: &Instance, vars: &Vars, reference: &[Vec<u64>]) {
-    expect(
-        inst,
-        inst.setup_experiment(None, 0.0, None),
-        Status::Ok,
-        "fmi2SetupExperiment after reset",
-    );
-    expect(
-        inst,
-        inst.enter_initialization_mode(),
-        Status::Ok,
-        "fmi2EnterInitializationMode after reset",
-    );
+    enter_initialization(inst);
     assert_start_values(id, inst, vars);
     expect(
         inst,
@@ -117,8 +105,7 @@ fn some_parameter(vars: &Vars) -> (&Var, f64) {
 #[test]
 fn reset_restores_start_values_and_fresh_behaviour() {
     for (id, _) in FMUS {
-        let api = api(id);
-        let vars = Vars::of(&api);
+        let (api, vars) = api_and_vars(id);
         let reference = fresh_run(id);
         let inst = instantiate(&api, "reset");
         let (param, value) = some_parameter(&vars);
@@ -169,8 +156,7 @@ fn reset_restores_start_values_and_fresh_behaviour() {
 #[test]
 fn reset_works_after_an_illegal_call() {
     for (id, _) in FMUS {
-        let api = api(id);
-        let vars = Vars::of(&api);
+        let (api, vars) = api_and_vars(id);
         let reference = fresh_run(id);
         let inst = instantiate(&api, "illegal");
         let sink = inst.log().unwrap().clone();
@@ -236,13 +222,7 @@ fn provoke_computation_error(id: &str, inst: &Instance, vars: &Vars) -> &'static
                 "model = 2",
             );
             expect(inst, inst.set_real(&[r], &[0.3]), Status::Ok, "r = 0.3 > R");
-            expect(
-                inst,
-                inst.setup_experiment(None, 0.0, None),
-                Status::Ok,
-                "setup",
-            );
-            expect(inst, inst.enter_initialization_mode(), Status::Ok, "enter");
+            enter_initialization(inst);
             expect(
                 inst,
                 inst.exit_initialization_mode(),
@@ -284,13 +264,7 @@ fn provoke_computation_error(id: &str, inst: &Instance, vars: &Vars) -> &'static
 }
 
 fn initialize_expecting_error(inst: &Instance) {
-    expect(
-        inst,
-        inst.setup_experiment(None, 0.0, None),
-        Status::Ok,
-        "setup",
-    );
-    expect(inst, inst.enter_initialization_mode(), Status::Ok, "enter");
+    enter_initialization(inst);
     expect(
         inst,
         inst.exit_initialization_mode(),
@@ -302,8 +276,7 @@ fn initialize_expecting_error(inst: &Instance) {
 #[test]
 fn reset_and_free_work_after_a_computation_error() {
     for (id, _) in FMUS {
-        let api = api(id);
-        let vars = Vars::of(&api);
+        let (api, vars) = api_and_vars(id);
         let reference = fresh_run(id);
         let inst = instantiate(&api, "failing");
         let sink = inst.log().unwrap().clone();
@@ -332,13 +305,7 @@ fn reset_and_free_work_after_a_computation_error() {
             Status::Error,
             "fmi2EnterInitializationMode in Error",
         );
-        let mut state = None;
-        expect(
-            &inst,
-            inst.get_fmu_state(&mut state),
-            Status::Ok,
-            "fmi2GetFMUstate in Error",
-        );
+        let mut state = Some(new_state(&inst));
         expect(
             &inst,
             inst.reset(),
@@ -359,12 +326,7 @@ fn reset_and_free_work_after_a_computation_error() {
             Status::Error,
             "fmi2DoStep after restoring an Error state",
         );
-        expect(
-            &inst,
-            inst.free_fmu_state(&mut state),
-            Status::Ok,
-            "fmi2FreeFMUstate",
-        );
+        free_state(&inst, &mut state);
         assert_log_clean(&inst);
         // A second instance is freed straight from the Error state.
         let other = instantiate(&api, "failing2");
@@ -718,17 +680,10 @@ fn getters_in_initialization_mode_follow_the_values_set() {
         ("FeedbackLinearization", "beta", "T_theta"),
         ("AdaptiveFuzzy", "beta", "v1_unsat"),
     ] {
-        let api = api(id);
-        let vars = Vars::of(&api);
+        let (api, vars) = api_and_vars(id);
         let (u, y) = (vars.vr(input), vars.vr(output));
         let inst = instantiate(&api, "init_getters");
-        expect(
-            &inst,
-            inst.setup_experiment(None, 0.0, None),
-            Status::Ok,
-            "setup",
-        );
-        expect(&inst, inst.enter_initialization_mode(), Status::Ok, "enter");
+        enter_initialization(&inst);
         let mut seen = Vec::new();
         for value in [0.05, 0.1, 0.05] {
             expect(&inst, inst.set_real(&[u], &[value]), Status::Ok, input);
