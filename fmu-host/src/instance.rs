@@ -6,7 +6,8 @@ use std::sync::Arc;
 
 use fmu::abi::{fmi2CallbackFunctions, fmi2Component, fmi2FMUstate};
 
-use crate::api::{c_str, check_len, check_len_mut, opt_mut_ptr, opt_ptr, Fmi2Api};
+use crate::api::Fmi2Api;
+use crate::args::{c_str, check_len, check_len_mut, opt_mut_ptr, opt_ptr};
 use crate::log_sink::LogSink;
 use crate::status::Status;
 

@@ -26,15 +26,18 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 
 mod api;
+mod args;
 mod functions;
 mod instance;
+mod instantiate;
 mod library;
 mod log_sink;
 mod status;
 
-pub use api::{Callbacks, Fmi2Api, InstantiateArgs};
+pub use api::Fmi2Api;
 pub use functions::FMI2_CS_FUNCTIONS;
 pub use instance::{FmuState, Instance};
+pub use instantiate::{Callbacks, InstantiateArgs};
 pub use library::Library;
 pub use log_sink::{stray_log_messages, LogRecord, LogSink};
 pub use status::Status;

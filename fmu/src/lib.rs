@@ -17,6 +17,7 @@ mod export;
 #[doc(hidden)]
 pub mod legal;
 mod logger;
+mod machine;
 mod registry;
 pub mod shims;
 mod snapshot;

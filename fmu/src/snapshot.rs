@@ -11,18 +11,13 @@
 
 use model_description::Num;
 
-use crate::engine::{Core, Instance, Phase, Result};
+use crate::engine::{Instance, Result};
 use crate::logger::Logger;
+use crate::machine::{Core, Phase, StateBox};
 use crate::CoSimulation;
 
 const FILE_MAGIC: &[u8; 8] = b"UCFMUSTA";
 const FORMAT_VERSION: u32 = 1;
-
-/// What an fmi2FMUstate points to. Only the instance that made it reads it (it is found by
-/// address in the instance's table of states).
-pub(crate) struct StateBox<M> {
-    pub core: Core<M>,
-}
 
 fn fnv1a64(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {

@@ -10,8 +10,8 @@ use model_description::Num;
 use crate::abi::*;
 use crate::engine::{Instance, Result};
 use crate::legal::{self, Function};
+use crate::machine::StateBox;
 use crate::shims::{guarded, listing, slice, slice_mut};
-use crate::snapshot::StateBox;
 use crate::CoSimulation;
 
 use fmi2Status::*;

@@ -1,0 +1,68 @@
+//! What an instance is, apart from its description and logger: the state machine's states and
+//! the data an FMU state captures. Its own module so that the engine and the FMU-state code both
+//! build on it without importing each other.
+
+use serde::{Deserialize, Serialize};
+
+/// `Phase` and `Phase::ALL` from one list of the states.
+macro_rules! phases {
+    ($($(#[$doc:meta])* $name:ident,)*) => {
+        /// The states of the FMI 2.0 co-simulation state machine (spec 2.0.4, section 4.2.4).
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+        pub enum Phase {
+            $($(#[$doc])* $name,)*
+        }
+
+        impl Phase {
+            pub const ALL: [Phase; [$(stringify!($name)),*].len()] = [$(Phase::$name),*];
+        }
+    };
+}
+
+phases! {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    /// After fmi2Discard: the model cannot go on; outputs, status and FMU state remain readable.
+    StepFailed,
+    Terminated,
+    /// After a computation returned fmi2Error: only reset, free, restore a state, or read.
+    Error,
+}
+
+/// What an FMU state captures: everything that determines future outputs.
+#[derive(Clone, Serialize, Deserialize)]
+pub(crate) struct Core<M> {
+    pub phase: Phase,
+    pub model: M,
+    pub time: f64,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub last_successful_time: f64,
+    pub terminated: bool,
+    /// During initialization: whether the outputs reflect the values set so far.
+    pub outputs_current: bool,
+}
+
+impl<M: Clone> Core<M> {
+    pub(crate) fn fresh(defaults: &M) -> Self {
+        Self {
+            phase: Instantiated,
+            model: defaults.clone(),
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            last_successful_time: 0.0,
+            terminated: false,
+            outputs_current: false,
+        }
+    }
+}
+
+use Phase::*;
+
+/// What an fmi2FMUstate points to. Only the instance that made it reads it (it is found by
+/// address in the instance's table of states).
+pub(crate) struct StateBox<M> {
+    pub core: Core<M>,
+}
