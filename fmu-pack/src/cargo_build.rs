@@ -117,10 +117,13 @@ pub fn build_target(ws: &Workspace, p: &Platform) -> Result<PathBuf, String> {
         Builder::Lld => {
             let (sdk, linker) = macos_sdk::prepare(&ws.target, &path_with_venv(ws))?;
             let var = format!(
-                "CARGO_TARGET_{}_LINKER",
+                "CARGO_TARGET_{}_",
                 p.target.to_uppercase().replace('-', "_")
             );
-            cmd.arg("build").env("SDKROOT", sdk).env(var, linker)
+            cmd.arg("build")
+                .env("SDKROOT", sdk)
+                .env(format!("{var}LINKER"), linker)
+                .env(format!("{var}RUSTFLAGS"), "-C linker-flavor=ld64.lld")
         }
     };
     cmd.args([

@@ -24,10 +24,16 @@ fn zig_lib_dir(path_env: &str) -> Result<PathBuf, String> {
         .ok_or("zig env names no lib_dir")?;
     let value = line
         .split('"')
-        .filter(|s| !s.trim().is_empty())
-        .find(|s| s.starts_with('/'))
+        .nth(if line.trim_start().starts_with('"') {
+            3
+        } else {
+            1
+        })
+        .filter(|v| !v.is_empty())
         .ok_or_else(|| format!("cannot read zig's lib_dir from {line}"))?;
-    Ok(PathBuf::from(value))
+    // zig prints it relative to the working directory when it lies below it.
+    let cwd = std::env::current_dir().map_err(|e| e.to_string())?;
+    Ok(cwd.join(value))
 }
 
 /// One `[ arch-platform, ... ]` list of a .tbd file as ld64.lld 20 reads it: arm64e (the only
@@ -75,12 +81,24 @@ fn fix_tbd(text: &str) -> String {
     out
 }
 
+const LIBICONV_TBD: &str = "--- !tapi-tbd
+tbd-version:     4
+targets:         [ x86_64-macos, arm64-macos ]
+install-name:    '/usr/lib/libiconv.2.dylib'
+current-version: 7
+compatibility-version: 7
+exports:
+  - targets:         [ x86_64-macos, arm64-macos ]
+    symbols:         [ _iconv, _iconv_close, _iconv_open ]
+...
+";
+
 fn write(path: &Path, text: &str) -> Result<(), String> {
     std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// target/macos-sdk: usr/lib/lib{System,c,m}.tbd and bin/ld64.lld (a link to rust-lld, which
-/// picks its ld64 flavour from that name, as rustc does). Returns (SDK root, linker).
+/// target/macos-sdk: usr/lib/lib{System,c,m,iconv}.tbd and bin/ld64.lld (a link to rust-lld,
+/// which picks its ld64 flavour from that name). Returns (SDK root, linker).
 pub fn prepare(target_dir: &Path, path_env: &str) -> Result<(PathBuf, PathBuf), String> {
     let rust_lld = rust_lld()?;
     let zig_darwin = zig_lib_dir(path_env)?.join("libc/darwin");
@@ -96,6 +114,8 @@ pub fn prepare(target_dir: &Path, path_env: &str) -> Result<(PathBuf, PathBuf), 
     for name in ["libSystem.tbd", "libc.tbd", "libm.tbd"] {
         write(&lib.join(name), &fixed)?;
     }
+    // The libc crate links libiconv (part of every macOS, not of libSystem); nothing calls it.
+    write(&lib.join("libiconv.tbd"), LIBICONV_TBD)?;
     if let Ok(settings) = std::fs::read_to_string(zig_darwin.join("SDKSettings.json")) {
         write(&sdk.join("SDKSettings.json"), &settings)?;
     }
