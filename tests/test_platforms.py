@@ -142,15 +142,14 @@ def test_linux_binaries_need_glibc_2_17_at_most_and_carry_no_debug_sections(mani
     assert max(versions) <= (2, 17)
 
 
-def pe_imported_dlls(data: bytes) -> set[str]:
-    """The DLL names in a PE32+ file's import directory."""
+def pe_layout(data: bytes):
+    """(start of the PE32+ optional header, a function mapping an RVA to a file offset)."""
     pe, = struct.unpack_from("<I", data, 0x3C)
     assert data[pe:pe + 4] == b"PE\0\0"
     machine, nsections, _, _, _, optsize, _ = struct.unpack_from("<HHIIIHH", data, pe + 4)
     assert machine == 0x8664, hex(machine)  # x86-64
     opt = pe + 24
     assert struct.unpack_from("<H", data, opt)[0] == 0x20B  # PE32+
-    import_rva, = struct.unpack_from("<I", data, opt + 112 + 8)  # data directory 1
     sections = [struct.unpack_from("<8sIIII", data, opt + optsize + 40 * i) for i in range(nsections)]
 
     def offset(rva):
@@ -159,38 +158,30 @@ def pe_imported_dlls(data: bytes) -> set[str]:
                 return rva - vaddr + rawptr
         raise ValueError(hex(rva))
 
-    dlls, at = set(), offset(import_rva)
-    while True:
-        name_rva = struct.unpack_from("<IIIII", data, at)[3]
-        if name_rva == 0:
-            return dlls
-        start = offset(name_rva)
-        dlls.add(data[start:data.index(b"\0", start)].decode().lower())
+    return opt, offset
+
+
+def c_string(data: bytes, start: int) -> str:
+    return data[start:data.index(b"\0", start)].decode()
+
+
+def pe_imported_dlls(data: bytes) -> set[str]:
+    """The DLL names in a PE32+ file's import directory (data directory 1)."""
+    opt, offset = pe_layout(data)
+    dlls, at = set(), offset(struct.unpack_from("<I", data, opt + 112 + 8)[0])
+    while (name_rva := struct.unpack_from("<IIIII", data, at)[3]) != 0:
+        dlls.add(c_string(data, offset(name_rva)).lower())
         at += 20
+    return dlls
 
 
 def pe_exports(data: bytes) -> set[str]:
-    pe, = struct.unpack_from("<I", data, 0x3C)
-    nsections, = struct.unpack_from("<H", data, pe + 6)
-    optsize, = struct.unpack_from("<H", data, pe + 20)
-    opt = pe + 24
-    export_rva, = struct.unpack_from("<I", data, opt + 112)
-    sections = [struct.unpack_from("<8sIIII", data, opt + optsize + 40 * i) for i in range(nsections)]
-
-    def offset(rva):
-        for _, vsize, vaddr, rawsize, rawptr in sections:
-            if vaddr <= rva < vaddr + max(vsize, rawsize):
-                return rva - vaddr + rawptr
-        raise ValueError(hex(rva))
-
-    d = offset(export_rva)
+    """The names in a PE32+ file's export directory (data directory 0)."""
+    opt, offset = pe_layout(data)
+    d = offset(struct.unpack_from("<I", data, opt + 112)[0])
     nnames, = struct.unpack_from("<I", data, d + 24)
-    names_rva, = struct.unpack_from("<I", data, d + 32)
-    out = set()
-    for i in range(nnames):
-        start = offset(struct.unpack_from("<I", data, offset(names_rva) + 4 * i)[0])
-        out.add(data[start:data.index(b"\0", start)].decode())
-    return out
+    names = offset(struct.unpack_from("<I", data, d + 32)[0])
+    return {c_string(data, offset(struct.unpack_from("<I", data, names + 4 * i)[0])) for i in range(nnames)}
 
 
 @pytest.mark.parametrize("model_id", REQUIRED_FMUS)
