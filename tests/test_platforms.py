@@ -93,10 +93,6 @@ def test_every_fmu_carries_a_binary_of_at_most_1_mb(manifest, model_id, folder):
     size = len(binary_bytes(model_id, folder))
     print(f"{model_id} binaries/{folder}: {size} bytes")
     assert size > 0
-    if folder == "win64" and size <= 1_100_000:
-        # Known, not yet fixed: Rust's std for x86_64-pc-windows-gnu with mingw-w64's libraries is
-        # 1.03 to 1.06 MB even stripped and with fat LTO (opt-level "s" made it larger).
-        pytest.xfail(f"win64 binary {size} bytes, over the 1 MB goal")
     assert size <= MAX_BINARY_BYTES
 
 

@@ -110,6 +110,9 @@ pub fn missing_tool(ws: &Workspace, p: &Platform) -> Option<String> {
 
 /// Builds the FMU libraries for `p`; returns the folder holding them.
 pub fn build_target(ws: &Workspace, p: &Platform) -> Result<PathBuf, String> {
+    if p.builder == Builder::Cargo {
+        return build_cdylib_only(ws, p);
+    }
     let mut cmd = Command::new(cargo());
     match p.builder {
         Builder::Cargo => cmd.arg("build"),
@@ -135,6 +138,35 @@ pub fn build_target(ws: &Workspace, p: &Platform) -> Result<PathBuf, String> {
     ]);
     add_packages(&mut cmd, &ws.crates);
     run(cmd, &format!("the {} build ({})", p.folder, p.target_arg()))?;
+    Ok(ws.target.join(p.target).join(CROSS_PROFILE))
+}
+
+/// `cargo rustc --crate-type cdylib`, one FMU crate at a time: the crates also declare an rlib,
+/// and with that second crate type rustc links the upstream crates' and std's object code instead
+/// of running the profile's fat LTO, which for x86_64-pc-windows-gnu (std built without function
+/// sections, so GNU ld cannot drop its unused code) gave 1.03-1.06 MB DLLs instead of 0.43 MB.
+fn build_cdylib_only(ws: &Workspace, p: &Platform) -> Result<PathBuf, String> {
+    for c in &ws.crates {
+        let mut cmd = Command::new(cargo());
+        cmd.args([
+            "rustc",
+            "--profile",
+            CROSS_PROFILE,
+            "--lib",
+            "--crate-type",
+            "cdylib",
+        ])
+        .args(["--target", &p.target_arg(), "-p", &c.package]);
+        run(
+            cmd,
+            &format!(
+                "the {} build of {} ({})",
+                p.folder,
+                c.package,
+                p.target_arg()
+            ),
+        )?;
+    }
     Ok(ws.target.join(p.target).join(CROSS_PROFILE))
 }
 
