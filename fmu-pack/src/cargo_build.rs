@@ -142,9 +142,9 @@ pub fn build_target(ws: &Workspace, p: &Platform) -> Result<PathBuf, String> {
 }
 
 /// `cargo rustc --crate-type cdylib`, one FMU crate at a time: the crates also declare an rlib,
-/// and with that second crate type rustc links the upstream crates' and std's object code instead
-/// of running the profile's fat LTO, which for x86_64-pc-windows-gnu (std built without function
-/// sections, so GNU ld cannot drop its unused code) gave 1.03-1.06 MB DLLs instead of 0.43 MB.
+/// and with that second crate type the profile's fat LTO did not happen (the link map showed std's
+/// and unicycle_model's object files linked whole); std's one big .text section is not split by
+/// function, so GNU ld kept all of it: 1.03-1.06 MB DLLs instead of 0.40-0.43 MB.
 fn build_cdylib_only(ws: &Workspace, p: &Platform) -> Result<PathBuf, String> {
     for c in &ws.crates {
         let mut cmd = Command::new(cargo());
