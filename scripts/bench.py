@@ -110,7 +110,9 @@ def through_libcosim(steps=300, repeats=5) -> float:
         ex.integer_initial_value(p, vr["actuation"], 1)
         for k, v in PLANT_SETS.items():
             if k != "actuation":
-                ex.real_initial_value(p, vr[k], v)
+                # libcosim sets initial values in initialization mode, where the state outputs
+                # (initial="approx") are not settable: the initial state goes through beta_0, xi_0.
+                ex.real_initial_value(p, vr[f"{k}_0" if k in STATE else k], v)
         ex.simulate_until(int(H * 1e9))  # initialization and the first step
         t0 = time.perf_counter()
         ex.simulate_until(int((steps + 1) * H * 1e9))
@@ -195,7 +197,7 @@ def libcosim_closed_loop(stop=5.0) -> float:
     for name in ("T_theta", "T_psi"):
         ex.connect_real_variables(c, cv[name], p, pv[name])
     ex.integer_initial_value(p, pv["actuation"], 1)
-    for name in ("beta", "xi"):
+    for name in ("beta_0", "xi_0"):
         ex.real_initial_value(p, pv[name], float(B0))
     for k, v in {"kp1": 81.0, "kd1": 18.0, "kp2": 64.0, "kd2": 16.0}.items():
         ex.real_initial_value(c, cv[k], v)
