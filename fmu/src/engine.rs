@@ -186,7 +186,8 @@ impl<M: CoSimulation> Instance<M> {
                 .map_err(|e| format!("{function}: {e}"))?;
         }
         for (i, &vr) in vrs.iter().enumerate() {
-            self.variable(vr)?.set(&mut self.core.model, value(i))?;
+            self.variable(vr)?
+                .write_validated(&mut self.core.model, value(i));
         }
         if phase == InitializationMode {
             self.core.outputs_current = false;

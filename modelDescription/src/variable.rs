@@ -126,13 +126,23 @@ impl<S> Var<S> {
     /// Writes `value` after checking its type and range; the state is untouched on error.
     pub fn set(&self, state: &mut S, value: Value) -> Result<(), String> {
         self.validate(value)?;
+        self.write_validated(state, value);
+        Ok(())
+    }
+
+    /// Writes a value [`Var::validate`] accepted (for callers that validate a whole batch first,
+    /// so that each value is checked once). A value of the wrong type is ignored.
+    pub fn write_validated(&self, state: &mut S, value: Value) {
         match (&self.access, value) {
             (Access::Real { set, .. }, Value::Real(x)) => set(state, x),
             (Access::Integer { set, .. }, Value::Integer(x)) => set(state, x),
             (Access::Boolean { set, .. }, Value::Boolean(x)) => set(state, x),
-            _ => unreachable!("validate checked the type"),
+            _ => debug_assert!(
+                false,
+                "write_validated: {} got a value of another type",
+                self.name
+            ),
         }
-        Ok(())
     }
 
     /// Whether `value` is admissible for this variable, with the reason if not.
