@@ -9,7 +9,7 @@ use crate::logger::Logger;
 pub use crate::machine::Phase;
 use crate::machine::{Core, StateBox};
 use crate::{CoSimulation, StepOutcome};
-use model_description::{Description, Num, Value, ValueType};
+use model_description::{Access, Description, Num, Value, ValueType};
 
 use Phase::*;
 
@@ -30,6 +30,16 @@ fn type_name(t: ValueType) -> &'static str {
         ValueType::Real => "Real",
         ValueType::Integer => "Integer",
         ValueType::Boolean => "Boolean",
+    }
+}
+
+/// Whether the master may set `var` in state `phase` (FMI 2.0 section 4.2.4, table of which
+/// variables fmi2Set* may change in which state).
+fn settable<M>(var: &model_description::Var<M>, phase: Phase) -> bool {
+    match phase {
+        Instantiated => var.settable_before_initialization(),
+        InitializationMode => var.settable_in_initialization(),
+        _ => var.settable_while_stepping(),
     }
 }
 
@@ -134,65 +144,91 @@ impl<M: CoSimulation> Instance<M> {
         })
     }
 
-    /// Reads variables of type `ty` into `write(i, value)`.
-    pub(crate) fn get(
+    /// fmi2Get*: `read` gives each vr's value (None: not of the function's type `ty`). The usual
+    /// case costs one lookup per value; a vr unknown or of another type is refused by name, and
+    /// outputs not yet computed in initialization are computed first.
+    pub(crate) fn get<T>(
         &mut self,
         function: &str,
         ty: ValueType,
         vrs: &[u32],
-        mut write: impl FnMut(usize, Value),
+        out: &mut [T],
+        read: impl Fn(&Access<M>, &M) -> Option<T>,
     ) -> Result<()> {
         if self.core.phase == InitializationMode && !self.core.outputs_current && !vrs.is_empty() {
             self.update_initial_outputs(function)?;
         }
-        for (i, &vr) in vrs.iter().enumerate() {
-            let var = self.variable(vr)?;
-            if var.value_type() != ty {
-                return Err(format!(
-                    "{function}: value reference {vr} ({}) is of type {}, not {}",
-                    var.name,
-                    type_name(var.value_type()),
-                    type_name(ty)
-                ));
+        for (x, &vr) in out.iter_mut().zip(vrs) {
+            let var = self.description.variable(vr);
+            match var.and_then(|var| read(&var.access, &self.core.model)) {
+                Some(value) => *x = value,
+                None => return Err(self.refuse_read(function, ty, vr)),
             }
-            write(i, var.get(&self.core.model));
         }
         Ok(())
     }
 
-    /// Writes all values or none: every value is checked before the first is applied.
-    pub(crate) fn set(
+    #[cold]
+    fn refuse_read(&self, function: &str, ty: ValueType, vr: u32) -> String {
+        match self.variable(vr) {
+            Err(unknown) => unknown,
+            Ok(var) => format!(
+                "{function}: value reference {vr} ({}) is of type {}, not {}",
+                var.name,
+                type_name(var.value_type()),
+                type_name(ty)
+            ),
+        }
+    }
+
+    /// fmi2Set*: writes all values or none, every value checked (the state allows setting the
+    /// variable, the value passes its rule) before the first is applied.
+    pub(crate) fn set<T: Copy>(
         &mut self,
         function: &str,
         vrs: &[u32],
-        value: impl Fn(usize) -> Value,
+        values: &[T],
+        convert: impl Fn(T) -> Value,
     ) -> Result<()> {
         let phase = self.core.phase;
-        for (i, &vr) in vrs.iter().enumerate() {
-            let value = value(i);
-            let var = self.variable(vr)?;
-            let allowed = match phase {
-                Instantiated => var.settable_before_initialization(),
-                InitializationMode => var.settable_in_initialization(),
-                _ => var.settable_while_stepping(),
-            };
-            if !allowed {
-                return Err(format!(
-                    "{function}: {} ({:?}, {:?}) cannot be set in state {phase:?}",
-                    var.name, var.causality, var.variability
-                ));
-            }
-            var.validate(value)
-                .map_err(|e| format!("{function}: {e}"))?;
+        let refused = vrs.iter().zip(values).position(|(&vr, &x)| {
+            !self
+                .description
+                .variable(vr)
+                .is_some_and(|var| settable(var, phase) && var.admits(convert(x)))
+        });
+        if let Some(i) = refused {
+            return Err(self.refuse_set(function, vrs[i], convert(values[i])));
         }
-        for (i, &vr) in vrs.iter().enumerate() {
-            self.variable(vr)?
-                .write_validated(&mut self.core.model, value(i));
+        for (&vr, &x) in vrs.iter().zip(values) {
+            if let Some(var) = self.description.variable(vr) {
+                var.write_validated(&mut self.core.model, convert(x));
+            }
         }
         if phase == InitializationMode {
             self.core.outputs_current = false;
         }
         Ok(())
+    }
+
+    #[cold]
+    fn refuse_set(&self, function: &str, vr: u32, value: Value) -> String {
+        let phase = self.core.phase;
+        let var = match self.variable(vr) {
+            Ok(var) => var,
+            Err(unknown) => return unknown,
+        };
+        if !settable(var, phase) {
+            return format!(
+                "{function}: {} ({:?}, {:?}) cannot be set in state {phase:?}",
+                var.name, var.causality, var.variability
+            );
+        }
+        match var.validate(value) {
+            Err(e) => format!("{function}: {e}"),
+            // Not reached: `admits` and `validate` agree (tested in model_description).
+            Ok(()) => format!("{function}: {} refused", var.name),
+        }
     }
 
     /// fmi2DoStep. `Ok(true)` when completed, `Ok(false)` when discarded. A refused argument

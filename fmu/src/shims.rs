@@ -7,7 +7,7 @@
 use std::ffi::{c_char, c_int, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use model_description::{Description, Num, Value, ValueType};
+use model_description::{Access, Description, Num, Value, ValueType};
 
 use crate::abi::*;
 use crate::engine::{Instance, Phase, Result};
@@ -360,7 +360,8 @@ pub unsafe fn reset<M: CoSimulation>(c: fmi2Component) -> fmi2Status {
     )
 }
 
-/// fmi2GetReal / Integer / Boolean: `convert` writes one value into the importer's array.
+/// fmi2GetReal / Integer / Boolean: `read` reads one value of the function's type `ty` from the
+/// model (None: a variable of another type).
 ///
 /// # Safety
 /// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
@@ -371,7 +372,7 @@ unsafe fn get_values<M: CoSimulation, T>(
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut T,
-    convert: impl Fn(Value) -> Option<T>,
+    read: impl Fn(&Access<M>, &M) -> Option<T>,
 ) -> fmi2Status {
     // SAFETY: FMI 2.0: `vr` and `value` are NULL or hold `nvr` elements.
     let (vrs, out) = unsafe { (slice(vr, nvr, "vr"), slice_mut(value, nvr, "value")) };
@@ -382,18 +383,13 @@ unsafe fn get_values<M: CoSimulation, T>(
         |inst| {
             let vrs = vrs.clone()?;
             let out = out?;
-            let mut got = Vec::new();
-            let logging = inst.log.enabled(Category::Calls);
-            inst.get(function.name, ty, vrs, |i, v| {
-                if let Some(x) = convert(v) {
-                    out[i] = x;
-                }
-                if logging {
-                    got.push(show(v));
-                }
-            })?;
-            if logging {
-                let values = listing(inst, &Ok(vrs), |i| got[i].clone());
+            inst.get(function.name, ty, vrs, out, &read)?;
+            if inst.log.enabled(Category::Calls) {
+                let values = listing(inst, &Ok(vrs), |i| {
+                    inst.description
+                        .variable(vrs[i])
+                        .map_or(String::new(), |var| show(var.get(&inst.core.model)))
+                });
                 inst.log.log(
                     Category::Calls,
                     &format!("{} returns {values}", function.name),
@@ -421,8 +417,8 @@ pub unsafe fn get_real<M: CoSimulation>(
             vr,
             nvr,
             value,
-            |v| match v {
-                Value::Real(x) => Some(x),
+            |access, model| match access {
+                Access::Real { get, .. } => Some(get(model)),
                 _ => None,
             },
         )
@@ -446,8 +442,8 @@ pub unsafe fn get_integer<M: CoSimulation>(
             vr,
             nvr,
             value,
-            |v| match v {
-                Value::Integer(x) => Some(x),
+            |access, model| match access {
+                Access::Integer { get, .. } => Some(get(model)),
                 _ => None,
             },
         )
@@ -471,8 +467,8 @@ pub unsafe fn get_boolean<M: CoSimulation>(
             vr,
             nvr,
             value,
-            |v| match v {
-                Value::Boolean(x) => Some(if x { fmi2True } else { fmi2False }),
+            |access, model| match access {
+                Access::Boolean { get, .. } => Some(if get(model) { fmi2True } else { fmi2False }),
                 _ => None,
             },
         )
@@ -504,7 +500,7 @@ unsafe fn set_values<M: CoSimulation, T: Copy>(
         |inst| listing(inst, &vrs, shown),
         |inst| {
             let (vrs, values) = (vrs.clone()?, values.clone()?);
-            inst.set(function.name, vrs, |i| convert(values[i]))?;
+            inst.set(function.name, vrs, values, &convert)?;
             Ok(fmi2OK)
         },
     )

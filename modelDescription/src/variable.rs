@@ -147,6 +147,38 @@ impl<S> Var<S> {
 
     /// Whether `value` is admissible for this variable, with the reason if not.
     pub fn validate(&self, value: Value) -> Result<(), String> {
+        if self.admits(value) {
+            Ok(())
+        } else {
+            self.refusal(value)
+        }
+    }
+
+    /// [`Var::validate`]'s verdict without its message, for the path every fmi2Set call takes.
+    #[inline]
+    pub fn admits(&self, value: Value) -> bool {
+        match (self.value_type(), value) {
+            (ValueType::Real, Value::Real(x)) => {
+                x.is_finite()
+                    && match self.check {
+                        Check::Positive => x > 0.0,
+                        Check::NonNegative => x >= 0.0,
+                        Check::Range(lo, hi) => (lo..=hi).contains(&x),
+                        _ => true,
+                    }
+            }
+            (ValueType::Integer, Value::Integer(n)) => match self.check {
+                Check::IntRange(lo, hi) => (lo..=hi).contains(&n),
+                _ => true,
+            },
+            (ValueType::Boolean, Value::Boolean(_)) => true,
+            _ => false,
+        }
+    }
+
+    /// Why `value` is refused (`Ok` where [`Var::admits`] would accept it).
+    #[cold]
+    fn refusal(&self, value: Value) -> Result<(), String> {
         let refuse = |why: &str| Err(format!("{} = {} refused: {why}", self.name, show(value)));
         match (self.value_type(), value) {
             (ValueType::Real, Value::Real(_))
@@ -245,5 +277,82 @@ fn show(v: Value) -> String {
         Value::Real(x) => Num(x).to_string(),
         Value::Integer(x) => format!("{x}"),
         Value::Boolean(x) => format!("{x}"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::field;
+
+    #[derive(Default)]
+    struct S {
+        x: f64,
+        n: i32,
+        b: bool,
+    }
+
+    #[test]
+    fn the_fast_admission_test_and_the_refusal_messages_agree() {
+        let reals = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.5,
+            2.0,
+            1e308,
+            -1e308,
+            5e-324,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        let real_checks = [
+            Check::Finite,
+            Check::Positive,
+            Check::NonNegative,
+            Check::Range(0.5, 2.0),
+            Check::Any,
+        ];
+        let values = reals
+            .iter()
+            .map(|&x| Value::Real(x))
+            .chain([-3, 0, 1, 2, 3, i32::MIN, i32::MAX].map(Value::Integer))
+            .chain([true, false].map(Value::Boolean));
+        let vars: Vec<Var<S>> = real_checks
+            .iter()
+            .map(|&c| Var::input("x", "m", "a Real", field!(S: x)).check(c))
+            .chain(
+                [Check::IntRange(0, 2), Check::Any]
+                    .map(|c| Var::parameter("n", "", "an Integer", field!(S: n)).check(c)),
+            )
+            .chain([Var::parameter("b", "", "a Boolean", field!(S: b))])
+            .collect();
+        let mut refused = 0;
+        for var in &vars {
+            for v in values.clone() {
+                let (fast, full) = (var.admits(v), var.refusal(v));
+                assert_eq!(
+                    fast,
+                    full.is_ok(),
+                    "{} {:?} {v:?}: {full:?}",
+                    var.name,
+                    var.check
+                );
+                refused += usize::from(!fast);
+            }
+        }
+        // Every variable refuses the two other types, and the rules refuse some of their own.
+        assert!(refused > 2 * 7 + 2 * 12 + 12 + 2 * 7, "{refused}");
+        let positive = &vars[1];
+        assert_eq!(
+            positive.validate(Value::Real(0.0)).unwrap_err(),
+            "x = 0 refused: must be > 0"
+        );
+        assert_eq!(
+            vars[3].validate(Value::Real(f64::NAN)).unwrap_err(),
+            "x = NaN refused: not a finite number"
+        );
     }
 }
