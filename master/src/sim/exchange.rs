@@ -250,6 +250,9 @@ fn feed_port<T: Scalar, S: Slave>(
     slave: &mut S,
     zero: bool,
 ) -> Result<(), CallError> {
+    if T::port(&ports[f]).feed_vrs.is_empty() {
+        return Ok(());
+    }
     // Taken out for the gather (no allocation: an empty Vec is left behind and put back).
     let mut values = std::mem::take(&mut T::port_mut(&mut ports[f]).feed_values);
     for (x, &(src, i)) in values.iter_mut().zip(&T::port(&ports[f]).feed_sources) {
@@ -260,11 +263,7 @@ fn feed_port<T: Scalar, S: Slave>(
         };
     }
     let port = T::port_mut(&mut ports[f]);
-    let status = if values.is_empty() {
-        Status::Ok
-    } else {
-        T::set(slave, &port.feed_vrs, &values)
-    };
+    let status = T::set(slave, &port.feed_vrs, &values);
     port.feed_values = values;
     status.is_success().then_some(()).ok_or((T::SET, status))
 }
