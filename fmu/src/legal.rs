@@ -44,6 +44,8 @@ impl Function {
     }
 }
 
+// tests/conformance/tests/fuzz.rs holds its own copy of these rules, written from the standard:
+// an independent oracle of this table, kept apart on purpose.
 const ANY: &[Phase] = &Phase::ALL;
 /// Where values can be read: outputs exist from initialization mode on.
 const READABLE: &[Phase] = &[

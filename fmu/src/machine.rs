@@ -19,6 +19,8 @@ macro_rules! phases {
     };
 }
 
+// The conformance fuzzer models these phases on its own (tests/conformance/tests/fuzz.rs): an
+// independent oracle, kept apart on purpose.
 phases! {
     Instantiated,
     InitializationMode,

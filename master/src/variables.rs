@@ -28,6 +28,8 @@ impl fmt::Display for VarType {
     }
 }
 
+// The master's own spelling of FMI causalities, read from the XML: an independent oracle of the
+// exporter's `model_description::Causality` (modelDescription/src/kinds.rs), kept apart on purpose.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
     Parameter,
