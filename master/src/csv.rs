@@ -3,7 +3,7 @@
 use std::io::Write;
 
 use crate::sim::RowSink;
-use crate::variables::{write_real, write_value, Value, MAX_REAL_TEXT};
+use crate::variables::{real_text, write_real, write_value, Value, MAX_REAL_TEXT};
 
 /// Writes rows into `out` (give it a buffered writer): each line is built in a reused buffer
 /// with [`write_value`], so a row allocates nothing.
@@ -31,6 +31,7 @@ impl RealTexts {
         }
     }
 
+    #[inline(always)]
     fn write(&mut self, out: &mut Vec<u8>, x: f64) {
         let bits = x.to_bits();
         let slot = &mut self.slots
@@ -40,14 +41,22 @@ impl RealTexts {
             let end = out.len() + slot.1 as usize;
             out.extend_from_slice(&slot.2);
             out.truncate(end);
-            return;
+        } else {
+            Self::format_into(slot, out, x);
         }
-        let start = out.len();
-        write_real(out, x);
-        let text = &out[start..];
-        slot.0 = bits;
+    }
+
+    /// A miss: format `x` into `slot`, then append it to `out`.
+    #[inline(never)]
+    fn format_into(slot: &mut (u64, u8, [u8; MAX_REAL_TEXT]), out: &mut Vec<u8>, x: f64) {
+        let mut buffer = zmij::Buffer::new();
+        let text = real_text(&mut buffer, x).as_bytes();
+        slot.0 = x.to_bits();
         slot.1 = text.len() as u8;
         slot.2[..text.len()].copy_from_slice(text);
+        let end = out.len() + text.len();
+        out.extend_from_slice(&slot.2);
+        out.truncate(end);
     }
 }
 

@@ -165,12 +165,19 @@ pub const MAX_REAL_TEXT: usize = 24;
 /// round-trip algorithm than ryu's; nan, inf and -inf spelled as Python and numpy read them).
 /// The master's one rule for writing a Real.
 pub fn write_real(out: &mut Vec<u8>, x: f64) {
+    out.extend_from_slice(real_text(&mut zmij::Buffer::new(), x).as_bytes())
+}
+
+/// The text [`write_real`] appends, formatted in `buffer`.
+pub fn real_text(buffer: &mut zmij::Buffer, x: f64) -> &str {
     if x.is_finite() {
-        out.extend_from_slice(zmij::Buffer::new().format_finite(x).as_bytes())
+        buffer.format_finite(x)
     } else if x.is_nan() {
-        out.extend_from_slice(b"nan")
+        "nan"
+    } else if x > 0.0 {
+        "inf"
     } else {
-        out.extend_from_slice(if x > 0.0 { b"inf" } else { b"-inf" })
+        "-inf"
     }
 }
 

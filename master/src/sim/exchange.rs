@@ -213,17 +213,18 @@ impl Exchange {
         feed_port::<bool, S>(&mut self.ports, f, slave, zero)
     }
 
-    /// The latest value of every result column, into `row` (cleared first).
+    /// The latest value of every result column, into `row`.
     pub fn row(&self, row: &mut Vec<Value>) {
-        row.clear();
-        row.extend(self.columns.iter().map(|&(f, slot)| {
+        // Overwritten in place (no length bookkeeping per value once the row has its size).
+        row.resize(self.columns.len(), Value::Boolean(false));
+        for (value, &(f, slot)) in row.iter_mut().zip(&self.columns) {
             let p = &self.ports[f];
-            match slot {
+            *value = match slot {
                 Slot::Real(i) => p.real.values[i].value(),
                 Slot::Integer(i) => p.integer.values[i].value(),
                 Slot::Boolean(i) => p.boolean.values[i].value(),
-            }
-        }));
+            };
+        }
     }
 }
 
