@@ -8,6 +8,7 @@ use std::collections::HashMap;
 use crate::logger::Logger;
 pub use crate::machine::Phase;
 use crate::machine::{Core, StateBox};
+use crate::real_setters::RealSetters;
 use crate::{CoSimulation, StepOutcome};
 use model_description::{Access, Description, Num, Value, ValueType};
 
@@ -21,6 +22,7 @@ pub struct Instance<M: CoSimulation> {
     /// looked up here, never dereferenced, so a freed or foreign one is refused safely. Freed
     /// with the instance (fmi2FreeInstance frees all memory of the instance).
     pub(crate) states: HashMap<usize, Box<StateBox<M>>>,
+    real_setters: RealSetters<M>,
 }
 
 pub(crate) type Result<T> = std::result::Result<T, String>;
@@ -50,6 +52,7 @@ impl<M: CoSimulation> Instance<M> {
             log,
             core: Core::fresh(&description.defaults),
             states: HashMap::new(),
+            real_setters: RealSetters::of(description, settable),
         }
     }
 
@@ -179,6 +182,19 @@ impl<M: CoSimulation> Instance<M> {
                 type_name(ty)
             ),
         }
+    }
+
+    /// fmi2SetReal's usual case through the table of [`RealSetters`]: true when every value was
+    /// written, false when none was (then [`Instance::set`] gives the answer or the error).
+    pub(crate) fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> bool {
+        let phase = self.core.phase;
+        let done = self
+            .real_setters
+            .apply(phase, &mut self.core.model, vrs, values);
+        if done && phase == InitializationMode {
+            self.core.outputs_current = false;
+        }
+        done
     }
 
     /// fmi2Set*: writes all values or none, every value checked (the state allows setting the

@@ -475,7 +475,8 @@ pub unsafe fn get_boolean<M: CoSimulation>(
     }
 }
 
-/// fmi2SetReal / Integer / Boolean.
+/// fmi2SetReal / Integer / Boolean; `fast` may apply the whole call first (false: it wrote
+/// nothing).
 ///
 /// # Safety
 /// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
@@ -486,6 +487,7 @@ unsafe fn set_values<M: CoSimulation, T: Copy>(
     nvr: usize,
     value: *const T,
     convert: impl Fn(T) -> Value,
+    fast: impl Fn(&mut Instance<M>, &[u32], &[T]) -> bool,
 ) -> fmi2Status {
     // SAFETY: FMI 2.0: `vr` and `value` are NULL or hold `nvr` elements.
     let (vrs, values) = unsafe { (slice(vr, nvr, "vr"), slice(value, nvr, "value")) };
@@ -500,7 +502,9 @@ unsafe fn set_values<M: CoSimulation, T: Copy>(
         |inst| listing(inst, &vrs, shown),
         |inst| {
             let (vrs, values) = (vrs.clone()?, values.clone()?);
-            inst.set(function.name, vrs, values, &convert)?;
+            if !fast(inst, vrs, values) {
+                inst.set(function.name, vrs, values, &convert)?;
+            }
             Ok(fmi2OK)
         },
     )
@@ -515,7 +519,17 @@ pub unsafe fn set_real<M: CoSimulation>(
     value: *const fmi2Real,
 ) -> fmi2Status {
     // SAFETY: forwarded.
-    unsafe { set_values::<M, _>(c, &legal::fmi2SetReal, vr, nvr, value, Value::Real) }
+    unsafe {
+        set_values::<M, _>(
+            c,
+            &legal::fmi2SetReal,
+            vr,
+            nvr,
+            value,
+            Value::Real,
+            Instance::set_reals,
+        )
+    }
 }
 
 /// # Safety
@@ -527,7 +541,17 @@ pub unsafe fn set_integer<M: CoSimulation>(
     value: *const fmi2Integer,
 ) -> fmi2Status {
     // SAFETY: forwarded.
-    unsafe { set_values::<M, _>(c, &legal::fmi2SetInteger, vr, nvr, value, Value::Integer) }
+    unsafe {
+        set_values::<M, _>(
+            c,
+            &legal::fmi2SetInteger,
+            vr,
+            nvr,
+            value,
+            Value::Integer,
+            |_, _, _| false,
+        )
+    }
 }
 
 /// # Safety
@@ -540,8 +564,14 @@ pub unsafe fn set_boolean<M: CoSimulation>(
 ) -> fmi2Status {
     // SAFETY: forwarded.
     unsafe {
-        set_values::<M, _>(c, &legal::fmi2SetBoolean, vr, nvr, value, |b| {
-            Value::Boolean(b != 0)
-        })
+        set_values::<M, _>(
+            c,
+            &legal::fmi2SetBoolean,
+            vr,
+            nvr,
+            value,
+            |b| Value::Boolean(b != 0),
+            |_, _, _| false,
+        )
     }
 }

@@ -176,6 +176,19 @@ impl<S> Var<S> {
         }
     }
 
+    /// For a Real: the closed interval of the values [`Var::admits`] (finite ones only, so NaN
+    /// and the infinities fall outside). None for the other types.
+    pub fn real_interval(&self) -> Option<(f64, f64)> {
+        let finite = (-f64::MAX, f64::MAX);
+        matches!(self.access, Access::Real { .. }).then_some(match self.check {
+            // The smallest positive double: x > 0 is x >= 5e-324.
+            Check::Positive => (f64::from_bits(1), f64::MAX),
+            Check::NonNegative => (0.0, f64::MAX),
+            Check::Range(lo, hi) => (lo.max(finite.0), hi.min(finite.1)),
+            Check::Finite | Check::Any | Check::IntRange(..) => finite,
+        })
+    }
+
     /// Why `value` is refused (`Ok` where [`Var::admits`] would accept it).
     #[cold]
     fn refusal(&self, value: Value) -> Result<(), String> {
@@ -340,6 +353,9 @@ mod tests {
                     var.name,
                     var.check
                 );
+                if let (Some((lo, hi)), Value::Real(x)) = (var.real_interval(), v) {
+                    assert_eq!(fast, lo <= x && x <= hi, "{:?} {x:e}", var.check);
+                }
                 refused += usize::from(!fast);
             }
         }
