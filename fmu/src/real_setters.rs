@@ -5,7 +5,7 @@
 
 use model_description::{Access, Description};
 
-use crate::engine::Phase;
+use crate::machine::Phase;
 
 struct RealSetter<M> {
     set: fn(&mut M, f64),
