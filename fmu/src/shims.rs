@@ -400,81 +400,6 @@ unsafe fn get_values<M: CoSimulation, T>(
     )
 }
 
-/// # Safety
-/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-pub unsafe fn get_real<M: CoSimulation>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2Real,
-) -> fmi2Status {
-    // SAFETY: forwarded.
-    unsafe {
-        get_values::<M, _>(
-            c,
-            &legal::fmi2GetReal,
-            ValueType::Real,
-            vr,
-            nvr,
-            value,
-            |access, model| match access {
-                Access::Real { get, .. } => Some(get(model)),
-                _ => None,
-            },
-        )
-    }
-}
-
-/// # Safety
-/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-pub unsafe fn get_integer<M: CoSimulation>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2Integer,
-) -> fmi2Status {
-    // SAFETY: forwarded.
-    unsafe {
-        get_values::<M, _>(
-            c,
-            &legal::fmi2GetInteger,
-            ValueType::Integer,
-            vr,
-            nvr,
-            value,
-            |access, model| match access {
-                Access::Integer { get, .. } => Some(get(model)),
-                _ => None,
-            },
-        )
-    }
-}
-
-/// # Safety
-/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-pub unsafe fn get_boolean<M: CoSimulation>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
-    // SAFETY: forwarded.
-    unsafe {
-        get_values::<M, _>(
-            c,
-            &legal::fmi2GetBoolean,
-            ValueType::Boolean,
-            vr,
-            nvr,
-            value,
-            |access, model| match access {
-                Access::Boolean { get, .. } => Some(if get(model) { fmi2True } else { fmi2False }),
-                _ => None,
-            },
-        )
-    }
-}
-
 /// fmi2SetReal / Integer / Boolean; `fast` may apply the whole call first (false: it wrote
 /// nothing).
 ///
@@ -510,68 +435,56 @@ unsafe fn set_values<M: CoSimulation, T: Copy>(
     )
 }
 
-/// # Safety
-/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-pub unsafe fn set_real<M: CoSimulation>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Real,
-) -> fmi2Status {
-    // SAFETY: forwarded.
-    unsafe {
-        set_values::<M, _>(
-            c,
-            &legal::fmi2SetReal,
-            vr,
-            nvr,
-            value,
-            Value::Real,
-            Instance::set_reals,
-        )
-    }
+/// The exported fmi2Get<Type> and fmi2Set<Type> bodies of one FMI type: `read` takes a value out
+/// of the model through its accessor (None: a variable of another type), `to_value` turns the
+/// importer's value into a [`Value`] for the checks, `fast` is the set call's table path.
+macro_rules! get_and_set {
+    ($get:ident, $set:ident, $c:ty, $ty:ident, $get_fn:ident, $set_fn:ident,
+     read: $read:expr, to_value: $to_value:expr, fast: $fast:expr) => {
+        /// # Safety
+        /// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
+        pub unsafe fn $get<M: CoSimulation>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *mut $c,
+        ) -> fmi2Status {
+            // SAFETY: forwarded.
+            unsafe { get_values::<M, _>(c, &legal::$get_fn, ValueType::$ty, vr, nvr, value, $read) }
+        }
+
+        /// # Safety
+        /// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
+        pub unsafe fn $set<M: CoSimulation>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *const $c,
+        ) -> fmi2Status {
+            // SAFETY: forwarded.
+            unsafe { set_values::<M, _>(c, &legal::$set_fn, vr, nvr, value, $to_value, $fast) }
+        }
+    };
 }
 
-/// # Safety
-/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-pub unsafe fn set_integer<M: CoSimulation>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Integer,
-) -> fmi2Status {
-    // SAFETY: forwarded.
-    unsafe {
-        set_values::<M, _>(
-            c,
-            &legal::fmi2SetInteger,
-            vr,
-            nvr,
-            value,
-            Value::Integer,
-            |_, _, _| false,
-        )
-    }
-}
-
-/// # Safety
-/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-pub unsafe fn set_boolean<M: CoSimulation>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Boolean,
-) -> fmi2Status {
-    // SAFETY: forwarded.
-    unsafe {
-        set_values::<M, _>(
-            c,
-            &legal::fmi2SetBoolean,
-            vr,
-            nvr,
-            value,
-            |b| Value::Boolean(b != 0),
-            |_, _, _| false,
-        )
-    }
-}
+get_and_set!(get_real, set_real, fmi2Real, Real, fmi2GetReal, fmi2SetReal,
+    read: |access, model| match access {
+        Access::Real { get, .. } => Some(get(model)),
+        _ => None,
+    },
+    to_value: Value::Real,
+    fast: Instance::set_reals);
+get_and_set!(get_integer, set_integer, fmi2Integer, Integer, fmi2GetInteger, fmi2SetInteger,
+    read: |access, model| match access {
+        Access::Integer { get, .. } => Some(get(model)),
+        _ => None,
+    },
+    to_value: Value::Integer,
+    fast: |_, _, _| false);
+get_and_set!(get_boolean, set_boolean, fmi2Boolean, Boolean, fmi2GetBoolean, fmi2SetBoolean,
+    read: |access, model| match access {
+        Access::Boolean { get, .. } => Some(if get(model) { fmi2True } else { fmi2False }),
+        _ => None,
+    },
+    to_value: |b| Value::Boolean(b != 0),
+    fast: |_, _, _| false);
