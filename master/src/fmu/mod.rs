@@ -146,6 +146,18 @@ fn st(s: binding::fmi2Status) -> Status {
     Status::from_raw(s)
 }
 
+/// A get or set whose values the FMU reads or writes in the caller's slice itself.
+macro_rules! direct {
+    ($name:ident, $call:ident, $values:ty, $ptr:ident) => {
+        fn $name(&mut self, vrs: &[u32], values: $values) -> Status {
+            assert_eq!(vrs.len(), values.len());
+            let (c, n) = (self.component, vrs.len());
+            // SAFETY: see the impl.
+            st(unsafe { self.binding.$call(c, vrs.as_ptr(), n, values.$ptr()) })
+        }
+    };
+}
+
 // SAFETY (every call below): `component` is a live instance of `binding` (see the field), and
 // each (pointer, length) pair comes from one slice of that length; the asserts keep the vr
 // and value slices the same length, so the FMU reads and writes only inside them.
@@ -169,25 +181,9 @@ impl Slave for FmuSlave {
         st(unsafe { self.binding.fmi2ExitInitializationMode(self.component) })
     }
 
-    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        assert_eq!(vrs.len(), values.len());
-        let (c, n) = (self.component, vrs.len());
-        // SAFETY: see the impl.
-        st(unsafe {
-            self.binding
-                .fmi2SetReal(c, vrs.as_ptr(), n, values.as_ptr())
-        })
-    }
+    direct!(set_real, fmi2SetReal, &[f64], as_ptr);
 
-    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
-        assert_eq!(vrs.len(), values.len());
-        let (c, n) = (self.component, vrs.len());
-        // SAFETY: see the impl.
-        st(unsafe {
-            self.binding
-                .fmi2SetInteger(c, vrs.as_ptr(), n, values.as_ptr())
-        })
-    }
+    direct!(set_integer, fmi2SetInteger, &[i32], as_ptr);
 
     fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Status {
         assert_eq!(vrs.len(), values.len());
@@ -202,25 +198,9 @@ impl Slave for FmuSlave {
         })
     }
 
-    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Status {
-        assert_eq!(vrs.len(), values.len());
-        let (c, n) = (self.component, vrs.len());
-        // SAFETY: see the impl.
-        st(unsafe {
-            self.binding
-                .fmi2GetReal(c, vrs.as_ptr(), n, values.as_mut_ptr())
-        })
-    }
+    direct!(get_real, fmi2GetReal, &mut [f64], as_mut_ptr);
 
-    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Status {
-        assert_eq!(vrs.len(), values.len());
-        let (c, n) = (self.component, vrs.len());
-        // SAFETY: see the impl.
-        st(unsafe {
-            self.binding
-                .fmi2GetInteger(c, vrs.as_ptr(), n, values.as_mut_ptr())
-        })
-    }
+    direct!(get_integer, fmi2GetInteger, &mut [i32], as_mut_ptr);
 
     fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Status {
         assert_eq!(vrs.len(), values.len());
