@@ -55,6 +55,7 @@ enum Phase {
 
 use Phase::*;
 
+// The tables of fmu/src/legal.rs, written again from the standard: kept apart on purpose.
 const READABLE: &[Phase] = &[
     InitializationMode,
     StepComplete,

@@ -12,8 +12,8 @@ use fmi_schema::fmi2::{
     ScalarVariableElement, Variability,
 };
 
-// Independent oracle of the exporter's spellings (modelDescription/src/kinds.rs), through
-// fmi-schema's enums: kept apart on purpose.
+// Independent oracle of the exporter's spellings (modelDescription/src/kinds.rs) and of the
+// master's (master/src/variables.rs), through fmi-schema's enums: kept apart on purpose.
 fn causality_name(c: &Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
