@@ -252,6 +252,18 @@ pub fn coordinates<S: HasCoordinates>(
     each_coordinate!(c)
 }
 
+/// Accessors that read with `$get` and write the value into `InitialState::$part`, then the
+/// resolved initial value into the coordinates, so the state outputs show it at once:
+/// `initial_access!(|s: &S| s.coordinates().beta, starts.beta)`.
+macro_rules! initial_access {
+    ($get:expr, $part:ident . $f:ident) => {
+        Access::of($get, |s: &mut S, v: f64| {
+            s.initial_state_mut().$part.$f = v;
+            s.coordinates_mut().$f = s.initial_state().resolve().$f;
+        })
+    };
+}
+
 /// The plant's state outputs. initial="approx": the start value is where the run starts unless the
 /// parameter `*_0` of the coordinate is nonzero (see [`InitialState`]); the model computes the
 /// actual initial value in initialization.
@@ -267,13 +279,7 @@ pub fn state_outputs<S: HasCoordinates + HasInitialState>() -> Vec<Var<S>> {
                     $name,
                     "_0 is nonzero (then that wins)"
                 ),
-                Access::of(
-                    |s: &S| s.coordinates().$f,
-                    |s: &mut S, v: f64| {
-                        s.initial_state_mut().starts.$f = v;
-                        s.coordinates_mut().$f = s.initial_state().resolve().$f;
-                    },
-                ),
+                initial_access!(|s: &S| s.coordinates().$f, starts.$f),
             )
             .display_unit($display)
         };
@@ -297,13 +303,7 @@ pub fn initial_state_parameters<S: HasCoordinates + HasInitialState>() -> Vec<Va
                     $name,
                     ", 0 leaves that start value in force"
                 ),
-                Access::of(
-                    |s: &S| s.initial_state().parameters.$f,
-                    |s: &mut S, v: f64| {
-                        s.initial_state_mut().parameters.$f = v;
-                        s.coordinates_mut().$f = s.initial_state().resolve().$f;
-                    },
-                ),
+                initial_access!(|s: &S| s.initial_state().parameters.$f, parameters.$f),
             )
             .display_unit($display)
         };
