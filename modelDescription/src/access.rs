@@ -55,3 +55,14 @@ macro_rules! field {
         $crate::Access::of(|s: &$state| s.$($field).+, |s: &mut $state, v| s.$($field).+ = v)
     };
 }
+
+/// Variables named after the fields that hold them, all made by one constructor from one part
+/// of the state, so a name cannot drift from its field:
+/// `named_fields!(Var::output, MyState: out { v1: "V", "Voltage of motor 1"; })` is
+/// `[Var::output("v1", "V", "Voltage of motor 1", field!(MyState: out.v1))]`.
+#[macro_export]
+macro_rules! named_fields {
+    ($make:path, $state:ty : $part:ident { $($f:ident : $unit:literal, $desc:literal;)* }) => {
+        [$($make(stringify!($f), $unit, $desc, $crate::field!($state: $part . $f))),*]
+    };
+}

@@ -1,7 +1,7 @@
 //! The plant's variables, declared once: value references, the XML and the get/set dispatch
 //! all come from this list.
 
-use model_description::{field, Check, Var};
+use model_description::{field, named_fields, Check, Var};
 use robot_variables::{
     initial_state_parameters, model_switch, motor_parameters, robot_parameters, state_outputs,
 };
@@ -24,26 +24,29 @@ pub fn variables() -> Vec<Var<PlantFmu>> {
         Var::parameter("rtol", "1", "Relative tolerance of the Dormand-Prince 5(4) integrator", field!(S: integrator.config.rtol)).check(Range(1e-14, 1.0)),
         Var::parameter("atol", "1", "Absolute tolerance of the integrator (on angles in rad and rates in rad/s alike)", field!(S: integrator.config.atol)).check(Range(1e-16, 1.0)),
         Var::parameter("h_max", "s", "Largest internal integrator step; 0 = limited only by the communication step", field!(S: h_max)).check(NonNegative),
-        // Inputs.
-        Var::input("T_theta", "N.m", "Torque on the big wheel (torque strategy)", field!(S: inputs.T_theta)),
-        Var::input("T_psi", "N.m", "Torque on the small wheels (torque strategy)", field!(S: inputs.T_psi)),
-        Var::input("v1", "V", "Voltage of motor 1, which drives the small wheels (roll actuator; voltage strategy)", field!(S: inputs.v1)),
-        Var::input("v2", "V", "Voltage of motor 2, which drives the big wheel (pitch actuator; voltage strategy)", field!(S: inputs.v2)),
-        Var::input("d1", "V", "Disturbance voltage on motor 1, added to the built-in one", field!(S: inputs.d1)),
-        Var::input("d2", "V", "Disturbance voltage on motor 2, added to the built-in one", field!(S: inputs.d2)),
     ]);
+    vars.extend(named_fields!(Var::input, S: inputs {
+        T_theta: "N.m", "Torque on the big wheel (torque strategy)";
+        T_psi: "N.m", "Torque on the small wheels (torque strategy)";
+        v1: "V", "Voltage of motor 1, which drives the small wheels (roll actuator; voltage strategy)";
+        v2: "V", "Voltage of motor 2, which drives the big wheel (pitch actuator; voltage strategy)";
+        d1: "V", "Disturbance voltage on motor 1, added to the built-in one";
+        d2: "V", "Disturbance voltage on motor 2, added to the built-in one";
+    }));
     vars.extend(state_outputs::<S>());
-    vars.extend(vec![
-        // Computed outputs.
-        Var::output("T_theta_applied", "N.m", "Torque actually applied to the big wheel (the input, or the motor's torque through the gear)", field!(S: out.T_theta_applied)),
-        Var::output("T_psi_applied", "N.m", "Torque actually applied to the small wheels", field!(S: out.T_psi_applied)),
-        Var::output("i1", "A", "Armature current of motor 1 (0 in the torque strategy)", field!(S: out.i1)),
-        Var::output("i2", "A", "Armature current of motor 2 (0 in the torque strategy)", field!(S: out.i2)),
-        // The integrator's work, cumulative since initialization.
-        Var::output("n_steps", "", "Accepted integrator steps since initialization", field!(S: work.n_steps)),
-        Var::output("n_rejected", "", "Rejected integrator steps since initialization (error estimate above the tolerance)", field!(S: work.n_rejected)),
-        Var::output("n_rhs", "", "Evaluations of the equations of motion by the integrator since initialization", field!(S: work.n_rhs)),
-    ]);
+    // Computed outputs.
+    vars.extend(named_fields!(Var::output, S: out {
+        T_theta_applied: "N.m", "Torque actually applied to the big wheel (the input, or the motor's torque through the gear)";
+        T_psi_applied: "N.m", "Torque actually applied to the small wheels";
+        i1: "A", "Armature current of motor 1 (0 in the torque strategy)";
+        i2: "A", "Armature current of motor 2 (0 in the torque strategy)";
+    }));
+    // The integrator's work, cumulative since initialization.
+    vars.extend(named_fields!(Var::output, S: work {
+        n_steps: "", "Accepted integrator steps since initialization";
+        n_rejected: "", "Rejected integrator steps since initialization (error estimate above the tolerance)";
+        n_rhs: "", "Evaluations of the equations of motion by the integrator since initialization";
+    }));
     // Last, so that the value references of the variables above stay as they were.
     vars.extend(initial_state_parameters::<S>());
     vars

@@ -1,6 +1,6 @@
 //! The AdaptiveFuzzy FMU's variables, declared once.
 
-use model_description::{field, Check, Var};
+use model_description::{field, named_fields, Check, Var};
 use robot_variables::{controller_inputs, model_switch, motor_parameters, robot_parameters};
 
 use crate::AfFmu;
@@ -57,15 +57,15 @@ pub fn variables() -> Vec<Var<S>> {
     v.extend(robot_parameters::<S>());
     v.extend(motor_parameters::<S>());
     v.extend(controller_inputs::<S>());
-    v.extend([
-        Var::output("v1", "V", "Voltage of motor 1 (roll actuator), after the limiter", field!(S: out.v1)),
-        Var::output("v2", "V", "Voltage of motor 2 (pitch actuator), after the limiter", field!(S: out.v2)),
-        Var::output("F1_hat", "V", "Fuzzy estimate F1_hat of the roll loop", field!(S: out.F1_hat)),
-        Var::output("F2_hat", "V", "Fuzzy estimate F2_hat of the pitch loop", field!(S: out.F2_hat)),
-        Var::output("v1_unsat", "V", "Voltage of motor 1 before the limiter", field!(S: out.v1_unsat)),
-        Var::output("v2_unsat", "V", "Voltage of motor 2 before the limiter", field!(S: out.v2_unsat)),
-        Var::output("saturated1", "", "Whether v1 is limited to +-v_max", field!(S: out.saturated1)),
-        Var::output("saturated2", "", "Whether v2 is limited to +-v_max", field!(S: out.saturated2)),
-    ]);
+    v.extend(named_fields!(Var::output, S: out {
+        v1: "V", "Voltage of motor 1 (roll actuator), after the limiter";
+        v2: "V", "Voltage of motor 2 (pitch actuator), after the limiter";
+        F1_hat: "V", "Fuzzy estimate F1_hat of the roll loop";
+        F2_hat: "V", "Fuzzy estimate F2_hat of the pitch loop";
+        v1_unsat: "V", "Voltage of motor 1 before the limiter";
+        v2_unsat: "V", "Voltage of motor 2 before the limiter";
+        saturated1: "", "Whether v1 is limited to +-v_max";
+        saturated2: "", "Whether v2 is limited to +-v_max";
+    }));
     v
 }
