@@ -35,37 +35,43 @@ class LoopConfig:
 
     @property
     def model_name(self) -> str:
-        return "printed" if self.model == 1 else "consistent"
+        return MODEL_NAMES[self.model]
+
+
+MODEL_NAMES = {1: "printed", 2: "consistent"}
+
+
+def _loop(short: str, controller: str, model: int, *, stop: float, actuation: int, lean_deg: float,
+          plant_extra: tuple = (), gains: tuple, commands: tuple[str, ...],
+          extra_outputs: tuple[str, ...] = ()) -> LoopConfig:
+    """One preset on one plant model: both FMUs get `model`, the plant starts leaning lean_deg
+    in roll and pitch."""
+    lean = math.radians(lean_deg)
+    return LoopConfig(
+        name=f"{short}-{MODEL_NAMES[model]}",
+        controller=controller,
+        model=model,
+        stop=stop,
+        plant_sets=(("actuation", actuation), ("model", model), ("beta", lean), ("xi", lean))
+        + plant_extra,
+        controller_sets=gains + (("model", model),),
+        commands=commands,
+        extra_outputs=extra_outputs,
+    )
 
 
 def _fl(model: int) -> LoopConfig:
-    b0 = math.radians(22.5)
-    return LoopConfig(
-        name=f"fl-{'printed' if model == 1 else 'consistent'}",
-        controller="FeedbackLinearization",
-        model=model,
-        stop=5.0,
-        plant_sets=(("actuation", 1), ("model", model), ("beta", b0), ("xi", b0)),
-        controller_sets=(("kp1", 81.0), ("kd1", 18.0), ("kp2", 64.0), ("kd2", 16.0), ("model", model)),
-        commands=("T_theta", "T_psi"),
-        extra_outputs=(),
-    )
+    return _loop("fl", "FeedbackLinearization", model, stop=5.0, actuation=1, lean_deg=22.5,
+                 gains=(("kp1", 81.0), ("kd1", 18.0), ("kp2", 64.0), ("kd2", 16.0)),
+                 commands=("T_theta", "T_psi"))
 
 
 def _af(model: int) -> LoopConfig:
-    b0 = math.radians(11.0)
-    return LoopConfig(
-        name=f"af-{'printed' if model == 1 else 'consistent'}",
-        controller="AdaptiveFuzzy",
-        model=model,
-        stop=10.0,
-        plant_sets=(("actuation", 2), ("model", model), ("beta", b0), ("xi", b0),
-                    ("d_amplitude", 10.0), ("d_omega", math.pi)),
-        controller_sets=(("kp1", 400.0), ("kd1", 40.0), ("kp2", 400.0), ("kd2", 40.0),
-                         ("gamma1", 1000.0), ("gamma2", 20.0), ("v_max", 50.0), ("model", model)),
-        commands=("v1", "v2"),
-        extra_outputs=("v1_unsat", "v2_unsat"),
-    )
+    return _loop("af", "AdaptiveFuzzy", model, stop=10.0, actuation=2, lean_deg=11.0,
+                 plant_extra=(("d_amplitude", 10.0), ("d_omega", math.pi)),
+                 gains=(("kp1", 400.0), ("kd1", 40.0), ("kp2", 400.0), ("kd2", 40.0),
+                        ("gamma1", 1000.0), ("gamma2", 20.0), ("v_max", 50.0)),
+                 commands=("v1", "v2"), extra_outputs=("v1_unsat", "v2_unsat"))
 
 
 CONFIGS: dict[str, LoopConfig] = {c.name: c for c in (_fl(1), _fl(2), _af(1), _af(2))}
