@@ -57,6 +57,28 @@ def _start(s: fmus.Slave, values: dict[str, float], stop: float, statuses: list[
     _call(s, "fmi2ExitInitializationMode", dll.fmi2ExitInitializationMode(s.c), statuses)
 
 
+def _stepper(s: fmus.Slave, inputs: tuple, outputs: tuple, statuses: list[str]):
+    """One FMU's part of a communication step as a function of (t, h): fmi2SetReal of `inputs`,
+    fmi2DoStep, fmi2GetReal into `outputs` ((value references, count, buffer) each). The ctypes
+    functions are bound once here, outside the loop."""
+    c, set_real, do_step, get_real = s.c, s.set_real, s.do_step, s.get_real
+    in_vr, n_in, in_buf = inputs
+    out_vr, n_out, out_buf = outputs
+
+    def step(t: float, h: float) -> None:
+        st = set_real(c, in_vr, n_in, in_buf)
+        if st:
+            _call(s, "fmi2SetReal", st, statuses)
+        st = do_step(c, t, h, 1)
+        if st:
+            _call(s, f"fmi2DoStep(t={t:.6g})", st, statuses)
+        st = get_real(c, out_vr, n_out, out_buf)
+        if st:
+            _call(s, "fmi2GetReal", st, statuses)
+
+    return step
+
+
 def settling_time(t: np.ndarray, y: np.ndarray, y0: float, tol: float = 0.02) -> float:
     """First time after which |y| stays within tol*|y0|; NaN if the last sample is outside
     (the definition of scripts/experiment.py)."""
@@ -98,32 +120,15 @@ def run_one(config: str, plant_values: dict[str, float], controller_values: dict
         X[0] = xview
         _start(ctrl, dict(cfg.controller_sets) | controller_values | dict(zip(STATE, xview[:8])),
                stop, statuses)
-        pc, cc = plant.c, ctrl.c
-        p_set, p_get, p_step = plant.set_real, plant.get_real, plant.do_step
-        c_set, c_get, c_step = ctrl.set_real, ctrl.get_real, ctrl.do_step
+        ctrl_step = _stepper(ctrl, (ctrl_in_vr, 8, xbuf), (u_vr, nu, ubuf), statuses)
+        plant_step = _stepper(plant, (plant_in_vr, ncmd, ubuf), (x_vr, nx, xbuf), statuses)
         for k in range(n):
             # The communication points of cosim-master: t_k = k h, step t_(k+1) - t_k.
             t, t_next = k * step, (k + 1) * step
             h = t_next - t
-            st = c_set(cc, ctrl_in_vr, 8, xbuf)
-            if st:
-                _call(ctrl, "fmi2SetReal", st, statuses)
-            st = c_step(cc, t, h, 1)
-            if st:
-                _call(ctrl, f"fmi2DoStep(t={t:.6g})", st, statuses)
-            st = c_get(cc, u_vr, nu, ubuf)
-            if st:
-                _call(ctrl, "fmi2GetReal", st, statuses)
+            ctrl_step(t, h)
             U[k] = uview
-            st = p_set(pc, plant_in_vr, ncmd, ubuf)
-            if st:
-                _call(plant, "fmi2SetReal", st, statuses)
-            st = p_step(pc, t, h, 1)
-            if st:
-                _call(plant, f"fmi2DoStep(t={t:.6g})", st, statuses)
-            st = p_get(pc, x_vr, nx, xbuf)
-            if st:
-                _call(plant, "fmi2GetReal", st, statuses)
+            plant_step(t, h)
             X[k + 1] = xview
             completed = k + 1
             last_time = t_next
