@@ -1113,41 +1113,28 @@ impl Fuzzer<'_> {
         let (inst, phase) = (self.inst, self.model.now.phase);
         let allowed = STATUS.contains(&phase);
         let kind = *self.rng.pick(&[0, 1, 2, 3, 99, -1]);
-        let only_discard: &[Status] = if allowed {
-            &[Status::Discard]
-        } else {
-            &[Status::Error]
+        let desc = format!("kind {kind}");
+        // Only fmi2LastSuccessfulTime (2, Real) and fmi2Terminated (3, Boolean) exist; every other
+        // kind of every type answers fmi2Discard.
+        let want = |exists: bool| -> &'static [Status] {
+            match (allowed, exists) {
+                (false, _) => &[Status::Error],
+                (true, true) => &[Status::Ok],
+                (true, false) => &[Status::Discard],
+            }
         };
         match self.rng.below(6) {
             0 => {
                 let (got, _) = inst.get_status(kind);
-                self.judge(
-                    check,
-                    "fmi2GetStatus",
-                    &format!("kind {kind}"),
-                    got,
-                    only_discard,
-                );
+                self.judge(check, "fmi2GetStatus", &desc, got, want(false));
             }
             1 => {
                 let (got, _) = inst.get_integer_status(kind);
-                self.judge(
-                    check,
-                    "fmi2GetIntegerStatus",
-                    &format!("kind {kind}"),
-                    got,
-                    only_discard,
-                );
+                self.judge(check, "fmi2GetIntegerStatus", &desc, got, want(false));
             }
             2 => {
                 let (got, _) = inst.get_string_status(kind);
-                self.judge(
-                    check,
-                    "fmi2GetStringStatus",
-                    &format!("kind {kind}"),
-                    got,
-                    only_discard,
-                );
+                self.judge(check, "fmi2GetStringStatus", &desc, got, want(false));
             }
             3 => {
                 if self.rng.chance(0.1) {
@@ -1162,19 +1149,7 @@ impl Fuzzer<'_> {
                     return;
                 }
                 let (got, value) = inst.get_real_status(kind);
-                // Only fmi2LastSuccessfulTime (2) exists; other kinds are fmi2Discard.
-                let want: &[Status] = match (allowed, kind == 2) {
-                    (false, _) => &[Status::Error],
-                    (true, true) => &[Status::Ok],
-                    (true, false) => &[Status::Discard],
-                };
-                let ok = self.judge(
-                    check,
-                    "fmi2GetRealStatus",
-                    &format!("kind {kind}"),
-                    got,
-                    want,
-                );
+                let ok = self.judge(check, "fmi2GetRealStatus", &desc, got, want(kind == 2));
                 if ok && got == Status::Ok {
                     let right = match (self.model.now.time, self.model.now.discarded) {
                         (Some(t), _) => t.to_bits() == value.to_bits(),
@@ -1202,19 +1177,7 @@ impl Fuzzer<'_> {
                     return;
                 }
                 let (got, value) = inst.get_boolean_status(kind);
-                // Only fmi2Terminated (3) exists.
-                let want: &[Status] = match (allowed, kind == 3) {
-                    (false, _) => &[Status::Error],
-                    (true, true) => &[Status::Ok],
-                    (true, false) => &[Status::Discard],
-                };
-                let ok = self.judge(
-                    check,
-                    "fmi2GetBooleanStatus",
-                    &format!("kind {kind}"),
-                    got,
-                    want,
-                );
+                let ok = self.judge(check, "fmi2GetBooleanStatus", &desc, got, want(kind == 3));
                 if ok && got == Status::Ok && value != i32::from(self.model.now.terminated) {
                     check.fail(
                         "fmi2GetBooleanStatus(fmi2Terminated): wrong value".into(),
