@@ -295,24 +295,24 @@ mod tests {
             f.basis([0.0, 0.0], &mut b[..5]),
             Err(FuzzyError::WrongLength { .. })
         ));
-        assert!(FuzzySystem::new(FuzzyLayout {
-            sets: [0, 2],
-            span: [1.0, 1.0],
-            sigma: [1.0, 1.0],
-            offset: [0.0; 2],
-        })
-        .is_err());
-        assert!(FuzzySystem::new(FuzzyLayout {
-            sets: [2, 2],
-            span: [1.0, 1.0],
-            sigma: [0.0, 1.0],
-            offset: [0.0; 2],
-        })
-        .is_err());
-        assert!(FuzzySystem::new(FuzzyLayout {
-            offset: [f64::NAN, 0.0],
-            ..FuzzyLayout::even([2, 2], [1.0, 1.0])
-        })
-        .is_err());
+        // Each bad layout differs from a good one in one field.
+        let good = FuzzyLayout::even([2, 2], [1.0, 1.0]);
+        assert!(FuzzySystem::new(good).is_ok());
+        for bad in [
+            FuzzyLayout {
+                sets: [0, 2],
+                ..good
+            },
+            FuzzyLayout {
+                sigma: [0.0, 1.0],
+                ..good
+            },
+            FuzzyLayout {
+                offset: [f64::NAN, 0.0],
+                ..good
+            },
+        ] {
+            assert!(FuzzySystem::new(bad).is_err(), "{bad:?}");
+        }
     }
 }
