@@ -369,12 +369,12 @@ pub fn expect(inst: &Instance, got: Status, want: Status, what: &str) {
     }
 }
 
-/// setupExperiment(start 0) + enter initialization, asserting fmi2OK.
+/// setupExperiment(start, stop) + enter initialization, asserting fmi2OK.
 #[track_caller]
-pub fn enter_initialization(inst: &Instance) {
+pub fn enter_initialization_over(inst: &Instance, start: f64, stop: Option<f64>) {
     expect(
         inst,
-        inst.setup_experiment(None, 0.0, None),
+        inst.setup_experiment(None, start, stop),
         Status::Ok,
         "fmi2SetupExperiment",
     );
@@ -386,16 +386,28 @@ pub fn enter_initialization(inst: &Instance) {
     );
 }
 
-/// setupExperiment(start 0) + enter + exit initialization, asserting fmi2OK.
+/// setupExperiment(start 0) + enter initialization, asserting fmi2OK.
 #[track_caller]
-pub fn initialize(inst: &Instance) {
-    enter_initialization(inst);
+pub fn enter_initialization(inst: &Instance) {
+    enter_initialization_over(inst, 0.0, None);
+}
+
+/// setupExperiment(start, stop) + enter + exit initialization, asserting fmi2OK.
+#[track_caller]
+pub fn initialize_over(inst: &Instance, start: f64, stop: Option<f64>) {
+    enter_initialization_over(inst, start, stop);
     expect(
         inst,
         inst.exit_initialization_mode(),
         Status::Ok,
         "fmi2ExitInitializationMode",
     );
+}
+
+/// setupExperiment(start 0) + enter + exit initialization, asserting fmi2OK.
+#[track_caller]
+pub fn initialize(inst: &Instance) {
+    initialize_over(inst, 0.0, None);
 }
 
 /// fmi2FreeFMUstate of `state`, asserted fmi2OK.

@@ -19,14 +19,7 @@ fn serial() -> std::sync::MutexGuard<'static, ()> {
 /// An instance set up at `start` and initialized (fmi2OK asserted).
 fn ready_at(id: &str, start: f64) -> Instance {
     let inst = instantiate(&api(id), "hostile");
-    expect(
-        &inst,
-        inst.setup_experiment(None, start, None),
-        Status::Ok,
-        "fmi2SetupExperiment",
-    );
-    expect(&inst, inst.enter_initialization_mode(), Status::Ok, "enter");
-    expect(&inst, inst.exit_initialization_mode(), Status::Ok, "exit");
+    initialize_over(&inst, start, None);
     inst
 }
 

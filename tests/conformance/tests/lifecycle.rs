@@ -635,14 +635,7 @@ fn stepping_past_a_defined_stop_time_is_an_error() {
         let api = api(id);
         let inst = instantiate(&api, "stop");
         let stop = 0.01;
-        expect(
-            &inst,
-            inst.setup_experiment(None, 0.0, Some(stop)),
-            Status::Ok,
-            "fmi2SetupExperiment(stop 0.01)",
-        );
-        expect(&inst, inst.enter_initialization_mode(), Status::Ok, "enter");
-        expect(&inst, inst.exit_initialization_mode(), Status::Ok, "exit");
+        initialize_over(&inst, 0.0, Some(stop));
         // Ten steps of 1 ms end at the stop time (up to rounding): all allowed.
         let mut t = 0.0;
         for _ in 0..10 {
