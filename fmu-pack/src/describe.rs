@@ -1,9 +1,12 @@
-//! What goes into an .fmu besides binaries, asked from the FMU crate's own `*-describe` program
-//! (built for the host from the same declarations as the libraries), so the packer neither loads
-//! a library nor reads XML.
+//! What goes into an .fmu besides binaries, and each FMU's interface for the SSP files, asked
+//! from the FMU crate's own `*-describe` program (built for the host from the same declarations
+//! as the libraries), so the packer neither loads a library, nor links an FMU crate, nor reads
+//! XML.
 
 use std::path::Path;
 use std::process::Command;
+
+use model_description::ssp::Interface;
 
 use crate::workspace::FmuCrate;
 
@@ -11,6 +14,7 @@ pub struct Texts {
     pub model_identifier: String,
     pub xml: String,
     pub html: String,
+    pub interface: Interface,
 }
 
 fn ask(program: &Path, what: &str) -> Result<String, String> {
@@ -39,5 +43,8 @@ pub fn texts(host_dir: &Path, c: &FmuCrate) -> Result<Texts, String> {
         model_identifier: ask(&program, "model-identifier")?,
         xml: ask(&program, "model-description")?,
         html: ask(&program, "documentation")?,
+        // Leaked: the interface's names borrow from the text, for the packer's whole run.
+        interface: Interface::from_json(ask(&program, "interface")?.leak())
+            .map_err(|e| format!("{} interface: {e}", program.display()))?,
     })
 }

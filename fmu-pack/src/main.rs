@@ -20,6 +20,7 @@ mod workspace;
 use std::path::{Path, PathBuf};
 
 use archive::Binary;
+use model_description::ssp::Interface;
 use platforms::Platform;
 use workspace::Workspace;
 
@@ -133,10 +134,12 @@ fn report(built: &[Built]) {
     }
 }
 
-fn pack(ws: &Workspace, host_dir: &Path, built: &[Built]) -> Result<(), String> {
+/// Writes the .fmu files; returns each FMU's interface (for the SSP files).
+fn pack(ws: &Workspace, host_dir: &Path, built: &[Built]) -> Result<Vec<Interface>, String> {
     let out_dir = ws.target.join("fmu");
     let variant_dir = out_dir.join("aarch64-linux-fmi2");
     std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
+    let mut interfaces = Vec::new();
     for c in &ws.crates {
         let texts = describe::texts(host_dir, c)?;
         let id = texts.model_identifier.clone();
@@ -153,8 +156,10 @@ fn pack(ws: &Workspace, host_dir: &Path, built: &[Built]) -> Result<(), String> 
                 path.display()
             );
         }
+        interfaces.push(texts.interface);
     }
-    write_manifest(&out_dir, built)
+    write_manifest(&out_dir, built)?;
+    Ok(interfaces)
 }
 
 fn run() -> Result<(), String> {
@@ -171,8 +176,8 @@ fn run() -> Result<(), String> {
     } else {
         vec![host]
     };
-    pack(&ws, &host_dir, &built)?;
-    ssp::write_ssp_files(&ws.target)?;
+    let interfaces = pack(&ws, &host_dir, &built)?;
+    ssp::write_ssp_files(&ws.target, &interfaces)?;
     report(&built);
     Ok(())
 }

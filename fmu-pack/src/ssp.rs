@@ -4,7 +4,7 @@
 use std::io::Write;
 use std::path::Path;
 
-use model_description::ssp::{paper_experiments, Fmus, System, TIMING};
+use model_description::ssp::{paper_experiments, Fmus, Interface, System, TIMING};
 
 fn zip_system(path: &Path, system: &System, fmu_dir: &Path) -> Result<(), String> {
     let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -32,14 +32,27 @@ fn zip_system(path: &Path, system: &System, fmu_dir: &Path) -> Result<(), String
     Ok(())
 }
 
-/// Writes every experiment's .ssp and a README on their timing into `target/ssp`.
-pub fn write_ssp_files(target: &Path) -> Result<(), String> {
+/// Writes every experiment's .ssp and a README on their timing into `target/ssp`, from the
+/// interfaces the FMU crates' describe programs printed.
+pub fn write_ssp_files(target: &Path, interfaces: &[Interface]) -> Result<(), String> {
     let out_dir = target.join("ssp");
     std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
+    let of = |id: &str| {
+        interfaces
+            .iter()
+            .find(|i| i.model_identifier == id)
+            .cloned()
+            .ok_or_else(|| format!("no FMU crate describes {id}"))
+    };
+    let (plant, fl, af) = (
+        of("UnicyclePlant")?,
+        of("FeedbackLinearization")?,
+        of("AdaptiveFuzzy")?,
+    );
     let fmus = Fmus {
-        plant: &|| unicycle_plant::fmu_description().interface(),
-        feedback_linearization: &|| feedback_linearization::fmu_description().interface(),
-        adaptive_fuzzy: &|| adaptive_fuzzy::fmu_description().interface(),
+        plant: &|| plant.clone(),
+        feedback_linearization: &|| fl.clone(),
+        adaptive_fuzzy: &|| af.clone(),
     };
     let mut names = Vec::new();
     for system in paper_experiments(&fmus) {

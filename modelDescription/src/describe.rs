@@ -1,18 +1,20 @@
 //! The `*-describe` program of each FMU crate: prints the FMU's modelIdentifier, its
-//! modelDescription.xml or its documentation page, so fmu-pack takes them from the declarations
-//! without loading a library (which it could not do for cross-built binaries) or reading XML.
+//! modelDescription.xml, its documentation page or its interface for system files, so fmu-pack
+//! takes them from the declarations without loading a library (which it could not do for
+//! cross-built binaries), linking the FMU crates or reading XML.
 
 use crate::{documentation_html, Description};
 
-/// `main` of a describe program: one argument, `model-identifier`, `model-description` or
-/// `documentation`; the text goes to stdout.
+/// `main` of a describe program: one argument, `model-identifier`, `model-description`,
+/// `documentation` or `interface` (the ports for system files, as JSON); the text goes to stdout.
 pub fn describe_main<S>(d: &Description<S>) {
     let text = match std::env::args().nth(1).as_deref() {
         Some("model-identifier") => d.info.model_identifier.to_string(),
         Some("model-description") => d.xml(),
         Some("documentation") => documentation_html(d),
+        Some("interface") => d.interface().to_json(),
         _ => {
-            eprintln!("usage: describe model-identifier|model-description|documentation");
+            eprintln!("usage: describe model-identifier|model-description|documentation|interface");
             std::process::exit(2);
         }
     };

@@ -3,7 +3,7 @@
 
 /// FMI 2.0 causality. The importer's own enum in master/src/variables.rs is an independent
 /// oracle of this one (it reads what the FMUs write): kept apart on purpose.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Causality {
     Parameter,
     CalculatedParameter,
@@ -30,7 +30,7 @@ pub enum Initial {
     Calculated,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum ValueType {
     Real,
     Integer,
@@ -82,7 +82,7 @@ impl ValueType {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Value {
     Real(f64),
     Integer(i32),

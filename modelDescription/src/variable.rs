@@ -4,7 +4,7 @@ use crate::number::Num;
 use crate::{Access, Causality, Initial, Value, ValueType, Variability};
 
 /// Which values a master may set.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Check {
     /// Any finite number.
     Finite,
@@ -137,29 +137,7 @@ impl<S> Var<S> {
 
     /// Whether `value` is admissible for this variable, with the reason if not.
     pub fn validate(&self, value: Value) -> Result<(), String> {
-        let refuse = |why: &str| Err(format!("{} = {} refused: {why}", self.name, show(value)));
-        match (self.value_type(), value) {
-            (ValueType::Real, Value::Real(_))
-            | (ValueType::Integer, Value::Integer(_))
-            | (ValueType::Boolean, Value::Boolean(_)) => {}
-            (t, _) => return Err(format!("{} is a {t:?} variable", self.name)),
-        }
-        if let Value::Real(x) = value {
-            if !x.is_finite() {
-                return refuse("not a finite number");
-            }
-        }
-        match (self.check, value) {
-            (Check::Positive, Value::Real(x)) if x <= 0.0 => refuse("must be > 0"),
-            (Check::NonNegative, Value::Real(x)) if x < 0.0 => refuse("must be >= 0"),
-            (Check::Range(lo, hi), Value::Real(x)) if !(lo..=hi).contains(&x) => {
-                refuse(&format!("must lie in [{}, {}]", Num(lo), Num(hi)))
-            }
-            (Check::IntRange(lo, hi), Value::Integer(x)) if !(lo..=hi).contains(&x) => {
-                refuse(&format!("must lie in [{lo}, {hi}]"))
-            }
-            _ => Ok(()),
-        }
+        validate(self.name, self.value_type(), self.check, value)
     }
 
     /// Minimum and maximum for the XML, as far as an inclusive bound can say it.
@@ -235,5 +213,38 @@ fn show(v: Value) -> String {
         Value::Real(x) => Num(x).to_string(),
         Value::Integer(x) => format!("{x}"),
         Value::Boolean(x) => format!("{x}"),
+    }
+}
+
+/// Whether `value` is admissible for variable `name` of type `value_type` under rule `check`,
+/// with the reason if not (the rule fmi2Set* applies, and system files' parameter sets too).
+pub fn validate(
+    name: &str,
+    value_type: ValueType,
+    check: Check,
+    value: Value,
+) -> Result<(), String> {
+    let refuse = |why: &str| Err(format!("{name} = {} refused: {why}", show(value)));
+    match (value_type, value) {
+        (ValueType::Real, Value::Real(_))
+        | (ValueType::Integer, Value::Integer(_))
+        | (ValueType::Boolean, Value::Boolean(_)) => {}
+        (t, _) => return Err(format!("{name} is a {t:?} variable")),
+    }
+    if let Value::Real(x) = value {
+        if !x.is_finite() {
+            return refuse("not a finite number");
+        }
+    }
+    match (check, value) {
+        (Check::Positive, Value::Real(x)) if x <= 0.0 => refuse("must be > 0"),
+        (Check::NonNegative, Value::Real(x)) if x < 0.0 => refuse("must be >= 0"),
+        (Check::Range(lo, hi), Value::Real(x)) if !(lo..=hi).contains(&x) => {
+            refuse(&format!("must lie in [{}, {}]", Num(lo), Num(hi)))
+        }
+        (Check::IntRange(lo, hi), Value::Integer(x)) if !(lo..=hi).contains(&x) => {
+            refuse(&format!("must lie in [{lo}, {hi}]"))
+        }
+        _ => Ok(()),
     }
 }

@@ -7,35 +7,38 @@
 mod experiments;
 mod write;
 
-use crate::{Causality, Description, Value, ValueType};
+use serde::{Deserialize, Serialize};
+
+use crate::{Causality, Check, Description, Value, ValueType};
 
 pub use experiments::{paper_experiments, Fmus, TIMING};
 pub use write::{ssd, ssv, ssv_system_names};
 
 /// One FMU variable as a system file sees it.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Port {
     pub name: &'static str,
     pub causality: Causality,
     pub value_type: ValueType,
+    #[serde(borrow)]
     pub unit: Option<&'static str>,
     pub start: Option<Value>,
+    /// The variable's own admissibility rule (the one fmi2Set* applies).
+    pub check: Check,
 }
 
-/// A variable's own admissibility rule, by name.
-type Validate = Box<dyn Fn(&str, Value) -> Result<(), String>>;
-
-/// The FMU behind a component: its modelIdentifier, variables and how to check a value.
+/// The FMU behind a component: its modelIdentifier and variables. The FMU crate's describe
+/// program prints it as JSON ([`Interface::to_json`]), so the packer reads the declarations
+/// without linking the FMU crates.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Interface {
     pub model_identifier: &'static str,
     pub ports: Vec<Port>,
-    /// The variable's own admissibility rule (the one fmi2Set* applies).
-    validate: Validate,
 }
 
-impl<S: 'static> Description<S> {
+impl<S> Description<S> {
     /// This FMU's interface for system files (every variable, in value-reference order).
-    pub fn interface(&'static self) -> Interface {
+    pub fn interface(&self) -> Interface {
         let ports = self
             .variables
             .iter()
@@ -45,22 +48,27 @@ impl<S: 'static> Description<S> {
                 value_type: v.value_type(),
                 unit: v.unit,
                 start: v.has_start().then(|| v.get(&self.defaults)),
+                check: v.check,
             })
             .collect();
         Interface {
             model_identifier: self.info.model_identifier,
             ports,
-            validate: Box::new(move |name, value| {
-                let vr = self
-                    .value_reference(name)
-                    .ok_or_else(|| format!("no variable {name}"))?;
-                self.variables[vr as usize].validate(value)
-            }),
         }
     }
 }
 
 impl Interface {
+    pub fn to_json(&self) -> String {
+        serde_json::to_string(self).expect("an interface always serializes")
+    }
+
+    /// The interface [`Interface::to_json`] wrote. The names borrow from `json`, which must
+    /// therefore live as long as the program (a packer leaks the few kB it read).
+    pub fn from_json(json: &'static str) -> Result<Self, String> {
+        serde_json::from_str(json).map_err(|e| format!("interface JSON: {e}"))
+    }
+
     pub fn port(&self, name: &str) -> Option<&Port> {
         self.ports.iter().find(|p| p.name == name)
     }
@@ -193,7 +201,8 @@ impl System {
                 if port.causality != Causality::Parameter {
                     return Err(format!("{where_}: a {:?}, not a parameter", port.causality));
                 }
-                (c.interface.validate)(name, *value).map_err(|e| format!("{where_}: {e}"))?;
+                crate::variable::validate(name, port.value_type, port.check, *value)
+                    .map_err(|e| format!("{where_}: {e}"))?;
             }
         }
         self.connections().map(|_| ())
@@ -211,5 +220,68 @@ impl System {
             ssv_system_names(self, "fmpy"),
         ));
         Ok(files)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The packer gets every interface through the describe program's JSON: start values and
+    /// bounds must come back as the same f64, to the bit.
+    #[test]
+    fn interface_json_gives_back_the_same_bits() {
+        let mut bits = 0x2545_f491_4f6c_dd1d_u64;
+        let mut values = vec![
+            0.1 + 0.2,
+            2.225_073_858_507_201_4e-308,
+            5e-324,
+            f64::MAX,
+            -0.0,
+        ];
+        while values.len() < 20_000 {
+            bits = bits.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1);
+            let x = f64::from_bits(bits);
+            if x.is_finite() {
+                values.push(x);
+            }
+        }
+        let names: Vec<&'static str> = (0..values.len())
+            .map(|k| &*format!("p{k}").leak())
+            .collect();
+        let ports = values
+            .iter()
+            .zip(&names)
+            .map(|(&x, &name)| Port {
+                name,
+                causality: Causality::Parameter,
+                value_type: ValueType::Real,
+                unit: Some("V.s2/rad"),
+                start: Some(Value::Real(x)),
+                check: Check::Range(x, x.abs()),
+            })
+            .collect();
+        let sent = Interface {
+            model_identifier: "M",
+            ports,
+        };
+        let back = Interface::from_json(sent.to_json().leak()).unwrap();
+        assert_eq!(back.model_identifier, "M");
+        assert_eq!(back.ports.len(), sent.ports.len());
+        for (p, q) in sent.ports.iter().zip(&back.ports) {
+            let (Some(Value::Real(a)), Some(Value::Real(b))) = (p.start, q.start) else {
+                panic!("{}: start {:?} came back as {:?}", p.name, p.start, q.start);
+            };
+            let (Check::Range(lo, _), Check::Range(lo2, _)) = (p.check, q.check) else {
+                panic!("{}: check {:?} came back as {:?}", p.name, p.check, q.check);
+            };
+            assert_eq!(
+                (a.to_bits(), lo.to_bits()),
+                (b.to_bits(), lo2.to_bits()),
+                "{}: {a:e} came back as {b:e}",
+                p.name
+            );
+            assert_eq!((q.name, q.unit, q.causality), (p.name, p.unit, p.causality));
+        }
     }
 }
