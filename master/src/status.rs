@@ -7,6 +7,8 @@
 
 use std::fmt;
 
+// fmu-host/src/status.rs, the test host's own reading of the same codes, is kept apart on
+// purpose: the two importers are independent oracles of each other.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Status {
     Ok,
