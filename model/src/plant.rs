@@ -2,11 +2,14 @@
 //! voltages (voltage strategy, shared/spec/model.md section 2), as a first-order ODE in
 //! x = (q, q̇) = (θ, ψ, β, ξ, θ̇, ψ̇, β̇, ξ̇).
 
-use nalgebra::{Matrix2x4, SVector, Vector2, Vector4};
+use nalgebra::{SVector, Vector2, Vector4};
 use serde::{Deserialize, Serialize};
 
+use crate::coordinates::{BETA, PSI, THETA, XI};
 use crate::params::MotorParams;
-use crate::robot::{solve_accelerations, DynamicsError, Equations, Robot};
+use crate::robot::{
+    generalized_forces, solve_accelerations, DynamicsError, Equations, Robot, Variant,
+};
 
 pub type State = SVector<f64, 8>;
 
@@ -67,25 +70,48 @@ impl Plant {
                 current: Vector2::zeros(),
             }),
             Actuation::Voltage { v, d } => {
+                // The products with B, W and P are written out: their entries are 0 and ±1, so
+                // each entry is the one nonzero term (or the exact ±1 sum) of the matrix product.
                 let mp = &self.motors;
                 let n = mp.n_gear;
-                let w = self.robot.motor_rate_map();
-                let omega = -(w * qd) / n;
+                let consistent = self.robot.variant == Variant::Consistent;
+                // (motor 1, motor 2) = W q̇: printed (ψ̇, θ̇), consistent (ψ̇ − β̇, θ̇ − ξ̇).
+                let wqd = if consistent {
+                    Vector2::new(qd[PSI] - qd[BETA], qd[THETA] - qd[XI])
+                } else {
+                    Vector2::new(qd[PSI], qd[THETA])
+                };
+                let omega = -wqd / n;
                 let current = (v - omega * mp.k_b - d) / mp.R_a;
-                if !current.iter().all(|c| c.is_finite()) {
+                if !(current[0].is_finite() && current[1].is_finite()) {
                     return Err(DynamicsError::NonFinite("armature current"));
                 }
                 let u0 = (current * mp.k_m - omega * mp.B_m) / n;
-                // T0 = −P U0 and P W (rows of W swapped: motor 2's rate first).
+                // T0 = −P U0.
                 let t0 = Vector2::new(-u0[1], -u0[0]);
-                let pw = Matrix2x4::from_rows(&[w.row(1), w.row(0)]);
                 let j = mp.J_m / (n * n);
-                let b = self.robot.torque_matrix();
-                let (m, h) = equations.mass_matrix_and_bias(&q, &qd);
-                let a = m + b * pw * j;
-                let qdd = solve_accelerations(&a, &(b * t0 - h))?;
-                let wheel_torque = t0 - pw * qdd * j;
-                if !wheel_torque.iter().all(|t| t.is_finite()) {
+                let (mut a, h) = equations.mass_matrix_and_bias(&q, &qd);
+                // a = M + j B P W. B P W is +1 at (θ, θ), (ψ, ψ) and −1 at (β, ψ), (ξ, θ); in
+                // the consistent variant also −1 at (θ, ξ), (ψ, β) and +1 at (β, β), (ξ, ξ).
+                a[(THETA, THETA)] += j;
+                a[(PSI, PSI)] += j;
+                a[(BETA, PSI)] += -j;
+                a[(XI, THETA)] += -j;
+                if consistent {
+                    a[(THETA, XI)] += -j;
+                    a[(PSI, BETA)] += -j;
+                    a[(BETA, BETA)] += j;
+                    a[(XI, XI)] += j;
+                }
+                let qdd = solve_accelerations(&a, &(generalized_forces(&t0) - h))?;
+                // P W q̈: printed (θ̈, ψ̈), consistent (θ̈ − ξ̈, ψ̈ − β̈).
+                let pw_qdd = if consistent {
+                    Vector2::new(qdd[THETA] - qdd[XI], qdd[PSI] - qdd[BETA])
+                } else {
+                    Vector2::new(qdd[THETA], qdd[PSI])
+                };
+                let wheel_torque = t0 - pw_qdd * j;
+                if !(wheel_torque[0].is_finite() && wheel_torque[1].is_finite()) {
                     return Err(DynamicsError::NonFinite("wheel torque"));
                 }
                 Ok(Response {

@@ -126,7 +126,12 @@ impl PlantFmu {
     pub fn actuation_at(&self, t: f64) -> Actuation {
         let u = &self.inputs;
         if self.actuation == 2 {
-            let d = self.d_amplitude * (self.d_omega * t).sin();
+            // Without amplitude the disturbance is zero (its sign aside): no sine per evaluation.
+            let d = if self.d_amplitude == 0.0 && self.d_omega.is_finite() {
+                0.0
+            } else {
+                self.d_amplitude * (self.d_omega * t).sin()
+            };
             Actuation::Voltage {
                 v: Vector2::new(u.v1, u.v2),
                 d: Vector2::new(u.d1 + d, u.d2 + d),
