@@ -8,9 +8,9 @@ use model_description::{field, Check, DefaultExperiment, Description, Var};
 use robot_variables::blame::{blame, explain};
 use robot_variables::{controller_inputs, model_switch, robot_parameters, Coordinates, References};
 use serde::{Deserialize, Serialize};
-use unicycle_model::control::feedback_linearization::{torque, FlGains};
+use unicycle_model::control::feedback_linearization::{torque_with, FlGains};
 use unicycle_model::params::RobotParams;
-use unicycle_model::robot::{Robot, Variant};
+use unicycle_model::robot::{Equations, EquationsCache, Robot, Variant};
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FlFmu {
@@ -23,6 +23,9 @@ pub struct FlFmu {
     pub refs: References,
     pub T_theta: f64,
     pub T_psi: f64,
+    /// A cache, not state: the equations' parameter-only coefficients.
+    #[serde(skip)]
+    pub equations: EquationsCache,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -50,6 +53,7 @@ impl Default for FlFmu {
             refs: References::default(),
             T_theta: 0.0,
             T_psi: 0.0,
+            equations: EquationsCache::default(),
         }
     }
 }
@@ -92,17 +96,20 @@ fn variables() -> Vec<Var<S>> {
 }
 
 impl FlFmu {
-    /// The torques for the current inputs.
-    fn torques(&self) -> Result<[f64; 2], String> {
-        let robot = Robot::new(Variant::from_number(self.model), self.robot);
+    fn robot(&self) -> Robot {
+        Robot::new(Variant::from_number(self.model), self.robot)
+    }
+
+    /// The torques for the current inputs, with `equations` those of [`FlFmu::robot`].
+    fn torques(&self, equations: &Equations) -> Result<[f64; 2], String> {
         let g = &self.gains;
         let gains = FlGains {
             kp: [g.kp1, g.kp2],
             kd: [g.kd1, g.kd2],
         };
         let limit = (self.torque_limit > 0.0).then_some(self.torque_limit);
-        let t = torque(
-            &robot,
+        let t = torque_with(
+            equations,
             &self.x.to_state(),
             [self.refs.beta_ref, self.refs.xi_ref],
             &gains,
@@ -113,9 +120,11 @@ impl FlFmu {
     }
 
     fn law(&mut self) -> Result<(), String> {
-        let t = self.torques().map_err(|e| {
+        // Parameter-only coefficients once per parameter set, not per step.
+        self.equations.refresh(&self.robot());
+        let t = self.torques(self.equations.current()).map_err(|e| {
             let culprit = blame(&variables(), self, &Self::default(), |p| {
-                p.torques().is_ok()
+                p.torques(&p.robot().equations()).is_ok()
             });
             explain(&e, culprit)
         })?;

@@ -12,13 +12,13 @@
 //! so that the closed loop is `ë + k_d ė + k_p e = 0`, e = s_d − s, for an exact model.
 //! `M⁻¹B` and `M⁻¹h` come from one LU factorization of M. No heap allocation.
 
-use nalgebra::{Matrix2, Matrix4x3, Vector2};
+use nalgebra::{Matrix2, Vector2, Vector4};
 use serde::{Deserialize, Serialize};
 
-use crate::coordinates::{BETA, XI};
+use crate::coordinates::{BETA, PSI, THETA, XI};
 use crate::linear::Lu4;
 use crate::plant::State;
-use crate::robot::Robot;
+use crate::robot::{all_finite, Equations, Robot};
 
 /// PD gains of the two decoupled loops; index 0 = β (roll) loop, 1 = ξ (pitch) loop.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -75,13 +75,25 @@ pub fn torque(
     gains: &FlGains,
     torque_limit: Option<f64>,
 ) -> Result<Vector2<f64>, FlError> {
-    if x.iter().any(|v| !v.is_finite()) {
+    torque_with(&robot.equations(), x, reference, gains, torque_limit)
+}
+
+/// [`torque`] with the robot's equations built once by the caller (`robot.equations()`, or an
+/// [`EquationsCache`](crate::robot::EquationsCache)); the same numbers.
+pub fn torque_with(
+    equations: &Equations,
+    x: &State,
+    reference: [f64; 2],
+    gains: &FlGains,
+    torque_limit: Option<f64>,
+) -> Result<Vector2<f64>, FlError> {
+    if !all_finite(x.as_slice()) {
         return Err(FlError::NonFinite("state"));
     }
-    if !(reference[0].is_finite() && reference[1].is_finite()) {
+    if !all_finite(&reference) {
         return Err(FlError::NonFinite("reference"));
     }
-    if gains.kp.iter().chain(&gains.kd).any(|v| !v.is_finite()) {
+    if !all_finite(&[gains.kp[0], gains.kp[1], gains.kd[0], gains.kd[1]]) {
         return Err(FlError::NonFinite("gains"));
     }
     if let Some(l) = torque_limit {
@@ -90,33 +102,34 @@ pub fn torque(
         }
     }
 
-    let q = x.fixed_rows::<4>(0).into_owned();
-    let qd = x.fixed_rows::<4>(4).into_owned();
-    let (m, h) = robot.mass_matrix_and_bias(&q, &qd);
-    if m.iter().chain(h.iter()).any(|v| !v.is_finite()) {
+    let q = Vector4::new(x[0], x[1], x[2], x[3]);
+    let qd = Vector4::new(x[4], x[5], x[6], x[7]);
+    let (m, h) = equations.mass_matrix_and_bias(&q, &qd);
+    if !(all_finite(m.as_slice()) && all_finite(h.as_slice())) {
         return Err(FlError::NonFinite("dynamics"));
     }
-    let b = robot.torque_matrix();
 
-    // One LU of M for both M⁻¹B and M⁻¹h, with the plant's singularity criterion.
+    // One LU of M for both M⁻¹B and M⁻¹h, with the plant's singularity criterion. The columns
+    // of B: (T_θ, T_ψ, −T_ψ, −T_θ) = B T.
+    let mut b0 = Vector4::zeros();
+    b0[THETA] = 1.0;
+    b0[XI] = -1.0;
+    let mut b1 = Vector4::zeros();
+    b1[PSI] = 1.0;
+    b1[BETA] = -1.0;
     let lu = Lu4::factor(&m).map_err(|_| FlError::Singular)?;
-    let sol = Matrix4x3::from_columns(&[
-        lu.solve(&b.column(0).into_owned()),
-        lu.solve(&b.column(1).into_owned()),
-        lu.solve(&h),
-    ]);
+    let (mb0, mb1, mh) = (lu.solve(&b0), lu.solve(&b1), lu.solve(&h));
 
     // s̈ = P T − k (rows β, ξ).
-    let rows = [BETA, XI];
-    let p = Matrix2::from_fn(|i, j| sol[(rows[i], j)]);
-    let k = Vector2::from_fn(|i, _| sol[(rows[i], 2)]);
+    let p = Matrix2::new(mb0[BETA], mb1[BETA], mb0[XI], mb1[XI]);
+    let k = Vector2::new(mh[BETA], mh[XI]);
 
     let s = [x[BETA], x[XI]];
     let sd = [x[4 + BETA], x[4 + XI]];
     let v =
         Vector2::from_fn(|i, _| gains.kd[i] * (0.0 - sd[i]) + gains.kp[i] * (reference[i] - s[i]));
 
-    if p.iter().chain(k.iter()).any(|v| !v.is_finite()) {
+    if !(all_finite(p.as_slice()) && all_finite(k.as_slice())) {
         return Err(FlError::NonFinite("decoupling matrix"));
     }
     let det = p.determinant();
@@ -130,7 +143,7 @@ pub fn torque(
         (p[(1, 1)] * r[0] - p[(0, 1)] * r[1]) / det,
         (p[(0, 0)] * r[1] - p[(1, 0)] * r[0]) / det,
     );
-    if t.iter().any(|v| !v.is_finite()) {
+    if !all_finite(t.as_slice()) {
         return Err(FlError::NonFinite("torque"));
     }
     if let Some(l) = torque_limit {
