@@ -12,6 +12,7 @@ use nalgebra::{Matrix4, Vector4};
 
 use crate::coordinates::{BETA, PSI, THETA, XI};
 use crate::params::RobotParams;
+use crate::trig::RollPitch as Trig;
 
 /// Derived constants of the consistent model, computed once per parameter set.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -48,7 +49,9 @@ pub struct Derived {
 }
 
 impl Derived {
-    /// M(q) and h(q, q̇) with these constants (the trigonometry computed once).
+    /// M(q) and h(q, q̇) with these constants (the trigonometry computed once). The same
+    /// signature as [`Equations::mass_matrix_and_bias`](crate::robot::Equations), which
+    /// dispatches to this one.
     #[inline]
     pub fn mass_matrix_and_bias(
         &self,
@@ -95,23 +98,6 @@ impl Derived {
             body_inertia_diff: I_body_roll - I_body_yaw,
             p: *p,
         }
-    }
-}
-
-#[derive(Clone, Copy)]
-struct Trig {
-    sb: f64,
-    cb: f64,
-    sx: f64,
-    cx: f64,
-}
-
-impl Trig {
-    #[inline]
-    fn new(q: &Vector4<f64>) -> Self {
-        let (sb, cb) = q[BETA].sin_cos();
-        let (sx, cx) = q[XI].sin_cos();
-        Self { sb, cb, sx, cx }
     }
 }
 

@@ -12,3 +12,4 @@ pub mod params;
 pub mod plant;
 pub mod printed;
 pub mod robot;
+mod trig;

@@ -83,6 +83,8 @@ impl Lu4 {
     /// Factorize `a`; `Err(Singular)` when a pivot is at most [`SINGULAR_PIVOT`] times the largest
     /// |a_ij| (so an all-zero matrix is singular too). NaN entries give `Err(Singular)` as well.
     pub fn factor(a: &Matrix4<f64>) -> Result<Self, Singular> {
+        // The scan and pivot test of solve4, written twice on purpose: a shared helper cost
+        // about 110 instructions more per plant step (callgrind, inlined or not).
         let mut lu = [[0.0; 4]; 4];
         let mut scale = 0.0f64;
         for (i, row) in lu.iter_mut().enumerate() {

@@ -14,6 +14,7 @@ use nalgebra::{Matrix4, Vector4};
 
 use crate::coordinates::{BETA, PSI, THETA, XI};
 use crate::params::RobotParams;
+use crate::trig::RollPitch;
 
 /// Sines, cosines and the paper's abbreviations P and N at one configuration.
 #[derive(Clone, Copy)]
@@ -34,8 +35,7 @@ impl Trig {
     #[inline]
     fn new(q: &Vector4<f64>) -> Self {
         let (st, ct) = q[THETA].sin_cos();
-        let (sb, cb) = q[BETA].sin_cos();
-        let (sx, cx) = q[XI].sin_cos();
+        let RollPitch { sb, cb, sx, cx } = RollPitch::new(q);
         let stct = st * ct;
         let ct2 = ct * ct;
         Self {
@@ -197,7 +197,9 @@ impl Coeffs {
         }
     }
 
-    /// M(q) and h(q, q̇) with these coefficients (the trigonometry computed once).
+    /// M(q) and h(q, q̇) with these coefficients (the trigonometry computed once). The same
+    /// signature as [`Equations::mass_matrix_and_bias`](crate::robot::Equations), which
+    /// dispatches to this one.
     #[inline]
     pub fn mass_matrix_and_bias(
         &self,
@@ -308,6 +310,7 @@ fn mass_matrix_trig(c: &Coeffs, t: &Trig) -> Matrix4<f64> {
 
 #[inline(always)]
 fn bias_trig(c: &Coeffs, t: &Trig, qd: &Vector4<f64>) -> Vector4<f64> {
+    // The unpacking of mass_matrix_trig again, on purpose: the terms below read as printed.
     let RobotParams { R, r, L, I_Sx, .. } = c.p;
     let mR2 = c.mR2;
     let Trig {

@@ -146,7 +146,8 @@ impl Equations {
         }
     }
 
-    /// q̈ for given wheel torques (T_θ, T_ψ), as [`Robot::accelerations`].
+    /// q̈ for given wheel torques (T_θ, T_ψ), as [`Robot::accelerations`] (the same signature:
+    /// that one builds the coefficients first and calls this).
     #[inline]
     pub fn accelerations(
         &self,

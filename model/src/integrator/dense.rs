@@ -3,7 +3,8 @@
 
 use nalgebra::SVector;
 
-// Coefficients of the continuous extension (Hairer, DOPRI5).
+// Coefficients of the continuous extension (Hairer, DOPRI5); a table of numbers like the
+// step's own in mod.rs, not the same logic.
 const D1: f64 = -12715105075.0 / 11282082432.0;
 const D3: f64 = 87487479700.0 / 32700410799.0;
 const D4: f64 = -10690763975.0 / 1880347072.0;

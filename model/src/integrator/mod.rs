@@ -193,7 +193,8 @@ pub struct Dopri5 {
     pub state: IntegratorState,
 }
 
-// Dormand–Prince coefficients (Hairer's DOPRI5).
+// Dormand–Prince coefficients (Hairer's DOPRI5). Tables of numbers, not logic: their shape
+// resembles the error and dense-output tables, their values do not.
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
 const C4: f64 = 4.0 / 5.0;
