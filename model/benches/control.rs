@@ -24,7 +24,16 @@ fn control(c: &mut Criterion) {
     let x = state();
     let gains = FlGains::default();
     c.bench_function("feedback_linearization/torque", |b| {
-        b.iter(|| torque(&plant.robot, black_box(&x), [0.0, 0.0], &gains, Some(100.0)).unwrap())
+        b.iter(|| {
+            torque(
+                &plant.robot.equations(),
+                black_box(&x),
+                [0.0, 0.0],
+                &gains,
+                Some(100.0),
+            )
+            .unwrap()
+        })
     });
 
     let mut af = AdaptiveFuzzy::paper(&plant.robot, &plant.motors);
@@ -46,7 +55,8 @@ fn control(c: &mut Criterion) {
         b.iter(|| {
             integ
                 .integrate(t, t + 1e-3, &mut y, |_t, x: &State| {
-                    let tq = torque(&plant.robot, x, [0.0, 0.0], &gains, None).map_err(|_| ())?;
+                    let tq = torque(&plant.robot.equations(), x, [0.0, 0.0], &gains, None)
+                        .map_err(|_| ())?;
                     plant.derivative(x, &Actuation::Torque(tq)).map_err(|_| ())
                 })
                 .unwrap();

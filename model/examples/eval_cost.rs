@@ -44,7 +44,7 @@ fn main() {
             "derivative" => plant.derivative(black_box(&x), &torque_in).unwrap()[6],
             "voltage" => plant.derivative(black_box(&x), &voltage).unwrap()[6],
             _ => torque(
-                &plant.robot,
+                &plant.robot.equations(),
                 black_box(&x),
                 [0.0, 0.0],
                 &FlGains::default(),

@@ -23,7 +23,7 @@ fn the_law_imposes_the_linear_output_dynamics() {
     for variant in VARIANTS {
         let r = robot(variant);
         let x = tilted_moving_state();
-        let t = torque(&r, &x, reference, &gains, None).unwrap();
+        let t = torque(&r.equations(), &x, reference, &gains, None).unwrap();
         let q = x.fixed_rows::<4>(0).into_owned();
         let qd = x.fixed_rows::<4>(4).into_owned();
         let qdd = r.accelerations(&q, &qd, &t).unwrap();
@@ -43,16 +43,36 @@ fn the_law_imposes_the_linear_output_dynamics() {
 fn torque_limit_clamps_each_torque() {
     let r = robot(Variant::Printed);
     let x = tilted_moving_state();
-    let free = torque(&r, &x, [0.0, 0.0], &FlGains::default(), None).unwrap();
+    let free = torque(&r.equations(), &x, [0.0, 0.0], &FlGains::default(), None).unwrap();
     let limit = 0.5 * free.amax();
-    let t = torque(&r, &x, [0.0, 0.0], &FlGains::default(), Some(limit)).unwrap();
+    let t = torque(
+        &r.equations(),
+        &x,
+        [0.0, 0.0],
+        &FlGains::default(),
+        Some(limit),
+    )
+    .unwrap();
     for i in 0..2 {
         assert_eq!(t[i], free[i].clamp(-limit, limit));
     }
-    let same = torque(&r, &x, [0.0, 0.0], &FlGains::default(), Some(f64::INFINITY)).unwrap();
+    let same = torque(
+        &r.equations(),
+        &x,
+        [0.0, 0.0],
+        &FlGains::default(),
+        Some(f64::INFINITY),
+    )
+    .unwrap();
     assert_eq!(same, free);
     assert_eq!(
-        torque(&r, &x, [0.0, 0.0], &FlGains::default(), Some(-1.0)),
+        torque(
+            &r.equations(),
+            &x,
+            [0.0, 0.0],
+            &FlGains::default(),
+            Some(-1.0)
+        ),
         Err(FlError::InvalidLimit)
     );
 }
@@ -63,7 +83,7 @@ fn bad_inputs_are_errors() {
     let mut x = tilted_moving_state();
     let g = FlGains::default();
     assert_eq!(
-        torque(&r, &x, [f64::NAN, 0.0], &g, None),
+        torque(&r.equations(), &x, [f64::NAN, 0.0], &g, None),
         Err(FlError::NonFinite("reference"))
     );
     let bad_gains = FlGains {
@@ -71,12 +91,12 @@ fn bad_inputs_are_errors() {
         ..g
     };
     assert_eq!(
-        torque(&r, &x, [0.0; 2], &bad_gains, None),
+        torque(&r.equations(), &x, [0.0; 2], &bad_gains, None),
         Err(FlError::NonFinite("gains"))
     );
     x[4 + XI] = f64::NAN;
     assert_eq!(
-        torque(&r, &x, [0.0; 2], &g, None),
+        torque(&r.equations(), &x, [0.0; 2], &g, None),
         Err(FlError::NonFinite("state"))
     );
 
@@ -96,7 +116,7 @@ fn bad_inputs_are_errors() {
     for variant in VARIANTS {
         let r = Robot::new(variant, massless);
         assert_eq!(
-            torque(&r, &tilted_moving_state(), [0.0; 2], &g, None),
+            torque(&r.equations(), &tilted_moving_state(), [0.0; 2], &g, None),
             Err(FlError::Singular),
             "{variant:?}"
         );
@@ -133,7 +153,7 @@ fn closed_loop_matches_the_analytic_response() {
             let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
             stats += integ
                 .integrate(t0, t1, &mut x, |_t, x: &State| {
-                    let t = torque(&plant.robot, x, [0.0, 0.0], &gains, None)
+                    let t = torque(&plant.robot.equations(), x, [0.0, 0.0], &gains, None)
                         .map_err(LoopError::Control)?;
                     plant
                         .derivative(x, &Actuation::Torque(t))
@@ -144,7 +164,7 @@ fn closed_loop_matches_the_analytic_response() {
             let xi = s0 * (1.0 + 8.0 * t1) * (-8.0 * t1).exp();
             err_beta = err_beta.max((x[BETA] - beta).abs());
             err_xi = err_xi.max((x[XI] - xi).abs());
-            let t = torque(&plant.robot, &x, [0.0, 0.0], &gains, None).unwrap();
+            let t = torque(&plant.robot.equations(), &x, [0.0, 0.0], &gains, None).unwrap();
             t_max = t_max.max(t.amax());
             theta_range = (theta_range.0.min(x[THETA]), theta_range.1.max(x[THETA]));
         }

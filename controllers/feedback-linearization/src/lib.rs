@@ -8,7 +8,7 @@ use model_description::{field, Check, DefaultExperiment, Description, Var};
 use robot_variables::blame::{blame, explain};
 use robot_variables::{controller_inputs, model_switch, robot_parameters, Coordinates, References};
 use serde::{Deserialize, Serialize};
-use unicycle_model::control::feedback_linearization::{torque_with, FlGains};
+use unicycle_model::control::feedback_linearization::{torque, FlGains};
 use unicycle_model::params::RobotParams;
 use unicycle_model::robot::{Equations, EquationsCache, Robot, Variant};
 
@@ -108,7 +108,7 @@ impl FlFmu {
             kd: [g.kd1, g.kd2],
         };
         let limit = (self.torque_limit > 0.0).then_some(self.torque_limit);
-        let t = torque_with(
+        let t = torque(
             equations,
             &self.x.to_state(),
             [self.refs.beta_ref, self.refs.xi_ref],

@@ -18,7 +18,7 @@ use serde::{Deserialize, Serialize};
 use crate::coordinates::{BETA, PSI, THETA, XI};
 use crate::linear::Lu4;
 use crate::plant::State;
-use crate::robot::{all_finite, Equations, Robot};
+use crate::robot::{all_finite, Equations};
 
 /// PD gains of the two decoupled loops; index 0 = β (roll) loop, 1 = ξ (pitch) loop.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -66,21 +66,11 @@ impl std::error::Error for FlError {}
 const SINGULAR_RTOL: f64 = 1e-12;
 
 /// Wheel torques (T_θ, T_ψ) (N m) that make (β, ξ) follow `ë + k_d ė + k_p e = 0` towards the
-/// constant `reference` = (β_d, ξ_d) (rad), for the robot state `x = (q, q̇)`.
+/// constant `reference` = (β_d, ξ_d) (rad), for the robot state `x = (q, q̇)` and the robot's
+/// `equations` (`robot.equations()`, built once per parameter set: an
+/// [`EquationsCache`](crate::robot::EquationsCache) in the FMU).
 /// With `torque_limit = Some(l)` each torque is clamped to [−l, l] (`l = ∞` allowed).
 pub fn torque(
-    robot: &Robot,
-    x: &State,
-    reference: [f64; 2],
-    gains: &FlGains,
-    torque_limit: Option<f64>,
-) -> Result<Vector2<f64>, FlError> {
-    torque_with(&robot.equations(), x, reference, gains, torque_limit)
-}
-
-/// [`torque`] with the robot's equations built once by the caller (`robot.equations()`, or an
-/// [`EquationsCache`](crate::robot::EquationsCache)); the same numbers.
-pub fn torque_with(
     equations: &Equations,
     x: &State,
     reference: [f64; 2],
