@@ -34,7 +34,7 @@ struct Trig {
 impl Trig {
     #[inline]
     fn new(q: &Vector4<f64>) -> Self {
-        let (st, ct) = q[THETA].sin_cos();
+        let (st, ct) = crate::trig::sin_cos(q[THETA]);
         let RollPitch { sb, cb, sx, cx } = RollPitch::new(q);
         let stct = st * ct;
         let ct2 = ct * ct;
