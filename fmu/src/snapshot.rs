@@ -9,7 +9,7 @@
 //! value a buffer brings passes the same checks as fmi2SetReal / fmi2SetInteger and, once the
 //! state is past initialization, the model's own consistency check.
 
-use model_description::Num;
+use model_description::{Causality, Num};
 
 use crate::engine::{Instance, Result};
 use crate::logger::Logger;
@@ -113,10 +113,21 @@ impl<M: CoSimulation> Instance<M> {
             var.validate(var.get(&core.model))?;
         }
         if core.phase == Phase::StepComplete {
-            // A state that can step must hold parameters that are consistent as a whole.
-            core.model
-                .clone()
-                .initialize(core.start_time, &Logger::silent())?;
+            // A state that can step must hold parameters that are consistent as a whole. Its
+            // inputs may be anything fmi2SetReal admitted since the last step (the next step
+            // answers for them), so the check passes with the inputs as they are or, failing
+            // that, with every input at its start value; a state this FMU handed out is never
+            // refused for an input the master set.
+            let initializes = |model: &mut M| model.initialize(core.start_time, &Logger::silent());
+            if initializes(&mut core.model.clone()).is_err() {
+                let mut at_start = core.model.clone();
+                for var in self.description.variables.iter() {
+                    if var.causality == Causality::Input {
+                        var.write_validated(&mut at_start, var.get(&self.description.defaults));
+                    }
+                }
+                initializes(&mut at_start)?;
+            }
         }
         Ok(())
     }

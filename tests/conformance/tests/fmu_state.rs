@@ -344,3 +344,53 @@ fn adaptive_fuzzy_estimates_survive_a_restore() {
     inst.free_fmu_state(&mut state);
     assert_log_clean(&inst);
 }
+
+#[test]
+fn a_state_is_restored_whatever_valid_input_the_master_set_after_the_last_step() {
+    // The inputs set since the last step are for the next step to judge (it refuses them by
+    // name); a state holding them is one this FMU handed out and must restore. A rate of 1e300
+    // makes every model's next computation overflow.
+    for (id, input) in [
+        ("UnicyclePlant", "T_theta"),
+        ("FeedbackLinearization", "beta_dot"),
+        ("AdaptiveFuzzy", "beta_dot"),
+    ] {
+        let (api, vars) = api_and_vars(id);
+        let inst = instantiate(&api, "wild_input");
+        initialize(&inst);
+        expect(
+            &inst,
+            inst.do_step(0.0, 1e-3, false),
+            Status::Ok,
+            "fmi2DoStep",
+        );
+        let u = vars.vr(input);
+        expect(&inst, inst.set_real(&[u], &[1e300]), Status::Ok, input);
+        let mut state = Some(new_state(&inst));
+        let bytes = inst.serialize_fmu_state(state.as_ref().unwrap()).unwrap();
+        let (s, mut copy) = inst.deserialize_fmu_state(&bytes);
+        expect(
+            &inst,
+            s,
+            Status::Ok,
+            &format!("{id}: fmi2DeSerializeFMUstate"),
+        );
+        expect(
+            &inst,
+            inst.set_fmu_state(copy.as_ref().unwrap()),
+            Status::Ok,
+            "fmi2SetFMUstate",
+        );
+        assert_eq!(inst.reals(&[u]).unwrap(), vec![1e300], "{id}: {input}");
+        // The restored state goes on once the master corrects the input.
+        expect(&inst, inst.set_real(&[u], &[0.01]), Status::Ok, input);
+        expect(
+            &inst,
+            inst.do_step(1e-3, 1e-3, false),
+            Status::Ok,
+            "fmi2DoStep",
+        );
+        inst.free_fmu_state(&mut copy);
+        inst.free_fmu_state(&mut state);
+    }
+}

@@ -212,16 +212,23 @@ impl Check<'_> {
 }
 
 /// Random value references of type `ty` (mostly valid, some of another type, some unknown).
+/// One call in ten is long (17 to 24 values, past the FMU's 16-value fast path), with fewer
+/// wrong references so that some of them succeed.
 fn random_vrs(rng: &mut Rng, vars: &Vars, ty: Type) -> Vec<u32> {
-    let n = rng.below(4) + 1;
+    let long = rng.chance(0.1);
+    let (n, right) = if long {
+        (rng.below(8) + 17, 0.98)
+    } else {
+        (rng.below(4) + 1, 0.8)
+    };
     let of_type: Vec<&Var> = vars.list.iter().filter(|v| v.ty == ty).collect();
     let other: Vec<&Var> = vars.list.iter().filter(|v| v.ty != ty).collect();
     (0..n)
         .map(|_| {
             let r = rng.unit();
-            if r < 0.8 && !of_type.is_empty() {
+            if r < right && !of_type.is_empty() {
                 rng.pick(&of_type).vr
-            } else if r < 0.9 && !other.is_empty() {
+            } else if r < (1.0 + right) / 2.0 && !other.is_empty() {
                 rng.pick(&other).vr
             } else if rng.chance(0.5) {
                 vars.unknown_vr() + rng.below(5) as u32
