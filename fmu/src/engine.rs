@@ -8,6 +8,7 @@ use std::collections::HashMap;
 use crate::logger::Logger;
 pub use crate::machine::Phase;
 use crate::machine::{Core, StateBox};
+use crate::real_getters::RealGetters;
 use crate::real_setters::RealSetters;
 use crate::{CoSimulation, StepOutcome};
 use model_description::{Access, Description, Num, Value, ValueType};
@@ -23,6 +24,7 @@ pub struct Instance<M: CoSimulation> {
     /// with the instance (fmi2FreeInstance frees all memory of the instance).
     pub(crate) states: HashMap<usize, Box<StateBox<M>>>,
     real_setters: RealSetters<M>,
+    real_getters: RealGetters<M>,
 }
 
 pub(crate) type Result<T> = std::result::Result<T, String>;
@@ -53,6 +55,7 @@ impl<M: CoSimulation> Instance<M> {
             core: Core::fresh(&description.defaults),
             states: HashMap::new(),
             real_setters: RealSetters::of(description, settable),
+            real_getters: RealGetters::of(description),
         }
     }
 
@@ -182,6 +185,14 @@ impl<M: CoSimulation> Instance<M> {
                 type_name(ty)
             ),
         }
+    }
+
+    /// fmi2GetReal's usual case through the table of [`RealGetters`]: true when every value was
+    /// read, false when [`Instance::get`] must answer (outputs not computed yet in
+    /// initialization, a vr unknown or not a Real).
+    pub(crate) fn get_reals(&self, vrs: &[u32], out: &mut [f64]) -> bool {
+        let stale = self.core.phase == InitializationMode && !self.core.outputs_current;
+        !stale && self.real_getters.read(&self.core.model, vrs, out)
     }
 
     /// fmi2SetReal's usual case through the table of [`RealSetters`]: true when every value was

@@ -18,6 +18,7 @@ mod export;
 pub mod legal;
 mod logger;
 mod machine;
+mod real_getters;
 mod real_setters;
 mod registry;
 pub mod shims;

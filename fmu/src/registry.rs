@@ -28,10 +28,13 @@ pub(crate) fn insert(address: usize) {
     live().insert(address);
 }
 
+#[inline]
 pub(crate) fn contains(address: usize) -> bool {
-    if address != 0 && LAST_FOUND.load(Ordering::Acquire) == address {
-        return true;
-    }
+    (address != 0 && LAST_FOUND.load(Ordering::Acquire) == address) || search(address)
+}
+
+#[inline(never)]
+fn search(address: usize) -> bool {
     let set = live();
     let found = set.contains(&address);
     if found {

@@ -360,11 +360,64 @@ pub unsafe fn reset<M: CoSimulation>(c: fmi2Component) -> fmi2Status {
     )
 }
 
-/// fmi2GetReal / Integer / Boolean: `read` reads one value of the function's type `ty` from the
-/// model (None: a variable of another type).
+/// The usual get or set call, answered without [`guarded`]'s bookkeeping: a live instance that
+/// does not log calls, in a state the table allows, whose `fast` table path takes the whole call
+/// (true). Anything else (false, a panic included) leaves the answer, and any error message, to
+/// the general path, which repeats every check.
+///
+/// # Safety
+/// FMI 2.0: calls on one instance do not overlap.
+#[inline]
+unsafe fn usual_call<M: CoSimulation>(
+    c: fmi2Component,
+    function: &Function,
+    fast: impl FnOnce(&mut Instance<M>) -> bool,
+) -> bool {
+    // SAFETY: forwarded.
+    let Some(inst) = (unsafe { instance::<M>(c) }) else {
+        return false;
+    };
+    if inst.log.enabled(Category::Calls) || !function.allows(inst.core.phase) {
+        return false;
+    }
+    catch_unwind(AssertUnwindSafe(|| fast(inst))).unwrap_or(false)
+}
+
+/// fmi2GetReal's table path: true if `fast` answered the whole call through [`usual_call`].
 ///
 /// # Safety
 /// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
+#[inline(always)]
+unsafe fn fast_get<M: CoSimulation, T>(
+    c: fmi2Component,
+    function: &Function,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    fast: impl Fn(&Instance<M>, &[u32], &mut [T]) -> bool,
+) -> bool {
+    if nvr == 0 || vr.is_null() || value.is_null() {
+        return false;
+    }
+    // SAFETY: FMI 2.0: non-NULL `vr` and `value` hold `nvr` elements.
+    let (vrs, out) = unsafe {
+        (
+            std::slice::from_raw_parts(vr, nvr),
+            std::slice::from_raw_parts_mut(value, nvr),
+        )
+    };
+    // SAFETY: the shim's contract, forwarded.
+    unsafe { usual_call::<M>(c, function, |inst| fast(inst, vrs, out)) }
+}
+
+/// fmi2GetReal / Integer / Boolean for every call the table path does not answer: `read` reads
+/// one value of the function's type `ty` from the model (None: a variable of another type). Kept
+/// out of line, so that the usual call does not pay for its frame.
+///
+/// # Safety
+/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
+#[cold]
+#[inline(never)]
 unsafe fn get_values<M: CoSimulation, T>(
     c: fmi2Component,
     function: &Function,
@@ -400,11 +453,41 @@ unsafe fn get_values<M: CoSimulation, T>(
     )
 }
 
-/// fmi2SetReal / Integer / Boolean; `fast` may apply the whole call first (false: it wrote
-/// nothing).
+/// fmi2SetReal's table path: true if `fast` applied the whole call through [`usual_call`]
+/// (false: it wrote nothing).
 ///
 /// # Safety
 /// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
+#[inline(always)]
+unsafe fn fast_set<M: CoSimulation, T>(
+    c: fmi2Component,
+    function: &Function,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    fast: impl Fn(&mut Instance<M>, &[u32], &[T]) -> bool,
+) -> bool {
+    if nvr == 0 || vr.is_null() || value.is_null() {
+        return false;
+    }
+    // SAFETY: FMI 2.0: non-NULL `vr` and `value` hold `nvr` elements.
+    let (vrs, values) = unsafe {
+        (
+            std::slice::from_raw_parts(vr, nvr),
+            std::slice::from_raw_parts(value, nvr),
+        )
+    };
+    // SAFETY: the shim's contract, forwarded.
+    unsafe { usual_call::<M>(c, function, |inst| fast(inst, vrs, values)) }
+}
+
+/// fmi2SetReal / Integer / Boolean for every call the table path does not take (`convert` turns
+/// the importer's value into a [`Value`] for the checks), out of line as [`get_values`].
+///
+/// # Safety
+/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
+#[cold]
+#[inline(never)]
 unsafe fn set_values<M: CoSimulation, T: Copy>(
     c: fmi2Component,
     function: &Function,
@@ -412,7 +495,6 @@ unsafe fn set_values<M: CoSimulation, T: Copy>(
     nvr: usize,
     value: *const T,
     convert: impl Fn(T) -> Value,
-    fast: impl Fn(&mut Instance<M>, &[u32], &[T]) -> bool,
 ) -> fmi2Status {
     // SAFETY: FMI 2.0: `vr` and `value` are NULL or hold `nvr` elements.
     let (vrs, values) = unsafe { (slice(vr, nvr, "vr"), slice(value, nvr, "value")) };
@@ -427,9 +509,7 @@ unsafe fn set_values<M: CoSimulation, T: Copy>(
         |inst| listing(inst, &vrs, shown),
         |inst| {
             let (vrs, values) = (vrs.clone()?, values.clone()?);
-            if !fast(inst, vrs, values) {
-                inst.set(function.name, vrs, values, &convert)?;
-            }
+            inst.set(function.name, vrs, values, &convert)?;
             Ok(fmi2OK)
         },
     )
@@ -437,10 +517,11 @@ unsafe fn set_values<M: CoSimulation, T: Copy>(
 
 /// The exported fmi2Get<Type> and fmi2Set<Type> bodies of one FMI type: `read` takes a value out
 /// of the model through its accessor (None: a variable of another type), `to_value` turns the
-/// importer's value into a [`Value`] for the checks, `fast` is the set call's table path.
+/// importer's value into a [`Value`] for the checks, `fast_get` and `fast_set` are the table
+/// paths of the usual call.
 macro_rules! get_and_set {
     ($get:ident, $set:ident, $c:ty, $ty:ident, $get_fn:ident, $set_fn:ident,
-     read: $read:expr, to_value: $to_value:expr, fast: $fast:expr) => {
+     read: $read:expr, fast_get: $fast_get:expr, to_value: $to_value:expr, fast_set: $fast_set:expr) => {
         /// # Safety
         /// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
         pub unsafe fn $get<M: CoSimulation>(
@@ -449,8 +530,14 @@ macro_rules! get_and_set {
             nvr: usize,
             value: *mut $c,
         ) -> fmi2Status {
+            let function = &legal::$get_fn;
             // SAFETY: forwarded.
-            unsafe { get_values::<M, _>(c, &legal::$get_fn, ValueType::$ty, vr, nvr, value, $read) }
+            unsafe {
+                if fast_get::<M, _>(c, function, vr, nvr, value, $fast_get) {
+                    return fmi2OK;
+                }
+                get_values::<M, _>(c, function, ValueType::$ty, vr, nvr, value, $read)
+            }
         }
 
         /// # Safety
@@ -461,8 +548,14 @@ macro_rules! get_and_set {
             nvr: usize,
             value: *const $c,
         ) -> fmi2Status {
+            let function = &legal::$set_fn;
             // SAFETY: forwarded.
-            unsafe { set_values::<M, _>(c, &legal::$set_fn, vr, nvr, value, $to_value, $fast) }
+            unsafe {
+                if fast_set::<M, _>(c, function, vr, nvr, value, $fast_set) {
+                    return fmi2OK;
+                }
+                set_values::<M, _>(c, function, vr, nvr, value, $to_value)
+            }
         }
     };
 }
@@ -472,19 +565,22 @@ get_and_set!(get_real, set_real, fmi2Real, Real, fmi2GetReal, fmi2SetReal,
         Access::Real { get, .. } => Some(get(model)),
         _ => None,
     },
+    fast_get: |inst, vrs, out| inst.get_reals(vrs, out),
     to_value: Value::Real,
-    fast: Instance::set_reals);
+    fast_set: Instance::set_reals);
 get_and_set!(get_integer, set_integer, fmi2Integer, Integer, fmi2GetInteger, fmi2SetInteger,
     read: |access, model| match access {
         Access::Integer { get, .. } => Some(get(model)),
         _ => None,
     },
+    fast_get: |_, _, _| false,
     to_value: Value::Integer,
-    fast: |_, _, _| false);
+    fast_set: |_, _, _| false);
 get_and_set!(get_boolean, set_boolean, fmi2Boolean, Boolean, fmi2GetBoolean, fmi2SetBoolean,
     read: |access, model| match access {
         Access::Boolean { get, .. } => Some(if get(model) { fmi2True } else { fmi2False }),
         _ => None,
     },
+    fast_get: |_, _, _| false,
     to_value: |b| Value::Boolean(b != 0),
-    fast: |_, _, _| false);
+    fast_set: |_, _, _| false);
