@@ -33,6 +33,7 @@ pub struct FmuSlave {
     /// A live instance of `binding`, from fmi2Instantiate; freed only in `Drop`.
     component: binding::fmi2Component,
     binding: binding::Fmi2Binding,
+    step_calls: StepCalls,
     _callbacks: Box<binding::fmi2CallbackFunctions>,
     _env: Box<LogEnv>,
     /// fmi2Boolean buffer of get_boolean/set_boolean, kept so a step allocates nothing.
@@ -74,6 +75,8 @@ impl FmuSlave {
                 path.display()
             )
         })?;
+        let step_calls =
+            StepCalls::of(&binding, &mid).with_context(|| path.display().to_string())?;
         let env = LogEnv::register(&mid);
         let callbacks = Box::new(binding::fmi2CallbackFunctions {
             logger: logger::callback(),
@@ -92,6 +95,7 @@ impl FmuSlave {
         Ok(FmuSlave {
             component,
             binding,
+            step_calls,
             _callbacks: callbacks,
             _env: env,
             booleans: Vec::new(),
@@ -99,6 +103,49 @@ impl FmuSlave {
             model_name,
             can_handle_variable_step,
             _import: import,
+        })
+    }
+}
+
+/// The functions every communication step calls, taken out of the binding once at load (where
+/// a missing one is refused by name) instead of unwrapped from it on every call.
+struct StepCalls {
+    set_real: unsafe extern "C" fn(
+        binding::fmi2Component,
+        *const binding::fmi2ValueReference,
+        usize,
+        *const binding::fmi2Real,
+    ) -> binding::fmi2Status,
+    get_real: unsafe extern "C" fn(
+        binding::fmi2Component,
+        *const binding::fmi2ValueReference,
+        usize,
+        *mut binding::fmi2Real,
+    ) -> binding::fmi2Status,
+    do_step: unsafe extern "C" fn(
+        binding::fmi2Component,
+        binding::fmi2Real,
+        binding::fmi2Real,
+        binding::fmi2Boolean,
+    ) -> binding::fmi2Status,
+}
+
+impl StepCalls {
+    fn of(binding: &binding::Fmi2Binding, mid: &str) -> Result<StepCalls> {
+        let missing = |name: &str| anyhow::anyhow!("the library of {mid} does not export {name}");
+        Ok(StepCalls {
+            set_real: *binding
+                .fmi2SetReal
+                .as_ref()
+                .map_err(|_| missing("fmi2SetReal"))?,
+            get_real: *binding
+                .fmi2GetReal
+                .as_ref()
+                .map_err(|_| missing("fmi2GetReal"))?,
+            do_step: *binding
+                .fmi2DoStep
+                .as_ref()
+                .map_err(|_| missing("fmi2DoStep"))?,
         })
     }
 }
@@ -147,8 +194,17 @@ fn st(s: binding::fmi2Status) -> Status {
 }
 
 /// A get or set whose values the FMU reads or writes in the caller's slice itself.
+/// `step_calls.f`: through the pointer resolved at load; `binding.f`: through the binding.
 macro_rules! direct {
-    ($name:ident, $call:ident, $values:ty, $ptr:ident) => {
+    ($name:ident, step_calls.$call:ident, $values:ty, $ptr:ident) => {
+        fn $name(&mut self, vrs: &[u32], values: $values) -> Status {
+            assert_eq!(vrs.len(), values.len());
+            let (c, n) = (self.component, vrs.len());
+            // SAFETY: see the impl.
+            st(unsafe { (self.step_calls.$call)(c, vrs.as_ptr(), n, values.$ptr()) })
+        }
+    };
+    ($name:ident, binding.$call:ident, $values:ty, $ptr:ident) => {
         fn $name(&mut self, vrs: &[u32], values: $values) -> Status {
             assert_eq!(vrs.len(), values.len());
             let (c, n) = (self.component, vrs.len());
@@ -181,9 +237,9 @@ impl Slave for FmuSlave {
         st(unsafe { self.binding.fmi2ExitInitializationMode(self.component) })
     }
 
-    direct!(set_real, fmi2SetReal, &[f64], as_ptr);
+    direct!(set_real, step_calls.set_real, &[f64], as_ptr);
 
-    direct!(set_integer, fmi2SetInteger, &[i32], as_ptr);
+    direct!(set_integer, binding.fmi2SetInteger, &[i32], as_ptr);
 
     fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Status {
         assert_eq!(vrs.len(), values.len());
@@ -198,9 +254,9 @@ impl Slave for FmuSlave {
         })
     }
 
-    direct!(get_real, fmi2GetReal, &mut [f64], as_mut_ptr);
+    direct!(get_real, step_calls.get_real, &mut [f64], as_mut_ptr);
 
-    direct!(get_integer, fmi2GetInteger, &mut [i32], as_mut_ptr);
+    direct!(get_integer, binding.fmi2GetInteger, &mut [i32], as_mut_ptr);
 
     fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Status {
         assert_eq!(vrs.len(), values.len());
@@ -220,7 +276,7 @@ impl Slave for FmuSlave {
 
     fn do_step(&mut self, t: f64, h: f64) -> Status {
         // SAFETY: see the impl.
-        st(unsafe { self.binding.fmi2DoStep(self.component, t, h, 1) })
+        st(unsafe { (self.step_calls.do_step)(self.component, t, h, 1) })
     }
 
     fn last_successful_time(&mut self) -> Option<f64> {

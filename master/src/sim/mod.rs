@@ -153,6 +153,7 @@ impl<S: Slave> Runner<'_, '_, S> {
     }
 
     /// Read FMU f's connection sources, and with `all` every result column.
+    #[inline(always)]
     fn read(&mut self, f: usize, all: bool, time: Option<f64>) -> Step<()> {
         let result = self.exchange.read(f, &mut self.slaves[f], all);
         self.io(f, result, time)
@@ -160,6 +161,7 @@ impl<S: Slave> Runner<'_, '_, S> {
 
     /// Set FMU f's connected inputs from the latest outputs of their sources; before the first
     /// step under [`ConnectionsStart::Zero`], to zero.
+    #[inline(always)]
     fn feed(&mut self, f: usize, time: Option<f64>) -> Step<()> {
         let g = self.plan.grid;
         let zero = self.start == ConnectionsStart::Zero && time == Some(g.t0);
