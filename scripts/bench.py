@@ -218,22 +218,27 @@ def instructions(cmd: list[str]) -> int:
         total = int(re.search(r"^(?:summary|totals): (\d+)", text, re.M).group(1))
         annotated = subprocess.run(["callgrind_annotate", "--inclusive=yes", str(out)],
                                    capture_output=True, text=True).stdout
-    # Inclusive cost of every call into the FMUs, through the master's binding wrappers (one
-    # entry per function, the same symbol in both libraries is merged by callgrind).
+    # Inclusive cost of every exported fmi2 function, read on the FMU side (the master calls some
+    # through the `fmi` crate's binding and the per-step ones through pointers resolved at load).
+    # Each (function, library) once; callgrind may list both libraries' copies under one.
     calls = {}
     for line in annotated.splitlines():
-        m = re.match(r"\s*([\d,]+) .*:fmi_sys::fmi2::Fmi2Binding::(fmi2\w+) \[", line)
+        m = re.match(r"\s*([\d,]+) \([^)]*\)\s+\S*?:(fmi2\w+) \[(.+\.(?:so|dll|dylib))\]$", line)
         if m:
-            calls[m.group(2)] = max(calls.get(m.group(2), 0), int(m.group(1).replace(",", "")))
-    fmu_calls = sum(calls.values())
-    return total, fmu_calls
+            calls[(m.group(2), m.group(3))] = int(m.group(1).replace(",", ""))
+    return total, calls
 
 
-def per_step(cmd_long, cmd_short, steps) -> tuple[float, float]:
-    """(total, net of the FMU calls) per step; the short run first, so that both find the
-    FMU binaries in the master's cache."""
-    (b, fb), (a, fa) = instructions(cmd_short), instructions(cmd_long)
-    return (a - b) / steps, ((a - fa) - (b - fb)) / steps
+def per_step(cmd_long, cmd_short, steps) -> tuple[float, float, float]:
+    """(total, net of the FMU calls, the FMUs' fmi2DoStep) per step; the short run first, so
+    that both find the FMU binaries in the master's cache."""
+    (b, cb), (a, ca) = instructions(cmd_short), instructions(cmd_long)
+    def delta(only=None):
+        cost = lambda calls: sum(v for (name, _), v in calls.items() if only in (None, name))
+        return (cost(ca) - cost(cb)) / steps
+
+    every, do_step = delta(), delta("fmi2DoStep")
+    return (a - b) / steps, (a - b) / steps - every, do_step
 
 
 def main() -> int:
@@ -270,13 +275,14 @@ def main() -> int:
         else:
             sets = [f"{PLANT}.{k}={v}" for k, v in PLANT_SETS.items()]
             ex = [str(STEPS_EXAMPLE), str(fmu(PLANT)), repr(H)]
-            plant, _ = per_step(ex + ["1001", "1", *sets], ex + ["1", "1", *sets], 1000)
+            plant, _, _ = per_step(ex + ["1001", "1", *sets], ex + ["1", "1", *sets], 1000)
             print(f"  UnicyclePlant fmi2DoStep (Rust loop)                    {plant:10,.0f}")
             for label, extra in [("CSV row every step", []),
                                  ("--output-interval 5 (one row at the end)", ["--output-interval", "5"])]:
-                total, own = per_step(master_args(out, 5.0, extra), master_args(out, H, extra), 4999)
+                total, own, do_step = per_step(master_args(out, 5.0, extra), master_args(out, H, extra), 4999)
                 print(f"  master closed loop, {label:42s} {total:10,.0f}  (master's own, net of "
-                      f"every FMU call: {own:,.0f})")
+                      f"every FMU call: {own:,.0f}; both FMUs' fmi2DoStep {do_step:,.0f}, "
+                      f"loop / fmi2DoStep = {total / do_step:.3f})")
 
         print(f"\nFull 5 s closed loop of experiment 5-1 (5000 steps), runs per second")
         loops = [("Rust master, CSV row every step", wall(master_args(out, 5.0), args.runs)),
