@@ -14,6 +14,9 @@ cargo run --release -p fmu-pack -- --all-platforms
 echo "test: fmu-pack --all-platforms took $((SECONDS - pack_start)) s"
 cargo build --release -p cosim-master
 cargo test --workspace
+# Again optimised, as the FMUs ship: what the optimiser changes (a dropped check, a miscompile such
+# as rust-lang/rust#155241, which broke a release-only test) shows only here.
+cargo test --workspace --release
 for f in target/fmu/*.fmu target/fmu/aarch64-linux-fmi2/*.fmu; do
   [ -e "$f" ] || continue
   echo "fmpy validate $f"

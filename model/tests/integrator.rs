@@ -211,28 +211,34 @@ fn remembers_step_size_between_calls() {
     assert_eq!(integ.state, IntegratorState::default());
 }
 
+fn pendulum(_t: f64, y: &Vector2<f64>) -> Result<Vector2<f64>, Never> {
+    Ok(Vector2::new(y[1], -20.0 * y[0].sin()))
+}
+
 #[test]
 fn saved_state_reproduces_run_bit_for_bit() {
     assert_serde::<Dopri5>();
     assert_serde::<IntegratorState>();
     assert_serde::<DopriConfig>();
-    let f = |_t: f64, y: &Vector2<f64>| Ok::<_, Never>(Vector2::new(y[1], -20.0 * y[0].sin()));
     let mut a = Dopri5::default();
     let mut ya = Vector2::new(0.4, 0.0);
     for k in 0..20 {
-        a.integrate(k as f64 * 0.05, (k + 1) as f64 * 0.05, &mut ya, f)
+        a.integrate(k as f64 * 0.05, (k + 1) as f64 * 0.05, &mut ya, pendulum)
             .unwrap();
     }
-    // Save (state + integrator), run on, restore, run again: identical bits.
-    let (saved, saved_y) = (a, ya);
-    let run = |mut integ: Dopri5, mut y: Vector2<f64>| {
+    // Save (state + integrator), run on, restore, run again: identical bits. `run` is a function,
+    // not a closure: rustc 1.95 miscompiles a closure that mutates a by-value argument passed by
+    // pointer when the caller uses the variable again (rust-lang/rust#155241, fixed by #155343):
+    // the second call then starts from the state the first one left.
+    fn run(mut integ: Dopri5, mut y: Vector2<f64>) -> (Dopri5, Vector2<f64>) {
         for k in 20..40 {
             integ
-                .integrate(k as f64 * 0.05, (k + 1) as f64 * 0.05, &mut y, f)
+                .integrate(k as f64 * 0.05, (k + 1) as f64 * 0.05, &mut y, pendulum)
                 .unwrap();
         }
         (integ, y)
-    };
+    }
+    let (saved, saved_y) = (a, ya);
     let (i1, y1) = run(saved, saved_y);
     let (i2, y2) = run(saved, saved_y);
     assert_eq!(y1.map(f64::to_bits), y2.map(f64::to_bits));
