@@ -360,19 +360,24 @@ pub unsafe fn reset<M: CoSimulation>(c: fmi2Component) -> fmi2Status {
     )
 }
 
-/// The usual get or set call, answered without [`guarded`]'s bookkeeping: a live instance that
-/// does not log calls, in a state the table allows, whose `fast` table path takes the whole call
-/// (true). Anything else (false, a panic included) leaves the answer, and any error message, to
-/// the general path, which repeats every check.
+/// The usual get or set call, answered without [`guarded`]'s bookkeeping: arrays that are not
+/// NULL (`arrays`, then `fast` may make slices of them), a live instance that does not log
+/// calls, in a state the table allows, whose `fast` table path takes the whole call (true).
+/// Anything else (false, a panic included) leaves the answer, and any error message, to the
+/// general path, which repeats every check.
 ///
 /// # Safety
 /// FMI 2.0: calls on one instance do not overlap.
-#[inline]
+#[inline(always)]
 unsafe fn usual_call<M: CoSimulation>(
     c: fmi2Component,
     function: &Function,
+    arrays: bool,
     fast: impl FnOnce(&mut Instance<M>) -> bool,
 ) -> bool {
+    if !arrays {
+        return false;
+    }
     // SAFETY: forwarded.
     let Some(inst) = (unsafe { instance::<M>(c) }) else {
         return false;
@@ -381,33 +386,6 @@ unsafe fn usual_call<M: CoSimulation>(
         return false;
     }
     catch_unwind(AssertUnwindSafe(|| fast(inst))).unwrap_or(false)
-}
-
-/// fmi2GetReal's table path: true if `fast` answered the whole call through [`usual_call`].
-///
-/// # Safety
-/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-#[inline(always)]
-unsafe fn fast_get<M: CoSimulation, T>(
-    c: fmi2Component,
-    function: &Function,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut T,
-    fast: impl Fn(&Instance<M>, &[u32], &mut [T]) -> bool,
-) -> bool {
-    if nvr == 0 || vr.is_null() || value.is_null() {
-        return false;
-    }
-    // SAFETY: FMI 2.0: non-NULL `vr` and `value` hold `nvr` elements.
-    let (vrs, out) = unsafe {
-        (
-            std::slice::from_raw_parts(vr, nvr),
-            std::slice::from_raw_parts_mut(value, nvr),
-        )
-    };
-    // SAFETY: the shim's contract, forwarded.
-    unsafe { usual_call::<M>(c, function, |inst| fast(inst, vrs, out)) }
 }
 
 /// fmi2GetReal / Integer / Boolean for every call the table path does not answer: `read` reads
@@ -451,34 +429,6 @@ unsafe fn get_values<M: CoSimulation, T>(
             Ok(fmi2OK)
         },
     )
-}
-
-/// fmi2SetReal's table path: true if `fast` applied the whole call through [`usual_call`]
-/// (false: it wrote nothing).
-///
-/// # Safety
-/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-#[inline(always)]
-unsafe fn fast_set<M: CoSimulation, T>(
-    c: fmi2Component,
-    function: &Function,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const T,
-    fast: impl Fn(&mut Instance<M>, &[u32], &[T]) -> bool,
-) -> bool {
-    if nvr == 0 || vr.is_null() || value.is_null() {
-        return false;
-    }
-    // SAFETY: FMI 2.0: non-NULL `vr` and `value` hold `nvr` elements.
-    let (vrs, values) = unsafe {
-        (
-            std::slice::from_raw_parts(vr, nvr),
-            std::slice::from_raw_parts(value, nvr),
-        )
-    };
-    // SAFETY: the shim's contract, forwarded.
-    unsafe { usual_call::<M>(c, function, |inst| fast(inst, vrs, values)) }
 }
 
 /// fmi2SetReal / Integer / Boolean for every call the table path does not take (`convert` turns
@@ -531,9 +481,15 @@ macro_rules! get_and_set {
             value: *mut $c,
         ) -> fmi2Status {
             let function = &legal::$get_fn;
-            // SAFETY: forwarded.
+            let arrays = nvr > 0 && !vr.is_null() && !value.is_null();
+            // SAFETY: forwarded; the slices are made only of arrays that are not NULL, which by
+            // FMI 2.0 hold `nvr` elements.
             unsafe {
-                if fast_get::<M, _>(c, function, vr, nvr, value, $fast_get) {
+                let fast = |inst: &mut Instance<M>| {
+                    let vrs = std::slice::from_raw_parts(vr, nvr);
+                    ($fast_get)(inst, vrs, std::slice::from_raw_parts_mut(value, nvr))
+                };
+                if usual_call::<M>(c, function, arrays, fast) {
                     return fmi2OK;
                 }
                 get_values::<M, _>(c, function, ValueType::$ty, vr, nvr, value, $read)
@@ -549,9 +505,14 @@ macro_rules! get_and_set {
             value: *const $c,
         ) -> fmi2Status {
             let function = &legal::$set_fn;
-            // SAFETY: forwarded.
+            let arrays = nvr > 0 && !vr.is_null() && !value.is_null();
+            // SAFETY: as in the getter.
             unsafe {
-                if fast_set::<M, _>(c, function, vr, nvr, value, $fast_set) {
+                let fast = |inst: &mut Instance<M>| {
+                    let vrs = std::slice::from_raw_parts(vr, nvr);
+                    ($fast_set)(inst, vrs, std::slice::from_raw_parts(value, nvr))
+                };
+                if usual_call::<M>(c, function, arrays, fast) {
                     return fmi2OK;
                 }
                 set_values::<M, _>(c, function, vr, nvr, value, $to_value)
@@ -565,7 +526,7 @@ get_and_set!(get_real, set_real, fmi2Real, Real, fmi2GetReal, fmi2SetReal,
         Access::Real { get, .. } => Some(get(model)),
         _ => None,
     },
-    fast_get: |inst, vrs, out| inst.get_reals(vrs, out),
+    fast_get: |inst: &mut Instance<M>, vrs, out| inst.get_reals(vrs, out),
     to_value: Value::Real,
     fast_set: Instance::set_reals);
 get_and_set!(get_integer, set_integer, fmi2Integer, Integer, fmi2GetInteger, fmi2SetInteger,
