@@ -168,3 +168,20 @@ fn bad_sets_are_clean_errors() {
     assert_eq!(code, 1);
     assert!(stderr.contains("used twice"), "{stderr}");
 }
+
+#[test]
+fn a_library_without_fmi2dostep_is_refused_at_load_by_name() {
+    let (Some(broken), Some(plant)) = (fixture_fmu("GainWithoutDoStep"), fixture_fmu("Plant"))
+    else {
+        return;
+    };
+    let (broken, plant) = (broken.to_string_lossy(), plant.to_string_lossy());
+    let (code, stdout, stderr, _) =
+        simulate("fixture-no-step", &[&broken, &plant], "0.1", "1", &[]);
+    assert_ne!(code, 0, "stdout:\n{stdout}\nstderr:\n{stderr}");
+    assert!(
+        stderr.contains("the library of Gain does not export fmi2DoStep"),
+        "stderr:\n{stderr}"
+    );
+    assert!(!stderr.contains("panicked"), "stderr:\n{stderr}");
+}

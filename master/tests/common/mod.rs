@@ -161,8 +161,9 @@ const GAIN_XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 </fmiModelDescription>
 "#;
 
-/// Build the fixture FMU `Plant` or `Gain` from tests/fixture/fixture.c with the system C
-/// compiler (`cc`), once per test process; None (with a message) if no compiler is available.
+/// Build the fixture FMU `Plant`, `Gain` or `GainWithoutDoStep` (Gain's library without
+/// fmi2DoStep) from tests/fixture/fixture.c with the system C compiler (`cc`), once per test
+/// process; None (with a message) if no compiler is available.
 pub fn fixture_fmu(name: &str) -> Option<PathBuf> {
     use std::collections::HashMap;
     use std::sync::{Mutex, OnceLock};
@@ -176,9 +177,11 @@ pub fn fixture_fmu(name: &str) -> Option<PathBuf> {
 }
 
 fn build_fixture(name: &str) -> Option<PathBuf> {
-    let (define, xml) = match name {
-        "Plant" => ("FIXTURE_PLANT", PLANT_XML),
-        "Gain" => ("FIXTURE_GAIN", GAIN_XML),
+    // (defines, modelDescription.xml, model identifier)
+    let (defines, xml, id): (&[&str], _, _) = match name {
+        "Plant" => (&["FIXTURE_PLANT"], PLANT_XML, "Plant"),
+        "Gain" => (&["FIXTURE_GAIN"], GAIN_XML, "Gain"),
+        "GainWithoutDoStep" => (&["FIXTURE_GAIN", "FIXTURE_NO_DO_STEP"], GAIN_XML, "Gain"),
         _ => panic!("unknown fixture {name}"),
     };
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("fixture-fmus");
@@ -189,8 +192,8 @@ fn build_fixture(name: &str) -> Option<PathBuf> {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixture/fixture.c");
     let status = Command::new("cc")
         .args(["-shared", "-fPIC", "-O2", "-fvisibility=hidden"])
-        .arg(format!("-D{define}"))
-        .arg(format!("-DFIXTURE_NAME=\"{name}\""))
+        .args(defines.iter().map(|d| format!("-D{d}")))
+        .arg(format!("-DFIXTURE_NAME=\"{id}\""))
         .arg("-o")
         .arg(&so)
         .arg(&src)
@@ -211,7 +214,7 @@ fn build_fixture(name: &str) -> Option<PathBuf> {
         zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Stored);
     zip.start_file("modelDescription.xml", opts).unwrap();
     zip.write_all(xml.as_bytes()).unwrap();
-    zip.start_file(format!("binaries/linux64/{name}.so"), opts)
+    zip.start_file(format!("binaries/linux64/{id}.so"), opts)
         .unwrap();
     zip.write_all(&std::fs::read(&so).unwrap()).unwrap();
     zip.finish().unwrap();
