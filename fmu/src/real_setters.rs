@@ -81,4 +81,4 @@ impl<M> RealSetters<M> {
 }
 
 /// Calls of at most this many values keep their setters on the stack between check and write.
-const BATCH: usize = 16;
+const BATCH: usize = 8;

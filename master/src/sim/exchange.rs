@@ -179,6 +179,15 @@ pub struct Exchange {
     integer: Store<i32>,
     boolean: Store<bool>,
     columns: Vec<Slot>,
+    /// Per FMU: whether it has Integer or Boolean connection sources, and connected inputs;
+    /// most FMUs exchange Reals only, and a step then skips the other two stores.
+    discrete: Vec<Discrete>,
+}
+
+#[derive(Debug, Clone, Copy, Default)]
+struct Discrete {
+    linked: bool,
+    fed: bool,
 }
 
 /// Each FMU's reads of one type while the plan is resolved: (vr, start value), in order.
@@ -224,6 +233,7 @@ impl Exchange {
             integer: Store::new(integer, &linked[1]),
             boolean: Store::new(boolean, &linked[2]),
             columns: Vec::new(),
+            discrete: Vec::new(),
         };
         let slot = |ex: &Exchange, f: usize, (ty, i): (usize, usize)| match ty {
             0 => Slot::Real(ex.real.index(f, i)),
@@ -241,6 +251,12 @@ impl Exchange {
                 None => {}
             }
         }
+        ex.discrete = (0..n)
+            .map(|f| Discrete {
+                linked: ex.integer.reads[f].linked + ex.boolean.reads[f].linked > 0,
+                fed: !(ex.integer.feeds[f].vrs.is_empty() && ex.boolean.feeds[f].vrs.is_empty()),
+            })
+            .collect();
         ex
     }
 
@@ -248,8 +264,11 @@ impl Exchange {
     #[inline(always)]
     pub fn read<S: Slave>(&mut self, f: usize, slave: &mut S, all: bool) -> Result<(), CallError> {
         self.real.read(f, slave, all)?;
-        self.integer.read(f, slave, all)?;
-        self.boolean.read(f, slave, all)
+        if all || self.discrete[f].linked {
+            self.integer.read(f, slave, all)?;
+            self.boolean.read(f, slave, all)?;
+        }
+        Ok(())
     }
 
     /// Set FMU f's connected inputs from the latest values of their sources, or with `zero` to
@@ -257,8 +276,11 @@ impl Exchange {
     #[inline(always)]
     pub fn feed<S: Slave>(&mut self, f: usize, slave: &mut S, zero: bool) -> Result<(), CallError> {
         self.real.feed(f, slave, zero)?;
-        self.integer.feed(f, slave, zero)?;
-        self.boolean.feed(f, slave, zero)
+        if self.discrete[f].fed {
+            self.integer.feed(f, slave, zero)?;
+            self.boolean.feed(f, slave, zero)?;
+        }
+        Ok(())
     }
 
     /// The latest value of every result column, into `row`.

@@ -327,9 +327,19 @@ pub fn run_from<S: Slave>(
     initialized(r.slaves)?;
     let g = plan.grid;
     r.emit(g.t0, sink)?;
+    // Each grid time computed once, and the next row counted down rather than divided out.
+    let mut t_next = g.time(0);
+    let every = plan.output_every.max(1);
+    let mut to_row = every;
     for k in 0..g.n {
-        let (t, t_next) = (g.time(k), g.time(k + 1));
-        let due = plan.row_due(k + 1);
+        let t = t_next;
+        t_next = g.time(k + 1);
+        to_row -= 1;
+        let due = to_row == 0 || k + 1 >= g.n;
+        if to_row == 0 {
+            to_row = every;
+        }
+        debug_assert_eq!(due, plan.row_due(k + 1));
         match r.step(t, t_next, due) {
             Ok(StepEnd::Done) if due => r.emit(t_next, sink)?,
             Ok(StepEnd::Done) => {}

@@ -212,8 +212,8 @@ impl Check<'_> {
 }
 
 /// Random value references of type `ty` (mostly valid, some of another type, some unknown).
-/// One call in ten is long (17 to 24 values, past the FMU's 16-value fast path), with fewer
-/// wrong references so that some of them succeed.
+/// One call in ten is long (17 to 24 values, past the 8 whose setters the FMU keeps on the
+/// stack), with fewer wrong references so that some of them succeed.
 fn random_vrs(rng: &mut Rng, vars: &Vars, ty: Type) -> Vec<u32> {
     let long = rng.chance(0.1);
     let (n, right) = if long {

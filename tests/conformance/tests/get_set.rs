@@ -1,6 +1,6 @@
-//! fmi2GetReal and fmi2SetReal through the runtime's table path (calls of up to 16 values) and
-//! its general path (longer calls, anything the tables do not take): the same answers, all
-//! values or none written, refusals named.
+//! fmi2GetReal and fmi2SetReal through the runtime's table path (short calls, whose setters it
+//! keeps on the stack, up to 8 values, and longer ones) and its general path (anything the
+//! tables do not take): the same answers, all values or none written, refusals named.
 #![forbid(unsafe_code)]
 
 use conformance::*;
@@ -20,7 +20,7 @@ fn short_and_long_calls_write_all_values_in_order_and_read_them_back() {
         let (api, vars) = api_and_vars(id);
         let inst = instantiate(&api, "get_set");
         initialize(&inst);
-        for n in [2, 16, 17, 40] {
+        for n in [2, 8, 9, 40] {
             let (vrs, values) = long_call(&vars, n);
             expect(
                 &inst,
@@ -49,7 +49,7 @@ fn a_call_with_one_bad_value_writes_none_and_names_it() {
         let (api, vars) = api_and_vars(id);
         let inst = instantiate(&api, "get_set_bad");
         initialize(&inst);
-        for n in [2, 16, 17, 40] {
+        for n in [2, 8, 9, 40] {
             let (vrs, good) = long_call(&vars, n);
             expect(&inst, inst.set_real(&vrs, &good), Status::Ok, "fmi2SetReal");
             let before = inst.reals(&vrs).unwrap();
@@ -84,7 +84,7 @@ fn a_read_with_one_vr_of_another_type_is_refused_by_name() {
             .unwrap_or_else(|| panic!("{id} has no Integer variable"));
         let inst = instantiate(&api, "get_set_type");
         initialize(&inst);
-        for n in [2, 17] {
+        for n in [2, 9] {
             let (mut vrs, _) = long_call(&vars, n);
             vrs[n - 1] = integer.vr;
             inst.log().unwrap().take();
@@ -122,7 +122,7 @@ fn an_input_set_in_a_state_that_forbids_it_is_refused_in_short_and_long_calls() 
             .unwrap_or_else(|| panic!("{id} has no fixed Real parameter"));
         let inst = instantiate(&api, "get_set_phase");
         initialize(&inst);
-        for n in [2, 17] {
+        for n in [2, 9] {
             let (mut vrs, mut values) = long_call(&vars, n);
             vrs[0] = fixed.vr;
             values[0] = fixed.start_real();
