@@ -19,7 +19,7 @@ macro_rules! phases {
     };
 }
 
-// The conformance fuzzer models these phases on its own (tests/conformance/tests/fuzz.rs): an
+// The conformance fuzzer models these phases on its own (tests/conformance/tests/fuzz/main.rs): an
 // independent oracle, kept apart on purpose.
 phases! {
     Instantiated,

@@ -1,0 +1,254 @@
+//! The fuzzer's get and set calls, and the admissible values that make the next computation fail.
+
+use super::*;
+
+impl Fuzzer<'_> {
+    /// Sets values that are admissible one by one but make the next computation fail (see
+    /// `Snapshot::compute_fails`).
+    pub(crate) fn poison(&mut self, check: &mut Check<'_>) -> bool {
+        let vars = self.model.vars;
+        match self.fmu {
+            // Model 2 with r > R; or a robot that has fallen at its first step (StepFailed).
+            "UnicyclePlant" if self.rng.chance(0.5) => {
+                self.set(
+                    check,
+                    Type::Integer,
+                    Arrays::Normal,
+                    vec![vars.vr("model")],
+                    Some(vec![Val::Integer(2)]),
+                ) && self.set(
+                    check,
+                    Type::Real,
+                    Arrays::Normal,
+                    vec![vars.vr("r")],
+                    Some(vec![Val::Real(0.3)]),
+                )
+            }
+            "UnicyclePlant" => {
+                let vrs = vec![vars.vr("fall_angle"), vars.vr("beta")];
+                self.set(
+                    check,
+                    Type::Real,
+                    Arrays::Normal,
+                    vrs,
+                    Some(vec![Val::Real(0.01), Val::Real(0.05)]),
+                )
+            }
+            "AdaptiveFuzzy" => self.set(
+                check,
+                Type::Real,
+                Arrays::Normal,
+                vec![vars.vr("Q12")],
+                Some(vec![Val::Real(1e3)]),
+            ),
+            _ => {
+                let vrs = fl_state(vars);
+                let poison = vec![Val::Real(1e200); vrs.len()];
+                self.set(check, Type::Real, Arrays::Normal, vrs, Some(poison))
+            }
+        }
+    }
+
+    pub(crate) fn get(&mut self, check: &mut Check<'_>, ty: Type) -> bool {
+        let (vars, inst, phase) = (self.model.vars, self.inst, self.model.now.phase);
+        let arrays = random_arrays(&mut self.rng);
+        let vrs = random_vrs(&mut self.rng, vars, ty);
+        let n = if arrays == Arrays::Empty {
+            0
+        } else {
+            vrs.len()
+        };
+        let all_valid = vrs
+            .iter()
+            .all(|vr| vars.by_vr(*vr).is_some_and(|v| v.ty == ty));
+        // In InitializationMode a getter with nvr > 0 (and non-NULL arrays) first initializes.
+        let initializes = phase == InitializationMode
+            && n > 0
+            && arrays == Arrays::Normal
+            && !self.model.now.outputs_current;
+        let fails = if initializes {
+            self.compute_fails()
+        } else {
+            Some(false)
+        };
+        let legal =
+            READABLE.contains(&phase) && (n == 0 || (arrays == Arrays::Normal && all_valid));
+        if !legal && fails.is_none() {
+            // fmi2Error either way: whether the instance went to Error could not be told.
+            return true;
+        }
+        let vr = (arrays != Arrays::NullVr && n > 0).then_some(&vrs[..]);
+        let (got, values, name): (Status, Vec<Val>, &'static str) = match ty {
+            Type::Real => {
+                let mut out = vec![f64::NAN; vrs.len()];
+                let o = (arrays != Arrays::NullValues && n > 0).then_some(&mut out[..]);
+                (
+                    inst.get_real_raw(vr, n, o),
+                    out.into_iter().map(Val::Real).collect(),
+                    "fmi2GetReal",
+                )
+            }
+            Type::Integer => {
+                let mut out = vec![i32::MIN; vrs.len()];
+                let o = (arrays != Arrays::NullValues && n > 0).then_some(&mut out[..]);
+                (
+                    inst.get_integer_raw(vr, n, o),
+                    out.into_iter().map(Val::Integer).collect(),
+                    "fmi2GetInteger",
+                )
+            }
+            _ => {
+                let mut out = vec![-7; vrs.len()];
+                let o = (arrays != Arrays::NullValues && n > 0).then_some(&mut out[..]);
+                let got = inst.get_boolean_raw(vr, n, o);
+                if got == Status::Ok && n > 0 && out.iter().any(|&b| b != 0 && b != 1) {
+                    check.fail(
+                        "fmi2GetBoolean: value other than fmi2True/fmi2False".into(),
+                        format!("{out:?}"),
+                    );
+                }
+                (
+                    got,
+                    out.into_iter().map(|b| Val::Boolean(b != 0)).collect(),
+                    "fmi2GetBoolean",
+                )
+            }
+        };
+        let desc =
+            format!("{vrs:?} n = {n} {arrays:?}, initializes: {initializes}, fails: {fails:?}");
+        let want = if legal {
+            Self::computing(fails, &[Status::Ok])
+        } else {
+            &[Status::Error]
+        };
+        let ok = self.judge(check, name, &desc, got, want);
+        if ok && initializes && READABLE.contains(&phase) {
+            // Initialization ran before the value references were checked; a read that cannot
+            // be computed leaves the instance in initialization mode, outputs still pending.
+            let init_failed = fails == Some(true) || (fails.is_none() && got == Status::Error);
+            if !init_failed {
+                self.initialized(Status::Ok);
+            }
+        }
+        if ok && legal && n > 0 && got == Status::Ok {
+            for (vr, got) in vrs.iter().zip(&values) {
+                if let Some(want) = self.model.now.known.get(vr) {
+                    let same = match (want, got) {
+                        (Val::Real(a), Val::Real(b)) => a.to_bits() == b.to_bits(),
+                        (a, b) => a == b,
+                    };
+                    if !same {
+                        let var = &vars.by_vr(*vr).unwrap().name;
+                        check.fail(
+                            format!("{var} reads back a different value than was set"),
+                            format!("got {got:?}, expected {want:?} in {phase:?}"),
+                        );
+                        return false;
+                    }
+                }
+                if let Val::Real(x) = got {
+                    if matches!(phase, StepComplete | StepFailed | Terminated) && !x.is_finite() {
+                        check.fail(
+                            format!("{name}: non-finite value"),
+                            format!("vr {vr} = {x}"),
+                        );
+                    }
+                }
+            }
+        }
+        ok
+    }
+
+    /// A setter call; `forced` values instead of random ones (all valid then).
+    pub(crate) fn set(
+        &mut self,
+        check: &mut Check<'_>,
+        ty: Type,
+        arrays: Arrays,
+        vrs: Vec<u32>,
+        forced: Option<Vec<Val>>,
+    ) -> bool {
+        let (vars, inst, phase) = (self.model.vars, self.inst, self.model.now.phase);
+        let n = if arrays == Arrays::Empty {
+            0
+        } else {
+            vrs.len()
+        };
+        let mut legal = SETTABLE.contains(&phase) && (n == 0 || arrays == Arrays::Normal);
+        let mut values: Vec<Val> = Vec::new();
+        for (i, &vr) in vrs.iter().enumerate() {
+            let var = vars.by_vr(vr).filter(|v| v.ty == ty);
+            let settable = var.is_some_and(|v| match phase {
+                Instantiated => v.settable_instantiated(),
+                InitializationMode => v.settable_initialization(),
+                _ => v.settable_stepping(),
+            });
+            let value = if let Some(f) = &forced {
+                f[i]
+            } else {
+                let valid = self.rng.chance(0.85);
+                match (var.and_then(|v| random_value(&mut self.rng, v, valid)), var) {
+                    (Some(x), _) => {
+                        legal &= valid || n == 0;
+                        x
+                    }
+                    (None, Some(v)) => random_value(&mut self.rng, v, true).expect("a valid value"),
+                    (None, None) => match ty {
+                        Type::Real => Val::Real(0.0),
+                        Type::Integer => Val::Integer(1),
+                        _ => Val::Boolean(false),
+                    },
+                }
+            };
+            legal &= n == 0 || settable;
+            values.push(value);
+        }
+        let vr = (arrays != Arrays::NullVr && n > 0).then_some(&vrs[..]);
+        let nulls = arrays == Arrays::NullValues && n > 0;
+        let (got, name) = match ty {
+            Type::Real => {
+                let v: Vec<f64> = values
+                    .iter()
+                    .map(|x| if let Val::Real(x) = x { *x } else { 0.0 })
+                    .collect();
+                (
+                    inst.set_real_raw(vr, n, (!nulls).then_some(&v[..])),
+                    "fmi2SetReal",
+                )
+            }
+            Type::Integer => {
+                let v: Vec<i32> = values
+                    .iter()
+                    .map(|x| if let Val::Integer(x) = x { *x } else { 0 })
+                    .collect();
+                (
+                    inst.set_integer_raw(vr, n, (!nulls).then_some(&v[..])),
+                    "fmi2SetInteger",
+                )
+            }
+            _ => {
+                let v: Vec<i32> = values
+                    .iter()
+                    .map(|x| i32::from(matches!(x, Val::Boolean(true))))
+                    .collect();
+                (
+                    inst.set_boolean_raw(vr, n, (!nulls).then_some(&v[..])),
+                    "fmi2SetBoolean",
+                )
+            }
+        };
+        let desc = format!("{vrs:?} = {values:?} n = {n} {arrays:?}");
+        let ok = self.judge(check, name, &desc, got, Self::expected(legal));
+        if ok && legal {
+            for (vr, v) in vrs.iter().zip(values).take(n) {
+                if !vars.by_vr(*vr).is_some_and(|v| v.is_approx_output()) {
+                    self.model.now.known.insert(*vr, v);
+                }
+            }
+            if phase == InitializationMode {
+                self.model.now.outputs_current = false;
+            }
+        }
+        ok
+    }
+}

@@ -1,0 +1,334 @@
+//! fmi2Reset: start values back and a fresh instance's behaviour, also after a refused call and
+//! after fmi2Error from a failed computation.
+#![forbid(unsafe_code)]
+
+use conformance::*;
+
+const STEPS: usize = 10;
+const H: f64 = 1e-3;
+/// Outputs of a fresh instance after setup, initialization and STEPS steps with the test inputs.
+fn fresh_run(id: &str) -> Vec<Vec<u64>> {
+    let (api, vars) = api_and_vars(id);
+    let inst = instantiate(&api, "reference");
+    initialize(&inst);
+    run_steps(
+        &inst,
+        &real_inputs(&vars),
+        &vars.real_outputs(),
+        0.0,
+        H,
+        STEPS,
+    )
+}
+
+/// Every variable that has a start value reads back as that start value.
+#[track_caller]
+fn assert_start_values(id: &str, inst: &Instance, vars: &Vars) {
+    for v in vars.list.iter().filter(|v| v.start.is_some()) {
+        match v.ty {
+            Type::Real => {
+                let got = inst
+                    .reals(&[v.vr])
+                    .unwrap_or_else(|s| panic!("{id}: fmi2GetReal({}): {s:?}", v.name))[0];
+                assert_eq!(
+                    got.to_bits(),
+                    v.start_real().to_bits(),
+                    "{id}: {} = {got}, start is {:?}",
+                    v.name,
+                    v.start
+                );
+            }
+            Type::Integer => {
+                let mut got = [0];
+                expect(
+                    inst,
+                    inst.get_integer(&[v.vr], &mut got),
+                    Status::Ok,
+                    "fmi2GetInteger",
+                );
+                assert_eq!(got[0], v.start_integer(), "{id}: {}", v.name);
+            }
+            Type::Boolean => {
+                let mut got = [false];
+                expect(
+                    inst,
+                    inst.get_boolean(&[v.vr], &mut got),
+                    Status::Ok,
+                    "fmi2GetBoolean",
+                );
+                assert_eq!(got[0], v.start_boolean(), "{id}: {}", v.name);
+            }
+            Type::String => unreachable!("no String variables"),
+        }
+    }
+}
+
+/// After a reset: setup, enter initialization, compare every start value, finish initializing,
+/// run, and compare with a fresh instance.
+#[track_caller]
+fn assert_fresh_after_reset(id: &str, inst: &Instance, vars: &Vars, reference: &[Vec<u64>]) {
+    enter_initialization(inst);
+    assert_start_values(id, inst, vars);
+    expect(
+        inst,
+        inst.exit_initialization_mode(),
+        Status::Ok,
+        "fmi2ExitInitializationMode after reset",
+    );
+    let rows = run_steps(
+        inst,
+        &real_inputs(vars),
+        &vars.real_outputs(),
+        0.0,
+        H,
+        STEPS,
+    );
+    assert_eq!(
+        rows, reference,
+        "{id}: a reset instance does not behave like a fresh one"
+    );
+}
+
+/// A Real parameter to change, and the value to give it.
+fn some_parameter(vars: &Vars) -> (&Var, f64) {
+    let v = vars
+        .list
+        .iter()
+        .find(|v| v.causality == "parameter" && v.ty == Type::Real && v.start_real() > 0.0)
+        .expect("a positive Real parameter");
+    (v, v.start_real() * 1.25)
+}
+
+#[test]
+fn reset_restores_start_values_and_fresh_behaviour() {
+    for (id, _) in FMUS {
+        let (api, vars) = api_and_vars(id);
+        let reference = fresh_run(id);
+        let inst = instantiate(&api, "reset");
+        let (param, value) = some_parameter(&vars);
+        // A start value: the plant's initial roll (output, initial = exact) or a controller input.
+        let beta = vars.vr("beta");
+        expect(
+            &inst,
+            inst.set_real(&[param.vr, beta], &[value, 0.2]),
+            Status::Ok,
+            "set parameter and start value",
+        );
+        expect(
+            &inst,
+            inst.setup_experiment(Some(1e-6), 0.0, Some(1.0)),
+            Status::Ok,
+            "fmi2SetupExperiment",
+        );
+        expect(&inst, inst.enter_initialization_mode(), Status::Ok, "enter");
+        assert_eq!(
+            inst.reals(&[param.vr, beta]).unwrap(),
+            vec![value, 0.2],
+            "{id}: set values read back"
+        );
+        expect(&inst, inst.exit_initialization_mode(), Status::Ok, "exit");
+        let changed = run_steps(
+            &inst,
+            &real_inputs(&vars),
+            &vars.real_outputs(),
+            0.0,
+            H,
+            STEPS,
+        );
+        assert_ne!(
+            changed, reference,
+            "{id}: the changed parameter/start value has no effect; the test would be empty"
+        );
+        expect(&inst, inst.reset(), Status::Ok, "fmi2Reset");
+        assert_fresh_after_reset(id, &inst, &vars, &reference);
+        // Also from Terminated, and twice in a row.
+        expect(&inst, inst.terminate(), Status::Ok, "fmi2Terminate");
+        expect(&inst, inst.reset(), Status::Ok, "fmi2Reset");
+        expect(&inst, inst.reset(), Status::Ok, "fmi2Reset again");
+        assert_fresh_after_reset(id, &inst, &vars, &reference);
+        assert_log_clean(&inst);
+    }
+}
+
+#[test]
+fn reset_works_after_an_illegal_call() {
+    for (id, _) in FMUS {
+        let (api, vars) = api_and_vars(id);
+        let reference = fresh_run(id);
+        let inst = instantiate(&api, "illegal");
+        let sink = inst.log().unwrap().clone();
+        // DoStep before initialization, ExitInitializationMode without Enter, GetReal too early.
+        expect(
+            &inst,
+            inst.do_step(0.0, H, true),
+            Status::Error,
+            "fmi2DoStep in Instantiated",
+        );
+        expect(
+            &inst,
+            inst.exit_initialization_mode(),
+            Status::Error,
+            "fmi2ExitInitializationMode in Instantiated",
+        );
+        assert_eq!(
+            inst.reals(&vars.real_outputs()),
+            Err(Status::Error),
+            "{id}: fmi2GetReal in Instantiated"
+        );
+        let errors = sink
+            .records()
+            .iter()
+            .filter(|r| r.status == 3 && r.category == "logStatusError")
+            .count();
+        assert!(
+            errors >= 3,
+            "{id}: illegal calls were not logged: {:?}",
+            sink.records()
+        );
+        initialize(&inst);
+        run_steps(&inst, &real_inputs(&vars), &vars.real_outputs(), 0.0, H, 3);
+        // A step at the wrong time, then a non-positive step: refused, nothing advanced.
+        expect(
+            &inst,
+            inst.do_step(1.0, H, true),
+            Status::Error,
+            "fmi2DoStep at the wrong time",
+        );
+        expect(
+            &inst,
+            inst.do_step(3.0 * H, 0.0, true),
+            Status::Error,
+            "fmi2DoStep with h = 0",
+        );
+        expect(&inst, inst.reset(), Status::Ok, "fmi2Reset after fmi2Error");
+        assert_fresh_after_reset(id, &inst, &vars, &reference);
+        assert_log_clean(&inst);
+    }
+}
+
+/// Drives an instance into the Error state through a failed computation (not a refused call).
+fn provoke_computation_error(id: &str, inst: &Instance, vars: &Vars) -> &'static str {
+    match id {
+        // Model 2 needs r < R: initialization fails.
+        "UnicyclePlant" => {
+            let (model, r) = (vars.vr("model"), vars.vr("r"));
+            expect(
+                inst,
+                inst.set_integer(&[model], &[2]),
+                Status::Ok,
+                "model = 2",
+            );
+            expect(inst, inst.set_real(&[r], &[0.3]), Status::Ok, "r = 0.3 > R");
+            enter_initialization(inst);
+            expect(
+                inst,
+                inst.exit_initialization_mode(),
+                Status::Error,
+                "exit with r > R (model 2)",
+            );
+            "r < R"
+        }
+        // A finite but huge rate overflows the dynamics inside the control law during a step.
+        "FeedbackLinearization" => {
+            initialize(inst);
+            expect(
+                inst,
+                inst.set_real(&[vars.vr("beta_dot")], &[1e200]),
+                Status::Ok,
+                "beta_dot = 1e200",
+            );
+            expect(
+                inst,
+                inst.do_step(0.0, H, true),
+                Status::Error,
+                "fmi2DoStep with an overflowing state",
+            );
+            "feedback linearization failed"
+        }
+        // Q not positive definite: the Lyapunov equation has no admissible solution.
+        "AdaptiveFuzzy" => {
+            expect(
+                inst,
+                inst.set_real(&[vars.vr("Q12")], &[1e3]),
+                Status::Ok,
+                "Q12 = 1e3",
+            );
+            initialize_expecting_error(inst);
+            "positive definite"
+        }
+        _ => unreachable!(),
+    }
+}
+
+fn initialize_expecting_error(inst: &Instance) {
+    enter_initialization(inst);
+    expect(
+        inst,
+        inst.exit_initialization_mode(),
+        Status::Error,
+        "exit with an invalid configuration",
+    );
+}
+
+#[test]
+fn reset_and_free_work_after_a_computation_error() {
+    for (id, _) in FMUS {
+        let (api, vars) = api_and_vars(id);
+        let reference = fresh_run(id);
+        let inst = instantiate(&api, "failing");
+        let sink = inst.log().unwrap().clone();
+        let why = provoke_computation_error(id, &inst, &vars);
+        let log = sink.records();
+        assert!(
+            log.iter().any(|r| r.status == 3 && r.message.contains(why)),
+            "{id}: the failure was not explained (expected \"{why}\"): {log:?}"
+        );
+        // In the Error state: no stepping, no termination, but reading and a state are allowed.
+        expect(
+            &inst,
+            inst.do_step(0.0, H, true),
+            Status::Error,
+            "fmi2DoStep in Error",
+        );
+        expect(
+            &inst,
+            inst.terminate(),
+            Status::Error,
+            "fmi2Terminate in Error",
+        );
+        expect(
+            &inst,
+            inst.enter_initialization_mode(),
+            Status::Error,
+            "fmi2EnterInitializationMode in Error",
+        );
+        let mut state = Some(new_state(&inst));
+        expect(
+            &inst,
+            inst.reset(),
+            Status::Ok,
+            "fmi2Reset after a computation error",
+        );
+        assert_fresh_after_reset(id, &inst, &vars, &reference);
+        // Restoring the erroneous state brings the Error state back.
+        expect(
+            &inst,
+            inst.set_fmu_state(state.as_ref().unwrap()),
+            Status::Ok,
+            "fmi2SetFMUstate(error state)",
+        );
+        expect(
+            &inst,
+            inst.do_step(0.0, H, true),
+            Status::Error,
+            "fmi2DoStep after restoring an Error state",
+        );
+        free_state(&inst, &mut state);
+        assert_log_clean(&inst);
+        // A second instance is freed straight from the Error state.
+        let other = instantiate(&api, "failing2");
+        provoke_computation_error(id, &other, &vars);
+        other.free();
+        api.free_instance_null();
+    }
+}
