@@ -1,5 +1,5 @@
-//! The master on the project's FMUs (target/fmu/*.fmu, or $COSIM_FMU_DIR). Each test prints
-//! "SKIPPED" and passes if the FMUs it needs have not been built yet.
+//! The master on the project's FMUs (target/fmu/*.fmu, or $COSIM_FMU_DIR). A missing FMU fails
+//! the test with the command that builds it.
 
 mod common;
 
@@ -8,8 +8,8 @@ use std::path::PathBuf;
 use common::{project_fmu, simulate, Csv, STATES};
 
 /// The plant alone, open loop from beta = 0.1, until `stop`; None if it is not built.
-fn open_loop(dir: &str, stop: &str) -> Option<(i32, String, String, PathBuf)> {
-    let plant = project_fmu("UnicyclePlant")?;
+fn open_loop(dir: &str, stop: &str) -> (i32, String, String, PathBuf) {
+    let plant = project_fmu("UnicyclePlant");
     let plant = plant.to_str().unwrap();
     let run = simulate(
         dir,
@@ -19,18 +19,15 @@ fn open_loop(dir: &str, stop: &str) -> Option<(i32, String, String, PathBuf)> {
         &["--set", "UnicyclePlant.beta=0.1"],
     );
     println!("exit {}\n{}\n{}", run.0, run.1, run.2);
-    Some(run)
+    run
 }
 
 #[test]
 fn plant_open_loop() {
-    let Some((code, _, stderr, out)) = open_loop("project-open-loop", "0.3") else {
-        return;
-    };
-    assert!(code == 0 || code == 3, "exit {code}: {stderr}");
-    if code == 3 {
-        assert!(stderr.contains("fmi2Discard"), "{stderr}");
-    }
+    let (code, _, stderr, out) = open_loop("project-open-loop", "0.3");
+    // The printed model's pitch falls at t = 0.325 s (plant_fall_is_reported_as_discard): 0.3 s
+    // stays before it.
+    assert_eq!(code, 0, "{stderr}");
     let csv = Csv::read(&out);
     for s in STATES
         .iter()
@@ -59,9 +56,7 @@ fn plant_open_loop() {
 #[test]
 fn plant_fall_is_reported_as_discard() {
     // Open loop the printed model's pitch falls within about a third of a second.
-    let Some((code, _, stderr, out)) = open_loop("project-fall", "2") else {
-        return;
-    };
+    let (code, _, stderr, out) = open_loop("project-fall", "2");
     assert_eq!(
         code, 3,
         "a fall must end the run with fmi2Discard: {stderr}"
@@ -84,9 +79,9 @@ fn plant_fall_is_reported_as_discard() {
     );
 }
 
-fn closed_loop_5_1(algorithm: &str, stop: &str) -> Option<(i32, Csv, String)> {
-    let ctrl = project_fmu("FeedbackLinearization")?;
-    let plant = project_fmu("UnicyclePlant")?;
+fn closed_loop_5_1(algorithm: &str, stop: &str) -> (i32, Csv, String) {
+    let ctrl = project_fmu("FeedbackLinearization");
+    let plant = project_fmu("UnicyclePlant");
     let b0 = 22.5f64.to_radians().to_string();
     let (code, stdout, stderr, out) = simulate(
         &format!("project-5-1-{algorithm}"),
@@ -117,7 +112,7 @@ fn closed_loop_5_1(algorithm: &str, stop: &str) -> Option<(i32, Csv, String)> {
             "{s} not connected:\n{stdout}"
         );
     }
-    Some((code, Csv::read(&out), stderr))
+    (code, Csv::read(&out), stderr)
 }
 
 /// Max deviation (rad) of beta and xi from the analytic responses over the rows with t <= t_max.
@@ -141,20 +136,18 @@ fn deviation(csv: &Csv, t_max: f64) -> (f64, f64) {
 
 /// Experiment 5-1 until `stop` s must exit 0: (CSV rows, max deviation of beta and of xi from
 /// the analytic responses in degrees).
-fn deviation_5_1_deg(algorithm: &str, stop: f64) -> Option<(usize, f64, f64)> {
-    let (code, csv, stderr) = closed_loop_5_1(algorithm, &stop.to_string())?;
+fn deviation_5_1_deg(algorithm: &str, stop: f64) -> (usize, f64, f64) {
+    let (code, csv, stderr) = closed_loop_5_1(algorithm, &stop.to_string());
     assert_eq!(code, 0, "{stderr}");
     let (db, dx) = deviation(&csv, stop);
     let (db, dx) = (db.to_degrees(), dx.to_degrees());
     println!("5-1 {algorithm} over {stop} s: max |beta - analytic| = {db:.4} deg, max |xi - analytic| = {dx:.4} deg");
-    Some((csv.rows.len(), db, dx))
+    (csv.rows.len(), db, dx)
 }
 
 #[test]
 fn feedback_linearization_follows_the_analytic_response() {
-    let Some((rows, db, dx)) = deviation_5_1_deg("gauss-seidel", 1.0) else {
-        return;
-    };
+    let (rows, db, dx) = deviation_5_1_deg("gauss-seidel", 1.0);
     assert_eq!(rows, 1001);
     // Sample-and-hold of the torque over 1 ms adds a small error; 0.5 degree is generous.
     assert!(db < 0.5 && dx < 0.5);
@@ -162,20 +155,14 @@ fn feedback_linearization_follows_the_analytic_response() {
 
 #[test]
 fn feedback_linearization_jacobi_runs() {
-    let Some((_, db, dx)) = deviation_5_1_deg("jacobi", 0.5) else {
-        return;
-    };
+    let (_, db, dx) = deviation_5_1_deg("jacobi", 0.5);
     assert!(db < 2.0 && dx < 2.0);
 }
 
 #[test]
 fn adaptive_fuzzy_closed_loop_runs() {
-    let Some(ctrl) = project_fmu("AdaptiveFuzzy") else {
-        return;
-    };
-    let Some(plant) = project_fmu("UnicyclePlant") else {
-        return;
-    };
+    let ctrl = project_fmu("AdaptiveFuzzy");
+    let plant = project_fmu("UnicyclePlant");
     let b0 = 11f64.to_radians().to_string();
     let (code, stdout, stderr, out) = simulate(
         "project-5-2",
@@ -191,7 +178,7 @@ fn adaptive_fuzzy_closed_loop_runs() {
         ],
     );
     println!("exit {code}\n{stdout}\n{stderr}");
-    assert!(code == 0 || code == 3, "exit {code}: {stderr}");
+    assert_eq!(code, 0, "{stderr}");
     assert!(
         stdout.contains("AdaptiveFuzzy.v1 -> UnicyclePlant.v1"),
         "{stdout}"

@@ -398,69 +398,6 @@ fn state_round_trips() {
     ));
 }
 
-/// Experiment 5-2 on the real plant (voltage mode, 11° initial roll and pitch, disturbance
-/// 10 sin(2π t) V on both motors, controller sampled every 1 ms): exploratory, prints what the
-/// closed loop does. Run with `cargo test --release -- --ignored --nocapture experiment_5_2`.
-#[test]
-#[ignore]
-fn experiment_5_2_exploration() {
-    for variant in VARIANTS {
-        let plant = Plant {
-            robot: Robot::new(variant, RobotParams::default()),
-            motors: MotorParams::default(),
-        };
-        let mut af = AdaptiveFuzzy::paper(&plant.robot, &plant.motors);
-        let mut x = State::zeros();
-        x[BETA] = 11_f64.to_radians();
-        x[XI] = 11_f64.to_radians();
-        let mut integ = Dopri5::default();
-        let dt = 1e-3;
-        let mut sat = [0usize; 2];
-        let mut v_abs_max = [0.0_f64; 2];
-        let mut failed = None;
-        for k in 0..5000 {
-            let t0 = k as f64 * dt;
-            let s = [x[BETA], x[XI]];
-            let sd = [x[4 + BETA], x[4 + XI]];
-            let out = af.output(s, sd, [0.0, 0.0]).unwrap();
-            for i in 0..2 {
-                sat[i] += out.saturated[i] as usize;
-                v_abs_max[i] = v_abs_max[i].max(out.v_sat[i].abs());
-            }
-            let v = Vector2::new(out.v_sat[0], out.v_sat[1]);
-            let r = integ.integrate(t0, t0 + dt, &mut x, |t, x: &State| {
-                let d = Vector2::repeat(10.0 * (2.0 * std::f64::consts::PI * t).sin());
-                plant.derivative(x, &Actuation::Voltage { v, d })
-            });
-            if let Err(e) = r {
-                failed = Some((t0, format!("{e:?}")));
-                break;
-            }
-            af.adapt(s, sd, [0.0, 0.0], dt).unwrap();
-            if k % 500 == 499 || k == 99 || k == 199 {
-                println!(
-                    "{variant:?} t = {:.1}: β = {:+.3}°, ξ = {:+.3}°, θ = {:+.2} rad, v = ({:+.2}, {:+.2}) V, F̂ = ({:+.2}, {:+.2})",
-                    t0 + dt,
-                    x[BETA].to_degrees(),
-                    x[XI].to_degrees(),
-                    x[THETA],
-                    out.v_sat[0],
-                    out.v_sat[1],
-                    out.f_hat[0],
-                    out.f_hat[1]
-                );
-            }
-            if x[BETA].abs() > 1.5 || x[XI].abs() > 1.5 {
-                failed = Some((t0, "fell over (|angle| > 1.5 rad)".into()));
-                break;
-            }
-        }
-        println!(
-            "{variant:?}: saturated steps {sat:?} of 5000, max |v| {v_abs_max:?}, failure: {failed:?}"
-        );
-    }
-}
-
 #[test]
 fn error_inputs_evaluate_the_fuzzy_system_at_the_tracking_error() {
     use unicycle_model::control::adaptive_fuzzy::FuzzyInputs;

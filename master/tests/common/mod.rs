@@ -116,17 +116,15 @@ pub fn fmu_dir() -> PathBuf {
 }
 
 /// Path of a project FMU, or None (with a message) if it has not been built.
-pub fn project_fmu(name: &str) -> Option<PathBuf> {
+pub fn project_fmu(name: &str) -> PathBuf {
     let p = fmu_dir().join(format!("{name}.fmu"));
-    if p.is_file() {
-        Some(p)
-    } else {
-        println!(
-            "SKIPPED: {} not found (build it with `cargo run --release -p fmu-pack`)",
-            p.display()
-        );
-        None
-    }
+    assert!(
+        p.is_file(),
+        "{} not found: build the FMUs first with `cargo run --release -p fmu-pack` (or point \
+         $COSIM_FMU_DIR at a folder that holds them)",
+        p.display()
+    );
+    p
 }
 
 const PLANT_XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
