@@ -1,12 +1,13 @@
-"""7. Voltage strategy with v = 0 (no disturbance) while the robot moves: the motors only take
-energy out (shared/spec/model.md section 2, consistent-model.md "Motors in this variant").
+"""Voltage strategy with v = 0 (no disturbance) while the robot moves: the motors only take
+energy out (docs/spec/motors.md).
 
 With L_a = 0 and v = d = 0 the armature current is i_k = -k_b omega_k / R_a, so i_k omega_k <= 0:
 electrical power only flows out of the mechanism into the resistance. The motor shaft speeds come
 from the wheel rates: omega = -(psi_dot, theta_dot)/n for the printed model and
 omega = -(psi_dot - beta_dot, theta_dot - xi_dot)/n for the consistent one. For the consistent
-model the robot's mechanical energy T + V (consistent-model.md) plus the rotors' 1/2 J_m omega^2
-never increases, and decreases by the dissipated energy int (k_m k_b / R_a + B_m) |omega|^2 dt.
+model the robot's mechanical energy T + V (docs/spec/consistent-model.md) plus the rotors'
+1/2 J_m omega^2 never increases, and decreases by the dissipated energy
+int (k_m k_b / R_a + B_m) |omega|^2 dt.
 (The printed model is not passive, see model/tests/motors.rs, so no energy statement is made
 for it.)"""
 

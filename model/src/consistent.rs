@@ -1,4 +1,4 @@
-//! The physically consistent variant of the robot model (shared/spec/consistent-model.md),
+//! The physically consistent variant of the robot model (docs/spec/consistent-model.md),
 //! derived from first principles by Lagrange's method. Its coordinates are already in the
 //! canonical order q = (θ, ψ, β, ξ); `M q̈ + h = τ` with τ = (T_θ, T_ψ, −T_ψ, −T_θ) and M
 //! symmetric positive definite.

@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-/// Robot parameters, SI units, named as in shared/spec/model.md.
+/// Robot parameters, SI units, named as in docs/spec/README.md#parameters.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RobotParams {
     pub M: f64,

@@ -1,5 +1,5 @@
 //! The robot with its actuation: ideal torques (torque strategy) or two DC motors driven by
-//! voltages (voltage strategy, shared/spec/model.md section 2), as a first-order ODE in
+//! voltages (voltage strategy, docs/spec/motors.md), as a first-order ODE in
 //! x = (q, q̇) = (θ, ψ, β, ξ, θ̇, ψ̇, β̇, ξ̇).
 
 use nalgebra::{SVector, Vector2, Vector4};
@@ -43,7 +43,7 @@ impl Plant {
     /// Solve the mechanics (and, in voltage mode, the motor equations together with them as one
     /// linear system, since the motor torque depends on q̈ through J_m).
     ///
-    /// Voltage mode (shared/spec/model.md section 2), with W the robot's
+    /// Voltage mode (docs/spec/motors.md#voltage-strategy-actuation--2), with W the robot's
     /// [`Robot::motor_rate_map`] and P the swap of the two motors:
     /// ω = −W q̇ / n, i_k = (v_k − k_b ω_k − d_k) / R_a and k_m i_k = J_m ω̇_k + B_m ω_k + n U_k
     /// give U = U0 + (J_m/n²) W q̈ with U0_k = (k_m i_k − B_m ω_k) / n; the wheel torques are

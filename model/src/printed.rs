@@ -1,5 +1,5 @@
-//! The equations of motion exactly as printed in the paper's appendix (shared/spec/model.md,
-//! section 1), every coefficient kept as printed (11.71 in A12, 11.7 in A21, ...).
+//! The equations of motion exactly as printed in the paper's appendix (docs/spec/printed-model.md),
+//! every coefficient kept as printed (11.71 in A12, 11.7 in A21, ...).
 //!
 //! The paper writes its equations in the order (θ, β, ξ, ψ), with the columns of the mass matrix
 //! in that order too. Here the rows and the columns are permuted into the canonical order

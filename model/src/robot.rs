@@ -17,10 +17,10 @@ pub use crate::coordinates::{BETA, PSI, THETA, XI};
 /// Which equations of motion describe the robot.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Variant {
-    /// The paper's appendix, term by term as printed (shared/spec/model.md section 1).
+    /// The paper's appendix, term by term as printed (docs/spec/printed-model.md).
     #[default]
     Printed,
-    /// The first-principles model of shared/spec/consistent-model.md.
+    /// The first-principles model of docs/spec/consistent-model.md.
     Consistent,
 }
 

@@ -1,4 +1,4 @@
-//! Tests of the indirect adaptive fuzzy controller (shared/spec/model.md section 4).
+//! Tests of the indirect adaptive fuzzy controller (docs/spec/controllers.md).
 
 mod common;
 

@@ -1,4 +1,4 @@
-//! Tests of the feedback-linearization controller (shared/spec/model.md section 3).
+//! Tests of the feedback-linearization controller (docs/spec/controllers.md).
 
 mod common;
 

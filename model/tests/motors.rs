@@ -1,4 +1,4 @@
-//! The DC motors of the voltage strategy (shared/spec/model.md section 2), solved together with
+//! The DC motors of the voltage strategy (docs/spec/motors.md), solved together with
 //! the mechanics.
 
 mod common;

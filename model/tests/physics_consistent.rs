@@ -1,4 +1,4 @@
-//! The consistent model (shared/spec/consistent-model.md): structure, energy, equilibrium and
+//! The consistent model (docs/spec/consistent-model.md): structure, energy, equilibrium and
 //! linearization.
 
 mod common;
@@ -182,7 +182,7 @@ fn linearization_at_upright_has_one_unstable_pole_in_pitch_and_one_in_roll() {
     println!("eigenvalues of the 8x8 linearization: {:?}", all.as_slice());
     assert_eq!(all.iter().filter(|l| l.re > 1e-3).count(), 2, "{all}");
 
-    // Analytic inverted-pendulum poles from the spec's M and V at upright.
+    // Analytic inverted-pendulum poles from M and V at upright (docs/spec/consistent-model.md).
     let m_w = p.M + 32.0 * p.m;
     let m_b = p.m_s;
     let m_t = m_w + m_b;

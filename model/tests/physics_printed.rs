@@ -1,4 +1,4 @@
-//! The printed model (shared/spec/model.md section 1) against values worked out independently of
+//! The printed model (docs/spec/printed-model.md) against values worked out independently of
 //! the implementation.
 #![allow(non_snake_case)]
 
@@ -22,9 +22,10 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
 }
 
 /// Reference values of every A_ij and h_i at two states (canonical order θ, ψ, β, ξ, θ̇, ψ̇, β̇,
-/// ξ̇). They were produced by a separate script that tokenizes the formula text of model.md
-/// section 1 mechanically (implicit products, ², −) and evaluates it: no shared code or hand
-/// transcription with src/printed.rs. Rows/columns in the paper's order (θ, β, ξ, ψ).
+/// ξ̇). They were produced by a separate script (not kept in the repository) that tokenized the
+/// printed formula text, the equations of docs/spec/printed-model.md, mechanically (implicit
+/// products, ², −) and evaluated it: no shared code or hand transcription with src/printed.rs.
+/// Rows/columns in the paper's order (θ, β, ξ, ψ).
 struct Reference {
     x: [f64; 8],
     a: [[f64; 4]; 4],
@@ -146,7 +147,8 @@ fn every_entry_matches_the_spec_text_at_two_states() {
     }
 }
 
-/// A few entries of the first reference state, written out by hand from the spec text.
+/// A few entries of the first reference state, written out by hand from the printed equations
+/// (docs/spec/printed-model.md).
 #[test]
 fn hand_worked_entries() {
     let p = RobotParams::default();
@@ -283,7 +285,7 @@ fn pitch_falls_at_rest_upright_with_zero_torque() {
     assert!(close(qdd[XI], xidd, 1e-12), "{} vs {xidd}", qdd[XI]);
     assert!(close(qdd[THETA], thdd, 1e-12), "{} vs {thdd}", qdd[THETA]);
     assert!(qdd[BETA].abs() < 1e-14 && qdd[PSI].abs() < 1e-14, "{qdd}");
-    // The numbers (also from the mechanically parsed spec text): ξ̈ ≈ −33.44, θ̈ ≈ −0.82.
+    // The numbers (also from the mechanically parsed formula text): ξ̈ ≈ −33.44, θ̈ ≈ −0.82.
     assert!((qdd[XI] - -33.441443074855776).abs() < 1e-9, "{}", qdd[XI]);
     assert!(
         (qdd[THETA] - -0.8175047368118856).abs() < 1e-9,

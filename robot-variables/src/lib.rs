@@ -164,7 +164,7 @@ macro_rules! param {
     };
 }
 
-/// The robot parameters of paper Table 1 (names of shared/spec/model.md).
+/// The robot parameters of paper Table 1 (names of docs/spec/README.md#parameters).
 #[rustfmt::skip]
 pub fn robot_parameters<S: HasRobot>() -> Vec<Var<S>> {
     use Check::*;

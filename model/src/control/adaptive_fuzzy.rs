@@ -1,5 +1,5 @@
 //! Decentralized indirect adaptive fuzzy controller, voltage strategy (paper section 4,
-//! eqs. 20–36; shared/spec/model.md section 4).
+//! eqs. 20–36; docs/spec/controllers.md#indirect-adaptive-fuzzy-control-voltage-strategy).
 //!
 //! One [`AdaptiveLoop`] per controlled angle (loop 0: β with motor voltage v_1; loop 1: ξ with
 //! v_2). The paper models each loop as `v = F + g s̈` (V = F + G z̈ with G = R_a k_m⁻¹ n A_2) and
@@ -23,7 +23,7 @@
 //! # Sign convention (checked against `crate::plant`, voltage mode)
 //! In both robot variants, raising v_1 raises β̈ and raising v_2 raises ξ̈ (at upright rest, by
 //! 1 V: printed Δβ̈ = +0.304, Δξ̈ = +0.508 rad/s²; consistent Δβ̈ = +0.119, Δξ̈ = +1.264 rad/s²).
-//! So the paper's relation V = F + G z̈ holds with positive g_i, as the spec says. The nominal
+//! So the paper's relation V = F + G z̈ holds with positive g_i (docs/spec/motors.md). The nominal
 //! 1/g_i of [`nominal_gains`] are 0.290 / 0.446 (printed) and 0.106 / 0.446 (consistent): the
 //! true pitch gain of the consistent model is about 2.8 times 1/g_2, because the big wheel's
 //! rotation couples into the pitch row (the decoupled approximation A_2 = diag(·,·) ignores it).

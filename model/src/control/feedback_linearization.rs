@@ -1,5 +1,5 @@
 //! Feedback-linearization controller, torque strategy (paper section 3, eqs. 14–19;
-//! shared/spec/model.md section 3).
+//! docs/spec/controllers.md#feedback-linearization-torque-strategy).
 //!
 //! The outputs are s = (β, ξ). From the equations of motion `M q̈ + h = B T`,
 //! `q̈ = M⁻¹B T − M⁻¹h` is affine in the wheel torques T = (T_θ, T_ψ); its β and ξ rows give

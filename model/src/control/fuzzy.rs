@@ -1,6 +1,6 @@
 //! A fuzzy system on two inputs with Gaussian membership functions, product inference and the
-//! centre-average defuzzifier (shared/spec/model.md section 4): it provides the normalized fuzzy
-//! basis functions
+//! centre-average defuzzifier (docs/spec/controllers.md#the-fuzzy-system): it provides the
+//! normalized fuzzy basis functions
 //!
 //! ```text
 //! ξ^l(x) = Π_j μ_j^l(x_j) / Σ_l Π_j μ_j^l(x_j),   μ(x) = exp(−½ ((x − c) / σ)²)

@@ -1,5 +1,5 @@
 //! Closed-form solution of the 2×2 continuous Lyapunov equation `Aᵀ S + S A = −Q`
-//! (shared/spec/model.md section 4, with `A = [[0, 1], [−k_p, −k_d]]`).
+//! (docs/spec/controllers.md, with `A = [[0, 1], [−k_p, −k_d]]`).
 
 use nalgebra::{Matrix2, Matrix3, Vector3};
 
