@@ -1,4 +1,4 @@
-"""6. Bad parameters and inputs are refused with fmi2Error and a logged message naming the
+"""Bad parameters and inputs are refused with fmi2Error and a logged message naming the
 variable; the instance keeps working afterwards (a valid set and a step succeed)."""
 
 import math

@@ -1,4 +1,4 @@
-"""8. Closed loop UnicyclePlant + FeedbackLinearization through fmpy (two FMU2Slave
+"""Closed loop UnicyclePlant + FeedbackLinearization through fmpy (two FMU2Slave
 instances), Gauss-Seidel with the controller first: set the controller's inputs from the plant's
 outputs, step the controller, read its torques, set them as the plant's inputs, step the plant.
 Paper experiment 5-1: beta0 = xi0 = 22.5 deg, 3 s. With an exact model the response is

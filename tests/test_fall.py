@@ -1,4 +1,4 @@
-"""5. A fall: from beta = 0.3 rad with zero torque (printed model) the robot tips over; the step
+"""A fall: from beta = 0.3 rad with zero torque (printed model) the robot tips over; the step
 in which |beta| or |xi| passes fall_angle is discarded at the crossing, located by the integrator
 whatever the communication step, and the instance reports it the way FMI 2.0 masters expect."""
 
@@ -90,9 +90,10 @@ def fall_time(p, h, t_max=2.0):
 
 @pytest.mark.parametrize("model", [1, 2])
 def test_a_fall_inside_one_long_step_is_found(instance, model):
-    """Issue 9 item 1: one fmi2DoStep(0, h) with h = 1, 2, 5 s or 1e6 s returned fmi2OK with the
-    robot carried through the fall (or 'more than 100000 steps'); now it is fmi2Discard at the
-    same crossing time as with 1 ms steps, within 1e-9 s, with the state there as outputs."""
+    """One fmi2DoStep(0, h) with h = 1, 2, 5 s or 1e6 s is fmi2Discard at the same crossing time
+    as with 1 ms steps, within 1e-9 s, with the state there as outputs (while the fall was checked
+    only at communication points, it returned fmi2OK with the robot carried through the fall, or
+    failed with 'more than 100000 steps')."""
     short = instance("UnicyclePlant")
     short.initialize(beta=0.3, model=model)
     status, t_fall = fall_time(short, H)

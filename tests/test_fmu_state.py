@@ -1,4 +1,4 @@
-"""9. FMU state through fmpy: get/set restores a run bit for bit, a serialized state continues
+"""FMU state through fmpy: get/set restores a run bit for bit, a serialized state continues
 identically in a fresh instance, and altered or truncated buffers are refused with fmi2Error."""
 
 import pytest

@@ -1,4 +1,4 @@
-"""3. Accuracy of the embedded Dormand-Prince integrator, seen through the FMU: a 0.3 s run
+"""Accuracy of the embedded Dormand-Prince integrator, seen through the FMU: a 0.3 s run
 from a tilted, moving state (printed model, constant torques) at the default tolerances agrees
 with a tight-tolerance run to 1e-7 rad, and the error shrinks with the tolerance.
 

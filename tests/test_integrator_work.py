@@ -1,4 +1,4 @@
-"""Issue 13 item 4: the integrator's work is visible as Integer outputs of the plant (n_steps,
+"""The integrator's work is visible as Integer outputs of the plant (n_steps,
 n_rejected, n_rhs, cumulative since initialization), so a user sees what a tolerance costs."""
 
 import pytest

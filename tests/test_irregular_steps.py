@@ -1,4 +1,4 @@
-"""4. Irregular communication steps: every step is accepted, the FMU lands exactly on each
+"""Irregular communication steps: every step is accepted, the FMU lands exactly on each
 communication point, and the final state equals a regular-step run's."""
 
 import math

@@ -1,4 +1,4 @@
-"""Issue 9 items 8 and 10 (model side): an input or parameter that makes a computation
+"""Named refusals, the model's side: an input or parameter that makes a computation
 non-finite is refused by the call that meets it, with a message naming the variable the master
 set and its value (shortest round-trip, with an exponent); no output is ever non-finite behind
 fmi2OK."""

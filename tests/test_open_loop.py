@@ -1,4 +1,4 @@
-"""2. Open-loop runs through fmpy equal the same runs through the plant's Rust API
+"""Open-loop runs through fmpy equal the same runs through the plant's Rust API
 (plant/examples/open_loop.rs), in both strategies and both models: same code, same inputs,
 same communication points, so the trajectories agree to rounding (in fact bit for bit)."""
 

@@ -1,4 +1,4 @@
-"""10. fmi2Reset: after a run with non-default parameters, inputs and start values, a reset
+"""fmi2Reset: after a run with non-default parameters, inputs and start values, a reset
 instance initializes exactly like a fresh one (start values back), for every FMU."""
 
 import math

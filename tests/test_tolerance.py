@@ -1,4 +1,4 @@
-"""fmi2SetupExperiment's tolerance reaches the plant's integrator (issue 12): fmpy's
+"""fmi2SetupExperiment's tolerance reaches the plant's integrator: fmpy's
 relative_tolerance (the CLI's --relative-tolerance) sets rtol, and atol = rtol/100. A printed-model
 robot leaning 0.3 rad, over 0.25 s (it falls at about 0.33 s) in 50 ms communication steps: 1e-4
 gives a measurably different trajectory than 1e-10, and a less accurate one against a 1e-13

@@ -1,6 +1,8 @@
-"""The plant's speed-ups (issue 13) must not change results: experiments 5-1 and 5-2 on both
-models, run through the Rust master at 1 ms, stay within 1e-12 rad of the trajectories recorded
-before any of those changes (commit 7d926a1, tests/data/trajectories-7d926a1.npz).
+"""The plant's speed-ups (parameter-only coefficients computed once per parameter set, the last
+stage reused across steps, its own sine and cosine) must not change results: experiments 5-1 and
+5-2 on both models, run through the Rust master at 1 ms, stay within 1e-12 rad of the
+trajectories recorded before any of those changes (commit 7d926a1,
+tests/data/trajectories-7d926a1.npz).
 
 Record again (only when a change of results is intended and explained):
     .venv/bin/python tests/test_trajectories_unchanged.py --record

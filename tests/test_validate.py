@@ -1,4 +1,4 @@
-"""1. fmpy's validator finds no problem in any FMU of target/fmu."""
+"""fmpy's validator finds no problem in any FMU of target/fmu."""
 
 import zipfile
 

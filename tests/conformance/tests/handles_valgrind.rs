@@ -1,6 +1,7 @@
-//! Stale, freed and foreign handles under valgrind memcheck (issue 9, items 2, 3 and 6): the
-//! release-built FMUs recognise them without reading or freeing memory that is not theirs, and
-//! deserializing into an existing state leaks nothing. See src/bin/hostile_handles.rs.
+//! Stale, freed and foreign handles under valgrind memcheck (the memory side of the handle and
+//! FMU-state cases of tests/hardening.rs): the release-built FMUs recognise them without reading
+//! or freeing memory that is not theirs, and deserializing into an existing state leaks nothing.
+//! See src/bin/hostile_handles.rs.
 #![forbid(unsafe_code)]
 
 use conformance::{memcheck, no_definite_leak};

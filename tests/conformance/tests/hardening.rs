@@ -1,4 +1,4 @@
-//! A hostile master (issue 9): stale, freed and foreign handles, communication times far from 0,
+//! A hostile master: stale, freed and foreign handles, communication times far from 0,
 //! steps that do not advance time, forged FMU-state buffers, reads that cannot be computed yet,
 //! number formatting and logCalls. Each test failed on the runtime before the fix (run with
 //! UNICYCLE_FMU_LIB_DIR pointing at an older build to see it). The memory side of the handle
@@ -49,7 +49,7 @@ fn other(id: &str) -> &'static str {
     FMUS.iter().map(|(i, _)| *i).find(|i| *i != id).unwrap()
 }
 
-// -- items 2 and 3: handles ------------------------------------------------------------------
+// -- handles: freed and foreign FMU states and components ------------------------------------
 
 #[test]
 fn freed_and_foreign_fmu_states_are_refused_with_a_message() {
@@ -136,7 +136,7 @@ fn freed_and_foreign_components_are_refused_without_touching_them() {
     }
 }
 
-// -- item 4: communication time ----------------------------------------------------------------
+// -- communication time ----------------------------------------------------------------------
 
 #[test]
 fn the_communication_point_must_match_to_a_few_ulps_at_any_time() {
@@ -184,7 +184,7 @@ fn a_hundred_thousand_millisecond_steps_are_accepted() {
     }
 }
 
-// -- item 5: steps that do not advance time ----------------------------------------------------
+// -- steps that do not advance time ----------------------------------------------------------
 
 #[test]
 fn a_step_that_does_not_advance_or_overflows_time_is_an_error_and_harmless() {
@@ -220,7 +220,7 @@ fn a_step_that_does_not_advance_or_overflows_time_is_an_error_and_harmless() {
     }
 }
 
-// -- items 6 and 7: FMU-state buffers ----------------------------------------------------------
+// -- FMU-state buffers -----------------------------------------------------------------------
 
 #[test]
 fn deserializing_into_an_existing_state_reuses_it() {
@@ -364,7 +364,7 @@ fn an_undecodable_payload_is_refused_in_the_fmus_own_words() {
     }
 }
 
-// -- item 9: a read during initialization ------------------------------------------------------
+// -- a read during initialization ------------------------------------------------------------
 
 #[test]
 fn a_read_that_cannot_be_computed_yet_leaves_the_instance_in_initialization_mode() {
@@ -403,7 +403,7 @@ fn a_read_that_cannot_be_computed_yet_leaves_the_instance_in_initialization_mode
     expect(&inst, inst.do_step(0.0, H, true), Status::Ok, "step");
 }
 
-// -- item 10: numbers in messages --------------------------------------------------------------
+// -- numbers in messages ---------------------------------------------------------------------
 
 #[test]
 fn messages_write_reals_shortest_with_an_exponent() {
@@ -434,7 +434,7 @@ fn messages_write_reals_shortest_with_an_exponent() {
     }
 }
 
-// -- item 11: logCalls -------------------------------------------------------------------------
+// -- logCalls --------------------------------------------------------------------------------
 
 #[test]
 fn log_calls_shows_the_arguments() {

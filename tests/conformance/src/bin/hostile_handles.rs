@@ -1,7 +1,7 @@
-//! `hostile_handles [CASE]`: the handle abuses of issue 9 on every FMU, meant to run under valgrind
-//! (tests/handles_valgrind.rs): free an FMU state twice, set and serialize a freed state, use a
-//! state of another FMU, call with a component of another FMU and with a freed component, and
-//! deserialize 1000 times into an existing state. Each call must answer fmi2Error (or, for
+//! `hostile_handles [CASE]`: the handle abuses of a hostile master (tests/hardening.rs) on every
+//! FMU, meant to run under valgrind (tests/handles_valgrind.rs): free an FMU state twice, set and
+//! serialize a freed state, use a state of another FMU, call with a component of another FMU and
+//! with a freed component, and deserialize 1000 times into an existing state. Each call must answer fmi2Error (or, for
 //! fmi2FreeInstance, be ignored) without valgrind seeing an invalid read, write or free, or a
 //! leak. CASE (one of the names below) runs one abuse only; exit code 2 names a wrong status.
 #![forbid(unsafe_code)]
