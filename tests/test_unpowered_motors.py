@@ -30,7 +30,7 @@ def shaft_speeds(x, model, n):
 
 
 def consistent_energy(x, p):
-    """T + V of consistent-model.md, in the FMU's parameter names."""
+    """T + V of docs/spec/consistent-model.md, in the FMU's parameter names."""
     _, _, b, xi, td, pd, bd, xd = x
     m_w, m_b, rho, L = p["M"] + 32 * p["m"], p["m_s"], p["R"] - p["r"], p["L"]
     sb, cb, sx, cx = math.sin(b), math.cos(b), math.sin(xi), math.cos(xi)

@@ -1,6 +1,7 @@
-//! A host for this project's FMU libraries, for the packer and the conformance tests (two cdylibs
-//! that both export fmi2* symbols cannot be linked into one binary, so they are loaded at run
-//! time). It is never linked into an FMU.
+//! A host for this project's FMU libraries, for the conformance tests (two cdylibs that both
+//! export fmi2* symbols cannot be linked into one binary, so they are loaded at run time). It is
+//! never linked into an FMU, and the packer does not use it (it asks each FMU crate's
+//! `*-describe` program instead).
 //!
 //! [`Library`] is the plain dlopen handle. [`Fmi2Api`] resolves every fmi2 function of the
 //! standard's common and co-simulation lists (written once, in [`functions`]) and wraps them in

@@ -1,7 +1,9 @@
 //! `export_fmi2!(ModelType)`: every fmi2 common and co-simulation function under its plain name,
-//! each a one-line forward to [`crate::shims`]; plus two symbols for the packer,
-//! `unicycle_fmu_model_description` and `unicycle_fmu_documentation`, so that the XML and the
-//! documentation shipped in the .fmu come from the built library itself.
+//! each a one-line forward to [`crate::shims`]; plus two symbols that return the library's own
+//! modelDescription.xml and documentation page, `unicycle_fmu_model_description` and
+//! `unicycle_fmu_documentation`. `fmu-host` loads only libraries that export the first (the mark
+//! of this project's runtime) and gives the conformance tests the XML the library reports about
+//! itself. The packer does not read them: it runs the crate's `*-describe` program.
 
 /// Exports the FMI 2.0 co-simulation API of `$model` (a type implementing
 /// [`crate::CoSimulation`]).

@@ -1,14 +1,16 @@
 //! The FMI 2.0 co-simulation runtime shared by every FMU of the project; it only exports (the
-//! importer used by the packer and the tests is the separate crate `fmu-host`), so it builds for
-//! any target. A model implements the safe [`CoSimulation`] trait and declares its variables once
+//! importer used by the conformance tests is the separate crate `fmu-host`), so it builds for any
+//! target. A model implements the safe [`CoSimulation`] trait and declares its variables once
 //! (see `model_description`); the [`export_fmi2!`] macro then exports every fmi2 function of the
 //! standard under its plain name.
 //!
 //! Unsafe code in the project lives in three places: this crate (the C types in [`abi`], the
 //! pointer checks and panic guards of the exported functions in [`shims`], the logger call), the
 //! importer crate `fmu-host` (dlopen, calls into an FMU, its C logger shim) and the Rust master's
-//! `master/src/fmu.rs` (calls through the `fmi` crate), plus the counting allocator of the test
-//! `plant/tests/no_allocation.rs`. The model crates forbid it.
+//! `master/src/fmu/` (calls through the `fmi` crate), plus the counting allocators of the tests
+//! `plant/tests/no_allocation.rs` and `master/tests/no_allocation.rs`. The FMU crates write none
+//! themselves (their exported functions come from [`export_fmi2!`]); the model, declaration and
+//! packer crates forbid it.
 #![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod abi;

@@ -6,8 +6,8 @@
 //!
 //! A buffer from another FMU (other GUID), from another format version, truncated or altered is
 //! refused with a message. The checksum catches accidents; since anyone can recompute it, every
-//! value a buffer brings passes the same checks as fmi2SetReal / fmi2SetInteger and, once the
-//! state is past initialization, the model's own consistency check.
+//! value a buffer brings passes the same checks as fmi2SetReal / fmi2SetInteger and, for a state
+//! that can step (StepComplete), the model's own consistency check.
 
 use model_description::{Causality, Num};
 

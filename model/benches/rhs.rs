@@ -1,5 +1,5 @@
-//! One right-hand-side evaluation of the plant (`Plant::derivative`), printed variant, at a
-//! tilted moving state, in torque and in voltage mode.
+//! One right-hand-side evaluation of the plant (`Plant::derivative`), for each model variant, at
+//! a tilted moving state, in torque and in voltage mode.
 
 #[path = "../tests/common/mod.rs"]
 mod common;

@@ -32,8 +32,8 @@ pub fn blame<S: Clone>(
     None
 }
 
-/// `what` followed by the culprit found by [`blame`], if any: "… with beta = 1e308 (every
-/// parameter and input must keep it finite)".
+/// `what` followed by the culprit found by [`blame`], if any: "… with beta = 1e308: the value
+/// must keep the equations finite and solvable".
 pub fn explain(what: &str, culprit: Option<(&'static str, f64)>) -> String {
     match culprit {
         Some((name, x)) => format!(

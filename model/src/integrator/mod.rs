@@ -4,7 +4,8 @@
 //!
 //! * Generic over the state dimension `N` (`SVector<f64, N>`); no heap allocation.
 //! * [`Dopri5::integrate`] advances from `t0` to `t1` and lands **exactly** on `t1`: the last step
-//!   is shortened so that the final time is `t1` bit for bit (no overshoot, no dense output).
+//!   is shortened so that the final time is `t1` bit for bit (no overshoot and no interpolation
+//!   back; the dense output serves only to locate a stop condition, below).
 //! * Error control with the mixed norm of Hairer:
 //!   `err = sqrt( (1/N) Σ_i (ê_i / sc_i)² )`, `sc_i = atol + rtol · max(|y0_i|, |y1_i|)`;
 //!   a step is accepted when `err ≤ 1`.
