@@ -3,7 +3,9 @@ thin driver around fmpy's FMU2Slave with variable access by name, and a logger c
 records every message per instance.
 
 The suite tests what `cargo run --release -p fmu-pack` built into target/fmu; it never builds
-the FMUs itself and never skips: a missing FMU is a failure that says how to build it.
+the FMUs itself and never skips one: a missing FMU is a failure that says how to build it (only
+tests/test_platforms.py skips, with the reason, a platform fmu-pack could not build here or a
+tool to run it that is missing).
 """
 
 from __future__ import annotations
