@@ -164,20 +164,22 @@ pub enum IntegratorError<E> {
     InvalidConfig,
 }
 
+/// Times and steps as `{:?}` writes them: shortest round-trip, with an exponent for the extremes
+/// (`{}` would spell h = 1e-300 with 300 zeros).
 impl<E: std::fmt::Display> std::fmt::Display for IntegratorError<E> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Self::Rhs { t, error } => write!(f, "right-hand side failed at t = {t}: {error}"),
+            Self::Rhs { t, error } => write!(f, "right-hand side failed at t = {t:?}: {error}"),
             Self::NonFiniteErrorEstimate { t, h } => {
-                write!(f, "non-finite error estimate at t = {t} (h = {h})")
+                write!(f, "non-finite error estimate at t = {t:?} (h = {h:?})")
             }
             Self::StepSizeUnderflow { t, h } => {
-                write!(f, "step size underflow at t = {t} (h = {h})")
+                write!(f, "step size underflow at t = {t:?} (h = {h:?})")
             }
             Self::TooManySteps { t, steps } => {
-                write!(f, "more than {steps} steps, stopped at t = {t}")
+                write!(f, "more than {steps} steps, stopped at t = {t:?}")
             }
-            Self::InvalidInterval { t0, t1 } => write!(f, "invalid interval [{t0}, {t1}]"),
+            Self::InvalidInterval { t0, t1 } => write!(f, "invalid interval [{t0:?}, {t1:?}]"),
             Self::NonFiniteInitialState => write!(f, "the initial state is not finite"),
             Self::InvalidConfig => write!(f, "invalid integrator configuration"),
         }
