@@ -183,6 +183,41 @@ impl PlantFmu {
         blame(&variables::variables(), self, &Self::default(), gets_past)
     }
 
+    /// The reason when `h_max` is what stops the step from `time` to `t1` (more integrator steps
+    /// of at most h_max than one call allows, or h_max below the resolution of t): it, its value
+    /// and the least value that can get past.
+    fn h_max_blocks(
+        &self,
+        error: &IntegratorError<DynamicsError>,
+        time: f64,
+        t1: f64,
+    ) -> Option<String> {
+        let config = &self.integrator.config;
+        let h_max = config.h_max?;
+        let limit = config.max_steps as f64;
+        // Smaller steps are refused as an underflow (retry_step).
+        let resolution = 1e-14 * time.abs().max(t1.abs());
+        let why = match *error {
+            IntegratorError::TooManySteps { .. } if h_max * limit < t1 - time => format!(
+                "{} integrator steps (the limit per communication step) of at most h_max cover {} s of {} s",
+                config.max_steps,
+                Num(h_max * limit),
+                Num(t1 - time)
+            ),
+            IntegratorError::StepSizeUnderflow { t, .. } if h_max < resolution || t + h_max == t => {
+                format!("at t = {} s a step of h_max is below the resolution of t", Num(t))
+            }
+            _ => return None,
+        };
+        Some(format!(
+            "h_max = {} s is too small for the step from t = {} s to {} s: {why}; h_max must be at least {} s, or 0 for no limit",
+            Num(h_max),
+            Num(time),
+            Num(t1),
+            Num(((t1 - time) / limit).max(resolution))
+        ))
+    }
+
     /// How far the robot is past falling: > 0 when |beta| or |xi| exceeds fall_angle.
     fn fall_margin(&self, x: &State) -> f64 {
         (x[BETA].abs() - self.fall_angle).max(x[XI].abs() - self.fall_angle)
@@ -335,6 +370,10 @@ impl CoSimulation for PlantFmu {
             }
             Err(Failure { t, stats, error }) => {
                 self.work.add(&stats);
+                if let Some(why) = self.h_max_blocks(&error, time, t1) {
+                    let reason = format!("{why} (last accepted state at t = {} s)", Num(t));
+                    return Ok(self.stop_at(&plant, &x, t, reason));
+                }
                 let what = match &error {
                     IntegratorError::Rhs { error, .. } => error.to_string(),
                     other => other.to_string(),
