@@ -17,7 +17,8 @@ use crate::machine::{Core, Phase, StateBox};
 use crate::CoSimulation;
 
 const FILE_MAGIC: &[u8; 8] = b"UCFMUSTA";
-const FORMAT_VERSION: u32 = 1;
+/// 2: the plant's state carries its integrator's last stage.
+const FORMAT_VERSION: u32 = 2;
 
 fn fnv1a64(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {

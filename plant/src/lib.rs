@@ -56,7 +56,7 @@ impl Work {
 
 /// The last stage of the previous step, f(t, x) for the inputs then held: the first stage of the
 /// next step when nothing changed in between (same time, state and inputs).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Fsal {
     t: f64,
     x: Coordinates,
@@ -83,8 +83,8 @@ pub struct PlantFmu {
     pub out: Outputs,
     #[serde(default)]
     pub work: Work,
-    /// A cache, not state: recomputed when absent.
-    #[serde(skip)]
+    /// Saves the next step's first evaluation. Part of the FMU state: a restored state without
+    /// it would step to the same outputs with one evaluation more in `n_rhs`.
     pub fsal: Option<Fsal>,
     /// A cache, not state: the equations' parameter-only coefficients.
     #[serde(skip)]
