@@ -77,4 +77,11 @@ pub trait CoSimulation: Clone + Send + Sync + Serialize + DeserializeOwned + 'st
     /// fmi2SetupExperiment with toleranceDefined: the master's relative tolerance (finite, > 0).
     /// Models without an error-controlled integrator ignore it.
     fn set_tolerance(&mut self, _tolerance: f64) {}
+
+    /// A deserialized state's relations that no single variable's check sees (counters,
+    /// caches); `initialized`: its phase lies after initialization mode. `Err` names the field,
+    /// its value and the rule.
+    fn check_restored(&self, _initialized: bool) -> Result<(), String> {
+        Ok(())
+    }
 }

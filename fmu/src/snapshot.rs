@@ -6,12 +6,14 @@
 //!
 //! A buffer from another FMU (other GUID), from another format version, truncated or altered is
 //! refused with a message. The checksum catches accidents; since anyone can recompute it, every
-//! value a buffer brings passes the same checks as fmi2SetReal / fmi2SetInteger and, once the
-//! state is past initialization, the model's own consistency check.
+//! value a buffer brings passes the same checks as fmi2SetReal / fmi2SetInteger, the values
+//! together pass the relations the state machine keeps (times, phase, `terminated`) and the
+//! model's own ([`CoSimulation::check_restored`]), and a state past initialization the model's
+//! consistency check.
 
 use model_description::{Causality, Num};
 
-use crate::engine::{Instance, Result};
+use crate::engine::{same_time, Instance, Result};
 use crate::logger::Logger;
 use crate::machine::{Core, Phase, StateBox};
 use crate::CoSimulation;
@@ -113,6 +115,9 @@ impl<M: CoSimulation> Instance<M> {
         for var in &self.description.variables {
             var.validate(var.get(&core.model))?;
         }
+        relations(core)?;
+        let initialized = !matches!(core.phase, Phase::Instantiated | Phase::InitializationMode);
+        core.model.check_restored(initialized)?;
         if core.phase == Phase::StepComplete {
             // A state that can step must hold parameters that are consistent as a whole. Its
             // inputs may be anything fmi2SetReal admitted since the last step (the next step
@@ -132,4 +137,67 @@ impl<M: CoSimulation> Instance<M> {
         }
         Ok(())
     }
+}
+
+/// What the state machine keeps true of a core (engine.rs: fmi2SetupExperiment, fmi2DoStep):
+/// time runs from startTime to at most stopTime, every step ends at the last successful time,
+/// time stays at startTime until initialization is over, and only a discarded step (state
+/// StepFailed) sets `terminated`. Each refusal names the field, its value and the rule.
+fn relations<M>(core: &Core<M>) -> Result<()> {
+    let (t, start, last) = (core.time, core.start_time, core.last_successful_time);
+    if t < start {
+        return Err(format!(
+            "time = {} is before startTime = {}: time runs from startTime on",
+            Num(t),
+            Num(start)
+        ));
+    }
+    if last != t {
+        return Err(format!(
+            "lastSuccessfulTime = {} differs from time = {}: each step ends at the last successful time",
+            Num(last),
+            Num(t)
+        ));
+    }
+    if let Some(stop) = core.stop_time {
+        if stop < start {
+            return Err(format!(
+                "stopTime = {} is before startTime = {}: fmi2SetupExperiment refuses that",
+                Num(stop),
+                Num(start)
+            ));
+        }
+        if t > stop && !same_time(t, stop) {
+            return Err(format!(
+                "time = {} is after stopTime = {}: no step ends beyond stopTime",
+                Num(t),
+                Num(stop)
+            ));
+        }
+    }
+    let phase = core.phase;
+    if matches!(phase, Phase::Instantiated | Phase::InitializationMode) && t != start {
+        return Err(format!(
+            "time = {} in state {phase:?}: time stays at startTime = {} until the first step",
+            Num(t),
+            Num(start)
+        ));
+    }
+    let terminated = match phase {
+        Phase::StepFailed => Some(true),
+        Phase::Terminated | Phase::Error => None,
+        _ => Some(false),
+    };
+    if terminated.is_some_and(|must| must != core.terminated) {
+        let rule = if core.terminated {
+            "only a discarded step sets it, and that leads to StepFailed"
+        } else {
+            "the discarded step that leads there sets it"
+        };
+        return Err(format!(
+            "terminated = {} in state {phase:?}: {rule}",
+            core.terminated
+        ));
+    }
+    Ok(())
 }

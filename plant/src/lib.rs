@@ -403,6 +403,55 @@ impl CoSimulation for PlantFmu {
         self.integrator.config.rtol = rtol;
         self.integrator.config.atol = rtol * 1e-2;
     }
+
+    fn check_restored(&self, initialized: bool) -> Result<(), String> {
+        let Work {
+            n_steps,
+            n_rejected,
+            n_rhs,
+        } = self.work;
+        for (name, n) in [
+            ("n_steps", n_steps),
+            ("n_rejected", n_rejected),
+            ("n_rhs", n_rhs),
+        ] {
+            if n < 0 {
+                return Err(format!(
+                    "{name} = {n} is negative: it counts the integrator's work"
+                ));
+            }
+            if n != 0 && !initialized {
+                return Err(format!(
+                    "{name} = {n} before initialization: the counters start at 0 in initialization"
+                ));
+            }
+        }
+        // Every attempted step evaluates stages 2 to 7 (a saturated count proves nothing).
+        let attempted = i64::from(n_steps) + i64::from(n_rejected);
+        if n_rhs < i32::MAX && i64::from(n_rhs) < 6 * attempted {
+            return Err(format!(
+                "n_rhs = {n_rhs} is less than 6 (n_steps + n_rejected) = {}: every attempted step evaluates the equations six times",
+                6 * attempted
+            ));
+        }
+        if let Some(c) = &self.fsal {
+            // The cache must be what the step would compute, or it would steer the next step.
+            let at = Self {
+                inputs: c.inputs,
+                ..self.clone()
+            };
+            let x = c.x.to_state();
+            let derivative = at.plant().derivative(&x, &at.actuation_at(c.t));
+            let bits = |s: &State| s.map(f64::to_bits);
+            if derivative.ok().map(|d| bits(&d)) != Some(bits(&c.derivative)) {
+                return Err(format!(
+                    "the integrator's saved last stage (at t = {} s) is not the derivative of the equations there",
+                    Num(c.t)
+                ));
+            }
+        }
+        Ok(())
+    }
 }
 
 robot_variables::impl_parts!(PlantFmu {
