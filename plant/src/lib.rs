@@ -56,7 +56,7 @@ impl Work {
 
 /// The last stage of the previous step, f(t, x) for the inputs then held: the first stage of the
 /// next step when nothing changed in between (same time, state and inputs).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Fsal {
     t: f64,
     x: Coordinates,
@@ -83,8 +83,8 @@ pub struct PlantFmu {
     pub out: Outputs,
     #[serde(default)]
     pub work: Work,
-    /// A cache, not state: recomputed when absent.
-    #[serde(skip)]
+    /// Saves the next step's first evaluation. Part of the FMU state: a restored state without
+    /// it would step to the same outputs with one evaluation more in `n_rhs`.
     pub fsal: Option<Fsal>,
     /// A cache, not state: the equations' parameter-only coefficients.
     #[serde(skip)]
@@ -181,6 +181,41 @@ impl PlantFmu {
             }
         };
         blame(&variables::variables(), self, &Self::default(), gets_past)
+    }
+
+    /// The reason when `h_max` is what stops the step from `time` to `t1` (more integrator steps
+    /// of at most h_max than one call allows, or h_max below the resolution of t): it, its value
+    /// and the least value that can get past.
+    fn h_max_blocks(
+        &self,
+        error: &IntegratorError<DynamicsError>,
+        time: f64,
+        t1: f64,
+    ) -> Option<String> {
+        let config = &self.integrator.config;
+        let h_max = config.h_max?;
+        let limit = config.max_steps as f64;
+        // Smaller steps are refused as an underflow (retry_step).
+        let resolution = 1e-14 * time.abs().max(t1.abs());
+        let why = match *error {
+            IntegratorError::TooManySteps { .. } if h_max * limit < t1 - time => format!(
+                "{} integrator steps (the limit per communication step) of at most h_max cover {} s of {} s",
+                config.max_steps,
+                Num(h_max * limit),
+                Num(t1 - time)
+            ),
+            IntegratorError::StepSizeUnderflow { t, .. } if h_max < resolution || t + h_max == t => {
+                format!("at t = {} s a step of h_max is below the resolution of t", Num(t))
+            }
+            _ => return None,
+        };
+        Some(format!(
+            "h_max = {} s is too small for the step from t = {} s to {} s: {why}; h_max must be at least {} s, or 0 for no limit",
+            Num(h_max),
+            Num(time),
+            Num(t1),
+            Num(((t1 - time) / limit).max(resolution))
+        ))
     }
 
     /// How far the robot is past falling: > 0 when |beta| or |xi| exceeds fall_angle.
@@ -335,6 +370,10 @@ impl CoSimulation for PlantFmu {
             }
             Err(Failure { t, stats, error }) => {
                 self.work.add(&stats);
+                if let Some(why) = self.h_max_blocks(&error, time, t1) {
+                    let reason = format!("{why} (last accepted state at t = {} s)", Num(t));
+                    return Ok(self.stop_at(&plant, &x, t, reason));
+                }
                 let what = match &error {
                     IntegratorError::Rhs { error, .. } => error.to_string(),
                     other => other.to_string(),
@@ -363,6 +402,55 @@ impl CoSimulation for PlantFmu {
         let rtol = tolerance.clamp(1e-14, 1.0);
         self.integrator.config.rtol = rtol;
         self.integrator.config.atol = rtol * 1e-2;
+    }
+
+    fn check_restored(&self, initialized: bool) -> Result<(), String> {
+        let Work {
+            n_steps,
+            n_rejected,
+            n_rhs,
+        } = self.work;
+        for (name, n) in [
+            ("n_steps", n_steps),
+            ("n_rejected", n_rejected),
+            ("n_rhs", n_rhs),
+        ] {
+            if n < 0 {
+                return Err(format!(
+                    "{name} = {n} is negative: it counts the integrator's work"
+                ));
+            }
+            if n != 0 && !initialized {
+                return Err(format!(
+                    "{name} = {n} before initialization: the counters start at 0 in initialization"
+                ));
+            }
+        }
+        // Every attempted step evaluates stages 2 to 7 (a saturated count proves nothing).
+        let attempted = i64::from(n_steps) + i64::from(n_rejected);
+        if n_rhs < i32::MAX && i64::from(n_rhs) < 6 * attempted {
+            return Err(format!(
+                "n_rhs = {n_rhs} is less than 6 (n_steps + n_rejected) = {}: every attempted step evaluates the equations six times",
+                6 * attempted
+            ));
+        }
+        if let Some(c) = &self.fsal {
+            // The cache must be what the step would compute, or it would steer the next step.
+            let at = Self {
+                inputs: c.inputs,
+                ..self.clone()
+            };
+            let x = c.x.to_state();
+            let derivative = at.plant().derivative(&x, &at.actuation_at(c.t));
+            let bits = |s: &State| s.map(f64::to_bits);
+            if derivative.ok().map(|d| bits(&d)) != Some(bits(&c.derivative)) {
+                return Err(format!(
+                    "the integrator's saved last stage (at t = {} s) is not the derivative of the equations there",
+                    Num(c.t)
+                ));
+            }
+        }
+        Ok(())
     }
 }
 
