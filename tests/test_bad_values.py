@@ -1,5 +1,11 @@
 """Bad parameters and inputs are refused with fmi2Error and a logged message naming the
-variable; the instance keeps working afterwards (a valid set and a step succeed)."""
+variable; the instance keeps working afterwards (a valid set and a step succeed).
+
+Oracle: fmpy is the independent importer here; the conformance suite (tests/conformance/tests/
+hardening.rs and the fuzzer in tests/conformance/tests/fuzz/main.rs, which models the admission
+rules on its own) is the exhaustive check through fmu-host. This file checks that a third-party
+master sees the same refusals.
+"""
 
 import math
 import re

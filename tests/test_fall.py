@@ -1,6 +1,11 @@
 """A fall: from beta = 0.3 rad with zero torque (printed model) the robot tips over; the step
 in which |beta| or |xi| passes fall_angle is discarded at the crossing, located by the integrator
-whatever the communication step, and the instance reports it the way FMI 2.0 masters expect."""
+whatever the communication step, and the instance reports it the way FMI 2.0 masters expect.
+
+Oracle: this file is the one a master sees (fmpy, through the built .fmu); plant/tests/fall.rs checks
+the same crossing on the plant's Rust API, without the C boundary, and is the faster inner-loop check.
+The two must agree; a disagreement is a defect of the FMU layer.
+"""
 
 import math
 

@@ -1,5 +1,11 @@
 """FMU state through fmpy: get/set restores a run bit for bit, a serialized state continues
-identically in a fresh instance, and altered or truncated buffers are refused with fmi2Error."""
+identically in a fresh instance, and altered or truncated buffers are refused with fmi2Error.
+
+Oracle: fmpy is the independent importer here (its own ctypes bindings); the conformance suite
+(tests/conformance/tests/fmu_state.rs, restored_state.rs, forged_relations.rs) covers the same calls in
+depth through the project's own loader, fmu-host. This file checks that a third-party master sees the
+same behaviour.
+"""
 
 import pytest
 from fmpy.fmi1 import FMICallException

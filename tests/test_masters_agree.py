@@ -1,7 +1,11 @@
 """The paper's experiments through two independent masters: a Gauss-Seidel loop over fmpy's
 FMU2Slave here, and the Rust co-simulation master (target/release/cosim-master, which imports
 the FMUs through the `fmi` crate). Both must give the same trajectories; experiment 5-2 must stay
-finite and within the 50 V limit for 10 s on both models."""
+finite and within the 50 V limit for 10 s on both models.
+
+Oracle: the fmpy loop written here is the independent reference; master/tests/project_fmus.rs
+checks the Rust master alone against the analytic 5-1 response.
+"""
 
 import csv
 import math

@@ -1,5 +1,6 @@
 //! The master on the project's FMUs (target/fmu/*.fmu, or $COSIM_FMU_DIR). A missing FMU fails
 //! the test with the command that builds it.
+//! tests/test_masters_agree.py compares this master with an fmpy loop (the independent oracle).
 
 mod common;
 

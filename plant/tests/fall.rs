@@ -1,5 +1,6 @@
 //! A fall inside one long communication step is found by the integrator (checked at every
 //! accepted step, located on the dense output): the same crossing time whatever the step.
+//! tests/test_fall.py checks the same crossing through fmpy and the built .fmu (see its note).
 
 use fmu::{CoSimulation, Logger, StepOutcome};
 use unicycle_plant::PlantFmu;

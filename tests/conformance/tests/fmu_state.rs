@@ -1,6 +1,8 @@
 //! FMU state: get/set/free, size, serialize, deserialize. Restoring gives bit-identical outputs,
 //! a serialized state continues bit-identically in a separately instantiated instance, and a
 //! corrupt, truncated, extended or foreign buffer is refused with fmi2Error.
+//! tests/test_fmu_state.py repeats the main cases through fmpy, the independent importer (the
+//! oracle for what a third-party master sees); this file is the in-depth check.
 #![forbid(unsafe_code)]
 
 use conformance::*;

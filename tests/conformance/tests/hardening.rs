@@ -3,6 +3,8 @@
 //! number formatting and logCalls. Each test failed on the runtime before the fix (run with
 //! UNICYCLE_FMU_LIB_DIR pointing at an older build to see it). The memory side of the handle
 //! checks runs under valgrind in tests/handles_valgrind.rs.
+//! tests/test_bad_values.py repeats the refusals through fmpy, the independent importer (the
+//! oracle for what a third-party master sees).
 #![forbid(unsafe_code)]
 
 use conformance::*;

@@ -1,5 +1,7 @@
 //! fmi2Reset: start values back and a fresh instance's behaviour, also after a refused call and
 //! after fmi2Error from a failed computation.
+//! tests/test_reset.py repeats it through fmpy, the independent importer (the oracle for what a
+//! third-party master sees); this file is the in-depth check.
 #![forbid(unsafe_code)]
 
 use conformance::*;
