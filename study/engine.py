@@ -24,9 +24,10 @@ import pandas as pd
 
 from .configs import PLANT
 from .fmus import ref_for
+from .lock import StudyLock
 from .progress import Progress
 from .spec import SpecError, StudySpec
-from .tasks import failed_row, run_pairs
+from .tasks import METRICS, failed_row, run_pairs
 
 PACKAGE = Path(__file__).resolve().parent
 #: A suspect pair is recorded as crashed when its worker died each time it ran alone.
@@ -55,22 +56,67 @@ def _write_atomic(df: pd.DataFrame, path: Path) -> None:
     os.replace(tmp, path)
 
 
-def read_parts(out: Path) -> pd.DataFrame | None:
-    parts = sorted((out / "parts").glob("*.parquet"))
-    if not parts:
+#: Columns every part holds whatever the spec (the sampled values p_*, c_* vary with it).
+PART_COLUMNS = ("run", "config", *METRICS, "cost_s", "worker_pid")
+
+
+def _part_problem(spec: StudySpec, df: pd.DataFrame) -> str | None:
+    missing = [c for c in PART_COLUMNS if c not in df.columns]
+    if missing:
+        return f"no column {', '.join(missing[:3])}"
+    if not len(df):
+        return "no rows"
+    if not pd.api.types.is_integer_dtype(df["run"]):
+        return f"run is {df['run'].dtype}, not integers"
+    bad = df[(df["run"] < 0) | (df["run"] >= spec.runs) | ~df["config"].isin(spec.configs)]
+    if len(bad):
+        r = bad.iloc[0]
+        return f"run {r['run']} {r['config']} is not a pair of this study"
+    if df.duplicated(["run", "config"]).any():
+        return "a pair twice"
+    return None
+
+
+def scan_parts(spec: StudySpec, out: Path) -> tuple[list[tuple[Path, pd.DataFrame]],
+                                                     list[tuple[Path, str]]]:
+    """The readable parts of DIR/parts and the others with what is wrong with them. Refuses two
+    parts that hold the same pair (which of them is right cannot be told)."""
+    good, bad, seen = [], [], {}
+    for p in sorted((out / "parts").glob("*.parquet")):
+        try:
+            df = pd.read_parquet(p)
+        except Exception as e:  # noqa: BLE001 - any unreadable file is reported by name
+            bad.append((p, f"not a readable Parquet file: {type(e).__name__}"))
+            continue
+        problem = _part_problem(spec, df)
+        if problem:
+            bad.append((p, problem))
+            continue
+        for pair in zip(df["run"].tolist(), df["config"].tolist()):
+            if pair in seen:
+                raise SpecError(f"{seen[pair]} and {p} both hold run {pair[0]} {pair[1]}: "
+                                "remove the one that does not belong to this study")
+            seen[pair] = p
+        good.append((p, df))
+    return good, bad
+
+
+def read_parts(spec: StudySpec, out: Path) -> pd.DataFrame | None:
+    """The rows of every readable part; a damaged one is named on stderr and left out."""
+    good, bad = scan_parts(spec, out)
+    for p, why in bad:
+        print(f"warning: {p} left out: {why}", file=sys.stderr, flush=True)
+    if not good:
         return None
-    return pd.concat([pd.read_parquet(p) for p in parts], ignore_index=True)
+    return pd.concat([df for _, df in good], ignore_index=True)
 
 
 def assemble(spec: StudySpec, out: Path) -> pd.DataFrame:
     """DIR/results.parquet and .csv, one row per (run, config), sorted by run then config;
     DIR/cost.csv with the per-run cost."""
-    df = read_parts(out)
+    df = read_parts(spec, out)
     if df is None:
-        raise RuntimeError(f"{out}/parts holds no results")
-    dup = df.duplicated(["run", "config"])
-    if dup.any():
-        raise RuntimeError(f"duplicate rows for {df[dup][['run', 'config']].values.tolist()[:5]}")
+        raise SpecError(f"{out}/parts holds no results")
     order = {c: i for i, c in enumerate(spec.configs)}
     df = df.assign(_o=df["config"].map(order)).sort_values(["run", "_o"]).drop(columns="_o")
     df = df.reset_index(drop=True)
@@ -86,12 +132,38 @@ def _spec_file(spec: StudySpec, refs) -> dict:
     return {"spec": spec.to_json(), "fmus": {k: r.sha256 for k, r in refs.items()}}
 
 
-def prepare_out(spec: StudySpec, refs, out: Path, resume: bool) -> set[tuple[int, str]]:
-    """Create DIR (or check it on --resume); returns the (run, config) pairs already done."""
-    meta = _spec_file(spec, refs)
+def meta_text(meta: dict) -> str:
+    """study.json's text; never NaN or infinity (the spec's numbers are checked finite)."""
+    try:
+        return json.dumps(meta, indent=1, allow_nan=False) + "\n"
+    except ValueError as e:
+        raise SpecError(f"study.json would hold a non-finite number ({e}): {meta['spec']}") from None
+
+
+def load_meta(out: Path) -> dict:
+    """DIR/study.json, refused by name when missing or damaged."""
     f = out / "study.json"
+    try:
+        meta = json.loads(f.read_text())
+        StudySpec(**meta["spec"])
+        if not isinstance(meta["fmus"], dict):
+            raise TypeError("fmus is not a table")
+    except FileNotFoundError:
+        raise SpecError(f"{f} is missing: {out} holds no study") from None
+    except (OSError, ValueError, TypeError, KeyError) as e:
+        raise SpecError(f"{f} is unreadable ({type(e).__name__}: {e}); it defines the study, "
+                        "so the study cannot go on from it") from None
+    return meta
+
+
+def prepare_out(spec: StudySpec, meta: dict, out: Path, resume: bool) -> set[tuple[int, str]]:
+    """Check DIR (the caller holds its lock): refuse another study's directory, and on --resume
+    settings that differ; move damaged parts aside (their pairs run again). Writes nothing else;
+    returns the (run, config) pairs already done."""
+    f = out / "study.json"
+    has_parts = any((out / "parts").glob("*.parquet"))
     if f.exists():
-        old = json.loads(f.read_text())
+        old = load_meta(out)
         if not resume:
             raise SpecError(f"--out {out}: holds a study already (use --resume, or another --out)")
         if old != meta:
@@ -100,21 +172,56 @@ def prepare_out(spec: StudySpec, refs, out: Path, resume: bool) -> set[tuple[int
             if old["fmus"] != meta["fmus"]:
                 diff.append("the FMUs (rebuilt since)")
             raise SpecError(f"--resume: {out} was started with different settings: {', '.join(diff)}")
-    elif resume and (out / "parts").exists():
-        raise SpecError(f"--resume: {out}/study.json is missing")
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "parts").mkdir(exist_ok=True)
-    f.write_text(json.dumps(meta, indent=1) + "\n")
-    df = read_parts(out)
-    return set() if df is None else set(zip(df["run"].tolist(), df["config"].tolist()))
+    elif has_parts:
+        raise SpecError(f"{'--resume' if resume else '--out'} {out}: holds parts/ but no study.json "
+                        "(which study they belong to cannot be told)")
+    if not resume:
+        return set()
+    good, bad = scan_parts(spec, out)
+    for p, why in bad:
+        aside = p.with_name(p.name + ".corrupt")
+        os.replace(p, aside)
+        print(f"warning: {p} is damaged ({why}): moved to {aside.name}; its pairs run again",
+              file=sys.stderr, flush=True)
+    return {pair for _, df in good for pair in zip(df["run"].tolist(), df["config"].tolist())}
 
 
-def _client(workers: int, scheduler: str | None):
+def _connect(scheduler: str, timeout: float):
+    """A Client of the scheduler at `scheduler`, or a SpecError within about `timeout` s. The
+    probe bounds the comm handshake, which distributed's connect timeout leaves unbounded (a
+    server that accepts and never answers would hold the client for ever)."""
+    import asyncio
+
+    from dask.distributed import Client
+    from distributed.comm import connect
+
+    async def probe():
+        comm = await asyncio.wait_for(connect(scheduler, timeout=timeout), timeout)
+        await comm.close()
+
+    def fail(e: BaseException) -> SpecError:
+        timed_out = isinstance(e, (asyncio.TimeoutError, TimeoutError)) or "Timed out" in str(e)
+        first = str(e).splitlines()[0] if str(e) else ""
+        what = "" if timed_out else f" ({type(e).__name__}: {first})"
+        return SpecError(f"--scheduler {scheduler}: no Dask scheduler answered within {timeout:g} s"
+                         f"{what}; nothing was written to --out")
+
+    try:
+        asyncio.run(probe())
+    except Exception as e:  # noqa: BLE001 - any failure is the one line
+        raise fail(e) from None
+    try:
+        return Client(scheduler, timeout=timeout)
+    except Exception as e:  # noqa: BLE001
+        raise fail(e) from None
+
+
+def _client(workers: int, scheduler: str | None, timeout: float = 10.0):
     import dask
     from dask.distributed import Client, LocalCluster
 
     if scheduler:
-        return Client(scheduler), None
+        return _connect(scheduler, timeout), None
     # A task whose worker dies is given up at once (KilledWorker): the client re-runs its
     # pairs itself (see _drive), so a crashing pair costs three worker deaths.
     dask.config.set({"distributed.scheduler.allowed-failures": 0})
@@ -132,11 +239,28 @@ def _package_zip() -> Path:
     return tmp
 
 
+def _make_dir(out: Path) -> list[Path]:
+    """Create DIR and its missing parents; returns the ones created, deepest first."""
+    if out.exists() and not out.is_dir():
+        raise SpecError(f"--out {out}: is a file, not a directory")
+    created = [p for p in (out, *out.parents) if not p.exists()]
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise SpecError(f"--out {out}: cannot create the directory: {e.strerror or e}") from None
+    return created
+
+
 def run_study(spec: StudySpec, out: Path, fmu_dir: Path, workers: int = 2,
               scheduler: str | None = None, resume: bool = False, batch: int | None = None,
               upload: bool | None = None, trace_runs: tuple[int, ...] = (),
-              progress: bool = True) -> pd.DataFrame:
+              progress: bool = True, scheduler_timeout: float = 10.0) -> pd.DataFrame:
+    """Run (or with resume, continue) the study into `out`, holding out/.lock throughout. Nothing
+    is written to `out` but the lock until the cluster answers; directories this call created
+    are removed again if the study ends before writing anything into them."""
     spec.validate()  # before anything starts
+    if batch is not None and batch < 1:
+        raise SpecError(f"--batch: {batch}: at least one run per task")
     needed = [PLANT] + sorted({c.split("-")[0] for c in spec.configs})
     names = {"fl": "FeedbackLinearization", "af": "AdaptiveFuzzy"}
     refs = {}
@@ -145,7 +269,24 @@ def run_study(spec: StudySpec, out: Path, fmu_dir: Path, workers: int = 2,
         if not path.is_file():
             raise SpecError(f"{path} is missing (cargo run --release -p fmu-pack)")
         refs[model_id] = ref_for(path)
-    done = prepare_out(spec, refs, out, resume)
+    meta = _spec_file(spec, refs)
+    text = meta_text(meta)
+    created = _make_dir(out)
+    try:
+        with StudyLock(out):
+            return _run_locked(spec, out, refs, meta, text, workers, scheduler, resume, batch,
+                               upload, trace_runs, progress, scheduler_timeout)
+    finally:
+        for d in created:  # only those left empty
+            try:
+                d.rmdir()
+            except OSError:
+                break
+
+
+def _run_locked(spec, out, refs, meta, text, workers, scheduler, resume, batch, upload,
+                trace_runs, progress, scheduler_timeout) -> pd.DataFrame:
+    done = prepare_out(spec, meta, out, resume)
     todo = [(r, c) for r in range(spec.runs) for c in spec.configs if (r, c) not in done]
     if not todo:
         return assemble(spec, out)
@@ -155,9 +296,11 @@ def run_study(spec: StudySpec, out: Path, fmu_dir: Path, workers: int = 2,
     size = batch * pairs_per_run
     batches = [todo[i:i + size] for i in range(0, len(todo), size)]
 
-    client, cluster = _client(workers, scheduler)
+    client, cluster = _client(workers, scheduler, scheduler_timeout)
     upload = bool(scheduler) if upload is None else upload
     try:
+        (out / "parts").mkdir(exist_ok=True)
+        (out / "study.json").write_text(text)
         data = None
         if upload:
             client.upload_file(str(_package_zip()))
