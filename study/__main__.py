@@ -3,15 +3,16 @@
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import os
+import signal
 import sys
 from pathlib import Path
 
 import numpy as np
 
 from .configs import CONFIGS
+from .options import Parser, integer, positive_number, run_indices, scheduler_address
 from .spec import GROUPS, VARIABLE, SpecError, StudySpec
 
 REPO = Path(__file__).resolve().parent.parent
@@ -54,32 +55,40 @@ def _names(text: str) -> list[str]:
 
 
 def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="scripts/run-study.sh", description=__doc__, epilog=EPILOG,
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--runs", type=int, default=16, help="sampled robots [16]")
-    p.add_argument("--workers", type=int, default=os.cpu_count() or 1,
+    p = Parser(prog="scripts/run-study.sh", description=__doc__, epilog=EPILOG,
+               formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--runs", type=integer(1), default=16, help="sampled robots [16]")
+    p.add_argument("--workers", type=integer(1), default=os.cpu_count() or 1,
                    help="LocalCluster worker processes, one thread each [number of cores]")
-    p.add_argument("--seed", type=int, default=0, help="study seed [0]")
+    p.add_argument("--seed", type=integer(0), default=0, help="study seed, an integer >= 0 [0]")
     p.add_argument("--out", type=Path, default=REPO / "out" / "study", help="[out/study]")
-    p.add_argument("--scheduler", help="tcp://HOST:8786 of an existing Dask cluster")
+    p.add_argument("--scheduler", type=scheduler_address,
+                   help="tcp://HOST:8786 of an existing Dask cluster")
+    p.add_argument("--scheduler-timeout", type=positive_number("seconds"), default=10.0,
+                   metavar="S",
+                   help="give up when the --scheduler has not answered within S seconds [10]")
     p.add_argument("--resume", action="store_true", help="continue the study in --out")
     p.add_argument("--vary", nargs="+", action="extend", default=[], metavar="NAME=DIST")
     p.add_argument("--levels", help="comma-separated +- percent levels, e.g. 10,20,30")
     p.add_argument("--perturb", default="robot,motors", help="what --levels perturbs [robot,motors]")
     p.add_argument("--controller", default="nominal", help="nominal | exact | independent")
     p.add_argument("--configs", default=",".join(CONFIGS), help=f"[{','.join(CONFIGS)}]")
-    p.add_argument("--stop", type=float, help="horizon [5 s for FL, 10 s for AF]")
-    p.add_argument("--step", type=float, default=1e-3, help="communication step [1e-3 s]")
-    p.add_argument("--upright-deg", type=float, default=1.0,
+    p.add_argument("--stop", type=positive_number("seconds"),
+                   help="horizon [5 s for FL, 10 s for AF]")
+    p.add_argument("--step", type=positive_number("seconds"), default=1e-3,
+                   help="communication step [1e-3 s]")
+    p.add_argument("--upright-deg", type=positive_number("degrees"), default=1.0,
                    help="success: no fall and |beta|, |xi| within this over the last second [1]")
-    p.add_argument("--batch", type=int, help="runs per Dask task [about 8 tasks per worker, <= 16]")
+    p.add_argument("--batch", type=integer(1),
+                   help="runs per Dask task [about 8 tasks per worker, <= 16]")
     p.add_argument("--upload-fmus", dest="upload", action="store_true", default=None,
                    help="ship the FMUs and this package to the workers (default with --scheduler)")
     p.add_argument("--shared-fmus", dest="upload", action="store_false",
                    help="workers read --fmu-dir themselves (a shared path; default locally)")
-    p.add_argument("--traces", default="", help="comma-separated run indices whose traces to keep")
+    p.add_argument("--traces", type=run_indices, default=(),
+                   help="comma-separated run indices whose traces to keep")
     p.add_argument("--fmu-dir", type=Path, default=REPO / "target" / "fmu")
-    p.add_argument("--rerun", type=int, metavar="RUN",
+    p.add_argument("--rerun", type=integer(0), metavar="RUN",
                    help="re-run one run of the study in --out alone (no Dask) and compare its rows")
     p.add_argument("--collect", action="store_true",
                    help="write the table and summary of what the study in --out has finished so far")
@@ -93,6 +102,8 @@ def spec_from_args(a, nominal) -> StudySpec:
         if "=" not in item:
             raise SpecError(f"--vary {item}: expected NAME=DIST")
         k, v = item.split("=", 1)
+        if k.strip() in vary:
+            raise SpecError(f"--vary {item}: {k.strip()} is given twice")
         vary[k.strip()] = v.strip()
     levels = _levels(a.levels) if a.levels else []
     return StudySpec(runs=a.runs, seed=a.seed, configs=[c.strip() for c in a.configs.split(",")],
@@ -105,15 +116,25 @@ def rerun(out: Path, run: int, fmu_dir: Path) -> int:
     import pandas as pd
 
     from .closed_loop import run_one
-    from .engine import rows_frame
+    from .engine import load_meta, rows_frame
     from .fmus import ref_for
     from .tasks import METRICS
 
-    meta = json.loads((out / "study.json").read_text())
+    meta = load_meta(out)
     spec = StudySpec(**meta["spec"])
-    refs = {m: ref_for(fmu_dir / f"{m}.fmu") for m in meta["fmus"]}
+    if run >= spec.runs:
+        raise SpecError(f"--rerun {run}: the study in {out} has runs 0 .. {spec.runs - 1}")
+    refs = {}
+    for m in meta["fmus"]:
+        if not (fmu_dir / f"{m}.fmu").is_file():
+            raise SpecError(f"{fmu_dir / f'{m}.fmu'} is missing (cargo run --release -p fmu-pack)")
+        refs[m] = ref_for(fmu_dir / f"{m}.fmu")
     plant, ctrl = spec.sample(run)
-    table = pd.read_parquet(out / "results.parquet")
+    try:
+        table = pd.read_parquet(out / "results.parquet")
+    except Exception as e:  # noqa: BLE001 - missing or damaged: one line either way
+        raise SpecError(f"{out / 'results.parquet'} is unreadable ({type(e).__name__}); "
+                        "--collect writes it from the parts") from None
     same = True
     for config in spec.configs:
         row, _, _ = run_one(config, plant, ctrl, refs, stop=spec.stop, step=spec.step,
@@ -132,10 +153,10 @@ def rerun(out: Path, run: int, fmu_dir: Path) -> int:
 
 
 def collect(out: Path) -> int:
-    from .engine import assemble
+    from .engine import assemble, load_meta
     from .summary import fmt_table, write_summary
 
-    meta = json.loads((out / "study.json").read_text())
+    meta = load_meta(out)
     spec = StudySpec(**meta["spec"])
     df = assemble(spec, out)
     print(fmt_table(write_summary(df, out)))
@@ -144,8 +165,23 @@ def collect(out: Path) -> int:
     return 0
 
 
+class Interrupted(KeyboardInterrupt):
+    """SIGTERM or SIGHUP, raised in the main thread so that every `finally` (the lock, the
+    cluster) runs as on Ctrl-C."""
+
+    def __init__(self, signum: int):
+        super().__init__(signum)
+        self.signum = signum
+
+
+def _interrupt(signum, frame):
+    raise Interrupted(signum)
+
+
 def main(argv=None) -> int:
     a = parser().parse_args(argv)
+    for sig in (signal.SIGTERM, signal.SIGHUP):
+        signal.signal(sig, _interrupt)
     try:
         if a.rerun is not None:
             return rerun(a.out, a.rerun, a.fmu_dir)
@@ -154,24 +190,26 @@ def main(argv=None) -> int:
         plant_fmu = a.fmu_dir / "UnicyclePlant.fmu"
         if not plant_fmu.is_file():
             raise SpecError(f"{plant_fmu} is missing (cargo run --release -p fmu-pack)")
-        if a.workers < 1:
-            raise SpecError(f"--workers: {a.workers}: at least one")
         spec = spec_from_args(a, nominal_values(plant_fmu))
         spec.validate()
-        traces = tuple(int(x) for x in a.traces.split(",") if x.strip())
+        beyond = [i for i in a.traces if i >= spec.runs]
+        if beyond:
+            raise SpecError(f"--traces {','.join(map(str, beyond))}: no such run "
+                            f"(--runs {spec.runs}: runs 0 .. {spec.runs - 1})")
         from .engine import run_study
         from .summary import fmt_table, write_summary
 
         df = run_study(spec, a.out, a.fmu_dir, workers=a.workers, scheduler=a.scheduler,
-                       resume=a.resume, batch=a.batch, upload=a.upload, trace_runs=traces,
-                       progress=not a.no_progress)
+                       resume=a.resume, batch=a.batch, upload=a.upload, trace_runs=a.traces,
+                       progress=not a.no_progress, scheduler_timeout=a.scheduler_timeout)
     except SpecError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print(f"\ninterrupted: finished tasks are in {a.out}/parts; continue with --resume",
-              file=sys.stderr)
-        return 130
+    except KeyboardInterrupt as e:
+        signum = getattr(e, "signum", signal.SIGINT)
+        print(f"\ninterrupted ({signal.Signals(signum).name}): finished tasks are in "
+              f"{a.out}/parts; continue with --resume", file=sys.stderr)
+        return 128 + signum
     s = write_summary(df, a.out)
     print(fmt_table(s))
     print(f"wrote {a.out}/results.parquet, results.csv, cost.csv, summary.json ({len(df)} rows)")

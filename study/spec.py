@@ -21,6 +21,8 @@ DISTURBANCE = ("d_amplitude", "d_omega")
 GROUPS = {"robot": ROBOT, "motors": MOTORS, "initial": ("beta", "xi"), "disturbance": DISTURBANCE}
 VARIABLE = ROBOT + ("g",) + MOTORS + INITIAL + DISTURBANCE
 CONTROLLER_MODES = ("nominal", "exact", "independent")
+#: Communication steps a run may have: each run holds its trajectory (about 110 bytes a step).
+MAX_STEPS = 10**6
 
 _POSITIVE = {"M": "a mass", "m": "a mass", "m_s": "a mass", "R": "a length", "r": "a length",
              "L": "a length", "g": "gravity", "k_m": "the torque constant", "R_a": "R_a",
@@ -166,13 +168,27 @@ class StudySpec:
         impossible ranges (checked on each distribution's support and on every drawn value)."""
         from .configs import CONFIGS
 
-        if self.runs < 1:
+        if not _is_int(self.runs) or self.runs < 1:
             raise SpecError(f"--runs: {self.runs}: at least one run")
-        if self.step <= 0 or (self.stop is not None and self.stop < self.step):
+        if not _is_int(self.seed) or self.seed < 0:
+            raise SpecError(f"--seed: {self.seed}: must be an integer >= 0")
+        for option, v in (("--step", self.step), ("--stop", self.stop),
+                          ("--upright-deg", self.upright_deg)):
+            if v is not None and not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise SpecError(f"{option}: {v}: must be a finite number > 0")
+        if self.stop is not None and self.stop < self.step:
             raise SpecError(f"--step {self.step} / --stop {self.stop}: need 0 < step <= stop")
         bad = [c for c in self.configs if c not in CONFIGS]
         if bad or not self.configs:
             raise SpecError(f"--configs: unknown {bad or 'empty'} (known: {', '.join(CONFIGS)})")
+        twice = sorted({c for c in self.configs if self.configs.count(c) > 1})
+        if twice:
+            raise SpecError(f"--configs: {', '.join(twice)} given twice")
+        longest = max(CONFIGS[c].stop for c in self.configs) if self.stop is None else self.stop
+        if round(longest / self.step) > MAX_STEPS:
+            raise SpecError(f"--step {self.step:g} / --stop {longest:g}: {round(longest / self.step)} "
+                            f"communication steps a run, at most {MAX_STEPS} (a run keeps its "
+                            "trajectory in memory)")
         if self.controller not in CONTROLLER_MODES:
             raise SpecError(f"--controller: {self.controller} (one of {', '.join(CONTROLLER_MODES)})")
         for n in list(self.vary) + list(self.perturb):
@@ -204,6 +220,10 @@ class StudySpec:
                 if consistent and full["r"] >= full["R"]:
                     raise SpecError(f"run {run}: r = {full['r']:g} m >= R = {full['R']:g} m: "
                                     "the consistent model needs r < R")
+
+
+def _is_int(v) -> bool:
+    return isinstance(v, (int, np.integer)) and not isinstance(v, bool)
 
 
 def _check_range(name: str, lo: float, hi: float, text: str, nominal: dict[str, float]) -> None:
