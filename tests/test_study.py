@@ -125,6 +125,7 @@ def test_killed_worker_then_interrupted_study_resumes_complete(reference, tmp_pa
     assert res.returncode == 0, res.stderr[-3000:]
     rows_done = sum(len(pd.read_parquet(p)) for p in (d / "parts").glob("*.parquet"))
     assert f"resuming: {done * 4} rows done, {64 - done * 4} to run" in res.stderr
+    assert f"warning: took over the stale lock {d / '.lock'}" in res.stderr  # the killed client's
     assert rows_done == 64
     assert (d / "results.csv").read_bytes() == (reference[1] / "results.csv").read_bytes()
     print(f"killed worker {pids[0]}, then the study after {done} of 16 runs; resumed to 64 rows")
