@@ -5,5 +5,6 @@
 
 Modules: ``spec`` (what varies, validation, per-run sampling), ``closed_loop`` (one Gauss-Seidel
 run through the FMUs, in process), ``engine`` (Dask batches, incremental parts, resume),
-``report`` (summary and figures), ``bench`` (runs per second and Dask overhead).
+``report`` (summary and figures), ``bench`` (runs per second and Dask overhead), ``options``
+(the command line's value checks), ``lock`` (one study per --out directory).
 """

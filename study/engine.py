@@ -4,7 +4,8 @@ Every finished task is written at once to DIR/parts/ as its own Parquet file (wr
 temporary name, then renamed), so an interrupted study loses at most the tasks in flight. A
 resumed study reads the parts, runs only the missing pairs and assembles the table; a pair is in
 exactly one part, so nothing is lost or counted twice. Columns that depend on the machine (cost,
-worker) go to DIR/cost.csv, so the results table itself is bit-identical for any cluster.
+worker) go to DIR/cost.csv, so the results table itself is bit-identical for any cluster. A study
+holds DIR/.lock (lock.py) while it runs, and writes study.json only once its cluster answers.
 """
 
 from __future__ import annotations
