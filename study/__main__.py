@@ -181,7 +181,8 @@ def _interrupt(signum, frame):
 def main(argv=None) -> int:
     a = parser().parse_args(argv)
     for sig in (signal.SIGTERM, signal.SIGHUP):
-        signal.signal(sig, _interrupt)
+        if signal.getsignal(sig) is not signal.SIG_IGN:  # nohup keeps ignoring SIGHUP
+            signal.signal(sig, _interrupt)
     try:
         if a.rerun is not None:
             return rerun(a.out, a.rerun, a.fmu_dir)

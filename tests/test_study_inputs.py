@@ -189,8 +189,6 @@ def test_bad_value_is_refused_in_one_line_before_anything_starts(refused, case):
 
 
 def test_the_spec_refuses_non_finite_numbers_and_study_json_never_holds_nan():
-    from study.engine import meta_text
-
     nominal = {"r": 0.015, "R": 0.25, "fall_angle": math.pi / 2}
     for field, value, needle in (("step", math.nan, "--step: nan"), ("stop", math.nan, "--stop: nan"),
                                  ("upright_deg", math.nan, "--upright-deg: nan"),
@@ -200,6 +198,8 @@ def test_the_spec_refuses_non_finite_numbers_and_study_json_never_holds_nan():
                             field: value})
         with pytest.raises(SpecError, match=needle.replace(".", r"\.")):
             spec.validate()
+    from study.engine import meta_text  # the guard, should a NaN get past the checks
+
     spec = StudySpec(runs=2, seed=0, configs=["fl-printed"], nominal=nominal, step=math.nan)
     with pytest.raises(SpecError, match="non-finite"):
         meta_text({"spec": spec.to_json(), "fmus": {}})
