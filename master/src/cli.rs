@@ -19,7 +19,7 @@ USAGE:
 OPTIONS:
     --fmu PATH        FMI 2.0 co-simulation FMU (.fmu archive). Repeatable; the order is the
                       Gauss-Seidel stepping order. The instance name is the FMU's modelIdentifier.
-    --step H          communication step size in s (> 0)
+    --step H          communication step size in s (> 0; see TIME GRID)
     --stop T          stop time in s (> start)
     --start T0        start time in s [default: 0]
     --algorithm A     gauss-seidel (default; also 'gs') or jacobi
@@ -52,13 +52,20 @@ ALGORITHMS:
     gauss-seidel  for each FMU in --fmu order: set its inputs from the latest outputs of the
                   others, fmi2DoStep(t, h), read its outputs
     jacobi        set all inputs from the outputs at t, then step all FMUs
+
+TIME GRID:
     Communication points are t_k = T0 + k*H (the last one is T); each step passes
-    h = t_(k+1) - t_k.
+    h = t_(k+1) - t_k. T0, H, T and DT must be finite, H and DT > 0, (T - T0)/H at most 1e12,
+    and every t_(k+1) must be later than t_k in floating point (so h > 0): --start 1e16
+    --step 1 is refused, as 1e16 + 1 rounds to 1e16. Grids of more than 1e6 points are
+    checked by a rounding bound that holds whenever H > 9e-16 * (|T0| + |T|); one that the
+    bound does not cover is refused.
 
 EXIT CODES:
     0 success   1 error (files, model description, instantiation, initialization)
-    2 usage error   3 an FMU returned fmi2Discard from fmi2DoStep (result written up to the
-    last completed communication point)   4 an FMU returned fmi2Error/fmi2Fatal while stepping
+    2 usage error (options, the time grid)
+    3 an FMU returned fmi2Discard from fmi2DoStep (result written up to the last completed
+    communication point)   4 an FMU returned fmi2Error/fmi2Fatal while stepping
 ";
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -130,6 +137,9 @@ fn output_every(interval: Option<f64>, step: f64) -> Result<u64> {
     let Some(dt) = interval else {
         return Ok(1);
     };
+    if dt <= 0.0 {
+        bail!("--output-interval must be > 0 (got {dt})");
+    }
     let ratio = dt / step;
     let m = ratio.round();
     if !(m >= 1.0 && (ratio - m).abs() <= 1e-9 * m && m < 1e12) {
@@ -156,7 +166,7 @@ fn parse_time(opt: &str, text: &str) -> Result<f64> {
     Ok(v)
 }
 
-/// Parse the arguments (without the program name).
+/// Parse the arguments (without the program name) and check them, the time grid included.
 pub fn parse<I, S>(args: I) -> Result<Command>
 where
     I: IntoIterator<Item = S>,
@@ -257,6 +267,7 @@ where
     if stop <= start {
         bail!("--stop ({stop}) must be greater than --start ({start})");
     }
+    Grid::new(start, step, stop)?;
     output_every(output_interval, step)?;
     Ok(Command::Run(Args {
         fmus,
@@ -273,9 +284,16 @@ where
     }))
 }
 
+/// Most communication steps a run may have: about 12 days at 1 µs a step.
+pub const MAX_STEPS: f64 = 1e12;
+
+/// Most points checked one by one when the rounding bound of [`Grid::check_advances`] does not
+/// prove them distinct (a few milliseconds).
+const MAX_POINTS_SCANNED: u64 = 1_000_000;
+
 /// The communication grid: t_k = t0 + k*h for k < n, t_n = stop, computed from k (never
 /// accumulated). If (stop - t0)/h is an integer up to rounding, n is that integer; otherwise the
-/// last step is shorter.
+/// last step is shorter. Every point is later than the one before.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Grid {
     pub t0: f64,
@@ -286,12 +304,15 @@ pub struct Grid {
 
 impl Grid {
     pub fn new(t0: f64, h: f64, stop: f64) -> Result<Grid> {
-        if h.is_nan() || h <= 0.0 || stop.is_nan() || t0.is_nan() || stop <= t0 {
+        if !(t0.is_finite() && h.is_finite() && stop.is_finite()) || h <= 0.0 || stop <= t0 {
             bail!("invalid time grid: start {t0}, step {h}, stop {stop}");
         }
         let ratio = (stop - t0) / h;
-        if ratio > 1e12 {
-            bail!("too many communication steps ({ratio:e})");
+        if ratio > MAX_STEPS {
+            bail!(
+                "too many communication steps: (--stop - --start) / --step = ({stop} - {t0}) / \
+                 {h} = {ratio:e}, more than {MAX_STEPS:e}"
+            );
         }
         let nearest = ratio.round();
         let n = if (ratio - nearest).abs() <= 1e-9 * nearest.max(1.0) {
@@ -299,12 +320,14 @@ impl Grid {
         } else {
             ratio.ceil()
         } as u64;
-        Ok(Grid {
+        let grid = Grid {
             t0,
             h,
             stop,
             n: n.max(1),
-        })
+        };
+        grid.check_advances()?;
+        Ok(grid)
     }
 
     /// Communication point k (0..=n).
@@ -314,6 +337,51 @@ impl Grid {
         } else {
             self.t0 + k as f64 * self.h
         }
+    }
+
+    /// Refuse a grid with two equal consecutive points (then fmi2DoStep would get h = 0): where
+    /// |t| is large against h, t0 + k*h rounds to the same float for several k.
+    fn check_advances(&self) -> Result<()> {
+        let (t0, h, stop, n) = (self.t0, self.h, self.stop, self.n);
+        // The last point is `stop` itself, not t0 + n*h: always checked.
+        let scanned = if self.rounding_keeps_points_apart() {
+            n - 1..n
+        } else if n <= MAX_POINTS_SCANNED {
+            0..n
+        } else {
+            bail!(
+                "--step {h} is too small for times up to {} over {n} steps: consecutive points \
+                 --start + k * --step may round to the same float (a step of 0 for fmi2DoStep), \
+                 and more than {MAX_POINTS_SCANNED} points are not checked one by one",
+                t0.abs().max(stop.abs())
+            );
+        };
+        for k in scanned {
+            let (t, t_next) = (self.time(k), self.time(k + 1));
+            if t_next <= t {
+                bail!(
+                    "--step {h} does not advance time in floating point: t_{k} = {t}, t_{} = \
+                     {t_next} (t_k = --start + k * --step), a step of {} for fmi2DoStep",
+                    k + 1,
+                    t_next - t
+                );
+            }
+        }
+        Ok(())
+    }
+
+    /// Whether t_k = t0 + k*h (k < n) is sure to grow with k despite rounding: fl(k*h) is
+    /// within half the spacing at the span of k*h, fl(t0 + fl(k*h)) within half that at the
+    /// largest |t|, and rounding is monotonic, so points h apart in exact arithmetic stay apart
+    /// if h exceeds both spacings together.
+    fn rounding_keeps_points_apart(&self) -> bool {
+        // The float spacing at every |y| up to |x|, with a factor 2 of margin.
+        let spacing = |x: f64| {
+            let x = 2.0 * x.abs();
+            x.next_up() - x
+        };
+        let (t0, stop) = (self.t0, self.stop);
+        self.h > spacing(stop - t0) + spacing(t0.abs().max(stop.abs()))
     }
 }
 
@@ -326,12 +394,16 @@ mod tests {
         assert_eq!(output_every(None, 0.001).unwrap(), 1);
         assert_eq!(output_every(Some(0.01), 0.001).unwrap(), 10);
         assert_eq!(output_every(Some(5.0), 0.001).unwrap(), 5000);
-        for bad in [0.0015, 0.0005, -0.01, 0.0] {
+        for bad in [0.0015, 0.0005] {
             let e = output_every(Some(bad), 0.001).unwrap_err().to_string();
             assert!(
                 e.contains("--output-interval") && e.contains("multiple"),
                 "{e}"
             );
+        }
+        for bad in [-0.01, 0.0] {
+            let e = output_every(Some(bad), 0.001).unwrap_err().to_string();
+            assert_eq!(e, format!("--output-interval must be > 0 (got {bad})"));
         }
     }
 
@@ -357,6 +429,41 @@ mod tests {
         .unwrap_err()
         .to_string();
         assert!(e.contains("--connections-start 'one'"), "{e}");
+    }
+
+    #[test]
+    fn accepted_grids_advance_at_every_point() {
+        // Steps around the float spacing of large times: where the rounding bound accepts a grid
+        // without a scan, every point must still be later than the one before.
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut random = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut accepted, mut proven, mut refused) = (0, 0, 0);
+        for _ in 0..20_000 {
+            let sign = if random() < 0.3 { -1.0 } else { 1.0 };
+            let t0 = sign * 10f64.powf(random() * 300.0 - 10.0);
+            let h = t0.abs() * 2.2e-16 * 10f64.powf(random() * 1.3 - 0.3);
+            let n = 1.0 + (random() * 300.0).floor();
+            let stop = t0 + h * (n + random() - 0.5);
+            let Ok(g) = Grid::new(t0, h, stop) else {
+                refused += 1;
+                continue;
+            };
+            accepted += 1;
+            for k in 0..g.n {
+                assert!(g.time(k + 1) > g.time(k), "{g:?} at {k}");
+            }
+            proven += usize::from(g.rounding_keeps_points_apart());
+        }
+        // Both ways of accepting, and refusals, were tried.
+        assert!(
+            proven > 2000 && accepted - proven > 2000 && refused > 2000,
+            "{proven} {accepted} {refused}"
+        );
     }
 
     #[test]

@@ -235,3 +235,79 @@ fn binary_help_and_usage_errors() {
     assert_eq!(code, 1);
     assert!(stderr.contains("no such file"), "{stderr}");
 }
+
+#[test]
+fn time_grids_that_do_not_advance_or_are_not_finite_are_usage_errors() {
+    let base = "--fmu x.fmu --out o.csv";
+    let cases = [
+        // Near 1e16 the floats are 2 apart: 1e16 + 1 rounds back to 1e16.
+        (
+            "--start 1e16 --step 1 --stop 1.0000000000000002e16",
+            "--step 1 does not advance time in floating point: t_0 = 10000000000000000, t_1 = \
+             10000000000000000 (t_k = --start + k * --step), a step of 0 for fmi2DoStep",
+        ),
+        (
+            "--start 1e16 --step 2 --stop 1.00000004e16",
+            "--step 2 is too small for times up to 10000000400000000 over 200000000 steps: \
+             consecutive points --start + k * --step may round to the same float",
+        ),
+        (
+            "--step 0.0009765625 --stop 2e9",
+            "too many communication steps: (--stop - --start) / --step = (2000000000 - 0) / \
+             0.0009765625 = 2.048e12, more than 1e12",
+        ),
+        ("--step nan --stop 1", "--step: 'nan' is not finite"),
+        ("--step inf --stop 1", "--step: 'inf' is not finite"),
+        ("--step -0.1 --stop 1", "--step must be > 0 (got -0.1)"),
+        ("--step 0.1 --stop NaN", "--stop: 'NaN' is not finite"),
+        (
+            "--step 0.1 --stop 1 --start -inf",
+            "--start: '-inf' is not finite",
+        ),
+        (
+            "--step 0.1 --stop -1",
+            "--stop (-1) must be greater than --start (0)",
+        ),
+        (
+            "--step 0.1 --stop 1 --output-interval -0.2",
+            "--output-interval must be > 0 (got -0.2)",
+        ),
+        (
+            "--step 0.1 --stop 1 --output-interval nan",
+            "--output-interval: 'nan' is not finite",
+        ),
+    ];
+    for (grid, msg) in cases {
+        let cmd = format!("{base} {grid}");
+        let err = format!("{:#}", args(&cmd).expect_err(&cmd));
+        assert!(
+            err.starts_with(msg),
+            "{cmd}: '{err}' does not start with '{msg}'"
+        );
+    }
+    // Exact grids far from 0 pass: every point is later than the one before.
+    let a = run_args(&format!(
+        "{base} --start 1e16 --step 2 --stop 1.0000000000000008e16"
+    ));
+    let g = cosim_master::cli::Grid::new(a.start, a.step, a.stop).unwrap();
+    assert_eq!(g.n, 4);
+    assert!((0..4).all(|k| g.time(k + 1) - g.time(k) == 2.0));
+    // Refused before any FMU is opened (there is none), with the usage exit code.
+    let (code, stdout, stderr) = common::run(&[
+        "--fmu",
+        "/nonexistent/X.fmu",
+        "--start",
+        "1e16",
+        "--step",
+        "1",
+        "--stop",
+        "1.0000000000000002e16",
+        "--out",
+        "/nonexistent/x.csv",
+    ]);
+    assert_eq!((code, stdout.as_str()), (2, ""), "{stderr}");
+    assert!(
+        stderr.starts_with("error: --step 1 does not advance time in floating point: t_0 = "),
+        "{stderr}"
+    );
+}
