@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
 
+use crate::paths;
 use crate::sets::SetRequest;
 
 pub const USAGE: &str = "\
@@ -41,6 +42,8 @@ OPTIONS:
                       also write every parameter, calculated parameter and --set variable as
                       the FMUs report it after initialization (columns variable, causality,
                       set = the --set value or empty, value)
+                      Neither output file may be an --fmu or the other output, under any
+                      spelling, symlink or hard link: refused before anything is loaded.
     --quiet           do not print the connection list and the run summary
     -h, --help        print this help
 
@@ -63,7 +66,7 @@ TIME GRID:
 
 EXIT CODES:
     0 success   1 error (files, model description, instantiation, initialization)
-    2 usage error (options, the time grid)
+    2 usage error (options, the time grid, an output file that is an input)
     3 an FMU returned fmi2Discard from fmi2DoStep (result written up to the last completed
     communication point)   4 an FMU returned fmi2Error/fmi2Fatal while stepping
 ";
@@ -166,7 +169,8 @@ fn parse_time(opt: &str, text: &str) -> Result<f64> {
     Ok(v)
 }
 
-/// Parse the arguments (without the program name) and check them, the time grid included.
+/// Parse the arguments (without the program name) and check them: the time grid, and that no
+/// output file is an input FMU or the other output (the only look at the file system).
 pub fn parse<I, S>(args: I) -> Result<Command>
 where
     I: IntoIterator<Item = S>,
@@ -269,6 +273,7 @@ where
     }
     Grid::new(start, step, stop)?;
     output_every(output_interval, step)?;
+    paths::check_outputs(&fmus, &out, initial_values.as_deref())?;
     Ok(Command::Run(Args {
         fmus,
         step,

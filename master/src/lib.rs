@@ -1,6 +1,7 @@
 //! cosim-master: a small FMI 2.0 co-simulation master built on the `fmi` crate.
 //!
-//! * [`cli`]: command line and communication grid,
+//! * [`cli`]: command line and communication grid, [`paths`]: outputs that would overwrite an
+//!   input,
 //! * [`variables`]: what the importer knows of each FMU's variables, typed values,
 //! * [`connect`]: the connect-by-name rule, [`sets`]: `--set` resolution,
 //! * [`sim`]: the Gauss-Seidel / Jacobi master loop over the [`sim::Slave`] trait,
@@ -14,6 +15,7 @@ pub mod connect;
 pub mod csv;
 pub mod fmu;
 pub mod initial_values;
+pub mod paths;
 pub mod report;
 pub mod sets;
 pub mod sim;

@@ -1,0 +1,120 @@
+//! The files a run writes: never an input FMU or each other, however spelled (a usage error
+//! before anything is loaded or written). Runs the fixture FMUs of tests/fixture/fixture.c.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Output;
+
+use common::{fixture_fmu, master, scratch};
+
+/// Run the master in `dir`: (exit code, stdout, stderr).
+fn run_in(dir: &Path, args: &[&str]) -> (i32, String, String) {
+    let Output {
+        status,
+        stdout,
+        stderr,
+    } = master().current_dir(dir).args(args).output().unwrap();
+    (
+        status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&stdout).into_owned(),
+        String::from_utf8_lossy(&stderr).into_owned(),
+    )
+}
+
+/// A private copy of the fixture `name` in a fresh scratch directory: (directory, FMU path).
+fn fixture_copy(dir: &str, name: &str) -> Option<(PathBuf, PathBuf)> {
+    let fixture = fixture_fmu(name)?;
+    let dir = scratch(dir);
+    let fmu = dir.join("Plant.fmu");
+    std::fs::copy(fixture, &fmu).unwrap();
+    Some((dir, fmu))
+}
+
+#[test]
+fn an_output_that_is_an_input_fmu_or_the_other_output_is_a_usage_error() {
+    let Some((dir, fmu)) = fixture_copy("outputs-alias", "Plant") else {
+        return;
+    };
+    let bytes = std::fs::read(&fmu).unwrap();
+    std::fs::create_dir(dir.join("sub")).unwrap();
+    #[cfg(unix)]
+    {
+        std::os::unix::fs::symlink("Plant.fmu", dir.join("link.csv")).unwrap();
+        std::fs::hard_link(&fmu, dir.join("hard.csv")).unwrap();
+        // A dangling link: creating it would create r.csv.
+        std::os::unix::fs::symlink("sub/../r.csv", dir.join("r-link.csv")).unwrap();
+    }
+    let abs = fmu.to_str().unwrap();
+    let dotted = dir.join("sub/../Plant.fmu");
+    // (--out, --initial-values, what stderr must say); run in `dir`, --fmu given absolute.
+    let mut cases = vec![
+        (
+            "Plant.fmu",
+            None,
+            "--out Plant.fmu is the same file as --fmu",
+        ),
+        (abs, None, "is the same file as --fmu"),
+        (dotted.to_str().unwrap(), None, "is the same file as --fmu"),
+        (
+            "./r.csv",
+            Some("Plant.fmu"),
+            "--initial-values Plant.fmu is the same file as --fmu",
+        ),
+        (
+            "r.csv",
+            Some("sub/../r.csv"),
+            "--initial-values sub/../r.csv is the same file as --out r.csv",
+        ),
+    ];
+    if cfg!(unix) {
+        cases.extend([
+            ("link.csv", None, "--out link.csv is the same file as --fmu"),
+            ("hard.csv", None, "--out hard.csv is the same file as --fmu"),
+            (
+                "r.csv",
+                Some("hard.csv"),
+                "--initial-values hard.csv is the same file as --fmu",
+            ),
+            (
+                "r-link.csv",
+                Some("r.csv"),
+                "--initial-values r.csv is the same file as --out",
+            ),
+        ]);
+    }
+    for (out, iv, message) in cases {
+        let mut args = vec!["--fmu", abs, "--step", "0.1", "--stop", "1", "--out", out];
+        args.extend(iv.iter().flat_map(|iv| ["--initial-values", iv]));
+        let (code, stdout, stderr) = run_in(&dir, &args);
+        let case = format!("--out {out} --initial-values {iv:?}");
+        assert_eq!(code, 2, "{case}: stdout:\n{stdout}\nstderr:\n{stderr}");
+        assert!(stderr.starts_with("error: "), "{case}: {stderr}");
+        assert!(stderr.contains(message), "{case}: {stderr}");
+        assert!(stdout.is_empty(), "{case}: loaded something: {stdout}");
+        assert_eq!(
+            std::fs::read(&fmu).unwrap(),
+            bytes,
+            "{case}: the FMU changed"
+        );
+        assert!(!dir.join("r.csv").exists(), "{case}: wrote r.csv");
+    }
+    // Distinct files next to it are fine.
+    let (code, stdout, stderr) = run_in(
+        &dir,
+        &[
+            "--fmu",
+            abs,
+            "--step",
+            "0.1",
+            "--stop",
+            "1",
+            "--out",
+            "r.csv",
+            "--initial-values",
+            "sub/iv.csv",
+        ],
+    );
+    assert_eq!(code, 0, "stdout:\n{stdout}\nstderr:\n{stderr}");
+    assert_eq!(std::fs::read(&fmu).unwrap(), bytes);
+}
