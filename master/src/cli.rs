@@ -34,6 +34,7 @@ OPTIONS:
                       Boolean: true/false/1/0). Repeatable; several I.V=VALUE may follow one --set.
     --out CSV         result file: time and every output and input of every FMU (I.V columns),
                       one row at T0 after initialization and one per communication step
+                      (see RESULT FILES)
     --output-interval DT
                       write a row every DT s instead (a whole multiple of H; the row at T is
                       always written); the loop still exchanges values every step, and the
@@ -63,6 +64,13 @@ TIME GRID:
     --step 1 is refused, as 1e16 + 1 rounds to 1e16. Grids of more than 1e6 points are
     checked by a rounding bound that holds whenever H > 9e-16 * (|T0| + |T|); one that the
     bound does not cover is refused.
+
+RESULT FILES:
+    --out and --initial-values are comma-separated, lines end with LF. A variable name
+    containing a comma, a double quote, CR or LF is written between double quotes, each
+    double quote doubled (RFC 4180); other names, and every number, as is. A name starting
+    with =, +, - or @ is not prefixed or escaped either: spreadsheets may take such a cell for
+    a formula, so import the files as data.
 
 EXIT CODES:
     0 success   1 error (files, model description, instantiation, initialization)

@@ -1,4 +1,10 @@
-//! The result file: a header `time,Instance.var,...`, then one line per row.
+//! The result file: a header `time,Instance.var,...`, then one line per row (lines end with LF).
+//!
+//! Header fields are quoted as RFC 4180 says: a name containing `,`, `"`, CR or LF is written
+//! between `"`, each `"` doubled; any other name as is. A leading `=`, `+`, `-` or `@` is left
+//! as is too (no `'` prefix): the names are the FMUs' own, scripts look columns up by them, and
+//! every header field starts with the instance name, an FMU's modelIdentifier. Data cells are
+//! numbers (negative ones start with `-`), never quoted.
 
 use std::io::Write;
 
@@ -62,7 +68,13 @@ impl RealTexts {
 
 impl<W: Write> CsvSink<W> {
     pub fn new(mut out: W, columns: &[String]) -> std::io::Result<Self> {
-        writeln!(out, "time,{}", columns.join(","))?;
+        let mut header = b"time".to_vec();
+        for name in columns {
+            header.push(b',');
+            write_text(&mut header, name);
+        }
+        header.push(b'\n');
+        out.write_all(&header)?;
         let line = Vec::with_capacity((MAX_REAL_TEXT + 1) * (columns.len() + 1));
         let texts = RealTexts::new();
         Ok(Self { out, line, texts })
@@ -88,6 +100,23 @@ impl<W: Write> RowSink for CsvSink<W> {
         self.line.push(b'\n');
         self.out.write_all(&self.line)
     }
+}
+
+/// Append `text` as one CSV field: between `"` (each `"` doubled) if it contains `,`, `"`, CR or
+/// LF, else as is.
+pub fn write_text(out: &mut Vec<u8>, text: &str) {
+    if !text.contains([',', '"', '\r', '\n']) {
+        out.extend_from_slice(text.as_bytes());
+        return;
+    }
+    out.push(b'"');
+    for part in text.split_inclusive('"') {
+        out.extend_from_slice(part.as_bytes());
+        if part.ends_with('"') {
+            out.push(b'"');
+        }
+    }
+    out.push(b'"');
 }
 
 #[cfg(test)]
@@ -116,6 +145,34 @@ mod tests {
         assert_eq!(lines[2], "1e-7,-0.0,-1,0");
         let back: f64 = lines[1].split(',').nth(1).unwrap().parse().unwrap();
         assert_eq!(back.to_bits(), x.to_bits());
+    }
+
+    #[test]
+    fn header_fields_are_quoted_as_rfc_4180_says_numbers_never() {
+        let names = [
+            "P.A[1,2]",
+            "P.say \"hi\"",
+            "P.two\nlines",
+            "P.cr\r",
+            "\"",
+            "=1+1",
+            "+x",
+            "-x",
+            "@x",
+            "P.plain_x",
+        ];
+        let names: Vec<String> = names.iter().map(|&n| n.to_owned()).collect();
+        let mut csv = CsvSink::new(Vec::new(), &names).unwrap();
+        let row = [-1.5, -0.0, 2.0, -1e-300, 0.0, -3.0, 1.0, 4.0, 5.0, -7.25];
+        let values: Vec<Value> = row.iter().map(|&x| Value::Real(x)).collect();
+        csv.row(-2.0, &values).unwrap();
+        let text = String::from_utf8(csv.finish().unwrap()).unwrap();
+        assert_eq!(
+            text,
+            "time,\"P.A[1,2]\",\"P.say \"\"hi\"\"\",\"P.two\nlines\",\"P.cr\r\",\"\"\"\",\
+             =1+1,+x,-x,@x,P.plain_x\n\
+             -2.0,-1.5,-0.0,2.0,-1e-300,0.0,-3.0,1.0,4.0,5.0,-7.25\n"
+        );
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! `--initial-values CSV`: every parameter, calculated parameter and `--set` variable as the
 //! FMUs report it after initialization, next to the value `--set` gave it. Scripts read the
-//! FMUs' own values from here instead of re-deriving them from start values and rules.
+//! FMUs' own values from here instead of re-deriving them from start values and rules. The
+//! variable names are quoted as in the result's header ([`crate::csv::write_text`]).
 
 use std::io::{self, Write};
 
@@ -68,7 +69,8 @@ pub fn write<S: Slave, W: Write>(
             ))
         })?;
         line.clear();
-        write!(line, "{}.{},{},", fmus[f].instance, var.name, var.causality)?;
+        crate::csv::write_text(&mut line, &format!("{}.{}", fmus[f].instance, var.name));
+        write!(line, ",{},", var.causality)?;
         // The last --set of a variable is the one applied.
         if let Some(s) = starts.iter().rev().find(|s| (s.fmu, s.var) == (f, v)) {
             write_value(&mut line, s.value);

@@ -1,12 +1,13 @@
 //! The files a run writes: never an input FMU or each other, however spelled (a usage error
-//! before anything is loaded or written). Runs the fixture FMUs of tests/fixture/fixture.c.
+//! before anything is loaded or written); variable names quoted as RFC 4180 says. Runs the
+//! fixture FMUs of tests/fixture/fixture.c.
 
 mod common;
 
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
-use common::{fixture_fmu, master, scratch};
+use common::{fixture_fmu, master, scratch, ODD_NAMES};
 
 /// Run the master in `dir`: (exit code, stdout, stderr).
 fn run_in(dir: &Path, args: &[&str]) -> (i32, String, String) {
@@ -117,4 +118,83 @@ fn an_output_that_is_an_input_fmu_or_the_other_output_is_a_usage_error() {
     );
     assert_eq!(code, 0, "stdout:\n{stdout}\nstderr:\n{stderr}");
     assert_eq!(std::fs::read(&fmu).unwrap(), bytes);
+}
+
+/// The fields of an RFC 4180 file (LF or CRLF line ends), quotes removed.
+fn rfc4180(text: &str) -> Vec<Vec<String>> {
+    let (mut rows, mut row, mut field) = (Vec::new(), Vec::new(), String::new());
+    let (mut quoted, mut chars) = (false, text.chars().peekable());
+    while let Some(c) = chars.next() {
+        match (quoted, c) {
+            (true, '"') if chars.peek() == Some(&'"') => {
+                chars.next();
+                field.push('"');
+            }
+            (true, '"') => quoted = false,
+            (true, c) => field.push(c),
+            (false, '"') if field.is_empty() => quoted = true,
+            (false, ',') => row.push(std::mem::take(&mut field)),
+            (false, '\r') if chars.peek() == Some(&'\n') => {}
+            (false, '\n') => {
+                row.push(std::mem::take(&mut field));
+                rows.push(std::mem::take(&mut row));
+            }
+            (false, c) => field.push(c),
+        }
+    }
+    assert!(
+        !quoted && field.is_empty() && row.is_empty(),
+        "unterminated: {text:?}"
+    );
+    rows
+}
+
+#[test]
+fn variable_names_with_commas_quotes_and_newlines_are_quoted_in_both_files() {
+    let Some((dir, fmu)) = fixture_copy("outputs-odd-names", "OddNames") else {
+        return;
+    };
+    let (out, iv) = (dir.join("r.csv"), dir.join("iv.csv"));
+    let set = format!("Plant.{}=-0.25", ODD_NAMES[0]);
+    let args = [
+        "--fmu",
+        fmu.to_str().unwrap(),
+        "--step",
+        "0.1",
+        "--stop",
+        "0.3",
+        "--quiet",
+        "--set",
+        &set,
+        "--out",
+        out.to_str().unwrap(),
+        "--initial-values",
+        iv.to_str().unwrap(),
+    ];
+    let (code, stdout, stderr) = run_in(&dir, &args);
+    assert_eq!(code, 0, "stdout:\n{stdout}\nstderr:\n{stderr}");
+    let [x, u, negative, a] = ODD_NAMES.map(|n| format!("Plant.{n}"));
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(
+        text.starts_with("time,\"Plant.A[1,2]\",\"Plant.two\nlines\",\"Plant.say \"\"hi\"\"\"\n"),
+        "{text}"
+    );
+    let rows = rfc4180(&text);
+    assert_eq!(rows[0], ["time", &x, &negative, &u]);
+    assert_eq!(rows.len(), 5, "{text}");
+    for row in &rows[1..] {
+        assert_eq!(row.len(), 4, "{row:?}");
+        // Numbers stay bare numbers, negative ones with their '-'.
+        let x: f64 = row[1].parse().unwrap();
+        assert!(
+            row[1].starts_with('-') && x < 0.0 && row[2] == "1",
+            "{row:?}"
+        );
+    }
+    let text = std::fs::read_to_string(&iv).unwrap();
+    let rows = rfc4180(&text);
+    assert_eq!(rows[0], ["variable", "causality", "set", "value"]);
+    let listed: Vec<&str> = rows[1..].iter().map(|r| r[0].as_str()).collect();
+    assert_eq!(listed, [&x, &a, "Plant.limit", "Plant.substeps"], "{text}");
+    assert_eq!(rows[1][1..], ["output", "-0.25", "-0.25"]);
 }

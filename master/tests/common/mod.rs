@@ -161,9 +161,22 @@ const GAIN_XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 </fmiModelDescription>
 "#;
 
-/// Build the fixture FMU `Plant`, `Gain` or `GainWithoutDoStep` (Gain's library without
-/// fmi2DoStep) from tests/fixture/fixture.c with the system C compiler (`cc`), once per test
-/// process; None (with a message) if no compiler is available.
+/// The names of [`odd_names_xml`]'s variables x, u, negative and a, in that order.
+pub const ODD_NAMES: [&str; 4] = ["A[1,2]", "say \"hi\"", "two\nlines", "a,b"];
+
+/// PLANT_XML with the variables x, u, negative and a renamed to [`ODD_NAMES`].
+fn odd_names_xml() -> String {
+    PLANT_XML
+        .replace("name=\"x\"", "name=\"A[1,2]\"")
+        .replace("name=\"u\"", "name=\"say &quot;hi&quot;\"")
+        .replace("name=\"negative\"", "name=\"two&#10;lines\"")
+        .replace("name=\"a\"", "name=\"a,b\"")
+}
+
+/// Build the fixture FMU `Plant`, `OddNames` (Plant's, see [`ODD_NAMES`]), `Gain` or
+/// `GainWithoutDoStep` (Gain's library without fmi2DoStep) from tests/fixture/fixture.c with the
+/// system C compiler (`cc`), once per test process; None (with a message) if no compiler is
+/// available.
 pub fn fixture_fmu(name: &str) -> Option<PathBuf> {
     use std::collections::HashMap;
     use std::sync::{Mutex, OnceLock};
@@ -179,9 +192,15 @@ pub fn fixture_fmu(name: &str) -> Option<PathBuf> {
 fn build_fixture(name: &str) -> Option<PathBuf> {
     // (defines, modelDescription.xml, model identifier)
     let (defines, xml, id): (&[&str], _, _) = match name {
-        "Plant" => (&["FIXTURE_PLANT"], PLANT_XML, "Plant"),
-        "Gain" => (&["FIXTURE_GAIN"], GAIN_XML, "Gain"),
-        "GainWithoutDoStep" => (&["FIXTURE_GAIN", "FIXTURE_NO_DO_STEP"], GAIN_XML, "Gain"),
+        "Plant" => (&["FIXTURE_PLANT"], PLANT_XML.to_owned(), "Plant"),
+        // Plant's library under names a CSV must quote.
+        "OddNames" => (&["FIXTURE_PLANT"], odd_names_xml(), "Plant"),
+        "Gain" => (&["FIXTURE_GAIN"], GAIN_XML.to_owned(), "Gain"),
+        "GainWithoutDoStep" => (
+            &["FIXTURE_GAIN", "FIXTURE_NO_DO_STEP"],
+            GAIN_XML.to_owned(),
+            "Gain",
+        ),
         _ => panic!("unknown fixture {name}"),
     };
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("fixture-fmus");
