@@ -60,18 +60,23 @@ pub fn run_args(args: &Args) -> Result<i32> {
         grid,
         output_every: args.output_every()?,
     };
+    // Both outputs are created before initialization, --initial-values first: a bad path of it
+    // then leaves --out untouched, and each error names its own file.
+    let mut initial = match &args.initial_values {
+        Some(path) => Some((path, BufWriter::new(create(path)?))),
+        None => None,
+    };
     let written = || format!("cannot write {}", args.out.display());
-    let file =
-        File::create(&args.out).with_context(|| format!("cannot create {}", args.out.display()))?;
+    let file = create(&args.out)?;
     let mut csv = CsvSink::new(BufWriter::new(file), &plan.column_names()).with_context(written)?;
-    let mut initialized = |slaves: &mut [FmuSlave]| match &args.initial_values {
-        Some(path) => initial_values::write(
-            &mut BufWriter::new(File::create(path)?),
-            &fmus,
-            &starts,
-            slaves,
-        )
-        .map_err(|e| std::io::Error::other(format!("{}: {e}", path.display()))),
+    // run_from returns the errors of the sink and of this callback alike: this one is kept aside.
+    let mut initial_failed = None;
+    let mut initialized = |slaves: &mut [FmuSlave]| match &mut initial {
+        Some((path, out)) => initial_values::write(out, &fmus, &starts, slaves).map_err(|e| {
+            let message = format!("cannot write {}: {e}", path.display());
+            initial_failed = Some(message.clone());
+            std::io::Error::other(message)
+        }),
         None => Ok(()),
     };
     let outcome = sim::run_from(
@@ -80,8 +85,11 @@ pub fn run_args(args: &Args) -> Result<i32> {
         &mut slaves,
         &mut csv,
         &mut initialized,
-    )
-    .with_context(written)?;
+    );
+    if let Some(message) = initial_failed {
+        bail!("{message}");
+    }
+    let outcome = outcome.with_context(written)?;
     csv.finish().with_context(written)?;
     let code = report::outcome(args, grid, &outcome);
     // After fmi2Error/fmi2Fatal only fmi2FreeInstance (or reset) is allowed.
@@ -91,6 +99,10 @@ pub fn run_args(args: &Args) -> Result<i32> {
         }
     }
     Ok(code)
+}
+
+fn create(path: &std::path::Path) -> Result<File> {
+    File::create(path).with_context(|| format!("cannot create {}", path.display()))
 }
 
 /// Load every `--fmu`, refusing a second FMU with the same instance name.

@@ -1,6 +1,6 @@
 //! The files a run writes: never an input FMU or each other, however spelled (a usage error
-//! before anything is loaded or written); variable names quoted as RFC 4180 says. Runs the
-//! fixture FMUs of tests/fixture/fixture.c.
+//! before anything is loaded or written); variable names quoted as RFC 4180 says; errors that
+//! name the file at fault. Runs the fixture FMUs of tests/fixture/fixture.c.
 
 mod common;
 
@@ -197,4 +197,54 @@ fn variable_names_with_commas_quotes_and_newlines_are_quoted_in_both_files() {
     let listed: Vec<&str> = rows[1..].iter().map(|r| r[0].as_str()).collect();
     assert_eq!(listed, [&x, &a, "Plant.limit", "Plant.substeps"], "{text}");
     assert_eq!(rows[1][1..], ["output", "-0.25", "-0.25"]);
+}
+
+#[test]
+fn a_bad_initial_values_path_is_named_and_out_is_left_alone() {
+    let Some((dir, fmu)) = fixture_copy("outputs-bad-iv", "Plant") else {
+        return;
+    };
+    let out = dir.join("r.csv");
+    std::fs::write(&out, "an earlier result\n").unwrap();
+    let iv = dir.join("no-such-dir/iv.csv");
+    let run = |iv: &str| {
+        run_in(
+            &dir,
+            &[
+                "--fmu",
+                fmu.to_str().unwrap(),
+                "--step",
+                "0.1",
+                "--stop",
+                "1",
+                "--quiet",
+                "--out",
+                out.to_str().unwrap(),
+                "--initial-values",
+                iv,
+            ],
+        )
+    };
+    let (code, _, stderr) = run(iv.to_str().unwrap());
+    assert_eq!(code, 1, "{stderr}");
+    let want = format!(
+        "error: cannot create {}: No such file or directory",
+        iv.display()
+    );
+    assert!(stderr.contains(&want), "{stderr}");
+    assert!(!stderr.contains("r.csv"), "{stderr}");
+    assert_eq!(
+        std::fs::read_to_string(&out).unwrap(),
+        "an earlier result\n"
+    );
+    // A file that cannot be written (the disk is full): named as well.
+    if cfg!(target_os = "linux") {
+        let (code, _, stderr) = run("/dev/full");
+        assert_eq!(code, 1, "{stderr}");
+        assert!(
+            stderr.contains("error: cannot write /dev/full: No space left on device"),
+            "{stderr}"
+        );
+        assert!(!stderr.contains("r.csv"), "{stderr}");
+    }
 }
