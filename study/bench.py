@@ -11,6 +11,7 @@
 from __future__ import annotations
 
 import argparse
+import csv
 import json
 import logging
 import math
@@ -27,6 +28,14 @@ from .closed_loop import _metrics, run_one
 from .configs import CONFIGS, PLANT
 from .fmus import ref_for
 from .tasks import run_pairs
+
+
+def load_csv(path: Path) -> tuple[list[str], np.ndarray]:
+    """The master's result file, its header quoted as RFC 4180 says."""
+    with open(path, newline="") as f:
+        rows = csv.reader(f)
+        header = next(rows)
+        return header, np.array([[float(x) for x in r] for r in rows]).reshape(-1, len(header))
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -50,9 +59,7 @@ def per_run_paths(fmu_dir: Path, master: Path, reps: int) -> dict:
                 t0 = time.perf_counter()
                 subprocess.run(cmd, check=True, capture_output=True)
                 t1 = time.perf_counter()
-                with open(csv) as f:
-                    header = f.readline().strip().split(",")
-                data = np.loadtxt(csv, delimiter=",", skiprows=1, ndmin=2)
+                header, data = load_csv(csv)
                 col = {n: i for i, n in enumerate(header)}
                 X = data[:, [col[f"{PLANT}.{n}"] for n in
                              ("theta", "psi", "beta", "xi", "theta_dot", "psi_dot", "beta_dot",

@@ -62,11 +62,12 @@ class Result:
 
 
 def load_csv(path: Path) -> tuple[list[str], np.ndarray]:
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    if data.size == 0:
-        data = np.zeros((0, len(header)))
+    """The master's result file: header names as RFC 4180 quotes them (a name may hold a comma,
+    a quote or a line break), then one row of numbers per communication point."""
+    with open(path, newline="") as f:
+        rows = csv.reader(f)
+        header = next(rows)
+        data = np.array([[float(x) for x in r] for r in rows], dtype=float).reshape(-1, len(header))
     return header, data
 
 
