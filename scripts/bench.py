@@ -22,16 +22,18 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO))
+from experiments import EXPERIMENTS, PLANT  # noqa: E402
+
 FMU_DIR = REPO / "target" / "fmu"
 MASTER = REPO / "target" / "release" / "cosim-master"
 STEPS_EXAMPLE = REPO / "target" / "release" / "examples" / "fmu_steps"
 H = 1e-3
-PLANT = "UnicyclePlant"
 PLANT_SETS = {"actuation": 1, "beta": 0.1, "xi": 0.1, "T_theta": -45.0, "T_psi": 3.0}
-B0 = repr(math.radians(22.5))
-LOOP_SETS = [f"{PLANT}.actuation=1", f"{PLANT}.beta={B0}", f"{PLANT}.xi={B0}",
-             "FeedbackLinearization.kp1=81", "FeedbackLinearization.kd1=18",
-             "FeedbackLinearization.kp2=64", "FeedbackLinearization.kd2=16"]
+E51 = EXPERIMENTS["5-1"]
+B0 = repr(E51.lean)
+LOOP_SETS = ([f"{PLANT}.{k}={v!r}" for k, v in E51.plant_values().items()]
+             + [f"{E51.controller}.{k}={v!r}" for k, v in E51.gains.items()])
 STATE = ("theta", "psi", "beta", "xi", "theta_dot", "psi_dot", "beta_dot", "xi_dot")
 
 
@@ -160,9 +162,9 @@ def fmpy_closed_loop(stop=5.0) -> float:
             s.setupExperiment(startTime=0.0, stopTime=stop)
             inst[name] = (s, {v.name: v.valueReference for v in md.modelVariables})
         (c, cv), (p, pv) = inst["FeedbackLinearization"], inst[PLANT]
-        p.setInteger([pv["actuation"]], [1])
+        p.setInteger([pv["actuation"]], [E51.plant["actuation"]])
         p.setReal([pv["beta"], pv["xi"]], [float(B0)] * 2)
-        c.setReal([cv[k] for k in ("kp1", "kd1", "kp2", "kd2")], [81.0, 18.0, 64.0, 16.0])
+        c.setReal([cv[k] for k in E51.gains], [float(v) for v in E51.gains.values()])
         for s in (c, p):
             s.enterInitializationMode()
         state_p, state_c = [pv[n] for n in STATE], [cv[n] for n in STATE]
@@ -196,11 +198,11 @@ def libcosim_closed_loop(stop=5.0) -> float:
         ex.connect_real_variables(p, pv[name], c, cv[name])
     for name in ("T_theta", "T_psi"):
         ex.connect_real_variables(c, cv[name], p, pv[name])
-    ex.integer_initial_value(p, pv["actuation"], 1)
+    ex.integer_initial_value(p, pv["actuation"], E51.plant["actuation"])
     for name in ("beta_0", "xi_0"):
         ex.real_initial_value(p, pv[name], float(B0))
-    for k, v in {"kp1": 81.0, "kd1": 18.0, "kp2": 64.0, "kd2": 16.0}.items():
-        ex.real_initial_value(c, cv[k], v)
+    for k, v in E51.gains.items():
+        ex.real_initial_value(c, cv[k], float(v))
     assert ex.simulate_until(int(stop * 1e9))
     del ex
     return time.perf_counter() - t0

@@ -1,17 +1,20 @@
 """The four closed loops of a study: each controller with its strategy, on each plant model.
 
-The presets are the paper's experiments as scripts/experiment.py runs them: 5-1 (feedback
-linearization, torque strategy, actuation = 1, 22.5 deg initial lean, 5 s) and 5-2 (adaptive
-fuzzy, voltage strategy, actuation = 2, 11 deg initial lean, 10 V disturbance at pi rad/s, 10 s).
+The presets are the paper's experiments as experiments/paper.json defines them (and
+scripts/experiment.py runs them): 5-1 (feedback linearization, torque strategy) and 5-2 (adaptive
+fuzzy, voltage strategy), each on the printed and the consistent model.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
-PLANT = "UnicyclePlant"
+from experiments import EXPERIMENTS, MODEL_NAMES, MODELS, PLANT, Experiment
+
 STATE = ("theta", "psi", "beta", "xi", "theta_dot", "psi_dot", "beta_dot", "xi_dot")
+
+#: Further controller outputs the study reads every step (beside the commands).
+EXTRA_OUTPUTS = {"AdaptiveFuzzy": ("v1_unsat", "v2_unsat")}
 
 
 @dataclass(frozen=True)
@@ -38,40 +41,21 @@ class LoopConfig:
         return MODEL_NAMES[self.model]
 
 
-MODEL_NAMES = {1: "printed", 2: "consistent"}
-
-
-def _loop(short: str, controller: str, model: int, *, stop: float, actuation: int, lean_deg: float,
-          plant_extra: tuple = (), gains: tuple, commands: tuple[str, ...],
-          extra_outputs: tuple[str, ...] = ()) -> LoopConfig:
-    """One preset on one plant model: both FMUs get `model`, the plant starts leaning lean_deg
-    in roll and pitch."""
-    lean = math.radians(lean_deg)
+def _loop(e: Experiment, model: int) -> LoopConfig:
+    """Experiment `e` on one plant model: both FMUs get `model`, the plant starts leaning in
+    roll and pitch."""
     return LoopConfig(
-        name=f"{short}-{MODEL_NAMES[model]}",
-        controller=controller,
+        name=f"{e.short}-{MODEL_NAMES[model]}",
+        controller=e.controller,
         model=model,
-        stop=stop,
-        plant_sets=(("actuation", actuation), ("model", model), ("beta", lean), ("xi", lean))
-        + plant_extra,
-        controller_sets=gains + (("model", model),),
-        commands=commands,
-        extra_outputs=extra_outputs,
+        stop=e.stop,
+        plant_sets=tuple(e.plant_values(model).items()),
+        controller_sets=tuple(e.controller_values(model).items()),
+        commands=e.commands,
+        extra_outputs=EXTRA_OUTPUTS.get(e.controller, ()),
     )
 
 
-def _fl(model: int) -> LoopConfig:
-    return _loop("fl", "FeedbackLinearization", model, stop=5.0, actuation=1, lean_deg=22.5,
-                 gains=(("kp1", 81.0), ("kd1", 18.0), ("kp2", 64.0), ("kd2", 16.0)),
-                 commands=("T_theta", "T_psi"))
-
-
-def _af(model: int) -> LoopConfig:
-    return _loop("af", "AdaptiveFuzzy", model, stop=10.0, actuation=2, lean_deg=11.0,
-                 plant_extra=(("d_amplitude", 10.0), ("d_omega", math.pi)),
-                 gains=(("kp1", 400.0), ("kd1", 40.0), ("kp2", 400.0), ("kd2", 40.0),
-                        ("gamma1", 1000.0), ("gamma2", 20.0), ("v_max", 50.0)),
-                 commands=("v1", "v2"), extra_outputs=("v1_unsat", "v2_unsat"))
-
-
-CONFIGS: dict[str, LoopConfig] = {c.name: c for c in (_fl(1), _fl(2), _af(1), _af(2))}
+CONFIGS: dict[str, LoopConfig] = {
+    c.name: c for e in EXPERIMENTS.values() for c in (_loop(e, m.model) for m in MODELS.values())
+}

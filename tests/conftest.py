@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import ctypes
 import subprocess
+import sys
 import threading
 from pathlib import Path
 
@@ -41,6 +42,9 @@ def _find_repo_root() -> Path:
 
 
 REPO_ROOT = _find_repo_root()
+# The experiments' data package (experiments/) and the study import from the repository root.
+if str(REPO_ROOT) not in sys.path:
+    sys.path.insert(1, str(REPO_ROOT))
 FMU_DIR = REPO_ROOT / "target" / "fmu"
 MODEL_DESCRIPTION_DIR = REPO_ROOT / "modelDescription"
 BUILD_HINT = "run `cargo run --release -p fmu-pack` in " + str(REPO_ROOT)

@@ -1,25 +1,34 @@
 """8. Closed loop UnicyclePlant + FeedbackLinearization through fmpy (two FMU2Slave
 instances), Gauss-Seidel with the controller first: set the controller's inputs from the plant's
 outputs, step the controller, read its torques, set them as the plant's inputs, step the plant.
-Paper experiment 5-1: beta0 = xi0 = 22.5 deg, 3 s. With an exact model the response is
-beta0 (1 + 9t) e^(-9t), xi0 (1 + 8t) e^(-8t); the zero-order hold of the torques over each
-communication step makes the deviation O(h)."""
+Paper experiment 5-1 (experiments/paper.json: initial lean, gains), 3 s. With an exact model and
+kd = 2 sqrt(kp) the response is beta0 (1 + a1 t) e^(-a1 t), xi0 (1 + a2 t) e^(-a2 t) with
+a = sqrt(kp) (9 and 8); the zero-order hold of the torques over each communication step makes
+the deviation O(h)."""
 
 import math
 
 import pytest
 
 from conftest import STATE_NAMES
+from experiments import EXPERIMENTS
 
 T_END = 3.0
-ANGLE0 = math.radians(22.5)
+E = EXPERIMENTS["5-1"]
+ANGLE0 = E.lean
+A1, A2 = math.sqrt(E.gains["kp1"]), math.sqrt(E.gains["kp2"])
+
+
+def test_the_gains_are_critically_damped():
+    """The analytic response below holds for kd = 2 sqrt(kp) only."""
+    assert E.gains["kd1"] == 2 * A1 and E.gains["kd2"] == 2 * A2, E.gains
 
 
 def closed_loop(instance, h, model):
     plant = instance("UnicyclePlant")
     ctrl = instance("FeedbackLinearization")
-    plant.initialize(model=model, beta=ANGLE0, xi=ANGLE0)
-    ctrl.initialize(model=model, beta=ANGLE0, xi=ANGLE0)
+    plant.initialize(**E.plant_values(model))
+    ctrl.initialize(**E.controller_values(model), beta=ANGLE0, xi=ANGLE0)
     x_vr, x_in_vr = plant.vr(*STATE_NAMES), ctrl.vr(*STATE_NAMES)
     u_out_vr, u_in_vr = ctrl.vr("T_theta", "T_psi"), plant.vr("T_theta", "T_psi")
     t = 0.0
@@ -34,8 +43,8 @@ def closed_loop(instance, h, model):
         plant.step_ok(t, h)
         t += h
         x = plant.fmu.getReal(x_vr)
-        err_beta = max(err_beta, abs(x[2] - ANGLE0 * (1 + 9 * t) * math.exp(-9 * t)))
-        err_xi = max(err_xi, abs(x[3] - ANGLE0 * (1 + 8 * t) * math.exp(-8 * t)))
+        err_beta = max(err_beta, abs(x[2] - ANGLE0 * (1 + A1 * t) * math.exp(-A1 * t)))
+        err_xi = max(err_xi, abs(x[3] - ANGLE0 * (1 + A2 * t) * math.exp(-A2 * t)))
         max_torque = max(max_torque, abs(u[0]), abs(u[1]))
     assert t == pytest.approx(T_END, abs=1e-9)
     # The deviations are (nearly) gone after 3 s.

@@ -10,6 +10,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from experiments import EXPERIMENTS
+
 REPO = Path(__file__).resolve().parent.parent
 SCRIPT = REPO / "scripts" / "experiment.py"
 MASTER = REPO / "target" / "release" / "cosim-master"
@@ -26,9 +28,9 @@ def run(out: Path, *args: str) -> dict:
 def test_5_1_short_run_uses_the_requested_start(tmp_path):
     s = run(tmp_path, "--experiment", "5-1", "--stop", "0.3")
     print("5-1 0.3 s:", s["initial_deg"], s["final_deg"])
-    assert s["initial_deg"]["requested_beta"] == 22.5
+    assert s["initial_deg"]["requested_beta"] == EXPERIMENTS["5-1"].lean_deg
     assert s["initial_deg"]["beta_t0"] == s["initial_deg"]["requested_beta"]
-    assert s["start_values"]["FeedbackLinearization.kp1"] == 81.0
+    assert s["start_values"]["FeedbackLinearization.kp1"] == EXPERIMENTS["5-1"].gains["kp1"]
     assert s["model_parameter"] == {"FeedbackLinearization": 1, "UnicyclePlant": 1}
     assert s["end_time_s"] == 0.3 and s["completed"]
     assert set(s["figures"]) == {"roll.png", "pitch.png", "torques.png", "wheel_angles.png"}

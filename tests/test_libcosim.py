@@ -26,6 +26,8 @@ from libcosimpy.CosimSlave import CosimLocalSlave
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
+from experiments import EXPERIMENTS
+
 REPO = Path(__file__).resolve().parents[1]
 FMU_DIR = REPO / "target" / "fmu"
 MODELS = ("UnicyclePlant", "FeedbackLinearization", "AdaptiveFuzzy")
@@ -36,7 +38,7 @@ STEP_NS = 1_000_000  # 1 ms
 STOP_NS = 3_000_000_000  # 3 s
 STEPS = STOP_NS // STEP_NS
 H = STEP_NS * 1e-9
-INITIAL = math.radians(22.5)
+INITIAL = EXPERIMENTS["5-1"].lean
 
 LOG_LINE = re.compile(r"^\[[^\]]*\] \[[^\]]*\] \[(\w+)\]\s*(.*)$")
 

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from conftest import FMU_DIR, REPO_ROOT, STATE_NAMES
+from experiments import EXPERIMENTS, PLANT
 
 MASTER = REPO_ROOT / "target" / "release" / "cosim-master"
 H = 1e-3
@@ -54,11 +55,18 @@ def run_fmpy(instance, controller, stop, sets, outputs):
     return {k: np.array(v) for k, v in traj.items()}
 
 
+def sets_of(name: str, model: int | None = None) -> dict:
+    """INSTANCE.VAR -> value of experiment `name` (experiments/paper.json)."""
+    e = EXPERIMENTS[name]
+    return ({f"{PLANT}.{k}": v for k, v in e.plant_values(model).items()}
+            | {f"{e.controller}.{k}": v for k, v in e.controller_values(model).items()})
+
+
 def test_experiment_5_1_same_in_both_masters(instance, tmp_path):
-    a0 = math.radians(22.5)
-    sets = {"UnicyclePlant.beta": a0, "UnicyclePlant.xi": a0}
-    m = run_master(tmp_path, "FeedbackLinearization", 3.0, sets)
-    p = run_fmpy(instance, "FeedbackLinearization", 3.0, sets, ("T_theta", "T_psi"))
+    e = EXPERIMENTS["5-1"]
+    sets = sets_of("5-1")
+    m = run_master(tmp_path, e.controller, 3.0, sets)
+    p = run_fmpy(instance, e.controller, 3.0, sets, e.commands)
     d_beta = np.max(np.abs(m["UnicyclePlant.beta"][1:] - p["beta"]))
     d_xi = np.max(np.abs(m["UnicyclePlant.xi"][1:] - p["xi"]))
     print(f"5-1: max |beta_master - beta_fmpy| {d_beta:.3g} rad, xi {d_xi:.3g} rad")
@@ -68,23 +76,15 @@ def test_experiment_5_1_same_in_both_masters(instance, tmp_path):
 
 @pytest.mark.parametrize("model", [1, 2])
 def test_experiment_5_2_same_in_both_masters_finite_and_limited(instance, tmp_path, model):
-    a0 = math.radians(11.0)
-    sets = {
-        "UnicyclePlant.beta": a0,
-        "UnicyclePlant.xi": a0,
-        "UnicyclePlant.actuation": 2,
-        "UnicyclePlant.model": model,
-        "UnicyclePlant.d_amplitude": 10.0,
-        "UnicyclePlant.d_omega": math.pi,
-        "AdaptiveFuzzy.model": model,
-    }
-    m = run_master(tmp_path, "AdaptiveFuzzy", 10.0, sets)
-    p = run_fmpy(instance, "AdaptiveFuzzy", 10.0, sets, ("v1", "v2"))
+    e = EXPERIMENTS["5-2"]
+    sets = sets_of("5-2", model)
+    m = run_master(tmp_path, e.controller, e.stop, sets)
+    p = run_fmpy(instance, e.controller, e.stop, sets, e.commands)
     assert len(m["time"]) == 10001 and len(p["beta"]) == 10000
     for name, column in m.items():
         assert np.all(np.isfinite(column)), name
     v = np.concatenate([m["AdaptiveFuzzy.v1"], m["AdaptiveFuzzy.v2"], p["u"].ravel()])
-    assert np.max(np.abs(v)) <= 50.0
+    assert np.max(np.abs(v)) <= e.gains["v_max"]
     assert np.max(np.abs(v)) > 10.0  # the limiter was reached in the transient
     d = max(np.max(np.abs(m["UnicyclePlant.beta"][1:] - p["beta"])), np.max(np.abs(m["UnicyclePlant.xi"][1:] - p["xi"])))
     print(f"5-2 model {model}: max difference between the masters {d:.3g} rad, final beta {math.degrees(p['beta'][-1]):.3f} deg, xi {math.degrees(p['xi'][-1]):.3f} deg")

@@ -11,11 +11,11 @@ against what each FMU does:
 
 from __future__ import annotations
 
-import math
 
 import pytest
 
 from conftest import REQUIRED_FMUS
+from experiments import EXPERIMENTS
 
 H = 1e-3
 
@@ -107,10 +107,11 @@ def test_initial_state_parameters_and_start_values(instance):
     assert both.get("beta", "xi") == [0.3, -0.1]
     # The same run, whichever way it was given.
     a, b = instance("UnicyclePlant"), instance("UnicyclePlant")
-    a.initialize(beta_0=math.radians(22.5))
-    b.initialize(beta=math.radians(22.5))
+    lean = EXPERIMENTS["5-1"].lean
+    a.initialize(beta_0=lean)
+    b.initialize(beta=lean)
     for k in range(20):
         a.step_ok(k * H, H)
         b.step_ok(k * H, H)
     assert a.get(*names) == b.get(*names)
-    assert a.get("beta")[0] != math.radians(22.5)
+    assert a.get("beta")[0] != lean

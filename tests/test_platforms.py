@@ -22,6 +22,7 @@ from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
 from conftest import BUILD_HINT, FMU_DIR, REPO_ROOT, REQUIRED_FMUS, STATE_NAMES
+from experiments import EXPERIMENTS
 
 DRIVER_SOURCE = REPO_ROOT / "tests" / "platform-driver" / "driver.c"
 PRNG_SOURCE = REPO_ROOT / "tests" / "platform-driver" / "bcryptprimitives.c"
@@ -44,10 +45,12 @@ WINDOWS_SYSTEM_DLLS = {"kernel32.dll", "ntdll.dll", "advapi32.dll", "bcryptprimi
 LOOP_SECONDS, H = 1.0, 1e-3
 # Experiment 5-1 (FeedbackLinearization, torque strategy) and the voltage-strategy loop of 5-2
 # (AdaptiveFuzzy), each for 1 s.
+_E51, _E52 = EXPERIMENTS["5-1"], EXPERIMENTS["5-2"]
 LOOPS = {
-    "FeedbackLinearization": ({"beta": math.radians(22.5), "xi": math.radians(22.5)}, {}, ("T_theta", "T_psi")),
-    "AdaptiveFuzzy": ({"beta": math.radians(11.0), "xi": math.radians(11.0), "actuation": 2, "model": 1,
-                       "d_amplitude": 10.0, "d_omega": math.pi}, {"model": 1}, ("v1", "v2")),
+    "FeedbackLinearization": ({"beta": _E51.lean, "xi": _E51.lean}, {}, ("T_theta", "T_psi")),
+    "AdaptiveFuzzy": ({"beta": _E52.lean, "xi": _E52.lean, "actuation": _E52.plant["actuation"], "model": 1,
+                       "d_amplitude": float(_E52.plant["d_amplitude"]), "d_omega": _E52.plant["d_omega"]},
+                      {"model": 1}, _E52.commands),
 }
 
 
@@ -326,11 +329,11 @@ def native_loops(manifest, tmp_path_factory) -> dict[str, np.ndarray]:
 
 
 def test_native_driver_loop_matches_the_paper_experiment(native_loops):
-    """The driver's loop is experiment 5-1: after 1 s the lean has decayed from 22.5 deg."""
+    """The driver's loop is experiment 5-1: after 1 s the lean has decayed from its start."""
     rows = native_loops["FeedbackLinearization"]
     beta = rows[:, 1 + STATE_NAMES.index("beta")]
     print(f"native 5-1: beta(1 s) = {math.degrees(beta[-1]):.4f} deg")
-    assert abs(beta[-1]) < math.radians(22.5) * 0.5
+    assert abs(beta[-1]) < _E51.lean * 0.5
 
 
 def compare(native: np.ndarray, other: np.ndarray, label: str) -> None:

@@ -11,7 +11,8 @@ as files against the FMUs they contain, then run by both SSP runners installed h
   with `--connections-start zero` within 1e-9 rad (and a Python Jacobi loop with that start).
 
 5-1 must stay within 0.2 deg of the analytic response, 5-2 on the consistent model within 1 deg
-after 2 s.
+after 2 s. The files must carry what experiments/paper.json defines (read here by Python's json,
+there by the packer's serde_json).
 """
 
 from __future__ import annotations
@@ -36,11 +37,14 @@ from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 from libcosimpy.CosimObserver import CosimObserver
 
 from conftest import REPO_ROOT, STATE_NAMES
+from experiments import EXPERIMENTS, MODELS
 
 SSP_DIR = REPO_ROOT / "target" / "ssp"
 MASTER = REPO_ROOT / "target" / "release" / "cosim-master"
 H = 1e-3
-SYSTEMS = {"5-1-printed": 5.0, "5-1-consistent": 5.0, "5-2-printed": 10.0, "5-2-consistent": 10.0}
+#: System name -> (experiment, model).
+DEFINED = {f"{e.name}-{m.name}": (e, m) for e in EXPERIMENTS.values() for m in MODELS.values()}
+SYSTEMS = {name: e.stop for name, (e, _) in DEFINED.items()}
 NS = {
     "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
     "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
@@ -83,8 +87,8 @@ def test_ssp_file_matches_the_fmus_inside(name, tmp_path):
     ssd = read_ssd(str(path))  # validates against the SSP 1.0 schema
     comps = {c.name: c for c in ssd.system.elements}
     assert set(comps) == {"Plant", "Controller"}
-    controller_id = "FeedbackLinearization" if name.startswith("5-1") else "AdaptiveFuzzy"
-    assert Path(comps["Controller"].source).name == f"{controller_id}.fmu"
+    e, model = DEFINED[name]
+    assert Path(comps["Controller"].source).name == f"{e.controller}.fmu"
     # Every connector is a variable of the FMU inside, of its causality, type and unit.
     from xml.etree import ElementTree as ET
     root = ET.fromstring(ssd_text)
@@ -101,31 +105,21 @@ def test_ssp_file_matches_the_fmus_inside(name, tmp_path):
     # the other.
     cons = {(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
             for c in root.iter(f"{{{NS['ssd']}}}Connection")}
-    actuation = ("T_theta", "T_psi") if name.startswith("5-1") else ("v1", "v2")
-    want = {("Plant", s, "Controller", s) for s in STATE_NAMES} | {("Controller", a, "Plant", a) for a in actuation}
+    want = {("Plant", s, "Controller", s) for s in STATE_NAMES} | {("Controller", a, "Plant", a) for a in e.commands}
     assert cons == want
     # The step size libcosim needs.
     m = re.search(r'<osp:FixedStepAlgorithm baseStepSize="([^"]+)"/>', ssd_text)
-    assert m and float(m.group(1)) == H
+    assert m and float(m.group(1)) == e.step == H
     de = root.find("ssd:DefaultExperiment", NS)
     assert float(de.get("stopTime")) == SYSTEMS[name]
-    # The paper's numbers, independent of the declarations they were written from.
+    # The experiment's numbers (to the bit), and nothing else in the sets.
     p = parameters(name)
-    model = "2" if name.endswith("consistent") else "1"
-    assert p["Plant.model"] == model and p["Controller.model"] == model
-    if name.startswith("5-1"):
-        lean = math.radians(22.5)
-        gains = {"kp1": 81, "kd1": 18, "kp2": 64, "kd2": 16}
-        assert p["Plant.actuation"] == "1"
-    else:
-        lean = math.radians(11.0)
-        gains = {"kp1": 400, "kd1": 40, "kp2": 400, "kd2": 40, "gamma1": 1000, "gamma2": 20,
-                 "Q11": 2000, "Q12": 10, "Q22": 398, "v_max": 50}
-        assert p["Plant.actuation"] == "2"
-        assert float(p["Plant.d_amplitude"]) == 10.0
-        assert float(p["Plant.d_omega"]) == math.pi
-    assert float(p["Plant.beta_0"]) == lean and float(p["Plant.xi_0"]) == lean
-    assert {k: float(p[f"Controller.{k}"]) for k in gains} == gains
+    want = {f"Plant.{k}": v for k, v in e.plant_values(model.model, lean=("beta_0", "xi_0")).items()}
+    want |= {f"Controller.{k}": v for k, v in e.controller_values(model.model).items()}
+    assert set(p) == set(want), set(p) ^ set(want)
+    for k, v in want.items():
+        assert (int(p[k]) if isinstance(v, int) else float(p[k])) == v, (k, p[k], v)
+        assert isinstance(v, int) or float(p[k]).hex() == float(v).hex(), (k, p[k], v)
     # The component-level sets hold the same values under the component's own names.
     for set_name, comp in (("initial-lean", "Plant"), ("paper-gains", "Controller")):
         ps = read_ssv(str(path), resource=f"parameters/{set_name}.ssv")
@@ -289,7 +283,8 @@ def test_5_1_follows_the_analytic_response_in_both_runners(name, tmp_path, capfd
     lean = float(parameters(name)["Plant.beta_0"])
     runs = {"libcosim": run_libcosim(name, capfd)[0], "fmpy.ssp": run_fmpy_ssp(name)}
     for runner, run in runs.items():
-        for s, wn in (("beta", 9.0), ("xi", 8.0)):
+        gains = DEFINED[name][0].gains
+        for s, wn in (("beta", math.sqrt(gains["kp1"])), ("xi", math.sqrt(gains["kp2"]))):
             dev = math.degrees(np.max(np.abs(run[s] - analytic_5_1(t, lean, wn))))
             print(f"{name} {runner} {s}: max deviation from the analytic response {dev:.4f} deg")
             assert dev < 0.2, f"{name} {runner} {s}: {dev:.4f} deg off the analytic response"

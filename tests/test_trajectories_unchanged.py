@@ -7,7 +7,6 @@ Record again (only when a change of results is intended and explained):
 """
 
 import csv
-import math
 import subprocess
 import sys
 import tempfile
@@ -18,37 +17,33 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).parent))
 from conftest import FMU_DIR, REPO_ROOT  # noqa: E402
+from experiments import EXPERIMENTS, MODELS, PLANT  # noqa: E402
 
 MASTER = REPO_ROOT / "target" / "release" / "cosim-master"
 REFERENCE = Path(__file__).parent / "data" / "trajectories-7d926a1.npz"
 ANGLES = ("theta", "psi", "beta", "xi")
+STEP = next(iter(EXPERIMENTS.values())).step
 
 
 def experiments():
-    b51, b52 = repr(math.radians(22.5)), repr(math.radians(11.0))
-    for model in (1, 2):
-        yield f"5-1-model{model}", "FeedbackLinearization", 5.0, {
-            "UnicyclePlant.actuation": "1", "UnicyclePlant.beta": b51, "UnicyclePlant.xi": b51,
-            "UnicyclePlant.model": str(model), "FeedbackLinearization.model": str(model),
-            "FeedbackLinearization.kp1": "81", "FeedbackLinearization.kd1": "18",
-            "FeedbackLinearization.kp2": "64", "FeedbackLinearization.kd2": "16",
-        }
-        yield f"5-2-model{model}", "AdaptiveFuzzy", 10.0, {
-            "UnicyclePlant.actuation": "2", "UnicyclePlant.beta": b52, "UnicyclePlant.xi": b52,
-            "UnicyclePlant.model": str(model), "AdaptiveFuzzy.model": str(model),
-            "UnicyclePlant.d_amplitude": "10", "UnicyclePlant.d_omega": repr(math.pi),
-        }
+    """(name, controller, stop, INSTANCE.VAR -> value text) of each experiment on each model,
+    as experiments/paper.json defines them."""
+    for model in MODELS.values():
+        for e in EXPERIMENTS.values():
+            sets = {f"{PLANT}.{k}": repr(v) for k, v in e.plant_values(model.model).items()}
+            sets |= {f"{e.controller}.{k}": repr(v) for k, v in e.controller_values(model.model).items()}
+            yield f"{e.name}-model{model.model}", e.controller, e.stop, sets
 
 
 def run(controller, stop, sets, out: Path):
     args = [str(MASTER), "--fmu", str(FMU_DIR / f"{controller}.fmu"), "--fmu",
-            str(FMU_DIR / "UnicyclePlant.fmu"), "--step", "0.001", "--stop", repr(stop),
+            str(FMU_DIR / f"{PLANT}.fmu"), "--step", repr(STEP), "--stop", repr(stop),
             "--quiet", "--out", str(out), "--set"] + [f"{k}={v}" for k, v in sets.items()]
     res = subprocess.run(args, capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
     with open(out) as f:
         rows = list(csv.DictReader(f))
-    return np.array([[float(r[f"UnicyclePlant.{a}"]) for r in rows] for a in ANGLES])
+    return np.array([[float(r[f"{PLANT}.{a}"]) for r in rows] for a in ANGLES])
 
 
 def trajectories(tmp: Path):

@@ -1,10 +1,11 @@
-//! target/ssp/<experiment>.ssp: the paper's experiments as SSP 1.0 files, written from the FMUs'
-//! declarations (model_description::ssp) with the .fmu files of target/fmu inside.
+//! target/ssp/<experiment>.ssp: the paper's experiments (experiments/paper.json) as SSP 1.0
+//! files, written from the FMUs' declarations (model_description::ssp) with the .fmu files of
+//! target/fmu inside.
 
 use std::io::Write;
 use std::path::Path;
 
-use model_description::ssp::{paper_experiments, Fmus, Interface, System, TIMING};
+use model_description::ssp::{paper_experiments, Interface, System, TIMING};
 
 fn zip_system(path: &Path, system: &System, fmu_dir: &Path) -> Result<(), String> {
     let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -44,18 +45,8 @@ pub fn write_ssp_files(target: &Path, interfaces: &[Interface]) -> Result<(), St
             .cloned()
             .ok_or_else(|| format!("no FMU crate describes {id}"))
     };
-    let (plant, fl, af) = (
-        of("UnicyclePlant")?,
-        of("FeedbackLinearization")?,
-        of("AdaptiveFuzzy")?,
-    );
-    let fmus = Fmus {
-        plant: &|| plant.clone(),
-        feedback_linearization: &|| fl.clone(),
-        adaptive_fuzzy: &|| af.clone(),
-    };
     let mut names = Vec::new();
-    for system in paper_experiments(&fmus) {
+    for system in paper_experiments(&of)? {
         let path = out_dir.join(format!("{}.ssp", system.name));
         zip_system(&path, &system, &target.join("fmu"))?;
         println!("fmu-pack: {} -> {}", system.name, path.display());

@@ -1,5 +1,7 @@
 """Experiment 5-1 (torque strategy, feedback linearization): deviations against the analytic
-responses b0 (1 + 9t) e^(-9t) and x0 (1 + 8t) e^(-8t), torques, wheel angles."""
+responses b0 (1 + a1 t) e^(-a1 t) and x0 (1 + a2 t) e^(-a2 t), a = sqrt(kp) of the controller
+after initialization (kd = 2 sqrt(kp), the critically damped choice of the paper: 9 and 8),
+torques, wheel angles."""
 
 from __future__ import annotations
 
@@ -7,6 +9,8 @@ import math
 from pathlib import Path
 
 import numpy as np
+
+from experiments import EXPERIMENTS
 
 from .definitions import PLANT
 from .master import Result
@@ -33,13 +37,22 @@ def analytic_settling(a: float, tol: float = 0.02) -> float:
     return 0.5 * (lo + hi)
 
 
+def poles(res: Result) -> tuple[float, float]:
+    """sqrt(kp1), sqrt(kp2): the double poles of the linearized roll and pitch loops, from the
+    controller's values after initialization (the experiment's gains when not listed)."""
+    e = EXPERIMENTS["5-1"]
+    kp = [res.value(f"{e.controller}.{k}") for k in ("kp1", "kp2")]
+    kp = [e.gains[k] if v is None else v for k, v in zip(("kp1", "kp2"), kp)]
+    return math.sqrt(kp[0]), math.sqrt(kp[1])
+
+
 def _plot_deviations(res: Result, analytic: dict, out: Path, written: list[str]):
     t = res.t
-    for name, sym, a, fname in [("roll", "β", 9, "roll.png"), ("pitch", "ξ", 8, "pitch.png")]:
-        y, ya = analytic[sym]
+    for name, sym, fname in [("roll", "β", "roll.png"), ("pitch", "ξ", "pitch.png")]:
+        y, ya, a = analytic[sym]
         fig, ax = plt.subplots(figsize=(7, 4))
         ax.plot(t, np.degrees(y), label=f"{sym} (co-simulation)")
-        ax.plot(t, np.degrees(ya), "--", label=f"{sym}0 (1 + {a}t) e^(−{a}t)")
+        ax.plot(t, np.degrees(ya), "--", label=f"{sym}0 (1 + {a:g}t) e^(−{a:g}t)")
         finish_axes(ax, res, f"{name} deviation {sym} [deg]", f"Experiment 5-1: {name} deviation")
         savefig(fig, out / fname, written)
 
@@ -77,10 +90,11 @@ def analyse(res: Result, out: Path) -> dict:
     b0, x0 = res.requested(f"{PLANT}.beta"), res.requested(f"{PLANT}.xi")
     b0 = float(beta[0]) if b0 is None else b0
     x0 = float(xi[0]) if x0 is None else x0
-    beta_a = b0 * (1 + 9 * t) * np.exp(-9 * t)
-    xi_a = x0 * (1 + 8 * t) * np.exp(-8 * t)
+    a1, a2 = poles(res)
+    beta_a = b0 * (1 + a1 * t) * np.exp(-a1 * t)
+    xi_a = x0 * (1 + a2 * t) * np.exp(-a2 * t)
     written: list[str] = []
-    _plot_deviations(res, {"β": (beta, beta_a), "ξ": (xi, xi_a)}, out, written)
+    _plot_deviations(res, {"β": (beta, beta_a, a1), "ξ": (xi, xi_a, a2)}, out, written)
     tq = _plot_torques(res, out, written)
     _plot_wheels(res, out, written)
 
@@ -95,7 +109,7 @@ def analyse(res: Result, out: Path) -> dict:
                         "beta_t0": float(np.degrees(beta[0])), "xi_t0": float(np.degrees(xi[0]))},
         "settling_time_2pct_s": {
             "beta": settling_time(t, beta, b0), "xi": settling_time(t, xi, x0),
-            "beta_analytic": analytic_settling(9.0), "xi_analytic": analytic_settling(8.0),
+            "beta_analytic": analytic_settling(a1), "xi_analytic": analytic_settling(a2),
         },
         "peak_abs_torque_Nm": {k: float(np.max(np.abs(v[1:]))) if len(v) > 1 else None
                                for k, v in tq.items()},

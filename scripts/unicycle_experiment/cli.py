@@ -3,14 +3,12 @@
     experiment.py --experiment 5-1|5-2 [--model printed|consistent] [--out DIR]
                   [--master PATH] [--fmu-dir DIR] [--set INSTANCE.VAR=VALUE ...]
 
-5-1  torque strategy: FeedbackLinearization then UnicyclePlant (Gauss-Seidel), h = 1 ms, 5 s,
-     UnicyclePlant.actuation = 1, beta0 = xi0 = 22.5 deg, kp1 = 81, kd1 = 18, kp2 = 64, kd2 = 16.
-     Figures: roll and pitch deviations with the analytic responses b0 (1 + 9t) e^(-9t) and
-     x0 (1 + 8t) e^(-8t), wheel torques, wheel angles.
-5-2  voltage strategy: AdaptiveFuzzy then UnicyclePlant, h = 1 ms, 10 s, actuation = 2,
-     beta0 = xi0 = 11 deg, kp = 400, kd = 40, gamma = (1000, 20), v_max = 50 V, disturbance
-     d_amplitude = 10 V at d_omega (default 2*pi*0.5 rad/s, option --d-omega).
-     Figures: membership functions (from the controller's mf_* parameters), deviations,
+5-1, 5-2  as experiments/paper.json defines them (controller, plant set-up, initial lean,
+     gains, step, stop), the controller then UnicyclePlant (Gauss-Seidel).
+5-1  torque strategy. Figures: roll and pitch deviations with the analytic responses
+     b0 (1 + a1 t) e^(-a1 t) and x0 (1 + a2 t) e^(-a2 t), a = sqrt(kp), wheel torques, wheel angles.
+5-2  voltage strategy, disturbance d_amplitude at d_omega (option --d-omega, default from the
+     data). Figures: membership functions (from the controller's mf_* parameters), deviations,
      F1_hat and F2_hat, motor voltages (saturated and unsaturated).
 
 --model consistent sets model=2 on every FMU that declares a `model` parameter. Extra --set
@@ -27,12 +25,13 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 from pathlib import Path
 
 from . import analysis_5_1, analysis_5_2
-from .definitions import Experiment, definition
+from experiments import EXPERIMENTS
+
+from .definitions import Experiment, default_d_omega, definition
 from .fmus import Fmu, read_fmu
 from .master import Result, load_result, run_master
 from .plotting import fmt
@@ -45,7 +44,7 @@ DEFAULT_FMU_DIR = REPO / "target" / "fmu"
 def parse_args(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], epilog=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--experiment", default="5-1", choices=["5-1", "5-2"])
+    p.add_argument("--experiment", default="5-1", choices=list(EXPERIMENTS))
     p.add_argument("--model", default="printed", choices=["printed", "consistent"],
                    help="consistent: set model=2 on every FMU that has a `model` parameter")
     p.add_argument("--out", type=Path, help="output directory [out/<experiment>-<model>/]")
@@ -54,10 +53,12 @@ def parse_args(argv):
     p.add_argument("--fmu-dir", type=Path, default=DEFAULT_FMU_DIR,
                    help=f"directory of the .fmu files [{DEFAULT_FMU_DIR.relative_to(REPO)}]")
     p.add_argument("--algorithm", default="gauss-seidel", choices=["gauss-seidel", "jacobi"])
-    p.add_argument("--step", type=float, help="communication step [1e-3 s]")
-    p.add_argument("--stop", type=float, help="stop time [5 s for 5-1, 10 s for 5-2]")
-    p.add_argument("--d-omega", type=float, default=2 * math.pi * 0.5,
-                   help="5-2 disturbance angular frequency in rad/s [2*pi*0.5 = pi]")
+    p.add_argument("--step", type=float, help="communication step [the experiment's: "
+                   + ", ".join(f"{e.step:g} s for {n}" for n, e in EXPERIMENTS.items()) + "]")
+    p.add_argument("--stop", type=float, help="stop time [the experiment's: "
+                   + ", ".join(f"{e.stop:g} s for {n}" for n, e in EXPERIMENTS.items()) + "]")
+    p.add_argument("--d-omega", type=float, default=default_d_omega(),
+                   help=f"5-2 disturbance angular frequency in rad/s [{default_d_omega()!r}]")
     p.add_argument("--set", dest="sets", nargs="+", action="extend", default=[],
                    metavar="INSTANCE.VAR=VALUE", help="extra start values (override presets)")
     p.add_argument("--csv", type=Path,

@@ -1,11 +1,11 @@
-"""The paper's two experiments: FMUs in Gauss-Seidel order, grid and start values."""
+"""The paper's two experiments (experiments/paper.json) as the master runs them: FMUs in
+Gauss-Seidel order, grid and start values."""
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
-PLANT = "UnicyclePlant"
+from experiments import EXPERIMENTS, PLANT
 
 
 @dataclass
@@ -23,26 +23,19 @@ class Experiment:
 
 
 def _preset(instance: str, values: dict[str, object]) -> list[str]:
-    return [f"{instance}.{k}={v}" for k, v in values.items()]
+    return [f"{instance}.{k}={v!r}" for k, v in values.items()]
 
 
-def experiment_5_1() -> Experiment:
-    b0 = repr(math.radians(22.5))
-    return Experiment(
-        "5-1", "FeedbackLinearization", 1e-3, 5.0,
-        _preset(PLANT, {"actuation": 1, "beta": b0, "xi": b0})
-        + _preset("FeedbackLinearization", {"kp1": 81, "kd1": 18, "kp2": 64, "kd2": 16}))
-
-
-def experiment_5_2(d_omega: float) -> Experiment:
-    b0 = repr(math.radians(11.0))
-    return Experiment(
-        "5-2", "AdaptiveFuzzy", 1e-3, 10.0,
-        _preset(PLANT, {"actuation": 2, "beta": b0, "xi": b0, "d_amplitude": 10,
-                        "d_omega": repr(d_omega)})
-        + _preset("AdaptiveFuzzy", {"kp1": 400, "kd1": 40, "kp2": 400, "kd2": 40,
-                                    "gamma1": 1000, "gamma2": 20, "v_max": 50}))
+def default_d_omega() -> float:
+    """5-2's disturbance frequency [rad/s] (the default of --d-omega)."""
+    return EXPERIMENTS["5-2"].plant["d_omega"]
 
 
 def definition(name: str, d_omega: float) -> Experiment:
-    return experiment_5_1() if name == "5-1" else experiment_5_2(d_omega)
+    """Experiment `name`; d_omega replaces the disturbance frequency where the plant has one."""
+    e = EXPERIMENTS[name]
+    plant = e.plant_values()
+    if "d_omega" in plant:
+        plant["d_omega"] = d_omega
+    return Experiment(e.name, e.controller, e.step, e.stop,
+                      _preset(PLANT, plant) + _preset(e.controller, e.controller_values()))

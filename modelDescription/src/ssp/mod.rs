@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::{Causality, Check, Description, Value, ValueType};
 
-pub use experiments::{paper_experiments, Fmus, TIMING};
+pub use experiments::{paper_experiments, DATA, TIMING};
 pub use write::{ssd, ssv, ssv_system_names};
 
 /// One FMU variable as a system file sees it.
