@@ -15,10 +15,21 @@ USAGE:
                  [--set INSTANCE.VAR=VALUE ...]
                  --out CSV [--output-interval DT]
                  [--initial-values CSV] [--quiet]
+    cosim-master --ssp FILE [--parameter-set NAME ...] [--step H] [--stop T] [--start T0]
+                 [other options as above] --out CSV
 
 OPTIONS:
     --fmu PATH        FMI 2.0 co-simulation FMU (.fmu archive). Repeatable; the order is the
                       Gauss-Seidel stepping order. The instance name is the FMU's modelIdentifier.
+    --ssp FILE        run the system of an SSP file instead of --fmu: components under their
+                      .ssd names (one FMU may appear twice), the .ssd's connections, its
+                      parameter bindings as start values (before --set), start and stop time
+                      from ssd:DefaultExperiment, the step from the OSP FixedStepAlgorithm
+                      annotation (--start, --stop, --step override them); the algorithm
+                      defaults to jacobi, as in libcosim. See master/README.md.
+    --parameter-set NAME
+                      with --ssp: apply only the bound parameter sets of these names
+                      (repeatable) [default: every binding of the .ssd]
     --step H          communication step size in s (> 0)
     --stop T          stop time in s (> start)
     --start T0        start time in s [default: 0]
@@ -44,7 +55,7 @@ OPTIONS:
     --quiet           do not print the connection list and the run summary
     -h, --help        print this help
 
-CONNECTIONS:
+CONNECTIONS (--fmu; --ssp takes the .ssd's):
     Every input of an FMU is connected to the output of the same name of another FMU (Real,
     Integer and Boolean; types must agree). Unmatched inputs keep their start values.
 
@@ -100,10 +111,24 @@ impl std::str::FromStr for ConnectionsStart {
     }
 }
 
+/// `--ssp FILE`, its parameter sets and the grid options given on the command line (what is
+/// not given comes from the file).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SspArgs {
+    pub file: PathBuf,
+    pub parameter_sets: Vec<String>,
+    pub start: Option<f64>,
+    pub step: Option<f64>,
+    pub stop: Option<f64>,
+}
+
 /// Parsed command line.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Args {
     pub fmus: Vec<PathBuf>,
+    /// With `--ssp`, `start`, `step` and `stop` are NaN until [`crate::run_args`] fills them
+    /// in from the command line or the file.
+    pub ssp: Option<Box<SspArgs>>,
     pub step: f64,
     pub stop: f64,
     pub start: f64,
@@ -174,6 +199,8 @@ where
     let mut quiet = false;
     let mut output_interval = None;
     let mut initial_values = None;
+    let mut ssp = None;
+    let mut parameter_sets = Vec::new();
 
     let mut i = 0;
     while i < args.len() {
@@ -206,6 +233,7 @@ where
                 quiet = true;
             }
             "--fmu" => fmus.extend(values(true)?.into_iter().map(PathBuf::from)),
+            "--parameter-set" => parameter_sets.extend(values(true)?),
             "--set" => {
                 for v in values(true)? {
                     sets.push(SetRequest::parse(&v)?);
@@ -218,7 +246,8 @@ where
             | "--connections-start"
             | "--out"
             | "--output-interval"
-            | "--initial-values" => {
+            | "--initial-values"
+            | "--ssp" => {
                 let v = values(true)?;
                 if v.len() != 1 {
                     bail!("{opt} takes exactly one value, got {}", v.len());
@@ -234,6 +263,7 @@ where
                         .is_some(),
                     "--output-interval" => output_interval.replace(parse_time(opt, v)?).is_some(),
                     "--initial-values" => initial_values.replace(PathBuf::from(v)).is_some(),
+                    "--ssp" => ssp.replace(PathBuf::from(v)).is_some(),
                     _ => out.replace(PathBuf::from(v)).is_some(),
                 };
                 if slot_was_set {
@@ -244,26 +274,49 @@ where
         }
     }
 
-    if fmus.is_empty() {
-        bail!("at least one --fmu is required");
-    }
-    let step = step.context("--step is required")?;
-    let stop = stop.context("--stop is required")?;
-    let start = start.unwrap_or(0.0);
+    let (ssp, step, stop, start) = match ssp {
+        Some(file) => {
+            if !fmus.is_empty() {
+                bail!("--ssp and --fmu exclude each other (the .ssp holds its FMUs)");
+            }
+            let given = SspArgs {
+                file,
+                parameter_sets,
+                start,
+                step,
+                stop,
+            };
+            (Some(Box::new(given)), f64::NAN, f64::NAN, f64::NAN)
+        }
+        None => {
+            if !parameter_sets.is_empty() {
+                bail!("--parameter-set needs --ssp");
+            }
+            if fmus.is_empty() {
+                bail!("at least one --fmu (or --ssp) is required");
+            }
+            let step = step.context("--step is required")?;
+            let stop = stop.context("--stop is required")?;
+            let start = start.unwrap_or(0.0);
+            (None, step, stop, start)
+        }
+    };
     let out = out.context("--out is required")?;
-    if step <= 0.0 {
-        bail!("--step must be > 0 (got {step})");
+    if ssp.is_none() {
+        check_grid(step, stop, start, output_interval)?;
     }
-    if stop <= start {
-        bail!("--stop ({stop}) must be greater than --start ({start})");
-    }
-    output_every(output_interval, step)?;
+    // libcosim's fixed-step algorithm, which the SSP files here target, is Jacobi.
+    let default_algorithm = match ssp {
+        Some(_) => Algorithm::Jacobi,
+        None => Algorithm::GaussSeidel,
+    };
     Ok(Command::Run(Args {
         fmus,
+        ssp,
         step,
         stop,
         start,
-        algorithm: algorithm.unwrap_or(Algorithm::GaussSeidel),
+        algorithm: algorithm.unwrap_or(default_algorithm),
         connections_start: connections_start.unwrap_or_default(),
         sets,
         out,
@@ -271,6 +324,17 @@ where
         output_interval,
         initial_values,
     }))
+}
+
+/// The rules on the grid options (also for the values an .ssp gives).
+pub fn check_grid(step: f64, stop: f64, start: f64, output_interval: Option<f64>) -> Result<()> {
+    if step <= 0.0 {
+        bail!("--step must be > 0 (got {step})");
+    }
+    if stop <= start {
+        bail!("--stop ({stop}) must be greater than --start ({start})");
+    }
+    output_every(output_interval, step).map(|_| ())
 }
 
 /// The communication grid: t_k = t0 + k*h for k < n, t_n = stop, computed from k (never

@@ -3,6 +3,7 @@
 //! * [`cli`]: command line and communication grid,
 //! * [`variables`]: what the importer knows of each FMU's variables, typed values,
 //! * [`connect`]: the connect-by-name rule, [`sets`]: `--set` resolution,
+//! * [`ssp`]: `--ssp FILE`, a system file's components, connections, bindings and grid,
 //! * [`sim`]: the Gauss-Seidel / Jacobi master loop over the [`sim::Slave`] trait,
 //! * [`fmu`]: FMUs loaded with the `fmi` crate, implementing [`sim::Slave`] (all of the
 //!   crate's `unsafe` code),
@@ -17,6 +18,7 @@ pub mod initial_values;
 pub mod report;
 pub mod sets;
 pub mod sim;
+pub mod ssp;
 pub mod status;
 pub mod variables;
 
@@ -25,10 +27,11 @@ use std::io::BufWriter;
 
 use anyhow::{bail, Context, Result};
 
-use crate::cli::{Args, Grid};
-use crate::connect::describe_connections;
+use crate::cli::{Args, Grid, SspArgs};
+use crate::connect::{describe_connections, Wiring};
 use crate::csv::CsvSink;
 use crate::fmu::FmuSlave;
+use crate::sets::StartValue;
 use crate::sim::Plan;
 use crate::variables::FmuInfo;
 
@@ -37,13 +40,61 @@ pub use report::exit;
 /// Run a parsed command line; returns the process exit code. Errors that abort before the
 /// simulation starts are returned as `Err` (exit code 1).
 pub fn run_args(args: &Args) -> Result<i32> {
+    if let Some(given) = &args.ssp {
+        return run_ssp(args, given);
+    }
     let grid = Grid::new(args.start, args.step, args.stop)?;
-    let mut slaves = load_all(args)?;
+    let slaves = load_all(args)?;
     let fmus: Vec<FmuInfo> = slaves.iter().map(|s| s.info.clone()).collect();
     let wiring = connect::connect(&fmus)?;
     let starts = sets::resolve_sets(&fmus, &args.sets)?;
+    run(args, grid, slaves, &fmus, &wiring, &starts)
+}
+
+/// `--ssp`: the system, its bindings, then `--set`; the grid from the command line or the file.
+fn run_ssp(args: &Args, given: &SspArgs) -> Result<i32> {
+    let system = ssp::load(&given.file, &given.parameter_sets, args.quiet)?;
+    let file = &given.file;
+    let start = given.start.or(system.start_time).unwrap_or(0.0);
+    let stop = ssp::grid_value(given.stop, system.stop_time, "--stop", "stopTime", file)?;
+    let step = ssp::grid_value(
+        given.step,
+        system.step_size,
+        "--step",
+        "step size (OSP FixedStepAlgorithm baseStepSize)",
+        file,
+    )?;
+    cli::check_grid(step, stop, start, args.output_interval)
+        .with_context(|| format!("{} (with the file's grid)", file.display()))?;
+    let args = Args {
+        start,
+        step,
+        stop,
+        ..args.clone()
+    };
+    let grid = Grid::new(start, step, stop)?;
+    let mut starts = system.starts.clone();
+    starts.extend(sets::resolve_sets(&system.fmus, &args.sets)?);
+    let wiring = Wiring {
+        connections: system.connections.clone(),
+        warnings: Vec::new(),
+    };
+    let fmus = system.fmus.clone();
+    let (slaves, _dir) = system.into_slaves();
+    run(&args, grid, slaves, &fmus, &wiring, &starts)
+}
+
+/// Run loaded FMUs over `grid`: the part of a run shared by `--fmu` and `--ssp`.
+fn run(
+    args: &Args,
+    grid: Grid,
+    mut slaves: Vec<FmuSlave>,
+    fmus: &[FmuInfo],
+    wiring: &Wiring,
+    starts: &[StartValue],
+) -> Result<i32> {
     if !args.quiet {
-        print!("{}", describe_connections(&fmus, &wiring));
+        print!("{}", describe_connections(fmus, wiring));
     } else {
         for w in &wiring.warnings {
             eprintln!("warning: {w}");
@@ -51,9 +102,9 @@ pub fn run_args(args: &Args) -> Result<i32> {
     }
     warn_about_a_short_last_step(grid, &slaves);
     let plan = Plan {
-        fmus: &fmus,
+        fmus,
         connections: &wiring.connections,
-        starts: &starts,
+        starts,
         algorithm: args.algorithm,
         grid,
         output_every: args.output_every()?,
@@ -65,8 +116,8 @@ pub fn run_args(args: &Args) -> Result<i32> {
     let mut initialized = |slaves: &mut [FmuSlave]| match &args.initial_values {
         Some(path) => initial_values::write(
             &mut BufWriter::new(File::create(path)?),
-            &fmus,
-            &starts,
+            fmus,
+            starts,
             slaves,
         )
         .map_err(|e| std::io::Error::other(format!("{}: {e}", path.display()))),
@@ -84,7 +135,7 @@ pub fn run_args(args: &Args) -> Result<i32> {
     let code = report::outcome(args, grid, &outcome);
     // After fmi2Error/fmi2Fatal only fmi2FreeInstance (or reset) is allowed.
     if !matches!(outcome, sim::Outcome::Failed { .. }) {
-        for f in sim::terminate_all(&fmus, &mut slaves) {
+        for f in sim::terminate_all(fmus, &mut slaves) {
             eprintln!("warning: {f}");
         }
     }

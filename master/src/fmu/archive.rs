@@ -12,7 +12,7 @@ use fmi::traits::FmiImport;
 
 use super::cache;
 
-type Archive = zip::ZipArchive<BufReader<File>>;
+pub(crate) type Archive = zip::ZipArchive<BufReader<File>>;
 
 /// Read the archive, parse its modelDescription.xml with the `fmi` crate and extract the shared
 /// library the crate will load (its own platform-folder rule, through the binary cache when
@@ -66,9 +66,9 @@ fn zip_name(path: &Path) -> String {
     parts.join("/")
 }
 
-/// Extract one entry under `root`; an entry that is missing is left to the library loader to
-/// report, one whose name leaves `root` is refused.
-fn extract(zip: &mut Archive, name: &str, root: &Path) -> Result<()> {
+/// Extract one entry under `root`; an entry that is missing is left to the caller (the library
+/// loader, `--ssp`) to report, one whose name leaves `root` is refused.
+pub(crate) fn extract(zip: &mut Archive, name: &str, root: &Path) -> Result<()> {
     let Ok(mut entry) = zip.by_name(name) else {
         return Ok(());
     };

@@ -12,6 +12,8 @@
 
 mod archive;
 mod cache;
+
+pub(crate) use archive::{extract as extract_entry, Archive};
 mod describe;
 mod logger;
 
@@ -48,6 +50,12 @@ impl FmuSlave {
     /// Open the FMU, load its library and instantiate it for co-simulation (visible = false,
     /// loggingOn = false). The instance name is the modelIdentifier.
     pub fn load(path: &Path) -> Result<FmuSlave> {
+        Self::load_as(path, None)
+    }
+
+    /// [`FmuSlave::load`] under the instance name `instance` (None: the modelIdentifier), so
+    /// one FMU may be instantiated twice under two names.
+    pub fn load_as(path: &Path, instance: Option<&str>) -> Result<FmuSlave> {
         if !path.is_file() {
             bail!("{}: no such file", path.display());
         }
@@ -68,7 +76,8 @@ impl FmuSlave {
             )
         })?;
         let mid = cs.model_identifier.clone();
-        let info = describe::fmu_info(&mid, md);
+        let name = instance.unwrap_or(&mid);
+        let info = describe::fmu_info(name, md);
         let binding = import.binding(&mid).with_context(|| {
             format!(
                 "{}: cannot load the shared library of {mid}",
@@ -77,7 +86,7 @@ impl FmuSlave {
         })?;
         let step_calls =
             StepCalls::of(&binding, &mid).with_context(|| path.display().to_string())?;
-        let env = LogEnv::register(&mid);
+        let env = LogEnv::register(name);
         let callbacks = Box::new(binding::fmi2CallbackFunctions {
             logger: logger::callback(),
             allocateMemory: Some(libc::calloc),
@@ -86,7 +95,7 @@ impl FmuSlave {
             componentEnvironment: env.as_ptr(),
         });
         let resources = import.canonical_resource_path_string();
-        let component = instantiate(&binding, &mid, &md.guid, &resources, &callbacks)
+        let component = instantiate(&binding, name, &md.guid, &resources, &callbacks)
             .with_context(|| path.display().to_string())?;
         let model_name = md.model_name.clone();
         let can_handle_variable_step = cs
@@ -150,17 +159,17 @@ impl StepCalls {
     }
 }
 
-/// fmi2Instantiate for co-simulation, invisible, logging off. `callbacks` (and the
+/// fmi2Instantiate of instance `name` for co-simulation, invisible, logging off. `callbacks` (and the
 /// componentEnvironment in it) must outlive the instance: the caller keeps both boxed in the
 /// FmuSlave.
 fn instantiate(
     binding: &binding::Fmi2Binding,
-    mid: &str,
+    name: &str,
     guid: &str,
     resources: &str,
     callbacks: &binding::fmi2CallbackFunctions,
 ) -> Result<binding::fmi2Component> {
-    let c_name = CString::new(mid).context("modelIdentifier contains NUL")?;
+    let c_name = CString::new(name).context("the instance name contains NUL")?;
     let c_guid = CString::new(guid).context("guid contains NUL")?;
     let c_res = CString::new(resources).context("resource path contains NUL")?;
     // SAFETY: the strings are NUL-terminated and outlive the call; the callback struct outlives
@@ -177,7 +186,7 @@ fn instantiate(
         )
     };
     if component.is_null() {
-        bail!("fmi2Instantiate(\"{mid}\", fmi2CoSimulation, guid {guid}) returned NULL");
+        bail!("fmi2Instantiate(\"{name}\", fmi2CoSimulation, guid {guid}) returned NULL");
     }
     Ok(component)
 }
