@@ -65,18 +65,22 @@ fn resolve(path: &Path, depth: u32) -> PathBuf {
 }
 
 /// Refuse an output that is an input FMU or the other output.
-pub fn check_outputs(fmus: &[PathBuf], out: &Path, initial_values: Option<&Path>) -> Result<()> {
+pub fn check_outputs(
+    inputs: &[(&str, &Path)],
+    out: &Path,
+    initial_values: Option<&Path>,
+) -> Result<()> {
     let outputs: Vec<(&str, &Path, Identity)> = std::iter::once(("--out", out))
         .chain(initial_values.map(|p| ("--initial-values", p)))
         .map(|(opt, p)| (opt, p, Identity::of(p)))
         .collect();
-    for fmu in fmus {
+    for (input_opt, fmu) in inputs {
         let input = Identity::of(fmu);
         for (opt, p, output) in &outputs {
             if output.same(&input) {
                 bail!(
-                    "{opt} {} is the same file as --fmu {}: an output may not overwrite an input \
-                     FMU",
+                    "{opt} {} is the same file as {input_opt} {}: an output may not overwrite an \
+                     input",
                     p.display(),
                     fmu.display()
                 );
@@ -101,7 +105,7 @@ mod tests {
     use super::*;
 
     fn check(fmu: &Path, out: &Path, iv: Option<&Path>) -> Result<()> {
-        check_outputs(&[fmu.to_owned()], out, iv)
+        check_outputs(&[("--fmu", fmu)], out, iv)
     }
 
     #[test]

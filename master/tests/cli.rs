@@ -311,3 +311,24 @@ fn time_grids_that_do_not_advance_or_are_not_finite_are_usage_errors() {
         "{stderr}"
     );
 }
+
+#[test]
+fn an_output_that_is_the_ssp_file_is_a_usage_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let ssp = dir.path().join("system.ssp");
+    std::fs::write(&ssp, b"not read").unwrap();
+    let ssp = ssp.to_str().unwrap();
+    for cmd in [
+        format!("--ssp {ssp} --out {ssp}"),
+        format!("--ssp {ssp} --out r.csv --initial-values {ssp}"),
+    ] {
+        let e = args(&cmd).unwrap_err().to_string();
+        assert!(
+            e.ends_with(&format!(
+                "is the same file as --ssp {ssp}: an output may not overwrite an input"
+            )),
+            "{cmd}: {e}"
+        );
+    }
+    assert_eq!(std::fs::read(ssp).unwrap(), b"not read");
+}
