@@ -410,6 +410,21 @@ pub fn initialize(inst: &Instance) {
     initialize_over(inst, 0.0, None);
 }
 
+/// The plant set away from upright before initialization (beta = 0.05, xi = -0.03 rad), so that
+/// its state moves in the first steps; other FMUs are left as they are.
+#[track_caller]
+pub fn lean_if_plant(id: &str, inst: &Instance, vars: &Vars) {
+    if id == "UnicyclePlant" {
+        let vr = [vars.vr("beta"), vars.vr("xi")];
+        expect(
+            inst,
+            inst.set_real(&vr, &[0.05, -0.03]),
+            Status::Ok,
+            "set initial beta, xi",
+        );
+    }
+}
+
 /// fmi2FreeFMUstate of `state`, asserted fmi2OK.
 #[track_caller]
 pub fn free_state(inst: &Instance, state: &mut Option<FmuState>) {

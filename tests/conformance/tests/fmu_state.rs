@@ -27,16 +27,7 @@ fn prepare(id: &str) -> Prepared {
     let inputs = real_inputs(&vars);
     let outputs = vars.real_outputs();
     let inst = instantiate(&api, "state");
-    if id == "UnicyclePlant" {
-        // Start away from upright so that the state moves (initial = exact outputs).
-        let vr = [vars.vr("beta"), vars.vr("xi")];
-        expect(
-            &inst,
-            inst.set_real(&vr, &[0.05, -0.03]),
-            Status::Ok,
-            "set initial beta, xi",
-        );
-    }
+    lean_if_plant(id, &inst, &vars);
     initialize(&inst);
     run_steps(&inst, &inputs, &outputs, 0.0, H, N1);
     let state = Some(new_state(&inst));

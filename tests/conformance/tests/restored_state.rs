@@ -127,26 +127,20 @@ fn restored_alike(id: &str, held: bool) {
         let outs = OutputVrs::of(&vars);
         let all_inputs = real_inputs(&vars);
         let inputs = if held { vec![] } else { all_inputs.clone() };
-        let id = &format!(
-            "{id} (inputs {})",
-            if held { "held" } else { "set every step" }
-        );
         let inst = instantiate(&api, "original");
+        lean_if_plant(id, &inst, &vars);
         if id == "UnicyclePlant" {
-            // Away from upright, so that the state moves; its counters are Integer outputs.
-            let vr = [vars.vr("beta"), vars.vr("xi")];
-            expect(
-                &inst,
-                inst.set_real(&vr, &[0.05, -0.03]),
-                Status::Ok,
-                "beta, xi",
-            );
+            // Its integrator's counters are Integer outputs: they are compared too.
             assert!(
                 outs.names.iter().any(|n| n == "n_rhs"),
                 "{id}: {:?}",
                 outs.names
             );
         }
+        let id = &format!(
+            "{id} (inputs {})",
+            if held { "held" } else { "set every step" }
+        );
         initialize(&inst);
         run_steps(&inst, &all_inputs, &vars.real_outputs(), 0.0, H, N1);
         let (s, t0) = inst.get_real_status(2);
