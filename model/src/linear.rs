@@ -1,9 +1,12 @@
 //! LU factorization of the 4×4 (mass) matrices with partial pivoting, written out for the
 //! hot path of the right-hand side. It performs the same operations in the same order as
 //! nalgebra's `LU` (reciprocal of the pivot, row-wise updates, then forward and backward
-//! substitution), so the solutions are bit for bit those of `Matrix4::lu().solve`, at a fraction of
-//! the instructions: no generic views, no permutation sequence, the singularity check while
-//! factorizing. The printed mass matrix is not symmetric, so Cholesky would not serve both
+//! substitution), so whenever it factorizes the solutions are bit for bit those of
+//! `Matrix4::lu().solve` (tests/linear_lu.rs), at a fraction of the instructions: no generic
+//! views, no permutation sequence, the singularity check while factorizing. It refuses more than
+//! nalgebra, which skips only exactly zero pivots: a pivot at most [`SINGULAR_PIVOT`] of the
+//! largest entry, and any NaN or infinite entry (nalgebra answers those with a NaN, an infinite or
+//! even a finite wrong solution). The printed mass matrix is not symmetric, so Cholesky would not serve both
 //! variants.
 
 use nalgebra::{Matrix4, Vector4};
@@ -81,7 +84,8 @@ pub struct Lu4 {
 
 impl Lu4 {
     /// Factorize `a`; `Err(Singular)` when a pivot is at most [`SINGULAR_PIVOT`] times the largest
-    /// |a_ij| (so an all-zero matrix is singular too). NaN entries give `Err(Singular)` as well.
+    /// |a_ij| (so an all-zero matrix is singular too). NaN and infinite entries give
+    /// `Err(Singular)` as well (a NaN reaches a pivot, an infinity makes the threshold infinite).
     pub fn factor(a: &Matrix4<f64>) -> Result<Self, Singular> {
         // The scan and pivot test of solve4, written twice on purpose: a shared helper cost
         // about 110 instructions more per plant step (callgrind, inlined or not).
