@@ -22,14 +22,39 @@ pub struct RobotParams {
 }
 
 impl RobotParams {
-    /// All parameters in declaration order.
-    pub fn to_array(&self) -> [f64; 13] {
-        [
-            self.M, self.m, self.m_s, self.R, self.r, self.L, self.I_Bz, self.I_Bx, self.I_wx,
-            self.I_wz, self.I_Sx, self.I_Sz, self.g,
-        ]
+    /// The number of parameters; the struct is exactly that many f64 (checked at compile time,
+    /// so `..` in the pattern of [`RobotParams::to_array`] cannot hide a new field either).
+    pub const COUNT: usize = 13;
+
+    /// All parameters in declaration order: the key of the equations' cache
+    /// ([`EquationsCache`](crate::robot::EquationsCache)). Exhaustive by construction: the
+    /// pattern names every field (no `..`) and an unused binding is an error, so a new field
+    /// does not compile until it is in the array.
+    #[deny(unused_variables)]
+    pub fn to_array(&self) -> [f64; Self::COUNT] {
+        let Self {
+            M,
+            m,
+            m_s,
+            R,
+            r,
+            L,
+            I_Bz,
+            I_Bx,
+            I_wx,
+            I_wz,
+            I_Sx,
+            I_Sz,
+            g,
+        } = *self;
+        [M, m, m_s, R, r, L, I_Bz, I_Bx, I_wx, I_wz, I_Sx, I_Sz, g]
     }
 }
+
+const _: () = assert!(
+    std::mem::size_of::<RobotParams>() == std::mem::size_of::<[f64; RobotParams::COUNT]>(),
+    "RobotParams gained a field: list it in to_array and update COUNT"
+);
 
 impl Default for RobotParams {
     fn default() -> Self {

@@ -160,13 +160,33 @@ impl Equations {
     }
 }
 
+/// What the equations of a robot are built from, bit for bit: its variant and every parameter.
+/// Exhaustive by construction: [`Key::of`] names every field of [`Robot`] (no `..`) and
+/// [`RobotParams::to_array`] every parameter, so a new field does not compile until it is part
+/// of the key.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Key {
+    variant: Variant,
+    params: [u64; RobotParams::COUNT],
+}
+
+impl Key {
+    #[inline]
+    fn of(robot: &Robot) -> Self {
+        let Robot { variant, params } = robot;
+        Self {
+            variant: *variant,
+            params: params.to_array().map(f64::to_bits),
+        }
+    }
+}
+
 /// [`Robot::equations`] remembered for the robot they were built for, rebuilt only when the
 /// variant or a parameter changed (bit for bit: a parameter set to −0.0 instead of 0.0 counts as
-/// changed). A cache, not state: it equals any other cache.
+/// changed, the same NaN does not).
 #[derive(Clone, Copy, Debug)]
 pub struct EquationsCache {
-    variant: Variant,
-    bits: [u64; 13],
+    key: Key,
     equations: Equations,
 }
 
@@ -174,30 +194,34 @@ impl Default for EquationsCache {
     fn default() -> Self {
         let robot = Robot::default();
         Self {
-            variant: robot.variant,
-            bits: robot.params.to_array().map(f64::to_bits),
+            key: Key::of(&robot),
             equations: robot.equations(),
         }
     }
 }
 
+/// Two caches are equal when they hold the equations of the same robot (bit for bit); the
+/// equations are a function of that key, so this is equality of the contents. A struct that
+/// holds a cache and derives `PartialEq` compares it too: a copy restored without its cache
+/// (default) differs until its first refresh.
 impl PartialEq for EquationsCache {
-    fn eq(&self, _: &Self) -> bool {
-        true
+    fn eq(&self, other: &Self) -> bool {
+        self.key == other.key
     }
 }
 
 impl EquationsCache {
-    /// Make the cache hold the equations of `robot`.
-    pub fn refresh(&mut self, robot: &Robot) {
-        let bits = robot.params.to_array().map(f64::to_bits);
-        if self.variant != robot.variant || self.bits != bits {
+    /// Make the cache hold the equations of `robot`; `true` when they had to be rebuilt (a miss).
+    pub fn refresh(&mut self, robot: &Robot) -> bool {
+        let key = Key::of(robot);
+        let miss = self.key != key;
+        if miss {
             *self = Self {
-                variant: robot.variant,
-                bits,
+                key,
                 equations: robot.equations(),
             };
         }
+        miss
     }
 
     /// The equations of the robot of the last [`EquationsCache::refresh`], borrowed (they are
