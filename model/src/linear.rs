@@ -6,8 +6,8 @@
 //! views, no permutation sequence, the singularity check while factorizing. It refuses more than
 //! nalgebra, which skips only exactly zero pivots: a pivot at most [`SINGULAR_PIVOT`] of the
 //! largest entry, and any NaN or infinite entry (nalgebra answers those with a NaN, an infinite or
-//! even a finite wrong solution). The printed mass matrix is not symmetric, so Cholesky would not serve both
-//! variants.
+//! even a finite wrong solution). The printed mass matrix is not symmetric, so Cholesky would
+//! not serve both variants.
 
 use nalgebra::{Matrix4, Vector4};
 

@@ -229,8 +229,9 @@ fn singular_matrices_what_each_answers() {
 
 /// A NaN or infinite entry anywhere in the matrix is `Err(Singular)` for solve4 and Lu4 (an
 /// infinite entry makes the threshold infinite, a NaN reaches a pivot); nalgebra's LU answers
-/// with a NaN solution for a NaN, and for an infinity with a non-finite or even a finite one. Non-finite entries of b give the same non-finite entries as
-/// nalgebra (their NaN bits may differ: the sums are the same but the operand order is not).
+/// with a NaN solution for a NaN, and for an infinity with a non-finite or even a finite one.
+/// Non-finite entries of b give the same non-finite entries as nalgebra (their NaN bits may
+/// differ: the sums are the same but the operand order is not).
 #[test]
 fn non_finite_entries_what_each_answers() {
     let mut rng = Lcg(0x11_0006);
