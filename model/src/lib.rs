@@ -12,4 +12,4 @@ pub mod params;
 pub mod plant;
 pub mod printed;
 pub mod robot;
-mod trig;
+pub mod trig; // public for the tests that transcribe the equations with the same sines

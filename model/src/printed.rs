@@ -1,5 +1,9 @@
-//! The equations of motion exactly as printed in the paper's appendix (shared/spec/model.md,
-//! section 1), every coefficient kept as printed (11.71 in A12, 11.7 in A21, ...).
+//! The equations of motion as printed in the paper's appendix (docs/spec/printed-model.md):
+//! every printed term and number is kept (11.71 in A12, 11.7 in A21, ...), but the parameter-only
+//! factors are multiplied out once per parameter set ([`Coeffs`]) and grouped their own way
+//! (31·(m R r) for the printed 31 m R r), so the results equal the terms evaluated left to right
+//! as printed up to rounding, not bit for bit. tests/printed_literal.rs holds that literal
+//! transcription and checks this code against it (within 1e-14 of each term's magnitude).
 //!
 //! The paper writes its equations in the order (θ, β, ξ, ψ), with the columns of the mass matrix
 //! in that order too. Here the rows and the columns are permuted into the canonical order
@@ -52,9 +56,9 @@ impl Trig {
 }
 
 /// The parameter-only products and sums of the printed equations, computed once per parameter
-/// set instead of at every evaluation. Each is a left-to-right prefix (or a whole parenthesised
-/// group) of a printed term, so the evaluations give bit for bit the same numbers as the terms
-/// written out in full.
+/// set instead of at every evaluation: each is the parameter factor of a printed term (or a whole
+/// parenthesised group), multiplied in its own order (`c031_mRr` = 31·(m R r)), so the
+/// evaluations round differently from the terms written out left to right (see the module).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Coeffs {
     p: RobotParams,

@@ -78,7 +78,7 @@ fn kernel(r: f64) -> (f64, f64) {
 /// from 9,963 to 9,232 with three of these per evaluation): one reduction to |r| <= π/4 and two
 /// short polynomials.
 #[inline]
-pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
+pub fn sin_cos(x: f64) -> (f64, f64) {
     if x.abs() <= std::f64::consts::FRAC_PI_4 {
         return kernel(x);
     }

@@ -1,0 +1,457 @@
+//! The printed equations of motion (the appendix of the paper, docs/spec/printed-model.md)
+//! transcribed literally, term by term and left to right as printed, and src/printed.rs (whose
+//! parameter-only products are precomputed per parameter set and grouped differently) checked
+//! against them at random states, inputs and parameter sets.
+//!
+//! Regrouping products changes the rounding (most entries differ in their last bits), so "equal"
+//! means: within 1e-14 of the magnitude of the printed expression (tests/common/literal.rs).
+#![allow(non_snake_case)] // the paper's symbols (M, m_s, I_Bz, A11, ...)
+
+mod common;
+#[path = "common/literal.rs"]
+mod literal;
+
+use common::Lcg;
+use literal::{case_params, random_motors, random_q_qd, residual_rel, state, CASES, TOL, V};
+use nalgebra::{Vector2, Vector4};
+use unicycle_model::params::RobotParams;
+use unicycle_model::plant::{Actuation, Plant, State};
+use unicycle_model::printed;
+use unicycle_model::robot::{Robot, Variant, BETA, PSI, THETA, XI};
+use unicycle_model::trig;
+
+/// The paper's order (θ, β, ξ, ψ) → canonical index.
+const PAPER: [usize; 4] = [THETA, BETA, XI, PSI];
+
+/// The parameters as `V`s, named as printed.
+struct Pv {
+    M: V,
+    m: V,
+    m_s: V,
+    R: V,
+    r: V,
+    L: V,
+    I_Bz: V,
+    I_Bx: V,
+    I_wx: V,
+    I_wz: V,
+    I_Sx: V,
+    I_Sz: V,
+    g: V,
+}
+
+fn pv(p: &RobotParams) -> Pv {
+    let RobotParams {
+        M,
+        m,
+        m_s,
+        R,
+        r,
+        L,
+        I_Bz,
+        I_Bx,
+        I_wx,
+        I_wz,
+        I_Sx,
+        I_Sz,
+        g,
+    } = *p;
+    Pv {
+        M: V::new(M),
+        m: V::new(m),
+        m_s: V::new(m_s),
+        R: V::new(R),
+        r: V::new(r),
+        L: V::new(L),
+        I_Bz: V::new(I_Bz),
+        I_Bx: V::new(I_Bx),
+        I_wx: V::new(I_wx),
+        I_wz: V::new(I_wz),
+        I_Sx: V::new(I_Sx),
+        I_Sz: V::new(I_Sz),
+        g: V::new(g),
+    }
+}
+
+/// sθ, cθ, sβ, cβ, sξ, cξ and the printed abbreviations P = sθ cθ + cθ², N = sθ cθ − cθ².
+struct Tr {
+    st: V,
+    ct: V,
+    sb: V,
+    cb: V,
+    sx: V,
+    cx: V,
+    P: V,
+    N: V,
+}
+
+/// sin and cos: the standard library's, or the model's own (within an ulp of it).
+type SinCos = fn(f64) -> (f64, f64);
+
+fn tr(q: &Vector4<f64>, sin_cos: SinCos) -> Tr {
+    let (st, ct) = sin_cos(q[THETA]);
+    let (sb, cb) = sin_cos(q[BETA]);
+    let (sx, cx) = sin_cos(q[XI]);
+    let (st, ct) = (V::new(st), V::new(ct));
+    Tr {
+        st,
+        ct,
+        sb: V::new(sb),
+        cb: V::new(cb),
+        sx: V::new(sx),
+        cx: V::new(cx),
+        P: st * ct + ct * ct,
+        N: st * ct - ct * ct,
+    }
+}
+
+/// The mass matrix as printed, rows and columns in the paper's order (θ, β, ξ, ψ).
+fn a_printed(p: &RobotParams, q: &Vector4<f64>, sin_cos: SinCos) -> [[V; 4]; 4] {
+    let Pv {
+        M,
+        m,
+        m_s,
+        R,
+        r,
+        L,
+        I_Bz,
+        I_Bx,
+        I_wx,
+        I_wz,
+        I_Sx,
+        I_Sz,
+        ..
+    } = pv(p);
+    let Tr {
+        st,
+        ct,
+        sb,
+        cb,
+        sx,
+        cx,
+        P,
+        N,
+    } = tr(q, sin_cos);
+    let zero = V::new(0.0);
+
+    let A11 = (2.0 * M * R * r
+        + 66.26 * m * R * r
+        + 2.0 * m_s * R * r
+        + 2.0 * m_s * L * r * cx
+        + (I_Sx - I_Sz + I_Bx - I_Bz) * cb)
+        * cb
+        + (M * R * R + 51.22 * m * R * R + m_s * R * R) * cb
+        + (m_s * L * L * cx * cx + 2.0 * m_s * L * R * cx) * cb
+        + I_Bz
+        + 32.0 * I_wx
+        + I_Sz
+        + 15.0 * m * R * R
+        + M * r * r
+        + 32.0 * m * r * r
+        + m_s * L * L
+        + m_s * r * r
+        - m_s * L * L * cx * cx;
+    let A12 = (-11.71 * m * R * R * P * cb * cb + 31.0 * m * R * r * N - 0.38 * m * R * R
+        + 33.13 * m * R * R * N * cb
+        + 5.85 * m * R * R * P
+        + m_s * L * R * sx)
+        * sb;
+    let A13 = m_s * (L * L + L * R * cx) * cb + I_Sx * cb + m_s * L * r * cx;
+    let A14 = (11.71 * m * R * r * cb + 5.85 * I_wx) * sb;
+
+    let A21 = m_s * L * R * sx * sb + 31.0 * m * R * r * N * sb + 33.13 * m * R * R * N * sb * cb
+        - 0.38 * m * R * R * sb
+        + 5.85 * m * R * R * P * sb
+        - 11.7 * m * R * R * P * cb * cb * sb;
+    let A22 = (I_Bz + 31.0 * I_wz + m * R * R * (66.26 * ct * ct + 4.26 * st * ct)) * sb * sb
+        + (M + 15.96 * m + m_s) * R * R;
+    let A23 = zero;
+    let A24 = -2.13 * I_wz + (M + 2.13 * m + m_s) * R * r * cb;
+
+    let A31 = m_s * L * r * cx + m_s * L * R * cx * cb + m_s * L * L * cb + I_Sx * cb;
+    let A32 = zero;
+    let A33 = m_s * L * L + I_Sx;
+    let A34 = -m_s * L * r * sx * sb;
+
+    let A41 = (11.7 * m * R * r * cb + 5.85 * I_wx) * sb;
+    let A42 = (M + 2.13 * m + m_s) * R * r * cb - 2.13 * I_wz;
+    let A43 = -m_s * L * r * sx * sb;
+    let A44 = M * r * r + 32.0 * m * r * r + m_s * r * r + 16.96 * I_wz + 15.04 * I_wx;
+
+    [
+        [A11, A12, A13, A14],
+        [A21, A22, A23, A24],
+        [A31, A32, A33, A34],
+        [A41, A42, A43, A44],
+    ]
+}
+
+/// The velocity and gravity terms as printed, in the paper's order (θ, β, ξ, ψ).
+fn h_printed(p: &RobotParams, q: &Vector4<f64>, qd: &Vector4<f64>, sin_cos: SinCos) -> [V; 4] {
+    let Pv {
+        M,
+        m,
+        m_s,
+        R,
+        r,
+        L,
+        I_Bz,
+        I_Bx,
+        I_wx,
+        I_Sx,
+        I_Sz,
+        g,
+        ..
+    } = pv(p);
+    let Tr {
+        st,
+        ct,
+        sb,
+        cb,
+        sx,
+        cx,
+        P,
+        N,
+    } = tr(q, sin_cos);
+    let td = V::new(qd[THETA]);
+    let bd = V::new(qd[BETA]);
+    let xd = V::new(qd[XI]);
+    let pd = V::new(qd[PSI]);
+
+    let h1 = 2.0 * m_s * L * (L * cx * sb * sb - (R * cb + r) * cb) * td * xd * sx
+        - m_s * L * (r + R * cb) * xd * xd * sx
+        + ((-2.0 * M * R * R - 2.0 * m_s * R * R - 102.45 * m * R * R + 2.0 * I_Bz
+            - 2.0 * I_Bx
+            - 2.0 * I_Sx
+            + 2.0 * I_Sz)
+            * cb
+            - (2.0 * M * R * r - 66.26 * m * R * r + 2.0 * m_s * R * r)
+            - 2.0 * m_s * L * (r + 2.0 * R * cb + L * cx * cb) * cx)
+            * bd
+            * td
+            * sb
+        + (29.27 * m * R * R * P + 31.0 * m * R * r * N
+            - 0.38 * m * R * R
+            - 35.13 * m * R * R * P * cb * cb)
+            * bd
+            * bd
+            * cb
+        + (2.13 * m * R * R * sb * sb
+            + m_s * L * R * sx * cb
+            + 33.13 * m * R * R * st * ct
+            + m * R * R * (-62.0 * cb * cb + 28.86) * ct * ct)
+            * bd
+            * bd
+        - 11.7 * m * R * r * bd * pd
+        + (23.42 * m * R * r * cb + 5.85 * I_wx) * bd * pd * cb
+        - (I_Sx + m_s * L * L) * bd * xd * sb
+        + m_s * g * L * cx * cb * ct
+        + (M + 32.0 * m + m_s) * R * g * ct * cb
+        - m_s * g * L * sx * st
+        + (M + 32.0 * m + m_s) * r * g * ct;
+
+    let h2 = (11.7 * m * R * r - 23.42 * m * R * r * cb * cb - 5.85 * I_wx * cb) * td * pd
+        + ((62.0 * m * R * r + 66.26 * m * R * R * cb) * P
+            + m_s * L * (2.0 * R * cb + r) * cx
+            + m_s * L * L * cx * cx * cb
+            - 23.4 * m * R * R * (ct * ct - ct * st) * cb * cb
+            + (M * R * r + 2.13 * m * R * r - 5.85 * m * R * R + m_s * R * r)
+            + 11.7 * m * R * R * (ct * ct + cb * cb - ct * st)
+            + (M * R * R + 18.09 * m * R * R + m_s * R * R + I_Sx - I_Sz + I_Bx - I_Bz) * cb)
+            * td
+            * td
+            * sb
+        + m * R * R * (66.26 * ct * ct + 4.26 * st * ct) * bd * bd * cb * sb
+        + (2.0 * m_s * L * R * cx + I_Sx + m_s * L * L) * td * xd * sb
+        + m_s * L * r * xd * pd * sx * cb
+        + (-4.26 * m * R * R * sb * sb + m * R * R * (8.53 * ct * ct - 132.5 * ct * st) * sb * sb)
+            * bd
+            * td
+        - (M + 32.0 * m + m_s) * g * R * st * sb
+        - m_s * g * L * cx * sb * st;
+
+    let h3 = -(2.0 * m_s * L * R * cx + m_s * L * L + I_Sx) * bd * td * sb
+        - m_s * L * L * td * td * sx * cx * sb * sb
+        + m_s * L * td * td * sx * cb * (r + R * cb)
+        - m_s * L * r * pd * bd * sx * cb
+        + m_s * g * (L * cx * ct - L * sx * cb * st);
+
+    let h4 = -(M + 2.13 * m + m_s) * R * r * bd * bd * sb
+        - m_s * L * r * xd * xd * cx * sb
+        - m_s * L * r * bd * xd * sx * cb
+        + (23.42 * m * R * r * cb * cb - 11.7 * m * R * r + 5.85 * I_wx * cb) * bd * td;
+
+    [h1, h2, h3, h4]
+}
+
+/// τ = (T_θ, −T_ψ, −T_θ, T_ψ) in the paper's order.
+fn tau_printed(t: &Vector2<f64>) -> [V; 4] {
+    [V::new(t[0]), V::new(-t[1]), V::new(-t[0]), V::new(t[1])]
+}
+
+#[test]
+fn fast_mass_matrix_and_bias_equal_the_literal_printed_terms() {
+    let mut rng = Lcg(0x5eed_0001);
+    let sources: [(&str, SinCos); 2] = [("std", f64::sin_cos), ("model", trig::sin_cos)];
+    let mut worst = [0.0f64; 2];
+    let mut differ = [0usize; 2];
+    for case in 0..CASES {
+        let p = case_params(&mut rng, case);
+        let (q, qd) = random_q_qd(&mut rng);
+        let (m, h) = printed::mass_matrix_and_bias(&p, &q, &qd);
+        // The cached path (what the plant integrates) gives the same bits.
+        let eq = Robot::new(Variant::Printed, p).equations();
+        assert_eq!(eq.mass_matrix_and_bias(&q, &qd), (m, h));
+        for (k, (name, sin_cos)) in sources.iter().enumerate() {
+            let a = a_printed(&p, &q, *sin_cos);
+            let hl = h_printed(&p, &q, &qd, *sin_cos);
+            let mut check = |what: String, fast: f64, printed: V| {
+                let e = printed.rel(fast);
+                differ[k] += usize::from(e != 0.0);
+                worst[k] = worst[k].max(e);
+                assert!(
+                    e <= TOL,
+                    "{what} ({name} sin_cos): fast {fast:e}, printed {printed:?} at p = {p:?}, \
+                     q = {q}, qd = {qd}"
+                );
+            };
+            for i in 0..4 {
+                for j in 0..4 {
+                    let fast = m[(PAPER[i], PAPER[j])];
+                    check(format!("A{}{}", i + 1, j + 1), fast, a[i][j]);
+                }
+                check(format!("h{}", i + 1), h[PAPER[i]], hl[i]);
+            }
+        }
+    }
+    for (k, (name, _)) in sources.iter().enumerate() {
+        eprintln!(
+            "{name} sin_cos: worst {:.2} eps of the magnitude, {} of {} numbers not bit-equal",
+            worst[k] / f64::EPSILON,
+            differ[k],
+            CASES * 20
+        );
+    }
+}
+
+/// The printed equations Σ_j A_ij q̈_j + h_i − τ_i at q̈ (paper order), with their magnitudes.
+fn printed_residual(
+    p: &RobotParams,
+    x: &State,
+    qdd: &Vector4<f64>,
+    torque: &Vector2<f64>,
+) -> [V; 4] {
+    let q: Vector4<f64> = x.fixed_rows::<4>(0).into_owned();
+    let qd: Vector4<f64> = x.fixed_rows::<4>(4).into_owned();
+    let a = a_printed(p, &q, f64::sin_cos);
+    let h = h_printed(p, &q, &qd, f64::sin_cos);
+    let tau = tau_printed(torque);
+    std::array::from_fn(|i| {
+        (0..4).fold(h[i] - tau[i], |acc, j| {
+            acc + a[i][j] * V::new(qdd[PAPER[j]])
+        })
+    })
+}
+
+/// The accelerations of the fast path satisfy the literal equations: the residual, with the
+/// fast q̈ put into them, is rounding (backward stable elimination: a few ε of the magnitude).
+#[test]
+fn fast_accelerations_solve_the_literal_printed_equations() {
+    let mut rng = Lcg(0x5eed_0002);
+    let mut worst = 0.0f64;
+    for case in 0..CASES {
+        let p = case_params(&mut rng, case);
+        let (q, qd) = random_q_qd(&mut rng);
+        let torque = rng.vec2(60.0);
+        let plant = Plant {
+            robot: Robot::new(Variant::Printed, p),
+            ..Plant::default()
+        };
+        let x = state(&q, &qd);
+        let dx = plant.derivative(&x, &Actuation::Torque(torque)).unwrap();
+        assert_eq!(dx.fixed_rows::<4>(0), qd.fixed_rows::<4>(0));
+        let qdd: Vector4<f64> = dx.fixed_rows::<4>(4).into_owned();
+        assert_eq!(plant.robot.accelerations(&q, &qd, &torque).unwrap(), qdd);
+        for (i, res) in printed_residual(&p, &x, &qdd, &torque).iter().enumerate() {
+            let e = residual_rel(*res);
+            worst = worst.max(e);
+            assert!(
+                e <= TOL,
+                "equation {}: residual {:e} of magnitude {:e} at p = {p:?}, x = {x}, T = {torque}",
+                i + 1,
+                res.v,
+                res.mag
+            );
+        }
+    }
+    eprintln!(
+        "worst residual / magnitude over {CASES} cases: {:.2} eps",
+        worst / f64::EPSILON
+    );
+}
+
+/// Voltage mode: the derivative satisfies the literal equations with the wheel torques it
+/// reports, and those torques satisfy the motor equations (L_a = 0, U = (−T_ψ, −T_θ)):
+/// ω = −(ψ̇, θ̇)/n, i_k = (v_k − k_b ω_k − d_k)/R_a, k_m i_k = J_m ω̇_k + B_m ω_k + n U_k.
+#[test]
+fn voltage_mode_derivative_solves_the_literal_equations_and_the_motor_equations() {
+    let mut rng = Lcg(0x5eed_0003);
+    let mut worst = 0.0f64;
+    for case in 0..CASES / 4 {
+        let p = case_params(&mut rng, case);
+        let mp = random_motors(&mut rng);
+        let (q, qd) = random_q_qd(&mut rng);
+        let (v, dist) = (rng.vec2(50.0), rng.vec2(10.0));
+        let plant = Plant {
+            robot: Robot::new(Variant::Printed, p),
+            motors: mp,
+        };
+        let x = state(&q, &qd);
+        let act = Actuation::Voltage { v, d: dist };
+        let r = plant.respond(&x, &act).unwrap();
+        let dx = plant.derivative(&x, &act).unwrap();
+        assert_eq!(dx.fixed_rows::<4>(4), r.qdd.fixed_rows::<4>(0));
+        let mut check = |what: &str, res: V| {
+            let e = residual_rel(res);
+            worst = worst.max(e);
+            assert!(
+                e <= TOL,
+                "{what}: residual {:e} of magnitude {:e} at p = {p:?}, motors = {mp:?}, x = {x}",
+                res.v,
+                res.mag
+            );
+        };
+        for (i, res) in printed_residual(&p, &x, &r.qdd, &r.wheel_torque)
+            .into_iter()
+            .enumerate()
+        {
+            check(&format!("equation {}", i + 1), res);
+        }
+        let n = V::new(mp.n_gear);
+        let (k_m, k_b, B_m, J_m, R_a) = (
+            V::new(mp.k_m),
+            V::new(mp.k_b),
+            V::new(mp.B_m),
+            V::new(mp.J_m),
+            V::new(mp.R_a),
+        );
+        // Motor 1 turns with ψ, motor 2 with θ; U_1 = −T_ψ, U_2 = −T_θ.
+        for (k, axis, u) in [(0, PSI, -r.wheel_torque[1]), (1, THETA, -r.wheel_torque[0])] {
+            let omega = V::new(-(qd[axis] / mp.n_gear));
+            let omega_dot = V::new(-(r.qdd[axis] / mp.n_gear));
+            let i = V::new(r.current[k]);
+            check(
+                &format!("current {}", k + 1),
+                i * R_a - (V::new(v[k]) - k_b * omega - V::new(dist[k])),
+            );
+            check(
+                &format!("motor {}", k + 1),
+                k_m * i - (J_m * omega_dot + B_m * omega + n * V::new(u)),
+            );
+        }
+    }
+    eprintln!(
+        "worst residual / magnitude: {:.2} eps",
+        worst / f64::EPSILON
+    );
+}
