@@ -29,7 +29,7 @@ impl<M> RealSetters<M> {
             description
                 .variables
                 .iter()
-                .map(|var| match (&var.access, var.real_interval()) {
+                .map(|var| match (&var.access, var.check.real_interval()) {
                     (Access::Real { set, .. }, Some((lo, hi))) if settable(var, phase) => {
                         Some(RealSetter { set: *set, lo, hi })
                     }

@@ -7,6 +7,7 @@
 #![forbid(unsafe_code)]
 
 mod access;
+mod check;
 mod committed;
 mod describe;
 mod guid;
@@ -20,6 +21,7 @@ mod variable;
 mod xml;
 
 pub use access::{Access, Scalar};
+pub use check::{Check, Min, Why};
 pub use committed::{check_committed, committed_path};
 pub use describe::describe_main;
 pub use guid::guid_of;
@@ -27,7 +29,7 @@ pub use html::documentation_html;
 pub use kinds::{Causality, Initial, Value, ValueType, Variability};
 pub use number::Num;
 pub use units::{unit_definition, UnitDefinition};
-pub use variable::{Check, Var};
+pub use variable::Var;
 
 /// Everything in modelDescription.xml that is not a variable.
 #[derive(Clone, Debug)]

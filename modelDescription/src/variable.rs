@@ -1,24 +1,6 @@
 //! The declaration of one FMU variable.
 
-use crate::number::Num;
-use crate::{Access, Causality, Initial, Value, ValueType, Variability};
-
-/// Which values a master may set.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub enum Check {
-    /// Any finite number.
-    Finite,
-    /// Finite and > 0 (masses, lengths, resistances).
-    Positive,
-    /// Finite and >= 0.
-    NonNegative,
-    /// Finite and within [min, max].
-    Range(f64, f64),
-    /// An Integer within [min, max].
-    IntRange(i32, i32),
-    /// Any value of the type (Booleans).
-    Any,
-}
+use crate::{Access, Causality, Check, Initial, Value, ValueType, Variability};
 
 pub struct Var<S> {
     pub name: &'static str,
@@ -62,6 +44,7 @@ impl<S> Var<S> {
         access: Access<S>,
     ) -> Self {
         let discrete = !matches!(access, Access::Real { .. });
+        let check = Check::default_for(value_type(&access));
         Self {
             name,
             description,
@@ -74,7 +57,7 @@ impl<S> Var<S> {
             initial: None,
             unit: (!unit.is_empty() && !discrete).then_some(unit),
             display_unit: None,
-            check: if discrete { Check::Any } else { Check::Finite },
+            check,
             access,
         }
     }
@@ -108,11 +91,7 @@ impl<S> Var<S> {
     }
 
     pub fn value_type(&self) -> ValueType {
-        match self.access {
-            Access::Real { .. } => ValueType::Real,
-            Access::Integer { .. } => ValueType::Integer,
-            Access::Boolean { .. } => ValueType::Boolean,
-        }
+        value_type(&self.access)
     }
 
     pub fn get(&self, state: &S) -> Value {
@@ -145,64 +124,15 @@ impl<S> Var<S> {
         }
     }
 
-    /// Whether `value` is admissible for this variable, with the reason if not.
+    /// Whether `value` is admissible for this variable, with the reason if not (its rule's
+    /// [`Check::validate`]).
     pub fn validate(&self, value: Value) -> Result<(), String> {
-        if self.admits(value) {
-            Ok(())
-        } else {
-            self.refusal(value)
-        }
+        self.check.validate(self.name, value)
     }
 
-    /// [`Var::validate`]'s verdict without its message, for the path every fmi2Set call takes.
-    #[inline]
+    /// [`Var::validate`]'s verdict without its message.
     pub fn admits(&self, value: Value) -> bool {
-        match (self.value_type(), value) {
-            (ValueType::Real, Value::Real(x)) => {
-                x.is_finite()
-                    && match self.check {
-                        Check::Positive => x > 0.0,
-                        Check::NonNegative => x >= 0.0,
-                        Check::Range(lo, hi) => (lo..=hi).contains(&x),
-                        _ => true,
-                    }
-            }
-            (ValueType::Integer, Value::Integer(n)) => match self.check {
-                Check::IntRange(lo, hi) => (lo..=hi).contains(&n),
-                _ => true,
-            },
-            (ValueType::Boolean, Value::Boolean(_)) => true,
-            _ => false,
-        }
-    }
-
-    /// For a Real: the closed interval of the values [`Var::admits`] (finite ones only, so NaN
-    /// and the infinities fall outside). None for the other types.
-    pub fn real_interval(&self) -> Option<(f64, f64)> {
-        let finite = (-f64::MAX, f64::MAX);
-        matches!(self.access, Access::Real { .. }).then_some(match self.check {
-            // The smallest positive double: x > 0 is x >= 5e-324.
-            Check::Positive => (f64::from_bits(1), f64::MAX),
-            Check::NonNegative => (0.0, f64::MAX),
-            Check::Range(lo, hi) => (lo.max(finite.0), hi.min(finite.1)),
-            Check::Finite | Check::Any | Check::IntRange(..) => finite,
-        })
-    }
-
-    /// Why `value` is refused (`Ok` where [`Var::admits`] would accept it).
-    #[cold]
-    fn refusal(&self, value: Value) -> Result<(), String> {
-        validate(self.name, self.value_type(), self.check, value)
-    }
-
-    /// Minimum and maximum for the XML, as far as an inclusive bound can say it.
-    pub fn bounds(&self) -> (Option<f64>, Option<f64>) {
-        match self.check {
-            Check::Positive | Check::NonNegative => (Some(0.0), None),
-            Check::Range(lo, hi) => (Some(lo), Some(hi)),
-            Check::IntRange(lo, hi) => (Some(f64::from(lo)), Some(f64::from(hi))),
-            Check::Finite | Check::Any => (None, None),
-        }
+        self.check.admits(value)
     }
 
     /// Whether the XML carries a start value (FMI 2.0: not for initial = calculated).
@@ -242,6 +172,23 @@ impl<S> Var<S> {
         if self.description.is_empty() {
             return Err(format!("variable {} has no description", self.name));
         }
+        if self.check.value_type() != self.value_type() {
+            return Err(format!(
+                "variable {} is {:?} but its rule ({:?}) is for {:?} values",
+                self.name,
+                self.value_type(),
+                self.check,
+                self.check.value_type()
+            ));
+        }
+        if let Some(problem) = self.check.problem() {
+            return Err(format!(
+                "variable {}: {problem} ({:?}: {})",
+                self.name,
+                self.check,
+                self.check.requirement()
+            ));
+        }
         Ok(())
     }
 
@@ -263,123 +210,10 @@ impl<S> Var<S> {
     }
 }
 
-fn show(v: Value) -> String {
-    match v {
-        Value::Real(x) => Num(x).to_string(),
-        Value::Integer(x) => format!("{x}"),
-        Value::Boolean(x) => format!("{x}"),
-    }
-}
-
-/// Whether `value` is admissible for variable `name` of type `value_type` under rule `check`,
-/// with the reason if not (the rule fmi2Set* applies, and system files' parameter sets too).
-pub fn validate(
-    name: &str,
-    value_type: ValueType,
-    check: Check,
-    value: Value,
-) -> Result<(), String> {
-    let refuse = |why: &str| Err(format!("{name} = {} refused: {why}", show(value)));
-    match (value_type, value) {
-        (ValueType::Real, Value::Real(_))
-        | (ValueType::Integer, Value::Integer(_))
-        | (ValueType::Boolean, Value::Boolean(_)) => {}
-        (t, _) => return Err(format!("{name} is a {t:?} variable")),
-    }
-    if let Value::Real(x) = value {
-        if !x.is_finite() {
-            return refuse("not a finite number");
-        }
-    }
-    match (check, value) {
-        (Check::Positive, Value::Real(x)) if x <= 0.0 => refuse("must be > 0"),
-        (Check::NonNegative, Value::Real(x)) if x < 0.0 => refuse("must be >= 0"),
-        (Check::Range(lo, hi), Value::Real(x)) if !(lo..=hi).contains(&x) => {
-            refuse(&format!("must lie in [{}, {}]", Num(lo), Num(hi)))
-        }
-        (Check::IntRange(lo, hi), Value::Integer(x)) if !(lo..=hi).contains(&x) => {
-            refuse(&format!("must lie in [{lo}, {hi}]"))
-        }
-        _ => Ok(()),
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::field;
-
-    #[derive(Default)]
-    struct S {
-        x: f64,
-        n: i32,
-        b: bool,
-    }
-
-    #[test]
-    fn the_fast_admission_test_and_the_refusal_messages_agree() {
-        let reals = [
-            0.0,
-            -0.0,
-            1.0,
-            -1.0,
-            0.5,
-            2.0,
-            1e308,
-            -1e308,
-            5e-324,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::NAN,
-        ];
-        let real_checks = [
-            Check::Finite,
-            Check::Positive,
-            Check::NonNegative,
-            Check::Range(0.5, 2.0),
-            Check::Any,
-        ];
-        let values = reals
-            .iter()
-            .map(|&x| Value::Real(x))
-            .chain([-3, 0, 1, 2, 3, i32::MIN, i32::MAX].map(Value::Integer))
-            .chain([true, false].map(Value::Boolean));
-        let vars: Vec<Var<S>> = real_checks
-            .iter()
-            .map(|&c| Var::input("x", "m", "a Real", field!(S: x)).check(c))
-            .chain(
-                [Check::IntRange(0, 2), Check::Any]
-                    .map(|c| Var::parameter("n", "", "an Integer", field!(S: n)).check(c)),
-            )
-            .chain([Var::parameter("b", "", "a Boolean", field!(S: b))])
-            .collect();
-        let mut refused = 0;
-        for var in &vars {
-            for v in values.clone() {
-                let (fast, full) = (var.admits(v), var.refusal(v));
-                assert_eq!(
-                    fast,
-                    full.is_ok(),
-                    "{} {:?} {v:?}: {full:?}",
-                    var.name,
-                    var.check
-                );
-                if let (Some((lo, hi)), Value::Real(x)) = (var.real_interval(), v) {
-                    assert_eq!(fast, lo <= x && x <= hi, "{:?} {x:e}", var.check);
-                }
-                refused += usize::from(!fast);
-            }
-        }
-        // Every variable refuses the two other types, and the rules refuse some of their own.
-        assert!(refused > 2 * 7 + 2 * 12 + 12 + 2 * 7, "{refused}");
-        let positive = &vars[1];
-        assert_eq!(
-            positive.validate(Value::Real(0.0)).unwrap_err(),
-            "x = 0 refused: must be > 0"
-        );
-        assert_eq!(
-            vars[3].validate(Value::Real(f64::NAN)).unwrap_err(),
-            "x = NaN refused: not a finite number"
-        );
+fn value_type<S>(access: &Access<S>) -> ValueType {
+    match access {
+        Access::Real { .. } => ValueType::Real,
+        Access::Integer { .. } => ValueType::Integer,
+        Access::Boolean { .. } => ValueType::Boolean,
     }
 }

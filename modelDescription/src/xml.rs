@@ -3,7 +3,7 @@
 use std::fmt::Write;
 
 use crate::units::{unit_definition, BASE_NAMES};
-use crate::{metadata, Causality, Description, Initial, ValueType, Var};
+use crate::{metadata, Causality, Description, Initial, Var};
 
 pub(crate) fn escape(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
@@ -153,21 +153,13 @@ fn scalar_variable<S>(w: &mut String, vr: usize, v: &Var<S>, defaults: &S) {
     if v.has_start() {
         let _ = write!(attrs, r#" start="{}""#, v.get(defaults));
     }
-    let (min, max) = v.bounds();
-    let ty = v.value_type();
-    if ty != ValueType::Boolean {
-        for (name, bound) in [("min", min), ("max", max)] {
-            match bound {
-                Some(b) if ty == ValueType::Integer => {
-                    let _ = write!(attrs, r#" {name}="{}""#, b as i64);
-                }
-                Some(b) => {
-                    let _ = write!(attrs, r#" {name}="{b}""#);
-                }
-                None => {}
-            }
+    let (min, max) = v.check.bounds();
+    for (name, bound) in [("min", min), ("max", max)] {
+        if let Some(b) = bound {
+            let _ = write!(attrs, r#" {name}="{b}""#);
         }
     }
+    let ty = v.value_type();
     let _ = writeln!(w, "      <{}{attrs}/>", ty.fmi_name());
     let _ = writeln!(w, "    </ScalarVariable>");
 }

@@ -11,19 +11,18 @@ use crate::PlantFmu;
 type S = PlantFmu;
 
 pub fn variables() -> Vec<Var<PlantFmu>> {
-    use Check::*;
     let mut vars = robot_parameters::<S>();
     vars.extend(motor_parameters::<S>());
     vars.extend(vec![
         // Configuration.
-        Var::parameter("actuation", "", "Integer switch: 1 = torque strategy (inputs T_theta, T_psi); 2 = voltage strategy (inputs v1, v2 drive the DC motors)", field!(S: actuation)).check(IntRange(1, 2)),
+        Var::parameter("actuation", "", "Integer switch: 1 = torque strategy (inputs T_theta, T_psi); 2 = voltage strategy (inputs v1, v2 drive the DC motors)", field!(S: actuation)).check(Check::int_range(1, 2)),
         model_switch(field!(S: model), "Integer switch: 1 = equations of motion as printed in the paper; 2 = physically consistent variant (motors act on relative angles)"),
         Var::parameter("d_amplitude", "V", "Amplitude of the built-in disturbance voltage d_amplitude*sin(d_omega*t) on both motors (voltage strategy)", field!(S: d_amplitude)),
-        Var::parameter("d_omega", "rad/s", "Angular frequency of the built-in disturbance voltage", field!(S: d_omega)).check(NonNegative),
-        Var::parameter("fall_angle", "rad", "The robot has fallen when |beta| or |xi| exceeds this: fmi2DoStep returns fmi2Discard", field!(S: fall_angle)).check(Range(1e-6, std::f64::consts::PI)).display_unit("deg"),
-        Var::parameter("rtol", "1", "Relative tolerance of the Dormand-Prince 5(4) integrator", field!(S: integrator.config.rtol)).check(Range(1e-14, 1.0)),
-        Var::parameter("atol", "1", "Absolute tolerance of the integrator (on angles in rad and rates in rad/s alike)", field!(S: integrator.config.atol)).check(Range(1e-16, 1.0)),
-        Var::parameter("h_max", "s", "Largest internal integrator step; 0 = limited only by the communication step", field!(S: h_max)).check(NonNegative),
+        Var::parameter("d_omega", "rad/s", "Angular frequency of the built-in disturbance voltage", field!(S: d_omega)).check(Check::NON_NEGATIVE),
+        Var::parameter("fall_angle", "rad", "The robot has fallen when |beta| or |xi| exceeds this: fmi2DoStep returns fmi2Discard", field!(S: fall_angle)).check(Check::range(1e-6, std::f64::consts::PI)).display_unit("deg"),
+        Var::parameter("rtol", "1", "Relative tolerance of the Dormand-Prince 5(4) integrator", field!(S: integrator.config.rtol)).check(Check::range(1e-14, 1.0)),
+        Var::parameter("atol", "1", "Absolute tolerance of the integrator (on angles in rad and rates in rad/s alike)", field!(S: integrator.config.atol)).check(Check::range(1e-16, 1.0)),
+        Var::parameter("h_max", "s", "Largest internal integrator step; 0 = limited only by the communication step", field!(S: h_max)).check(Check::NON_NEGATIVE),
     ]);
     vars.extend(named_fields!(Var::input, S: inputs {
         T_theta: "N.m", "Torque on the big wheel (torque strategy)";

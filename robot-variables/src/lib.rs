@@ -156,7 +156,7 @@ macro_rules! field_access {
     };
 }
 
-/// A parameter stored in one part of the state: `param!(robot, robot_mut; "M", M, "kg", Positive,
+/// A parameter stored in one part of the state: `param!(robot, robot_mut; "M", M, "kg", Check::POSITIVE,
 /// "Big wheel mass")`.
 macro_rules! param {
     ($get:ident, $get_mut:ident; $name:literal, $f:ident, $unit:literal, $check:expr, $desc:literal) => {
@@ -167,41 +167,39 @@ macro_rules! param {
 /// The robot parameters of paper Table 1 (names of shared/spec/model.md).
 #[rustfmt::skip]
 pub fn robot_parameters<S: HasRobot>() -> Vec<Var<S>> {
-    use Check::*;
     vec![
-        param!(robot, robot_mut; "M", M, "kg", Positive, "Big wheel mass"),
-        param!(robot, robot_mut; "m", m, "kg", Positive, "Mass of one of the 32 small wheels"),
-        param!(robot, robot_mut; "m_s", m_s, "kg", Positive, "Seat plus rider mass"),
-        param!(robot, robot_mut; "R", R, "m", Positive, "Big wheel radius"),
-        param!(robot, robot_mut; "r", r, "m", Positive, "Small wheel radius"),
-        param!(robot, robot_mut; "L", L, "m", Positive, "Distance from the wheel centre to the seat's centre of mass"),
-        param!(robot, robot_mut; "I_Bz", I_Bz, "kg.m2", NonNegative, "Big wheel inertia about z (paper I_WBigz)"),
-        param!(robot, robot_mut; "I_Bx", I_Bx, "kg.m2", NonNegative, "Big wheel inertia about x (paper I_WBigx)"),
-        param!(robot, robot_mut; "I_wx", I_wx, "kg.m2", NonNegative, "Small wheel inertia about x (paper I_Wsmallx, as printed)"),
-        param!(robot, robot_mut; "I_wz", I_wz, "kg.m2", NonNegative, "Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)"),
-        param!(robot, robot_mut; "I_Sx", I_Sx, "kg.m2", NonNegative, "Seat inertia about x"),
-        param!(robot, robot_mut; "I_Sz", I_Sz, "kg.m2", NonNegative, "Seat inertia about z"),
-        param!(robot, robot_mut; "g", g, "m/s2", NonNegative, "Gravitational acceleration"),
+        param!(robot, robot_mut; "M", M, "kg", Check::POSITIVE, "Big wheel mass"),
+        param!(robot, robot_mut; "m", m, "kg", Check::POSITIVE, "Mass of one of the 32 small wheels"),
+        param!(robot, robot_mut; "m_s", m_s, "kg", Check::POSITIVE, "Seat plus rider mass"),
+        param!(robot, robot_mut; "R", R, "m", Check::POSITIVE, "Big wheel radius"),
+        param!(robot, robot_mut; "r", r, "m", Check::POSITIVE, "Small wheel radius"),
+        param!(robot, robot_mut; "L", L, "m", Check::POSITIVE, "Distance from the wheel centre to the seat's centre of mass"),
+        param!(robot, robot_mut; "I_Bz", I_Bz, "kg.m2", Check::NON_NEGATIVE, "Big wheel inertia about z (paper I_WBigz)"),
+        param!(robot, robot_mut; "I_Bx", I_Bx, "kg.m2", Check::NON_NEGATIVE, "Big wheel inertia about x (paper I_WBigx)"),
+        param!(robot, robot_mut; "I_wx", I_wx, "kg.m2", Check::NON_NEGATIVE, "Small wheel inertia about x (paper I_Wsmallx, as printed)"),
+        param!(robot, robot_mut; "I_wz", I_wz, "kg.m2", Check::NON_NEGATIVE, "Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)"),
+        param!(robot, robot_mut; "I_Sx", I_Sx, "kg.m2", Check::NON_NEGATIVE, "Seat inertia about x"),
+        param!(robot, robot_mut; "I_Sz", I_Sz, "kg.m2", Check::NON_NEGATIVE, "Seat inertia about z"),
+        param!(robot, robot_mut; "g", g, "m/s2", Check::NON_NEGATIVE, "Gravitational acceleration"),
     ]
 }
 
 /// The motor parameters of paper Table 2 (both motors are identical).
 #[rustfmt::skip]
 pub fn motor_parameters<S: HasMotors>() -> Vec<Var<S>> {
-    use Check::*;
     vec![
-        param!(motors, motors_mut; "k_m", k_m, "N.m/A", Positive, "Motor torque constant (both motors)"),
-        param!(motors, motors_mut; "k_b", k_b, "V.s/rad", NonNegative, "Motor back-EMF constant"),
-        param!(motors, motors_mut; "B_m", B_m, "N.m.s/rad", NonNegative, "Motor viscous friction"),
-        param!(motors, motors_mut; "J_m", J_m, "kg.m2", NonNegative, "Motor rotor inertia"),
-        param!(motors, motors_mut; "R_a", R_a, "Ohm", Positive, "Motor armature resistance"),
-        param!(motors, motors_mut; "n_gear", n_gear, "1", Positive, "Gear ratio n (the paper's r): wheel rate = -n x motor shaft speed"),
+        param!(motors, motors_mut; "k_m", k_m, "N.m/A", Check::POSITIVE, "Motor torque constant (both motors)"),
+        param!(motors, motors_mut; "k_b", k_b, "V.s/rad", Check::NON_NEGATIVE, "Motor back-EMF constant"),
+        param!(motors, motors_mut; "B_m", B_m, "N.m.s/rad", Check::NON_NEGATIVE, "Motor viscous friction"),
+        param!(motors, motors_mut; "J_m", J_m, "kg.m2", Check::NON_NEGATIVE, "Motor rotor inertia"),
+        param!(motors, motors_mut; "R_a", R_a, "Ohm", Check::POSITIVE, "Motor armature resistance"),
+        param!(motors, motors_mut; "n_gear", n_gear, "1", Check::POSITIVE, "Gear ratio n (the paper's r): wheel rate = -n x motor shaft speed"),
     ]
 }
 
 /// The integer switch between the printed equations and the consistent variant.
 pub fn model_switch<S>(access: Access<S>, what: &'static str) -> Var<S> {
-    Var::parameter("model", "", what, access).check(Check::IntRange(1, 2))
+    Var::parameter("model", "", what, access).check(Check::int_range(1, 2))
 }
 
 /// Calls `$m!(name, field, unit, display unit, description)` for every coordinate, in the paper's

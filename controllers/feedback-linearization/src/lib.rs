@@ -67,13 +67,12 @@ robot_variables::impl_parts!(FlFmu {
 type S = FlFmu;
 
 fn variables() -> Vec<Var<S>> {
-    use Check::*;
     let mut v = vec![
-        Var::parameter("kp1", "1/s2", "Proportional gain of the roll (beta) loop", field!(S: gains.kp1)).check(Positive),
-        Var::parameter("kd1", "1/s", "Derivative gain of the roll (beta) loop", field!(S: gains.kd1)).check(Positive),
-        Var::parameter("kp2", "1/s2", "Proportional gain of the pitch (xi) loop", field!(S: gains.kp2)).check(Positive),
-        Var::parameter("kd2", "1/s", "Derivative gain of the pitch (xi) loop", field!(S: gains.kd2)).check(Positive),
-        Var::parameter("torque_limit", "N.m", "Clamp each output torque to +-torque_limit; 0 = no limit", field!(S: torque_limit)).check(NonNegative),
+        Var::parameter("kp1", "1/s2", "Proportional gain of the roll (beta) loop", field!(S: gains.kp1)).check(Check::POSITIVE),
+        Var::parameter("kd1", "1/s", "Derivative gain of the roll (beta) loop", field!(S: gains.kd1)).check(Check::POSITIVE),
+        Var::parameter("kp2", "1/s2", "Proportional gain of the pitch (xi) loop", field!(S: gains.kp2)).check(Check::POSITIVE),
+        Var::parameter("kd2", "1/s", "Derivative gain of the pitch (xi) loop", field!(S: gains.kd2)).check(Check::POSITIVE),
+        Var::parameter("torque_limit", "N.m", "Clamp each output torque to +-torque_limit; 0 = no limit", field!(S: torque_limit)).check(Check::NON_NEGATIVE),
         model_switch(field!(S: model), "Integer switch, internal model of the law: 1 = equations as printed in the paper; 2 = physically consistent variant"),
     ];
     v.extend(robot_parameters::<S>());

@@ -201,7 +201,8 @@ impl System {
                 if port.causality != Causality::Parameter {
                     return Err(format!("{where_}: a {:?}, not a parameter", port.causality));
                 }
-                crate::variable::validate(name, port.value_type, port.check, *value)
+                port.check
+                    .validate(name, *value)
                     .map_err(|e| format!("{where_}: {e}"))?;
             }
         }
@@ -258,7 +259,7 @@ mod tests {
                 value_type: ValueType::Real,
                 unit: Some("V.s2/rad"),
                 start: Some(Value::Real(x)),
-                check: Check::Range(x, x.abs()),
+                check: Check::range(x, x.abs()),
             })
             .collect();
         let sent = Interface {
@@ -272,7 +273,9 @@ mod tests {
             let (Some(Value::Real(a)), Some(Value::Real(b))) = (p.start, q.start) else {
                 panic!("{}: start {:?} came back as {:?}", p.name, p.start, q.start);
             };
-            let (Check::Range(lo, _), Check::Range(lo2, _)) = (p.check, q.check) else {
+            let (Some((lo, _)), Some((lo2, _))) =
+                (p.check.real_interval(), q.check.real_interval())
+            else {
                 panic!("{}: check {:?} came back as {:?}", p.name, p.check, q.check);
             };
             assert_eq!(
