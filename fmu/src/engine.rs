@@ -8,10 +8,9 @@ use std::collections::HashMap;
 use crate::logger::Logger;
 pub use crate::machine::Phase;
 use crate::machine::{Core, StateBox};
-use crate::real_getters::RealGetters;
-use crate::real_setters::RealSetters;
+use crate::tables::{Tabled, Tables};
 use crate::{CoSimulation, StepOutcome};
-use model_description::{Access, Description, Num, Value, ValueType};
+use model_description::{Description, Num, Value, ValueType};
 
 use Phase::*;
 
@@ -23,11 +22,18 @@ pub struct Instance<M: CoSimulation> {
     /// looked up here, never dereferenced, so a freed or foreign one is refused safely. Freed
     /// with the instance (fmi2FreeInstance frees all memory of the instance).
     pub(crate) states: HashMap<usize, Box<StateBox<M>>>,
-    real_setters: RealSetters<M>,
-    real_getters: RealGetters<M>,
+    tables: Tables<M>,
 }
 
 pub(crate) type Result<T> = std::result::Result<T, String>;
+
+/// Why [`Instance::get`] refused a call, without text on the usual path.
+pub(crate) enum GetRefused {
+    /// The vr at this index of the call is unknown or of another type.
+    At(usize),
+    /// The outputs could not be computed yet in initialization mode: the model's message.
+    Said(String),
+}
 
 fn type_name(t: ValueType) -> &'static str {
     match t {
@@ -54,8 +60,7 @@ impl<M: CoSimulation> Instance<M> {
             log,
             core: Core::fresh(&description.defaults),
             states: HashMap::new(),
-            real_setters: RealSetters::of(description, settable),
-            real_getters: RealGetters::of(description),
+            tables: Tables::of(description, settable),
         }
     }
 
@@ -118,6 +123,8 @@ impl<M: CoSimulation> Instance<M> {
 
     /// The outputs during initialization mode, computed on a copy: a read that cannot be computed
     /// yet (inconsistent parameters the master may still correct) is refused and changes nothing.
+    #[cold]
+    #[inline(never)]
     fn update_initial_outputs(&mut self, function: &str) -> Result<()> {
         let mut model = self.core.model.clone();
         model
@@ -150,32 +157,31 @@ impl<M: CoSimulation> Instance<M> {
         })
     }
 
-    /// fmi2Get*: `read` gives each vr's value (None: not of the function's type `ty`). The usual
-    /// case costs one lookup per value; a vr unknown or of another type is refused by name, and
-    /// outputs not yet computed in initialization are computed first.
-    pub(crate) fn get<T>(
+    /// fmi2Get* of the model-side type `T` (`convert` gives the importer's value): one lookup per
+    /// value in the instance's table. Outputs not yet computed in initialization are computed
+    /// first. A refusal carries no text: [`Instance::refuse_read`] makes it on the cold side.
+    #[inline]
+    pub(crate) fn get<T: Tabled, C>(
         &mut self,
         function: &str,
-        ty: ValueType,
         vrs: &[u32],
-        out: &mut [T],
-        read: impl Fn(&Access<M>, &M) -> Option<T>,
-    ) -> Result<()> {
+        out: &mut [C],
+        convert: impl Fn(T) -> C,
+    ) -> std::result::Result<(), GetRefused> {
         if self.core.phase == InitializationMode && !self.core.outputs_current && !vrs.is_empty() {
-            self.update_initial_outputs(function)?;
+            self.update_initial_outputs(function)
+                .map_err(GetRefused::Said)?;
         }
-        for (x, &vr) in out.iter_mut().zip(vrs) {
-            let var = self.description.variable(vr);
-            match var.and_then(|var| read(&var.access, &self.core.model)) {
-                Some(value) => *x = value,
-                None => return Err(self.refuse_read(function, ty, vr)),
-            }
-        }
-        Ok(())
+        T::tables(&self.tables)
+            .0
+            .read(&self.core.model, vrs, out, convert)
+            .map_err(GetRefused::At)
     }
 
+    /// Why a get of type `ty` refused `vr`: unknown, or of another type, by name.
     #[cold]
-    fn refuse_read(&self, function: &str, ty: ValueType, vr: u32) -> String {
+    #[inline(never)]
+    pub(crate) fn refuse_read(&self, function: &str, ty: ValueType, vr: u32) -> String {
         match self.variable(vr) {
             Err(unknown) => unknown,
             Ok(var) => format!(
@@ -187,59 +193,31 @@ impl<M: CoSimulation> Instance<M> {
         }
     }
 
-    /// fmi2GetReal's usual case through the table of [`RealGetters`]: true when every value was
-    /// read, false when [`Instance::get`] must answer (outputs not computed yet in
-    /// initialization, a vr unknown or not a Real).
-    pub(crate) fn get_reals(&self, vrs: &[u32], out: &mut [f64]) -> bool {
-        let stale = self.core.phase == InitializationMode && !self.core.outputs_current;
-        !stale && self.real_getters.read(&self.core.model, vrs, out)
-    }
-
-    /// fmi2SetReal's usual case through the table of [`RealSetters`]: true when every value was
-    /// written, false when none was (then [`Instance::set`] gives the answer or the error).
-    pub(crate) fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> bool {
-        let phase = self.core.phase;
-        let done = self
-            .real_setters
-            .apply(phase, &mut self.core.model, vrs, values);
-        if done && phase == InitializationMode {
-            self.core.outputs_current = false;
-        }
-        done
-    }
-
-    /// fmi2Set*: writes all values or none, every value checked (the state allows setting the
-    /// variable, the value passes its rule) before the first is applied.
-    pub(crate) fn set<T: Copy>(
+    /// fmi2Set* of the model-side type `T` (`convert` turns the importer's value into it): writes
+    /// all values or none, every value checked (the state allows setting the variable, the value
+    /// passes its rule) against the instance's table before the first is applied. A refusal is
+    /// the index of the value: [`Instance::refuse_set`] makes its message on the cold side.
+    #[inline]
+    pub(crate) fn set<T: Tabled, C: Copy>(
         &mut self,
-        function: &str,
         vrs: &[u32],
-        values: &[T],
-        convert: impl Fn(T) -> Value,
-    ) -> Result<()> {
+        values: &[C],
+        convert: impl Fn(C) -> T,
+    ) -> std::result::Result<(), usize> {
         let phase = self.core.phase;
-        let refused = vrs.iter().zip(values).position(|(&vr, &x)| {
-            !self
-                .description
-                .variable(vr)
-                .is_some_and(|var| settable(var, phase) && var.admits(convert(x)))
-        });
-        if let Some(i) = refused {
-            return Err(self.refuse_set(function, vrs[i], convert(values[i])));
-        }
-        for (&vr, &x) in vrs.iter().zip(values) {
-            if let Some(var) = self.description.variable(vr) {
-                var.write_validated(&mut self.core.model, convert(x));
-            }
-        }
+        T::tables(&self.tables)
+            .1
+            .apply(phase, &mut self.core.model, vrs, values, convert)?;
         if phase == InitializationMode {
             self.core.outputs_current = false;
         }
         Ok(())
     }
 
+    /// Why the table refused `value` for `vr`: the message made from the declaration.
     #[cold]
-    fn refuse_set(&self, function: &str, vr: u32, value: Value) -> String {
+    #[inline(never)]
+    pub(crate) fn refuse_set(&self, function: &str, vr: u32, value: Value) -> String {
         let phase = self.core.phase;
         let var = match self.variable(vr) {
             Ok(var) => var,
@@ -253,7 +231,8 @@ impl<M: CoSimulation> Instance<M> {
         }
         match var.validate(value) {
             Err(e) => format!("{function}: {e}"),
-            // Not reached: `admits` and `validate` agree (tested in model_description).
+            // Not reached: the tables hold the intervals `Check::judge` compares against (tested
+            // in model_description).
             Ok(()) => format!("{function}: {} refused", var.name),
         }
     }

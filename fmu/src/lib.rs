@@ -18,12 +18,12 @@ mod export;
 pub mod legal;
 mod logger;
 mod machine;
-mod real_getters;
-mod real_setters;
 mod registry;
 pub mod shims;
 mod snapshot;
 mod step_shims;
+mod tables;
+mod value_shims;
 
 pub use engine::Phase;
 pub use logger::{Category, Logger};

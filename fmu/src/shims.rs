@@ -7,7 +7,7 @@
 use std::ffi::{c_char, c_int, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use model_description::{Access, Description, Num, Value, ValueType};
+use model_description::{Description, Num};
 
 use crate::abi::*;
 use crate::engine::{Instance, Phase, Result};
@@ -17,6 +17,7 @@ use crate::registry;
 use crate::CoSimulation;
 
 pub use crate::step_shims::*;
+pub use crate::value_shims::*;
 
 use fmi2Status::*;
 
@@ -32,7 +33,9 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
 ///
 /// # Safety
 /// FMI 2.0: calls on one instance do not overlap.
-unsafe fn instance<'a, M: CoSimulation>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
+pub(crate) unsafe fn instance<'a, M: CoSimulation>(
+    c: fmi2Component,
+) -> Option<&'a mut Instance<M>> {
     if c.is_null() || !registry::contains(c as usize) {
         return None;
     }
@@ -79,16 +82,26 @@ pub(crate) fn guarded<M: CoSimulation>(
             inst.log.error(&message);
             fmi2Error
         }
-        Err(payload) => {
-            inst.core.phase = Phase::Error;
-            inst.log.error(&format!(
-                "{}: internal error: {}",
-                function.name,
-                panic_text(&*payload)
-            ));
-            fmi2Error
-        }
+        Err(payload) => internal_error(inst, function, payload),
     }
+}
+
+/// A panic caught in `function`: the instance goes to the error state and the importer is told
+/// why; the call is not repeated.
+#[cold]
+#[inline(never)]
+pub(crate) fn internal_error<M: CoSimulation>(
+    inst: &mut Instance<M>,
+    function: &Function,
+    payload: Box<dyn std::any::Any + Send>,
+) -> fmi2Status {
+    inst.core.phase = Phase::Error;
+    inst.log.error(&format!(
+        "{}: internal error: {}",
+        function.name,
+        panic_text(&*payload)
+    ));
+    fmi2Error
 }
 
 /// # Safety
@@ -140,14 +153,6 @@ pub(crate) fn listing<M: CoSimulation>(
             })
             .collect::<Vec<_>>()
             .join(", "),
-    }
-}
-
-fn show(value: Value) -> String {
-    match value {
-        Value::Real(x) => Num(x).to_string(),
-        Value::Integer(x) => x.to_string(),
-        Value::Boolean(x) => x.to_string(),
     }
 }
 
@@ -359,189 +364,3 @@ pub unsafe fn reset<M: CoSimulation>(c: fmi2Component) -> fmi2Status {
         },
     )
 }
-
-/// The usual get or set call, answered without [`guarded`]'s bookkeeping: arrays that are not
-/// NULL (`arrays`, then `fast` may make slices of them), a live instance that does not log
-/// calls, in a state the table allows, whose `fast` table path takes the whole call (true).
-/// Anything else (false, a panic included) leaves the answer, and any error message, to the
-/// general path, which repeats every check.
-///
-/// # Safety
-/// FMI 2.0: calls on one instance do not overlap.
-#[inline(always)]
-unsafe fn usual_call<M: CoSimulation>(
-    c: fmi2Component,
-    function: &Function,
-    arrays: bool,
-    fast: impl FnOnce(&mut Instance<M>) -> bool,
-) -> bool {
-    if !arrays {
-        return false;
-    }
-    // SAFETY: forwarded.
-    let Some(inst) = (unsafe { instance::<M>(c) }) else {
-        return false;
-    };
-    if inst.log.enabled(Category::Calls) || !function.allows(inst.core.phase) {
-        return false;
-    }
-    catch_unwind(AssertUnwindSafe(|| fast(inst))).unwrap_or(false)
-}
-
-/// fmi2GetReal / Integer / Boolean for every call the table path does not answer: `read` reads
-/// one value of the function's type `ty` from the model (None: a variable of another type). Kept
-/// out of line, so that the usual call does not pay for its frame.
-///
-/// # Safety
-/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-#[cold]
-#[inline(never)]
-unsafe fn get_values<M: CoSimulation, T>(
-    c: fmi2Component,
-    function: &Function,
-    ty: ValueType,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut T,
-    read: impl Fn(&Access<M>, &M) -> Option<T>,
-) -> fmi2Status {
-    // SAFETY: FMI 2.0: `vr` and `value` are NULL or hold `nvr` elements.
-    let (vrs, out) = unsafe { (slice(vr, nvr, "vr"), slice_mut(value, nvr, "value")) };
-    guarded::<M>(
-        c,
-        function,
-        |inst| listing(inst, &vrs, |_| String::new()),
-        |inst| {
-            let vrs = vrs.clone()?;
-            let out = out?;
-            inst.get(function.name, ty, vrs, out, &read)?;
-            if inst.log.enabled(Category::Calls) {
-                let values = listing(inst, &Ok(vrs), |i| {
-                    inst.description
-                        .variable(vrs[i])
-                        .map_or(String::new(), |var| show(var.get(&inst.core.model)))
-                });
-                inst.log.log(
-                    Category::Calls,
-                    &format!("{} returns {values}", function.name),
-                );
-            }
-            Ok(fmi2OK)
-        },
-    )
-}
-
-/// fmi2SetReal / Integer / Boolean for every call the table path does not take (`convert` turns
-/// the importer's value into a [`Value`] for the checks), out of line as [`get_values`].
-///
-/// # Safety
-/// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-#[cold]
-#[inline(never)]
-unsafe fn set_values<M: CoSimulation, T: Copy>(
-    c: fmi2Component,
-    function: &Function,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const T,
-    convert: impl Fn(T) -> Value,
-) -> fmi2Status {
-    // SAFETY: FMI 2.0: `vr` and `value` are NULL or hold `nvr` elements.
-    let (vrs, values) = unsafe { (slice(vr, nvr, "vr"), slice(value, nvr, "value")) };
-    let shown = |i: usize| {
-        values
-            .as_ref()
-            .map_or("NULL".into(), |v| show(convert(v[i])))
-    };
-    guarded::<M>(
-        c,
-        function,
-        |inst| listing(inst, &vrs, shown),
-        |inst| {
-            let (vrs, values) = (vrs.clone()?, values.clone()?);
-            inst.set(function.name, vrs, values, &convert)?;
-            Ok(fmi2OK)
-        },
-    )
-}
-
-/// The exported fmi2Get<Type> and fmi2Set<Type> bodies of one FMI type: `read` takes a value out
-/// of the model through its accessor (None: a variable of another type), `to_value` turns the
-/// importer's value into a [`Value`] for the checks, `fast_get` and `fast_set` are the table
-/// paths of the usual call.
-macro_rules! get_and_set {
-    ($get:ident, $set:ident, $c:ty, $ty:ident, $get_fn:ident, $set_fn:ident,
-     read: $read:expr, fast_get: $fast_get:expr, to_value: $to_value:expr, fast_set: $fast_set:expr) => {
-        /// # Safety
-        /// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-        pub unsafe fn $get<M: CoSimulation>(
-            c: fmi2Component,
-            vr: *const fmi2ValueReference,
-            nvr: usize,
-            value: *mut $c,
-        ) -> fmi2Status {
-            let function = &legal::$get_fn;
-            let arrays = nvr > 0 && !vr.is_null() && !value.is_null();
-            // SAFETY: forwarded; the slices are made only of arrays that are not NULL, which by
-            // FMI 2.0 hold `nvr` elements.
-            unsafe {
-                let fast = |inst: &mut Instance<M>| {
-                    let vrs = std::slice::from_raw_parts(vr, nvr);
-                    ($fast_get)(inst, vrs, std::slice::from_raw_parts_mut(value, nvr))
-                };
-                if usual_call::<M>(c, function, arrays, fast) {
-                    return fmi2OK;
-                }
-                get_values::<M, _>(c, function, ValueType::$ty, vr, nvr, value, $read)
-            }
-        }
-
-        /// # Safety
-        /// FMI 2.0 pointer rules: `vr` and `value` hold `nvr` elements.
-        pub unsafe fn $set<M: CoSimulation>(
-            c: fmi2Component,
-            vr: *const fmi2ValueReference,
-            nvr: usize,
-            value: *const $c,
-        ) -> fmi2Status {
-            let function = &legal::$set_fn;
-            let arrays = nvr > 0 && !vr.is_null() && !value.is_null();
-            // SAFETY: as in the getter.
-            unsafe {
-                let fast = |inst: &mut Instance<M>| {
-                    let vrs = std::slice::from_raw_parts(vr, nvr);
-                    ($fast_set)(inst, vrs, std::slice::from_raw_parts(value, nvr))
-                };
-                if usual_call::<M>(c, function, arrays, fast) {
-                    return fmi2OK;
-                }
-                set_values::<M, _>(c, function, vr, nvr, value, $to_value)
-            }
-        }
-    };
-}
-
-get_and_set!(get_real, set_real, fmi2Real, Real, fmi2GetReal, fmi2SetReal,
-    read: |access, model| match access {
-        Access::Real { get, .. } => Some(get(model)),
-        _ => None,
-    },
-    fast_get: |inst: &mut Instance<M>, vrs, out| inst.get_reals(vrs, out),
-    to_value: Value::Real,
-    fast_set: Instance::set_reals);
-get_and_set!(get_integer, set_integer, fmi2Integer, Integer, fmi2GetInteger, fmi2SetInteger,
-    read: |access, model| match access {
-        Access::Integer { get, .. } => Some(get(model)),
-        _ => None,
-    },
-    fast_get: |_, _, _| false,
-    to_value: Value::Integer,
-    fast_set: |_, _, _| false);
-get_and_set!(get_boolean, set_boolean, fmi2Boolean, Boolean, fmi2GetBoolean, fmi2SetBoolean,
-    read: |access, model| match access {
-        Access::Boolean { get, .. } => Some(if get(model) { fmi2True } else { fmi2False }),
-        _ => None,
-    },
-    fast_get: |_, _, _| false,
-    to_value: |b| Value::Boolean(b != 0),
-    fast_set: |_, _, _| false);
