@@ -1,6 +1,6 @@
-//! fmi2GetReal and fmi2SetReal through the runtime's table path (short calls, whose setters it
-//! keeps on the stack, up to 8 values, and longer ones) and its general path (anything the
-//! tables do not take): the same answers, all values or none written, refusals named.
+//! fmi2GetReal and fmi2SetReal through the runtime's tables, short calls (whose setters it keeps
+//! on the stack, up to 8 values) and longer ones alike: all values or none written, in order,
+//! refusals named. (log_calls_differential.rs checks that logging the calls changes no answer.)
 #![forbid(unsafe_code)]
 
 use conformance::*;
