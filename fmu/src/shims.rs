@@ -2,7 +2,9 @@
 //! [`guarded`] finds the live instance by address (never dereferencing a pointer it did not hand
 //! out), logs the call with its arguments under logCalls, checks the state against the table in
 //! `legal.rs`, catches panics (a panic never crosses the C boundary) and logs any error through
-//! the importer's callback; the safe engine does the work.
+//! the importer's callback; the safe engine does the work. The get and set functions take the
+//! same steps on their own route, `value_shims.rs`, whose refusals carry no text until the cold
+//! side makes it.
 
 use std::ffi::{c_char, c_int, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
