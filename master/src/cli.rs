@@ -14,7 +14,7 @@ USAGE:
                  [--algorithm gauss-seidel|jacobi] [--connections-start initial|zero]
                  [--set INSTANCE.VAR=VALUE ...]
                  --out CSV [--output-interval DT]
-                 [--initial-values CSV] [--quiet]
+                 [--initial-values CSV] [--unpack-limit SIZE] [--quiet]
 
 OPTIONS:
     --fmu PATH        FMI 2.0 co-simulation FMU (.fmu archive). Repeatable; the order is the
@@ -41,6 +41,12 @@ OPTIONS:
                       also write every parameter, calculated parameter and --set variable as
                       the FMUs report it after initialization (columns variable, causality,
                       set = the --set value or empty, value)
+    --unpack-limit SIZE
+                      the most that everything extracted from one .fmu (modelDescription.xml,
+                      this platform's binary, resources/) may inflate to, counted while
+                      inflating whatever the archive declares; bytes, or with K, M or G
+                      (KiB, MiB, GiB) [default: 256M]. An archive also extracts at most
+                      10000 files. Beyond either it is refused (exit code 1)
     --quiet           do not print the connection list and the run summary
     -h, --help        print this help
 
@@ -54,6 +60,23 @@ ALGORITHMS:
     jacobi        set all inputs from the outputs at t, then step all FMUs
     Communication points are t_k = T0 + k*H (the last one is T); each step passes
     h = t_(k+1) - t_k.
+
+ARCHIVES:
+    A modelIdentifier must be one safe file name (1 to 128 of A-Z a-z 0-9 _ - ., starting with
+    a letter, digit or _); resources/ entries must be relative paths without '.', '..' or empty
+    components, and not symbolic links. An archive breaking a rule is refused (exit code 1)
+    before any file is written. Files are extracted into a fresh directory under TMPDIR
+    (default /tmp), deleted at exit.
+
+ENVIRONMENT:
+    COSIM_MASTER_CACHE  binary cache directory (a relative one is taken from the current
+                      directory); 'off' or empty: no cache. Default: $XDG_CACHE_HOME/cosim-master,
+                      or $HOME/.cache/cosim-master when XDG_CACHE_HOME is unset, empty or
+                      relative; no cache without an absolute HOME. The directory is created with
+                      mode 0700 and used only if it belongs to the user and nobody else can
+                      write to it; an entry is used only if its SHA-256 and CRC-32 still match
+                      (otherwise it is rewritten, with a warning). A cache that cannot be used
+                      gives a warning and the binary is extracted as without one.
 
 EXIT CODES:
     0 success   1 error (files, model description, instantiation, initialization)
@@ -116,6 +139,8 @@ pub struct Args {
     pub output_interval: Option<f64>,
     /// Where to write the variables' values after initialization.
     pub initial_values: Option<PathBuf>,
+    /// Bytes one archive may inflate to (`--unpack-limit`).
+    pub unpack_limit: u64,
 }
 
 impl Args {
@@ -174,6 +199,7 @@ where
     let mut quiet = false;
     let mut output_interval = None;
     let mut initial_values = None;
+    let mut unpack_limit = None;
 
     let mut i = 0;
     while i < args.len() {
@@ -218,7 +244,8 @@ where
             | "--connections-start"
             | "--out"
             | "--output-interval"
-            | "--initial-values" => {
+            | "--initial-values"
+            | "--unpack-limit" => {
                 let v = values(true)?;
                 if v.len() != 1 {
                     bail!("{opt} takes exactly one value, got {}", v.len());
@@ -234,6 +261,9 @@ where
                         .is_some(),
                     "--output-interval" => output_interval.replace(parse_time(opt, v)?).is_some(),
                     "--initial-values" => initial_values.replace(PathBuf::from(v)).is_some(),
+                    "--unpack-limit" => unpack_limit
+                        .replace(crate::fmu::parse_size(opt, v)?)
+                        .is_some(),
                     _ => out.replace(PathBuf::from(v)).is_some(),
                 };
                 if slot_was_set {
@@ -270,6 +300,7 @@ where
         quiet,
         output_interval,
         initial_values,
+        unpack_limit: unpack_limit.unwrap_or(crate::fmu::DEFAULT_UNPACK_LIMIT),
     }))
 }
 

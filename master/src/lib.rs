@@ -28,7 +28,7 @@ use anyhow::{bail, Context, Result};
 use crate::cli::{Args, Grid};
 use crate::connect::describe_connections;
 use crate::csv::CsvSink;
-use crate::fmu::FmuSlave;
+use crate::fmu::{FmuSlave, LoadOptions};
 use crate::sim::Plan;
 use crate::variables::FmuInfo;
 
@@ -94,8 +94,11 @@ pub fn run_args(args: &Args) -> Result<i32> {
 /// Load every `--fmu`, refusing a second FMU with the same instance name.
 fn load_all(args: &Args) -> Result<Vec<FmuSlave>> {
     let mut slaves: Vec<FmuSlave> = Vec::with_capacity(args.fmus.len());
+    let options = LoadOptions {
+        unpack_limit: args.unpack_limit,
+    };
     for path in &args.fmus {
-        let s = FmuSlave::load(path)?;
+        let s = FmuSlave::load_with(path, &options)?;
         if let Some(other) = slaves.iter().find(|o| o.info.instance == s.info.instance) {
             bail!(
                 "{}: instance name {} is used twice (each FMU may appear once)",

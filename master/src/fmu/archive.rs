@@ -1,63 +1,166 @@
 //! Opening an .fmu: only what the master needs is extracted (modelDescription.xml, this
 //! platform's binary and resources/), never documentation/, sources/ or the binaries of other
 //! platforms, which would dominate the start-up time.
+//!
+//! Every name taken from the archive is checked before any file is written ([`names`]): the
+//! modelIdentifier, which names the library, must be one safe path component, and each
+//! resources/ entry a relative path of plain components; symbolic-link entries are refused.
+//! Files are created only under a fresh temporary directory of the master's own (or in its
+//! cache), never over an existing file or through a link. What is inflated is counted as it
+//! is inflated ([`limits`]).
 
-use std::fs::File;
-use std::io::{BufReader, Read};
-use std::path::{Component, Path};
+use std::fs::{File, OpenOptions};
+use std::io::{BufReader, Write};
+use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result};
+use anyhow::{bail, Context, Result};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::traits::FmiImport;
 
-use super::cache;
+use super::cache::{self, Trouble};
+use super::limits::{Budget, InflateError};
+use super::names;
 
 type Archive = zip::ZipArchive<BufReader<File>>;
 
 /// Read the archive, parse its modelDescription.xml with the `fmi` crate and extract the shared
 /// library the crate will load (its own platform-folder rule, through the binary cache when
-/// there is one) and the resources.
-pub fn open(path: &Path) -> Result<Fmi2Import> {
-    open_with_cache(path, cache::default_dir().as_deref())
+/// there is one) and the resources, inflating at most `unpack_limit` bytes in all.
+pub fn open(path: &Path, unpack_limit: u64) -> Result<Fmi2Import> {
+    open_with_cache(path, cache::default_dir().as_deref(), unpack_limit)
 }
 
-pub fn open_with_cache(path: &Path, cache_dir: Option<&Path>) -> Result<Fmi2Import> {
+pub fn open_with_cache(
+    path: &Path,
+    cache_dir: Option<&Path>,
+    unpack_limit: u64,
+) -> Result<Fmi2Import> {
     let file = File::open(path).with_context(|| format!("cannot open {}", path.display()))?;
     let mut zip = zip::ZipArchive::new(BufReader::new(file)).context("not a zip archive")?;
-    let mut xml = String::new();
-    zip.by_name("modelDescription.xml")
-        .context("the archive has no modelDescription.xml")?
-        .read_to_string(&mut xml)
-        .context("cannot read modelDescription.xml")?;
+    let mut budget = Budget::new(unpack_limit);
+    let xml = model_description(&mut zip, &mut budget)?;
+    let resources = resources(&mut zip, &mut budget)?;
+    let temp =
+        std::path::absolute(std::env::temp_dir()).context("cannot find the temporary directory")?;
     let dir = tempfile::Builder::new()
         .prefix("cosim-master")
-        .tempdir()
-        .context("cannot create a temporary directory")?;
+        .tempdir_in(&temp)
+        .with_context(|| format!("cannot create a temporary directory in {}", temp.display()))?;
     let import = Fmi2Import::new(dir, &xml).context("cannot parse modelDescription.xml")?;
     if let Some(cs) = &import.model_description().co_simulation {
-        let library = import.shared_lib_path(&cs.model_identifier)?;
+        let mid = &cs.model_identifier;
+        names::check_model_identifier(mid)?;
+        let library = import.shared_lib_path(mid)?;
         let name = zip_name(&library);
+        if names::entry_path(&name).as_deref() != Some(library.as_path()) {
+            bail!(
+                "the library path '{name}' of modelIdentifier '{mid}' leaves the FMU's directory"
+            );
+        }
+        let index = zip.index_for_name(&name).with_context(|| {
+            format!("the archive has no {name} (the binary of {mid} for this platform)")
+        })?;
+        if entry_is_link(&mut zip, index)? {
+            bail!("archive entry '{name}' is a symbolic link (refused)");
+        }
+        budget.file(&name)?;
         let target = import.archive_path().join(&library);
-        // Any trouble with the cache (read-only home, full disk): extract as without one.
-        let cached = cache_dir.is_some_and(|dir| {
-            cache::place(&mut zip, &name, &target, dir).unwrap_or_else(|_| {
-                let _ = std::fs::remove_file(&target);
-                false
-            })
-        });
+        let cached = match cache_dir {
+            None => false,
+            Some(dir) => match cache::place(&mut zip, index, &target, dir, &mut budget) {
+                Ok(()) => true,
+                Err(Trouble::Refused(e)) => return Err(e),
+                Err(Trouble::Unusable(why)) => {
+                    warn_once(&why);
+                    // Whatever the cache left there is in our own directory.
+                    if std::fs::symlink_metadata(&target).is_ok() {
+                        std::fs::remove_file(&target)
+                            .with_context(|| format!("cannot remove {}", target.display()))?;
+                    }
+                    false
+                }
+            },
+        };
         if !cached {
-            extract(&mut zip, &name, import.archive_path())?;
+            extract(
+                &mut zip,
+                index,
+                &name,
+                &library,
+                import.archive_path(),
+                &mut budget,
+            )?;
         }
     }
-    let resources: Vec<String> = zip
-        .file_names()
-        .filter(|n| n.starts_with("resources/") && !n.ends_with('/'))
-        .map(str::to_owned)
-        .collect();
-    for name in resources {
-        extract(&mut zip, &name, import.archive_path())?;
+    for (index, name, relative) in resources {
+        extract(
+            &mut zip,
+            index,
+            &name,
+            &relative,
+            import.archive_path(),
+            &mut budget,
+        )?;
     }
     Ok(import)
+}
+
+/// A cache that cannot be used is said once a run, not once an FMU.
+fn warn_once(why: &str) {
+    static WARNED: std::sync::Once = std::sync::Once::new();
+    WARNED.call_once(|| eprintln!("warning: binary cache not used: {why}"));
+}
+
+/// modelDescription.xml, read into memory within the budget.
+fn model_description(zip: &mut Archive, budget: &mut Budget) -> Result<String> {
+    let name = "modelDescription.xml";
+    let mut entry = zip
+        .by_name(name)
+        .context("the archive has no modelDescription.xml")?;
+    let declared = entry.size();
+    let mut bytes = Vec::new();
+    budget
+        .inflate(name, declared, &mut entry, |chunk| {
+            bytes.extend_from_slice(chunk);
+            Ok(())
+        })
+        .map_err(|e| match e {
+            InflateError::Archive(e) => e,
+            InflateError::Write(e) => anyhow::Error::new(e),
+        })?;
+    String::from_utf8(bytes).context("modelDescription.xml is not UTF-8")
+}
+
+/// The resources/ entries to extract, every name checked: (index, name, relative path).
+fn resources(zip: &mut Archive, budget: &mut Budget) -> Result<Vec<(usize, String, PathBuf)>> {
+    let mut out = Vec::new();
+    let mut declared = 0u64;
+    for index in 0..zip.len() {
+        let entry = zip.by_index_raw(index)?;
+        let name = entry.name();
+        if !name.starts_with("resources/") || name.ends_with('/') {
+            continue;
+        }
+        let relative = names::entry_path(name).with_context(|| {
+            format!(
+                "archive entry '{}' leaves the FMU's directory (an absolute path, or an empty,                  '.' or '..' component, or one with '\\', ':' or NUL)",
+                name.escape_debug()
+            )
+        })?;
+        if entry.is_symlink() {
+            bail!("archive entry '{name}' is a symbolic link (refused: it could lead out of the FMU's directory)");
+        }
+        budget.file(name)?;
+        // Refuse up front what declares too much; what lies is caught while inflating.
+        declared = declared.saturating_add(entry.size());
+        budget.fits(name, entry.size(), declared)?;
+        out.push((index, name.to_owned(), relative));
+    }
+    Ok(out)
+}
+
+fn entry_is_link(zip: &mut Archive, index: usize) -> Result<bool> {
+    Ok(zip.by_index_raw(index)?.is_symlink())
 }
 
 /// A relative path as a zip entry name ('/' separators whatever the platform).
@@ -66,28 +169,48 @@ fn zip_name(path: &Path) -> String {
     parts.join("/")
 }
 
-/// Extract one entry under `root`; an entry that is missing is left to the library loader to
-/// report, one whose name leaves `root` is refused.
-fn extract(zip: &mut Archive, name: &str, root: &Path) -> Result<()> {
-    let Ok(mut entry) = zip.by_name(name) else {
-        return Ok(());
-    };
-    let relative = entry
-        .enclosed_name()
-        .filter(|p| p.components().all(|c| matches!(c, Component::Normal(_))))
-        .with_context(|| format!("archive entry '{name}' leaves the FMU's directory"))?;
+/// Inflate entry `index` (`name`, checked: `relative` has only plain components) to
+/// `root/relative`, a file that must not exist yet.
+fn extract(
+    zip: &mut Archive,
+    index: usize,
+    name: &str,
+    relative: &Path,
+    root: &Path,
+    budget: &mut Budget,
+) -> Result<()> {
     let target = root.join(relative);
     if let Some(parent) = target.parent() {
-        std::fs::create_dir_all(parent)?;
+        std::fs::create_dir_all(parent)
+            .with_context(|| format!("cannot create the directory of archive entry '{name}'"))?;
     }
-    let mut out =
-        File::create(&target).with_context(|| format!("cannot create {}", target.display()))?;
-    std::io::copy(&mut entry, &mut out).with_context(|| format!("cannot extract {name}"))?;
+    // create_new: never over an existing file, never through a link.
+    let mut out = OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(&target)
+        .with_context(|| {
+            format!(
+                "cannot create {} for archive entry '{name}'",
+                target.display()
+            )
+        })?;
+    let mut entry = zip.by_index(index)?;
+    let declared = entry.size();
+    budget
+        .inflate(name, declared, &mut entry, |chunk| out.write_all(chunk))
+        .map_err(|e| match e {
+            InflateError::Archive(e) => e,
+            InflateError::Write(e) => {
+                anyhow::Error::new(e).context(format!("cannot write {}", target.display()))
+            }
+        })?;
     Ok(())
 }
 
 #[cfg(test)]
 mod tests {
+    use super::super::limits::DEFAULT_UNPACK_LIMIT;
     use super::*;
     use std::io::Write;
     use zip::write::SimpleFileOptions;
@@ -149,7 +272,7 @@ mod tests {
                 ("resources/table.txt", "1 2 3"),
             ],
         );
-        let import = open_with_cache(&path, None).unwrap();
+        let import = open_with_cache(&path, None, DEFAULT_UNPACK_LIMIT).unwrap();
         let mut expected = vec![library, "resources/table.txt".to_owned()];
         expected.sort();
         assert_eq!(files_under(import.archive_path()), expected);
@@ -165,7 +288,10 @@ mod tests {
                 ("resources/../../escaped.txt", "x"),
             ],
         );
-        let err = format!("{:#}", open_with_cache(&path, None).unwrap_err());
+        let err = format!(
+            "{:#}",
+            open_with_cache(&path, None, DEFAULT_UNPACK_LIMIT).unwrap_err()
+        );
         assert!(err.contains("leaves the FMU's directory"), "{err}");
         std::fs::remove_file(path).unwrap();
     }
@@ -187,14 +313,14 @@ mod tests {
                 std::fs::canonicalize(&p).unwrap(),
             )
         };
-        let a = open_with_cache(&first, Some(cache.path())).unwrap();
+        let a = open_with_cache(&first, Some(cache.path()), DEFAULT_UNPACK_LIMIT).unwrap();
         let (text, entry) = read(&a);
         assert_eq!(text, "build 1");
         assert!(
             entry.starts_with(std::fs::canonicalize(cache.path()).unwrap()),
             "{entry:?}"
         );
-        let b = open_with_cache(&first, Some(cache.path())).unwrap();
+        let b = open_with_cache(&first, Some(cache.path()), DEFAULT_UNPACK_LIMIT).unwrap();
         assert_eq!(
             read(&b),
             (text, entry.clone()),
@@ -204,7 +330,7 @@ mod tests {
             "cache-2",
             &[("modelDescription.xml", XML), (&name, "build 2")],
         );
-        let c = open_with_cache(&second, Some(cache.path())).unwrap();
+        let c = open_with_cache(&second, Some(cache.path()), DEFAULT_UNPACK_LIMIT).unwrap();
         let (text, other) = read(&c);
         assert_eq!(text, "build 2");
         assert_ne!(other, entry, "other bytes, other entry");

@@ -13,7 +13,11 @@
 mod archive;
 mod cache;
 mod describe;
+mod limits;
 mod logger;
+mod names;
+
+pub use limits::{parse_size, DEFAULT_UNPACK_LIMIT, MAX_FILES};
 
 use std::ffi::CString;
 use std::path::Path;
@@ -26,6 +30,21 @@ use fmi::traits::FmiImport;
 use crate::sim::{Slave, Status};
 use crate::variables::FmuInfo;
 use logger::LogEnv;
+
+/// How an archive is opened.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct LoadOptions {
+    /// Bytes that everything extracted from the archive may inflate to in all (`--unpack-limit`).
+    pub unpack_limit: u64,
+}
+
+impl Default for LoadOptions {
+    fn default() -> LoadOptions {
+        LoadOptions {
+            unpack_limit: DEFAULT_UNPACK_LIMIT,
+        }
+    }
+}
 
 /// One instantiated FMU. Field order matters for dropping: the instance is freed in `Drop`, then
 /// the library is unloaded, then the extracted files are deleted.
@@ -48,10 +67,15 @@ impl FmuSlave {
     /// Open the FMU, load its library and instantiate it for co-simulation (visible = false,
     /// loggingOn = false). The instance name is the modelIdentifier.
     pub fn load(path: &Path) -> Result<FmuSlave> {
+        FmuSlave::load_with(path, &LoadOptions::default())
+    }
+
+    /// [`FmuSlave::load`] with other options.
+    pub fn load_with(path: &Path, options: &LoadOptions) -> Result<FmuSlave> {
         if !path.is_file() {
             bail!("{}: no such file", path.display());
         }
-        let import = archive::open(path)
+        let import = archive::open(path, options.unpack_limit)
             .with_context(|| format!("{}: cannot import FMU", path.display()))?;
         let md = import.model_description();
         if !md.fmi_version.trim().starts_with("2.") {

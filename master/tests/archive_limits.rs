@@ -1,0 +1,144 @@
+//! Zip bombs: what an archive inflates to is counted while inflating, whatever it declares,
+//! and refused past the unpack limit (256 MiB by default, `--unpack-limit` to change it).
+
+mod common;
+mod crafted;
+
+use common::{fixture_fmu, scratch};
+use crafted::{is_empty, master_in, one_step, read_entries, write_zip, Entry};
+
+const MIB: u64 = 1 << 20;
+
+#[test]
+fn a_resource_bomb_with_a_lying_size_is_refused_at_the_default_limit() {
+    let Some(plant) = fixture_fmu("Plant") else {
+        return;
+    };
+    let root = scratch("limits-bomb");
+    let tmp = root.join("tmp");
+    std::fs::create_dir_all(&tmp).unwrap();
+    let mut entries = read_entries(&plant);
+    // 300 MiB of zeros in 1.9 MB, declaring 1000 bytes.
+    entries.push(Entry::bomb("resources/table.bin", b"", 0, 300 * MIB, 1000));
+    let fmu = root.join("bomb.fmu");
+    write_zip(&fmu, &entries);
+    assert!(std::fs::metadata(&fmu).unwrap().len() < 3 * MIB);
+    let out = root.join("out.csv");
+    let (code, stdout, stderr) = one_step(&mut master_in(&root, &tmp, None), &fmu, &out, &[]);
+    assert_eq!(code, 1, "stdout:\n{stdout}\nstderr:\n{stderr}");
+    let want = format!(
+        "{}: cannot import FMU: archive entry 'resources/table.bin' inflates to more than",
+        fmu.display()
+    );
+    assert!(stderr.contains(&want), "{stderr}");
+    assert!(
+        stderr.contains("(it declares 1000): over the unpack limit of 268435456 bytes"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("--unpack-limit"), "{stderr}");
+    assert!(is_empty(&tmp), "the temporary directory was left behind");
+}
+
+#[test]
+fn a_model_description_bomb_is_refused_before_it_fills_memory() {
+    let Some(plant) = fixture_fmu("Plant") else {
+        return;
+    };
+    let root = scratch("limits-xml");
+    let tmp = root.join("tmp");
+    std::fs::create_dir_all(&tmp).unwrap();
+    let entries: Vec<Entry> = read_entries(&plant)
+        .into_iter()
+        .map(|e| {
+            if e.name == "modelDescription.xml" {
+                // The real XML, then 64 MiB of trailing blanks (still well-formed XML).
+                Entry::bomb(&e.name, &e.data, b' ', 64 * MIB, e.data.len() as u32)
+            } else {
+                e
+            }
+        })
+        .collect();
+    let fmu = root.join("xml-bomb.fmu");
+    write_zip(&fmu, &entries);
+    let out = root.join("out.csv");
+    let (code, _, stderr) = one_step(
+        &mut master_in(&root, &tmp, None),
+        &fmu,
+        &out,
+        &["--unpack-limit", "4M"],
+    );
+    assert_eq!(code, 1, "{stderr}");
+    assert!(
+        stderr.contains("archive entry 'modelDescription.xml' inflates to more than 4194304 bytes"),
+        "{stderr}"
+    );
+    assert!(is_empty(&tmp));
+}
+
+#[test]
+fn the_unpack_limit_option_lowers_and_raises_the_limit() {
+    let Some(plant) = fixture_fmu("Plant") else {
+        return;
+    };
+    let root = scratch("limits-option");
+    let tmp = root.join("tmp");
+    std::fs::create_dir_all(&tmp).unwrap();
+    let mut entries = read_entries(&plant);
+    entries.push(Entry::stored(
+        "resources/table.bin",
+        &vec![7u8; 3 * MIB as usize],
+    ));
+    let fmu = root.join("table.fmu");
+    write_zip(&fmu, &entries);
+    let out = root.join("out.csv");
+    let run = |extra: &[&str]| one_step(&mut master_in(&root, &tmp, None), &fmu, &out, extra);
+
+    let (code, _, stderr) = run(&["--unpack-limit", "2M"]);
+    assert_eq!(code, 1, "{stderr}");
+    assert!(
+        stderr.contains("archive entry 'resources/table.bin' declares 3145728 bytes, ")
+            && stderr.contains("over the unpack limit of 2097152 bytes"),
+        "{stderr}"
+    );
+    assert!(is_empty(&tmp));
+    for ok in [&["--unpack-limit", "8M"][..], &[]] {
+        let (code, _, stderr) = run(ok);
+        assert_eq!(code, 0, "{ok:?}: {stderr}");
+    }
+    for (bad, why) in [
+        ("0", "not a whole number of bytes > 0"),
+        ("2T", "unknown unit"),
+    ] {
+        let (code, _, stderr) = run(&["--unpack-limit", bad]);
+        assert_eq!(code, 2, "{bad}: {stderr}");
+        assert!(
+            stderr.contains(&format!("--unpack-limit: '{bad}'")) && stderr.contains(why),
+            "{stderr}"
+        );
+    }
+}
+
+#[test]
+fn too_many_files_are_refused() {
+    let Some(plant) = fixture_fmu("Plant") else {
+        return;
+    };
+    let root = scratch("limits-files");
+    let tmp = root.join("tmp");
+    std::fs::create_dir_all(&tmp).unwrap();
+    let mut entries = read_entries(&plant);
+    // MAX_FILES resources, and the binary is one more.
+    for k in 0..10_000 {
+        entries.push(Entry::stored(&format!("resources/f{k}"), b""));
+    }
+    let fmu = root.join("many.fmu");
+    write_zip(&fmu, &entries);
+    let out = root.join("out.csv");
+    let (code, _, stderr) = one_step(&mut master_in(&root, &tmp, None), &fmu, &out, &[]);
+    assert_eq!(code, 1, "{stderr}");
+    assert!(
+        stderr.contains("is one file too many: at most 10000"),
+        "{stderr}"
+    );
+    assert!(is_empty(&tmp));
+}
