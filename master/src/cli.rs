@@ -74,7 +74,7 @@ ENVIRONMENT:
                       or $HOME/.cache/cosim-master when XDG_CACHE_HOME is unset, empty or
                       relative; no cache without an absolute HOME. The directory is created with
                       mode 0700 and used only if it belongs to the user and nobody else can
-                      write to it; an entry is used only if its SHA-256 and CRC-32 still match
+                      write to it; an entry is used only if its SHA-256 still matches
                       (otherwise it is rewritten, with a warning). A cache that cannot be used
                       gives a warning and the binary is extracted as without one.
 

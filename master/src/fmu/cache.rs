@@ -2,19 +2,21 @@
 //! FMU's binary is most of its archive, and inflating it was most of a short run's start-up.
 //!
 //! An entry is named `<K>-<D>-<library>`: K is (the first 128 bits of) the SHA-256 of the
-//! archive entry's compression method, CRC-32, sizes and compressed bytes (read without
-//! inflating), so a rebuilt FMU gets a new entry; D is the SHA-256 of the inflated bytes,
-//! computed as they were written. Before an entry is used it is opened without following a
-//! link and must be a regular file of this user, writable by nobody else, of the archive's
-//! uncompressed size, whose SHA-256 is D and whose CRC-32 is the archive's; one that is not
-//! (written over, truncated, replaced by a link) is reported and replaced. Entries are written
-//! to a temporary file in the directory (mode 0600, then 0500) and renamed, so concurrent runs
-//! never see half a file; the import's directory gets a symlink to the entry.
+//! archive entry's compression method, CRC-32, sizes and compressed bytes (read, not
+//! inflated, on every run), so a rebuilt FMU gets a new entry; D is the SHA-256 of the
+//! inflated bytes, computed as they were written. Before an entry is used it is opened without
+//! following a link and must be a regular file of this user, writable by nobody else, of the
+//! archive's uncompressed size, whose SHA-256 is D: one written over, truncated or replaced by
+//! a link is reported and rewritten from the archive. Both hashes cost about 1.5 ms of a run
+//! with the project's two FMUs (2.2 MB hashed), far less than inflating the 1.5 MB again.
+//! Entries are written to a temporary file in the directory (mode 0600, then 0500) and
+//! renamed, so concurrent runs never see half a file; the import's directory gets a symlink
+//! to the entry.
 //!
 //! The directory is created with mode 0700 and is not used (a warning, then the binary is
 //! extracted as without a cache) unless it belongs to the user and is writable by nobody
-//! else: someone who could write there could hand the master any library. Someone with the
-//! user's own rights is not guarded against (they could as well replace the master).
+//! else: whoever can write there could also rename a forged file to match its own D. Someone
+//! with the user's own rights is not guarded against (they could as well replace the master).
 //!
 //! `COSIM_MASTER_CACHE=DIR` moves the cache (relative: to the current directory), `=off` (or
 //! empty) disables it; the default is `$XDG_CACHE_HOME/cosim-master`, or
@@ -95,8 +97,8 @@ pub fn place(
         .file_name()
         .map(|f| f.to_string_lossy().into_owned())
         .unwrap_or_default();
-    let (name, size, crc, key) = key(zip, index).map_err(Trouble::Refused)?;
-    let cached = match find(dir, &key, &file_name, size, crc) {
+    let (name, size, key) = key(zip, index).map_err(Trouble::Refused)?;
+    let cached = match find(dir, &key, &file_name, size) {
         Some(path) => {
             budget.charge(&name, size).map_err(Trouble::Refused)?;
             path
@@ -157,8 +159,8 @@ fn hex(bytes: &[u8]) -> String {
     bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
-/// The entry's name, declared size and CRC-32, and its key K.
-fn key(zip: &mut Archive, index: usize) -> anyhow::Result<(String, u64, u32, String)> {
+/// The entry's name and declared size, and its key K.
+fn key(zip: &mut Archive, index: usize) -> anyhow::Result<(String, u64, String)> {
     let mut raw = zip.by_index_raw(index)?;
     let (name, size, crc) = (raw.name().to_owned(), raw.size(), raw.crc32());
     let mut h = Sha256::new();
@@ -174,7 +176,7 @@ fn key(zip: &mut Archive, index: usize) -> anyhow::Result<(String, u64, u32, Str
         }
         h.update(&buf[..n]);
     }
-    Ok((name, size, crc, hex(&h.finalize()[..HEX / 2])))
+    Ok((name, size, hex(&h.finalize()[..HEX / 2])))
 }
 
 /// The name's D if `name` is an entry `<key>-<D>-<file_name>`.
@@ -188,7 +190,7 @@ fn digest_of<'a>(name: &'a str, key: &str, file_name: &str) -> Option<&'a str> {
 }
 
 /// A verified entry for `key`; entries that fail verification are reported and removed.
-fn find(dir: &Path, key: &str, file_name: &str, size: u64, crc: u32) -> Option<PathBuf> {
+fn find(dir: &Path, key: &str, file_name: &str, size: u64) -> Option<PathBuf> {
     for e in fs::read_dir(dir).ok()?.flatten() {
         let name = e.file_name();
         let Some(digest) = digest_of(&name.to_string_lossy(), key, file_name).map(str::to_owned)
@@ -196,7 +198,7 @@ fn find(dir: &Path, key: &str, file_name: &str, size: u64, crc: u32) -> Option<P
             continue;
         };
         let path = e.path();
-        match verify(&path, &digest, size, crc) {
+        match verify(&path, &digest, size) {
             Ok(()) => return Some(path),
             Err(why) => {
                 eprintln!("warning: cache entry {} {why}: replaced", path.display());
@@ -208,7 +210,7 @@ fn find(dir: &Path, key: &str, file_name: &str, size: u64, crc: u32) -> Option<P
 }
 
 /// Check a cache entry before it is used (see the module's header).
-fn verify(path: &Path, digest: &str, size: u64, crc: u32) -> Result<(), String> {
+fn verify(path: &Path, digest: &str, size: u64) -> Result<(), String> {
     let lstat = fs::symlink_metadata(path).map_err(|e| format!("cannot be read ({e})"))?;
     if lstat.file_type().is_symlink() {
         return Err("is a symbolic link".into());
@@ -252,7 +254,6 @@ fn verify(path: &Path, digest: &str, size: u64, crc: u32) -> Result<(), String> 
         ));
     }
     let mut sha = Sha256::new();
-    let mut crc32 = crc32fast::Hasher::new();
     let mut buf = vec![0; 1 << 16];
     loop {
         let n = file
@@ -262,13 +263,9 @@ fn verify(path: &Path, digest: &str, size: u64, crc: u32) -> Result<(), String> 
             break;
         }
         sha.update(&buf[..n]);
-        crc32.update(&buf[..n]);
     }
     if hex(&sha.finalize()[..HEX / 2]) != digest {
         return Err("does not match the SHA-256 in its name".into());
-    }
-    if crc32.finalize() != crc {
-        return Err("does not match the archive entry's CRC-32".into());
     }
     // Entries in use stay fresh for remove_stale.
     let _ = file.set_modified(SystemTime::now());
