@@ -149,6 +149,15 @@ fn a_tampered_cache_entry_is_never_loaded() {
             "is a symbolic link",
         ),
         (
+            "replaced by a named pipe",
+            Box::new(|e: &Path| {
+                std::fs::remove_file(e).unwrap();
+                let made = Command::new("mkfifo").arg(e).status().unwrap();
+                assert!(made.success());
+            }),
+            "is not a regular file",
+        ),
+        (
             "made writable by others",
             Box::new(|e: &Path| set_mode(e, 0o666)),
             "is writable by others",

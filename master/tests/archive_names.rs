@@ -149,6 +149,21 @@ fn resources_leading_out_or_linking_are_refused_and_nothing_outside_is_touched()
         write_zip(&fmu, &crafted);
         refused_untouched(&root, &tmp, &cache, &fmu, message);
     }
+    // The binary itself as a link to a library elsewhere.
+    let mut crafted: Vec<Entry> = entries
+        .iter()
+        .filter(|e| !e.name.ends_with(".so"))
+        .cloned()
+        .collect();
+    crafted.push(Entry::symlink(
+        "binaries/linux64/Plant.so",
+        root.join("victim/authorized_keys.so").to_str().unwrap(),
+    ));
+    let fmu = root.join("fmus/binary-link.fmu");
+    write_zip(&fmu, &crafted);
+    let message = "archive entry 'binaries/linux64/Plant.so' is a symbolic link";
+    refused_untouched(&root, &tmp, &cache, &fmu, message);
+
     // The same archive without the bad entry runs.
     let mut fine = entries;
     fine.push(Entry::stored("resources/fine.txt", b"1 2 3"));

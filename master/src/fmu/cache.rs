@@ -7,8 +7,9 @@
 //! inflated bytes, computed as they were written. Before an entry is used it is opened without
 //! following a link and must be a regular file of this user, writable by nobody else, of the
 //! archive's uncompressed size, whose SHA-256 is D: one written over, truncated or replaced by
-//! a link is reported and rewritten from the archive. Both hashes cost about 1.5 ms of a run
-//! with the project's two FMUs (2.2 MB hashed), far less than inflating the 1.5 MB again.
+//! a link is reported and rewritten from the archive. The two hashes (2.2 MB for the project's
+//! two FMUs, with SHA-NI where the CPU has it) add about 2.5 ms of CPU to a one-step run that
+//! takes 20 ms without the cache.
 //! Entries are written to a temporary file in the directory (mode 0600, then 0500) and
 //! renamed, so concurrent runs never see half a file; the import's directory gets a symlink
 //! to the entry.
