@@ -58,6 +58,21 @@ fn a_relative_or_empty_cache_setting_still_runs() {
         assert!(!root.join("cosim-master").exists() && !root.join("relxdg").exists());
     }
 
+    // A cache that cannot be made (a file is in the way): a warning, then as without one.
+    let blocker = root.join("a-file");
+    std::fs::write(&blocker, b"user data").unwrap();
+    let (code, text) = run(&mut master_in(&root, &tmp, Some(&blocker)), &plant, &root);
+    assert_eq!(code, 0, "COSIM_MASTER_CACHE=a file:\n{text}");
+    assert!(
+        text.contains(&format!(
+            "warning: binary cache not used: cannot create cache directory {}",
+            blocker.display()
+        )),
+        "{text}"
+    );
+    assert_eq!(std::fs::read(&blocker).unwrap(), b"user data");
+    assert!(is_empty(&tmp));
+
     // A relative HOME and no XDG_CACHE_HOME: no cache, the binary is extracted.
     let mut cmd = master_in(&root, &tmp, None);
     cmd.env_remove("COSIM_MASTER_CACHE")

@@ -8,8 +8,8 @@
 //! following a link and must be a regular file of this user, writable by nobody else, of the
 //! archive's uncompressed size, whose SHA-256 is D: one written over, truncated or replaced by
 //! a link is reported and rewritten from the archive. The two hashes (2.2 MB for the project's
-//! two FMUs, with SHA-NI where the CPU has it) add about 2.5 ms of CPU to a one-step run that
-//! takes 20 ms without the cache.
+//! two FMUs, with SHA-NI where the CPU has it) add about 3 ms of CPU to a one-step run (5 to
+//! 7 ms before; 14 ms without the cache): the price of not trusting the directory's contents.
 //! Entries are written to a temporary file in the directory (mode 0600, then 0500) and
 //! renamed, so concurrent runs never see half a file; the import's directory gets a symlink
 //! to the entry.
