@@ -15,12 +15,12 @@ use crafted::{
 
 const SENTINEL: &[u8] = b"ssh-ed25519 AAAAC3NzaC1lZDI1NTE5AAAAIsentinel user@host\n";
 
-/// A scratch tree: tmp/ (TMPDIR), cache/ (COSIM_MASTER_CACHE), fmus/, and victim/ with the
+/// A scratch tree: tmp/ (TMPDIR), cache/ (COSIM_MASTER_CACHE), fmus/, out/, and victim/ with the
 /// sentinel `authorized_keys.so` that `../../../../victim/authorized_keys` points at from the
 /// master's library folder (TMPDIR/cosim-masterXXXX/binaries/linux64).
 fn tree(name: &str) -> (std::path::PathBuf, std::path::PathBuf, std::path::PathBuf) {
     let root = scratch(name);
-    for d in ["tmp", "cache", "fmus", "victim"] {
+    for d in ["tmp", "cache", "fmus", "victim", "out"] {
         std::fs::create_dir_all(root.join(d)).unwrap();
     }
     std::fs::write(root.join("victim/authorized_keys.so"), SENTINEL).unwrap();
@@ -31,9 +31,11 @@ fn tree(name: &str) -> (std::path::PathBuf, std::path::PathBuf, std::path::PathB
 /// Run the master on `fmu` and check it refused the archive with `message` and touched
 /// nothing outside its temporary and cache directories (and left its temporary one empty).
 fn refused_untouched(root: &Path, tmp: &Path, cache: &Path, fmu: &Path, message: &str) {
-    let skip = [tmp, cache];
+    // The result file of a run that should not happen is judged by the exit code, not here.
+    let results = root.join("out");
+    let skip = [tmp, cache, &results];
     let before = snapshot(root, &skip);
-    let out = root.join("out.csv");
+    let out = results.join("out.csv");
     let (code, stdout, stderr) = one_step(&mut master_in(root, tmp, Some(cache)), fmu, &out, &[]);
     assert_eq!(
         std::fs::read(root.join("victim/authorized_keys.so"))
