@@ -21,7 +21,7 @@ use super::cache::{self, Trouble};
 use super::limits::{Budget, InflateError};
 use super::names;
 
-type Archive = zip::ZipArchive<BufReader<File>>;
+pub(crate) type Archive = zip::ZipArchive<BufReader<File>>;
 
 /// Read the archive, parse its modelDescription.xml with the `fmi` crate and extract the shared
 /// library the crate will load (its own platform-folder rule, through the binary cache when
@@ -82,7 +82,7 @@ pub fn open_with_cache(
             },
         };
         if !cached {
-            extract(
+            inflate_to(
                 &mut zip,
                 index,
                 &name,
@@ -93,7 +93,7 @@ pub fn open_with_cache(
         }
     }
     for (index, name, relative) in resources {
-        extract(
+        inflate_to(
             &mut zip,
             index,
             &name,
@@ -141,15 +141,7 @@ fn resources(zip: &mut Archive, budget: &mut Budget) -> Result<Vec<(usize, Strin
         if !name.starts_with("resources/") || name.ends_with('/') {
             continue;
         }
-        let relative = names::entry_path(name).with_context(|| {
-            format!(
-                "archive entry '{}' leaves the FMU's directory (an absolute path, or an empty,                  '.' or '..' component, or one with '\\', ':' or NUL)",
-                name.escape_debug()
-            )
-        })?;
-        if entry.is_symlink() {
-            bail!("archive entry '{name}' is a symbolic link (refused: it could lead out of the FMU's directory)");
-        }
+        let relative = plain_path(name, entry.is_symlink())?;
         budget.file(name)?;
         // Refuse up front what declares too much; what lies is caught while inflating.
         declared = declared.saturating_add(entry.size());
@@ -163,6 +155,38 @@ fn entry_is_link(zip: &mut Archive, index: usize) -> Result<bool> {
     Ok(zip.by_index_raw(index)?.is_symlink())
 }
 
+/// The relative path entry `name` is extracted to, or why it is refused.
+fn plain_path(name: &str, is_link: bool) -> Result<PathBuf> {
+    let relative = names::entry_path(name).with_context(|| {
+        format!(
+            "archive entry '{}' leaves the FMU's directory (an absolute path, or an empty, '.' \
+             or '..' component, or one with '\\', ':' or NUL)",
+            name.escape_debug()
+        )
+    })?;
+    if is_link {
+        bail!(
+            "archive entry '{name}' is a symbolic link (refused: it could lead out of the FMU's \
+             directory)"
+        );
+    }
+    Ok(relative)
+}
+
+/// Extract entry `name` of an archive (an FMU inside an .ssp) under `root`, by the rules of
+/// resources/ entries and within the default unpack limit; a missing entry is left to the
+/// caller to report.
+#[cfg_attr(not(test), allow(dead_code))]
+pub(crate) fn extract(zip: &mut Archive, name: &str, root: &Path) -> Result<()> {
+    let Some(index) = zip.index_for_name(name) else {
+        return Ok(());
+    };
+    let relative = plain_path(name, entry_is_link(zip, index)?)?;
+    let mut budget = Budget::new(super::limits::DEFAULT_UNPACK_LIMIT);
+    budget.file(name)?;
+    inflate_to(zip, index, name, &relative, root, &mut budget)
+}
+
 /// A relative path as a zip entry name ('/' separators whatever the platform).
 fn zip_name(path: &Path) -> String {
     let parts: Vec<_> = path.iter().map(|p| p.to_string_lossy()).collect();
@@ -171,7 +195,7 @@ fn zip_name(path: &Path) -> String {
 
 /// Inflate entry `index` (`name`, checked: `relative` has only plain components) to
 /// `root/relative`, a file that must not exist yet.
-fn extract(
+fn inflate_to(
     zip: &mut Archive,
     index: usize,
     name: &str,
@@ -293,6 +317,34 @@ mod tests {
             open_with_cache(&path, None, DEFAULT_UNPACK_LIMIT).unwrap_err()
         );
         assert!(err.contains("leaves the FMU's directory"), "{err}");
+        std::fs::remove_file(path).unwrap();
+    }
+
+    #[test]
+    fn an_entry_of_another_archive_is_extracted_by_the_same_rules() {
+        let path = archive(
+            "nested",
+            &[("fmus/a.fmu", "zip"), ("../up.fmu", "x"), ("/abs.fmu", "x")],
+        );
+        let mut zip = zip::ZipArchive::new(BufReader::new(File::open(&path).unwrap())).unwrap();
+        let root = tempfile::tempdir().unwrap();
+        extract(&mut zip, "fmus/a.fmu", root.path()).unwrap();
+        assert_eq!(files_under(root.path()), ["fmus/a.fmu"]);
+        extract(&mut zip, "missing.fmu", root.path()).unwrap();
+        for bad in ["../up.fmu", "/abs.fmu"] {
+            let e = format!("{:#}", extract(&mut zip, bad, root.path()).unwrap_err());
+            assert!(
+                e.contains(&format!("archive entry '{bad}' leaves the FMU's directory")),
+                "{e}"
+            );
+        }
+        // Twice: never over the file already there.
+        let e = format!(
+            "{:#}",
+            extract(&mut zip, "fmus/a.fmu", root.path()).unwrap_err()
+        );
+        assert!(e.contains("cannot create"), "{e}");
+        assert_eq!(files_under(root.path()), ["fmus/a.fmu"]);
         std::fs::remove_file(path).unwrap();
     }
 

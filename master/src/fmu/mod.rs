@@ -19,6 +19,10 @@ mod names;
 
 pub use limits::{parse_size, DEFAULT_UNPACK_LIMIT, MAX_FILES};
 
+// For a caller that unpacks an FMU from another archive (an .ssp), by the same rules.
+#[allow(unused_imports)]
+pub(crate) use archive::{extract as extract_entry, Archive};
+
 use std::ffi::CString;
 use std::path::Path;
 
