@@ -12,10 +12,15 @@
 
 mod archive;
 mod cache;
-
-pub(crate) use archive::{extract as extract_entry, Archive};
 mod describe;
+mod limits;
 mod logger;
+mod names;
+
+pub use limits::{parse_size, DEFAULT_UNPACK_LIMIT, MAX_FILES};
+
+// For the .ssp loader, which unpacks FMUs from another archive by the same rules.
+pub(crate) use archive::{extract as extract_entry, Archive};
 
 use std::ffi::CString;
 use std::path::Path;
@@ -28,6 +33,21 @@ use fmi::traits::FmiImport;
 use crate::sim::{Slave, Status};
 use crate::variables::FmuInfo;
 use logger::LogEnv;
+
+/// How an archive is opened.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct LoadOptions {
+    /// Bytes that everything extracted from the archive may inflate to in all (`--unpack-limit`).
+    pub unpack_limit: u64,
+}
+
+impl Default for LoadOptions {
+    fn default() -> LoadOptions {
+        LoadOptions {
+            unpack_limit: DEFAULT_UNPACK_LIMIT,
+        }
+    }
+}
 
 /// One instantiated FMU. Field order matters for dropping: the instance is freed in `Drop`, then
 /// the library is unloaded, then the extracted files are deleted.
@@ -56,10 +76,19 @@ impl FmuSlave {
     /// [`FmuSlave::load`] under the instance name `instance` (None: the modelIdentifier), so
     /// one FMU may be instantiated twice under two names.
     pub fn load_as(path: &Path, instance: Option<&str>) -> Result<FmuSlave> {
+        Self::load_with(path, instance, &LoadOptions::default())
+    }
+
+    /// [`FmuSlave::load_as`] with other options.
+    pub fn load_with(
+        path: &Path,
+        instance: Option<&str>,
+        options: &LoadOptions,
+    ) -> Result<FmuSlave> {
         if !path.is_file() {
             bail!("{}: no such file", path.display());
         }
-        let import = archive::open(path)
+        let import = archive::open(path, options.unpack_limit)
             .with_context(|| format!("{}: cannot import FMU", path.display()))?;
         let md = import.model_description();
         if !md.fmi_version.trim().starts_with("2.") {
