@@ -55,7 +55,10 @@ pub fn run_args(args: &Args) -> Result<i32> {
 
 /// `--ssp`: the system, its bindings, then `--set`; the grid from the command line or the file.
 fn run_ssp(args: &Args, given: &SspArgs) -> Result<i32> {
-    let system = ssp::load(&given.file, &given.parameter_sets, args.quiet)?;
+    let options = LoadOptions {
+        unpack_limit: args.unpack_limit,
+    };
+    let system = ssp::load(&given.file, &given.parameter_sets, args.quiet, &options)?;
     let file = &given.file;
     let start = given.start.or(system.start_time).unwrap_or(0.0);
     let stop = ssp::grid_value(given.stop, system.stop_time, "--stop", "stopTime", file)?;

@@ -142,3 +142,83 @@ fn too_many_files_are_refused() {
     );
     assert!(is_empty(&tmp));
 }
+
+/// `--ssp`: the .ssd, the .ssv files and the FMUs unpacked from a system file count against the
+/// same limit, checked while inflating; each FMU's own unpacking against another.
+#[test]
+fn a_system_file_is_unpacked_within_the_limit_too() {
+    let Some(plant) = fixture_fmu("Plant") else {
+        return;
+    };
+    let root = scratch("limits-ssp");
+    let tmp = root.join("tmp");
+    std::fs::create_dir_all(&tmp).unwrap();
+    let run = |ssp: &std::path::Path, extra: &[&str]| {
+        let o = master_in(&root, &tmp, None)
+            .arg("--ssp")
+            .arg(ssp)
+            .args(["--step", "0.1", "--stop", "0.1", "--quiet", "--out"])
+            .arg(root.join("out.csv"))
+            .args(extra)
+            .output()
+            .unwrap();
+        (
+            o.status.code().unwrap_or(-1),
+            String::from_utf8_lossy(&o.stderr).into_owned(),
+        )
+    };
+    // A SystemStructure.ssd of 64 MiB that declares 200 bytes.
+    let ssd_bomb = root.join("ssd-bomb.ssp");
+    write_zip(
+        &ssd_bomb,
+        &[Entry::bomb(
+            "SystemStructure.ssd",
+            b"<?xml version=\"1.0\"?>",
+            b' ',
+            64 * MIB,
+            200,
+        )],
+    );
+    let (code, stderr) = run(&ssd_bomb, &["--unpack-limit", "4M"]);
+    assert_eq!(code, 1, "{stderr}");
+    assert!(
+        stderr.contains("archive entry 'SystemStructure.ssd' inflates to more than 4194304 bytes")
+            && stderr.contains(&ssd_bomb.display().to_string()),
+        "{stderr}"
+    );
+    // An FMU of 3 MiB inside the .ssp, against a limit of 2 MiB.
+    let mut inner = read_entries(&plant);
+    inner.push(Entry::stored(
+        "resources/table.bin",
+        &vec![7u8; 3 * MIB as usize],
+    ));
+    let inner_fmu = root.join("inner.fmu");
+    write_zip(&inner_fmu, &inner);
+    let ssd = r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0" name="s">
+  <ssd:System name="s">
+    <ssd:Elements>
+      <ssd:Component name="P" source="resources/inner.fmu" type="application/x-fmu-sharedlibrary"/>
+    </ssd:Elements>
+  </ssd:System>
+</ssd:SystemStructureDescription>
+"#;
+    let ssp = root.join("nested.ssp");
+    write_zip(
+        &ssp,
+        &[
+            Entry::stored("SystemStructure.ssd", ssd.as_bytes()),
+            Entry::stored("resources/inner.fmu", &std::fs::read(&inner_fmu).unwrap()),
+        ],
+    );
+    let (code, stderr) = run(&ssp, &["--unpack-limit", "2M"]);
+    assert_eq!(code, 1, "{stderr}");
+    assert!(
+        stderr.contains("archive entry 'resources/inner.fmu'")
+            && stderr.contains("over the unpack limit of 2097152 bytes"),
+        "{stderr}"
+    );
+    let (code, stderr) = run(&ssp, &["--unpack-limit", "16M"]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(is_empty(&tmp), "the temporary directory was left behind");
+}

@@ -114,9 +114,18 @@ fn warn_once(why: &str) {
 /// modelDescription.xml, read into memory within the budget.
 fn model_description(zip: &mut Archive, budget: &mut Budget) -> Result<String> {
     let name = "modelDescription.xml";
+    if zip.index_for_name(name).is_none() {
+        bail!("the archive has no {name}");
+    }
+    read_text(zip, name, budget)
+}
+
+/// Entry `name`, a UTF-8 text, read into memory within the budget (the bytes are counted as
+/// they are inflated, whatever size the entry declares).
+pub(crate) fn read_text(zip: &mut Archive, name: &str, budget: &mut Budget) -> Result<String> {
     let mut entry = zip
         .by_name(name)
-        .context("the archive has no modelDescription.xml")?;
+        .with_context(|| format!("{name}: no such entry in the archive"))?;
     let declared = entry.size();
     let mut bytes = Vec::new();
     budget
@@ -128,7 +137,7 @@ fn model_description(zip: &mut Archive, budget: &mut Budget) -> Result<String> {
             InflateError::Archive(e) => e,
             InflateError::Write(e) => anyhow::Error::new(e),
         })?;
-    String::from_utf8(bytes).context("modelDescription.xml is not UTF-8")
+    String::from_utf8(bytes).with_context(|| format!("{name} is not UTF-8"))
 }
 
 /// The resources/ entries to extract, every name checked: (index, name, relative path).
@@ -176,14 +185,18 @@ fn plain_path(name: &str, is_link: bool) -> Result<PathBuf> {
 /// Extract entry `name` of an archive (an FMU inside an .ssp) under `root`, by the rules of
 /// resources/ entries and within the default unpack limit; a missing entry is left to the
 /// caller to report.
-pub(crate) fn extract(zip: &mut Archive, name: &str, root: &Path) -> Result<()> {
+pub(crate) fn extract(
+    zip: &mut Archive,
+    name: &str,
+    root: &Path,
+    budget: &mut Budget,
+) -> Result<()> {
     let Some(index) = zip.index_for_name(name) else {
         return Ok(());
     };
     let relative = plain_path(name, entry_is_link(zip, index)?)?;
-    let mut budget = Budget::new(super::limits::DEFAULT_UNPACK_LIMIT);
     budget.file(name)?;
-    inflate_to(zip, index, name, &relative, root, &mut budget)
+    inflate_to(zip, index, name, &relative, root, budget)
 }
 
 /// A relative path as a zip entry name ('/' separators whatever the platform).
@@ -327,6 +340,9 @@ mod tests {
         );
         let mut zip = zip::ZipArchive::new(BufReader::new(File::open(&path).unwrap())).unwrap();
         let root = tempfile::tempdir().unwrap();
+        let mut budget = Budget::new(1 << 20);
+        let mut extract =
+            |zip: &mut Archive, name: &str, root: &Path| extract(zip, name, root, &mut budget);
         extract(&mut zip, "fmus/a.fmu", root.path()).unwrap();
         assert_eq!(files_under(root.path()), ["fmus/a.fmu"]);
         extract(&mut zip, "missing.fmu", root.path()).unwrap();

@@ -20,7 +20,8 @@ mod names;
 pub use limits::{parse_size, DEFAULT_UNPACK_LIMIT, MAX_FILES};
 
 // For the .ssp loader, which unpacks FMUs from another archive by the same rules.
-pub(crate) use archive::{extract as extract_entry, Archive};
+pub(crate) use archive::{extract as extract_entry, read_text, Archive};
+pub(crate) use limits::Budget;
 
 use std::ffi::CString;
 use std::path::Path;

@@ -20,13 +20,13 @@ mod ssd;
 mod xml;
 
 use std::fs::File;
-use std::io::{BufReader, Read};
+use std::io::BufReader;
 use std::path::Path;
 
 use anyhow::{bail, Context, Result};
 
 use crate::connect::Connection;
-use crate::fmu::{extract_entry, Archive, FmuSlave};
+use crate::fmu::{extract_entry, read_text, Archive, Budget, FmuSlave, LoadOptions};
 use crate::sets::StartValue;
 use crate::variables::{Causality, FmuInfo, Value, VarType};
 use ssd::Kind;
@@ -62,17 +62,6 @@ fn entry_name(source: &str) -> Option<String> {
             .iter()
             .any(|p| p.is_empty() || *p == "." || *p == "..");
     (!bad).then(|| s.to_owned())
-}
-
-fn read_text(zip: &mut Archive, name: &str) -> Result<String> {
-    let mut entry = zip
-        .by_name(name)
-        .with_context(|| format!("{name}: no such entry in the archive"))?;
-    let mut text = String::new();
-    entry
-        .read_to_string(&mut text)
-        .with_context(|| format!("{name}: cannot read (UTF-8 XML expected)"))?;
-    Ok(text)
 }
 
 fn var_type(kind: Kind) -> Option<VarType> {
@@ -254,12 +243,24 @@ fn start_value(
     Ok(StartValue { fmu, var, value })
 }
 
-/// Open `file` and load its system; `parameter_sets` empty: every binding applies.
-pub fn load(file: &Path, parameter_sets: &[String], quiet: bool) -> Result<System> {
-    load_parts(file, parameter_sets, quiet).with_context(|| file.display().to_string())
+/// Open `file` and load its system; `parameter_sets` empty: every binding applies. What is
+/// unpacked from the .ssp (the .ssd, .ssv files and FMUs) counts against one
+/// `options.unpack_limit`, and each FMU's own unpacking against another.
+pub fn load(
+    file: &Path,
+    parameter_sets: &[String],
+    quiet: bool,
+    options: &LoadOptions,
+) -> Result<System> {
+    load_parts(file, parameter_sets, quiet, options).with_context(|| file.display().to_string())
 }
 
-fn load_parts(file: &Path, parameter_sets: &[String], quiet: bool) -> Result<System> {
+fn load_parts(
+    file: &Path,
+    parameter_sets: &[String],
+    quiet: bool,
+    options: &LoadOptions,
+) -> Result<System> {
     if !file.is_file() {
         bail!("no such file");
     }
@@ -267,7 +268,8 @@ fn load_parts(file: &Path, parameter_sets: &[String], quiet: bool) -> Result<Sys
     let mut zip: Archive = zip::ZipArchive::new(BufReader::new(f))
         .context("not a zip archive (an .ssp file is one)")?;
     const SSD_NAME: &str = "SystemStructure.ssd";
-    let text = read_text(&mut zip, SSD_NAME)?;
+    let mut budget = Budget::new(options.unpack_limit);
+    let text = read_text(&mut zip, SSD_NAME, &mut budget)?;
     let d = xml::parse(&text)
         .and_then(|root| ssd::system_structure(&root))
         .context(SSD_NAME)?;
@@ -304,9 +306,10 @@ fn load_parts(file: &Path, parameter_sets: &[String], quiet: bool) -> Result<Sys
         }
         let fmu = dir.path().join(&name);
         if !fmu.is_file() {
-            extract_entry(&mut zip, &name, dir.path()).with_context(|| here.clone())?;
+            extract_entry(&mut zip, &name, dir.path(), &mut budget)
+                .with_context(|| here.clone())?;
         }
-        let slave = FmuSlave::load_as(&fmu, Some(&c.name))
+        let slave = FmuSlave::load_with(&fmu, Some(&c.name), options)
             .with_context(|| format!("{here}: {}", c.source))?;
         check_connectors(c, &slave.info).with_context(|| SSD_NAME.to_owned())?;
         if !quiet {
@@ -322,7 +325,7 @@ fn load_parts(file: &Path, parameter_sets: &[String], quiet: bool) -> Result<Sys
     }
     let fmus: Vec<FmuInfo> = slaves.iter().map(|s| s.info.clone()).collect();
     let connections = connections(&d, &fmus).context(SSD_NAME)?;
-    let starts = bindings(&d, &fmus, &mut zip, parameter_sets)?;
+    let starts = bindings(&d, &fmus, &mut zip, &mut budget, parameter_sets)?;
     Ok(System {
         slaves,
         fmus,
@@ -340,6 +343,7 @@ fn bindings(
     d: &ssd::Ssd,
     fmus: &[FmuInfo],
     zip: &mut Archive,
+    budget: &mut Budget,
     wanted: &[String],
 ) -> Result<Vec<StartValue>> {
     const SSD_NAME: &str = "SystemStructure.ssd";
@@ -356,8 +360,8 @@ fn bindings(
                             b.at
                         )
                     })?;
-                    let text =
-                        read_text(zip, &name).with_context(|| format!("{SSD_NAME}: {}", b.at))?;
+                    let text = read_text(zip, &name, budget)
+                        .with_context(|| format!("{SSD_NAME}: {}", b.at))?;
                     let set = xml::parse(&text)
                         .and_then(|root| ssd::parameter_set(&root))
                         .with_context(|| name.clone())?;
