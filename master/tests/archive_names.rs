@@ -94,22 +94,32 @@ fn a_model_identifier_with_a_path_is_refused_and_nothing_outside_is_touched() {
     ];
     for (k, id) in ids.iter().enumerate() {
         let mut crafted = with_model_identifier(&entries, "Plant", id);
-        // Also the name a careless master would compute for an absolute identifier.
-        let library = crafted
-            .iter()
-            .find(|e| e.name.ends_with(".so"))
-            .unwrap()
-            .clone();
-        crafted.push(Entry {
-            name: format!("/{id}.so"),
-            ..library
-        });
+        if id.starts_with('/') {
+            // Also the name a careless master would compute for an absolute identifier.
+            let library = crafted
+                .iter()
+                .find(|e| e.name.ends_with(".so"))
+                .unwrap()
+                .clone();
+            crafted.push(Entry {
+                name: format!("/{id}.so"),
+                ..library
+            });
+        }
         let fmu = root.join(format!("fmus/crafted-{k}.fmu"));
         write_zip(&fmu, &crafted);
-        let message = format!(
-            "modelIdentifier '{}' is not a safe file name",
-            id.escape_debug()
-        );
+        // An archive holding an entry that leads out is refused for that entry before its
+        // modelIdentifier is read; the others for the identifier.
+        let leading_out = crafted
+            .iter()
+            .find(|e| e.name.starts_with('/') || e.name.split(['/', '\\']).any(|p| p == ".."));
+        let message = match leading_out {
+            Some(e) => format!("archive entry '{}' leaves the FMU's directory", e.name),
+            None => format!(
+                "modelIdentifier '{}' is not a safe file name",
+                id.escape_debug()
+            ),
+        };
         refused_untouched(&root, &tmp, &cache, &fmu, &message);
     }
 }

@@ -37,6 +37,9 @@ pub fn open_with_cache(
 ) -> Result<Fmi2Import> {
     let file = File::open(path).with_context(|| format!("cannot open {}", path.display()))?;
     let mut zip = zip::ZipArchive::new(BufReader::new(file)).context("not a zip archive")?;
+    if let Some(name) = zip.file_names().find(|n| names::leads_out(n)) {
+        bail!("archive entry '{name}' leaves the FMU's directory (absolute or with '..'): the archive is refused");
+    }
     let mut budget = Budget::new(unpack_limit);
     let xml = model_description(&mut zip, &mut budget)?;
     let resources = resources(&mut zip, &mut budget)?;
@@ -329,6 +332,25 @@ mod tests {
             open_with_cache(&path, None, DEFAULT_UNPACK_LIMIT).unwrap_err()
         );
         assert!(err.contains("leaves the FMU's directory"), "{err}");
+        std::fs::remove_file(path).unwrap();
+        // Also where the master would never extract it.
+        let path = archive(
+            "escape-doc",
+            &[
+                ("modelDescription.xml", XML),
+                ("documentation/../../../escaped.txt", "x"),
+            ],
+        );
+        let err = format!(
+            "{:#}",
+            open_with_cache(&path, None, DEFAULT_UNPACK_LIMIT).unwrap_err()
+        );
+        assert!(
+            err.contains(
+                "archive entry 'documentation/../../../escaped.txt' leaves the FMU's directory"
+            ),
+            "{err}"
+        );
         std::fs::remove_file(path).unwrap();
     }
 

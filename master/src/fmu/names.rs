@@ -45,9 +45,43 @@ pub fn entry_path(name: &str) -> Option<PathBuf> {
     Some(path)
 }
 
+/// Whether archive entry `name` would lead out of any directory it were extracted to: absolute
+/// (`/`, `\`, a drive `C:`) or with a `..` component. Checked for every entry, also those the
+/// master never extracts, so that a crafted archive is refused as a whole.
+pub fn leads_out(name: &str) -> bool {
+    name.starts_with(['/', '\\'])
+        || name.as_bytes().get(1) == Some(&b':')
+        || name.split(['/', '\\']).any(|part| part == "..")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn names_leading_out_are_found_whatever_the_separator() {
+        for bad in [
+            "/etc/x",
+            "\\x",
+            "C:x",
+            "c:/x",
+            "..",
+            "a/../b",
+            "a\\..\\b",
+            "documentation/../../x",
+        ] {
+            assert!(leads_out(bad), "{bad}");
+        }
+        for good in [
+            "a/b",
+            "documentation/",
+            "a..b/c",
+            "resources/.hidden",
+            "binaries/linux64/P.so",
+        ] {
+            assert!(!leads_out(good), "{good}");
+        }
+    }
 
     #[test]
     fn identifiers_are_one_safe_component() {
