@@ -21,39 +21,37 @@ pub struct RobotParams {
     pub g: f64,
 }
 
-impl RobotParams {
-    /// The number of parameters; the struct is exactly that many f64 (checked at compile time,
-    /// so `..` in the pattern of [`RobotParams::to_array`] cannot hide a new field either).
-    pub const COUNT: usize = 13;
+/// The parameters' names in declaration order, written once: [`RobotParams::to_array`] and
+/// [`RobotParams::from_array`] are generated from this list. Exhaustive by construction: the
+/// struct literal of `from_array` must name every field, and `to_array` destructures the same
+/// list (no `..`), so a new field does not compile until it is listed here.
+macro_rules! field_list {
+    ($($f:ident),* $(,)?) => {
+        impl RobotParams {
+            /// The number of parameters; the struct is exactly that many f64 (checked at compile
+            /// time below).
+            pub const COUNT: usize = [$(stringify!($f)),*].len();
 
-    /// All parameters in declaration order: the key of the equations' cache
-    /// ([`EquationsCache`](crate::robot::EquationsCache)). Exhaustive by construction: the
-    /// pattern names every field (no `..`) and an unused binding is an error, so a new field
-    /// does not compile until it is in the array.
-    #[deny(unused_variables)]
-    pub fn to_array(&self) -> [f64; Self::COUNT] {
-        let Self {
-            M,
-            m,
-            m_s,
-            R,
-            r,
-            L,
-            I_Bz,
-            I_Bx,
-            I_wx,
-            I_wz,
-            I_Sx,
-            I_Sz,
-            g,
-        } = *self;
-        [M, m, m_s, R, r, L, I_Bz, I_Bx, I_wx, I_wz, I_Sx, I_Sz, g]
-    }
+            /// All parameters in declaration order: the key of the equations' cache
+            /// ([`EquationsCache`](crate::robot::EquationsCache)).
+            pub fn to_array(&self) -> [f64; Self::COUNT] {
+                let Self { $($f),* } = *self;
+                [$($f),*]
+            }
+
+            /// The parameters from values in declaration order, the order of `to_array`.
+            pub fn from_array([$($f),*]: [f64; Self::COUNT]) -> Self {
+                Self { $($f),* }
+            }
+        }
+    };
 }
+
+field_list!(M, m, m_s, R, r, L, I_Bz, I_Bx, I_wx, I_wz, I_Sx, I_Sz, g);
 
 const _: () = assert!(
     std::mem::size_of::<RobotParams>() == std::mem::size_of::<[f64; RobotParams::COUNT]>(),
-    "RobotParams gained a field: list it in to_array and update COUNT"
+    "RobotParams gained a field: add it to the field_list! call"
 );
 
 impl Default for RobotParams {

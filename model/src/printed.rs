@@ -124,21 +124,7 @@ pub struct Coeffs {
 
 impl Coeffs {
     pub fn new(p: &RobotParams) -> Self {
-        let RobotParams {
-            M,
-            m,
-            m_s,
-            R,
-            r,
-            L,
-            I_Bz,
-            I_Bx,
-            I_wx,
-            I_wz,
-            I_Sx,
-            I_Sz,
-            g,
-        } = *p;
+        let [M, m, m_s, R, r, L, I_Bz, I_Bx, I_wx, I_wz, I_Sx, I_Sz, g] = p.to_array();
         let mRr = m * R * r;
         let mR2 = m * R * R;
         let m32 = M + 32.0 * m + m_s;

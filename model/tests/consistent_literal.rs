@@ -11,7 +11,10 @@ mod common;
 mod literal;
 
 use common::Lcg;
-use literal::{case_params, random_motors, random_q_qd, residual_rel, state, CASES, TOL, V};
+use literal::{
+    case_params, motor_v, random_q_qd, residual_rel, state, voltage_case, VoltageCase, CASES, TOL,
+    V,
+};
 use nalgebra::{Vector2, Vector4};
 use unicycle_model::consistent;
 use unicycle_model::params::RobotParams;
@@ -184,18 +187,15 @@ fn voltage_mode_derivative_solves_the_literal_equations_and_the_motor_equations(
     let mut rng = Lcg(0x5eed_1003);
     let mut worst = 0.0f64;
     for case in 0..CASES / 4 {
-        let p = case_params(&mut rng, case);
-        let mp = random_motors(&mut rng);
-        let (q, qd) = random_q_qd(&mut rng);
-        let (v, dist) = (rng.vec2(50.0), rng.vec2(10.0));
-        let plant = Plant {
-            robot: Robot::new(Variant::Consistent, p),
-            motors: mp,
-        };
-        let x = state(&q, &qd);
-        let r = plant
-            .respond(&x, &Actuation::Voltage { v, d: dist })
-            .unwrap();
+        let VoltageCase {
+            plant,
+            x,
+            v,
+            dist,
+            r,
+        } = voltage_case(&mut rng, case, Variant::Consistent);
+        let (p, mp) = (plant.robot.params, plant.motors);
+        let qd: Vector4<f64> = x.fixed_rows::<4>(4).into_owned();
         let mut check = |what: String, res: V| {
             let e = residual_rel(res);
             worst = worst.max(e);
@@ -210,14 +210,7 @@ fn voltage_mode_derivative_solves_the_literal_equations_and_the_motor_equations(
         {
             check(format!("equation {i}"), res);
         }
-        let (n, k_m, k_b, B_m, J_m, R_a) = (
-            V::new(mp.n_gear),
-            V::new(mp.k_m),
-            V::new(mp.k_b),
-            V::new(mp.B_m),
-            V::new(mp.J_m),
-            V::new(mp.R_a),
-        );
+        let (n, k_m, k_b, B_m, J_m, R_a) = motor_v(&mp);
         // Motor 1 turns with ψ − β, motor 2 with θ − ξ; U_1 = −T_ψ, U_2 = −T_θ.
         for (k, (a, b), u) in [
             (0, (PSI, BETA), -r.wheel_torque[1]),

@@ -128,28 +128,7 @@ fn the_key_is_the_bits_of_the_parameters() {
 
 /// The parameters from values in declaration order, the order of `to_array`.
 fn params_from(v: [f64; 13]) -> RobotParams {
-    let mut p = RobotParams::default();
-    let RobotParams {
-        M,
-        m,
-        m_s,
-        R,
-        r,
-        L,
-        I_Bz,
-        I_Bx,
-        I_wx,
-        I_wz,
-        I_Sx,
-        I_Sz,
-        g,
-    } = &mut p;
-    for (field, value) in [M, m, m_s, R, r, L, I_Bz, I_Bx, I_wx, I_wz, I_Sx, I_Sz, g]
-        .into_iter()
-        .zip(v)
-    {
-        *field = value;
-    }
+    let p = RobotParams::from_array(v);
     assert_eq!(p.to_array().map(f64::to_bits), v.map(f64::to_bits));
     p
 }

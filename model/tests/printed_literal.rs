@@ -12,7 +12,10 @@ mod common;
 mod literal;
 
 use common::Lcg;
-use literal::{case_params, random_motors, random_q_qd, residual_rel, state, CASES, TOL, V};
+use literal::{
+    case_params, motor_v, random_q_qd, residual_rel, state, voltage_case, VoltageCase, CASES, TOL,
+    V,
+};
 use nalgebra::{Vector2, Vector4};
 use unicycle_model::params::RobotParams;
 use unicycle_model::plant::{Actuation, Plant, State};
@@ -22,56 +25,6 @@ use unicycle_model::trig;
 
 /// The paper's order (θ, β, ξ, ψ) → canonical index.
 const PAPER: [usize; 4] = [THETA, BETA, XI, PSI];
-
-/// The parameters as `V`s, named as printed.
-struct Pv {
-    M: V,
-    m: V,
-    m_s: V,
-    R: V,
-    r: V,
-    L: V,
-    I_Bz: V,
-    I_Bx: V,
-    I_wx: V,
-    I_wz: V,
-    I_Sx: V,
-    I_Sz: V,
-    g: V,
-}
-
-fn pv(p: &RobotParams) -> Pv {
-    let RobotParams {
-        M,
-        m,
-        m_s,
-        R,
-        r,
-        L,
-        I_Bz,
-        I_Bx,
-        I_wx,
-        I_wz,
-        I_Sx,
-        I_Sz,
-        g,
-    } = *p;
-    Pv {
-        M: V::new(M),
-        m: V::new(m),
-        m_s: V::new(m_s),
-        R: V::new(R),
-        r: V::new(r),
-        L: V::new(L),
-        I_Bz: V::new(I_Bz),
-        I_Bx: V::new(I_Bx),
-        I_wx: V::new(I_wx),
-        I_wz: V::new(I_wz),
-        I_Sx: V::new(I_Sx),
-        I_Sz: V::new(I_Sz),
-        g: V::new(g),
-    }
-}
 
 /// sθ, cθ, sβ, cβ, sξ, cξ and the printed abbreviations P = sθ cθ + cθ², N = sθ cθ − cθ².
 struct Tr {
@@ -107,21 +60,8 @@ fn tr(q: &Vector4<f64>, sin_cos: SinCos) -> Tr {
 
 /// The mass matrix as printed, rows and columns in the paper's order (θ, β, ξ, ψ).
 fn a_printed(p: &RobotParams, q: &Vector4<f64>, sin_cos: SinCos) -> [[V; 4]; 4] {
-    let Pv {
-        M,
-        m,
-        m_s,
-        R,
-        r,
-        L,
-        I_Bz,
-        I_Bx,
-        I_wx,
-        I_wz,
-        I_Sx,
-        I_Sz,
-        ..
-    } = pv(p);
+    // The parameters as `V`s, named as printed.
+    let [M, m, m_s, R, r, L, I_Bz, I_Bx, I_wx, I_wz, I_Sx, I_Sz, _] = p.to_array().map(V::new);
     let Tr {
         st,
         ct,
@@ -188,21 +128,8 @@ fn a_printed(p: &RobotParams, q: &Vector4<f64>, sin_cos: SinCos) -> [[V; 4]; 4] 
 
 /// The velocity and gravity terms as printed, in the paper's order (θ, β, ξ, ψ).
 fn h_printed(p: &RobotParams, q: &Vector4<f64>, qd: &Vector4<f64>, sin_cos: SinCos) -> [V; 4] {
-    let Pv {
-        M,
-        m,
-        m_s,
-        R,
-        r,
-        L,
-        I_Bz,
-        I_Bx,
-        I_wx,
-        I_Sx,
-        I_Sz,
-        g,
-        ..
-    } = pv(p);
+    // The parameters as `V`s, named as printed.
+    let [M, m, m_s, R, r, L, I_Bz, I_Bx, I_wx, _, I_Sx, I_Sz, g] = p.to_array().map(V::new);
     let Tr {
         st,
         ct,
@@ -398,17 +325,16 @@ fn voltage_mode_derivative_solves_the_literal_equations_and_the_motor_equations(
     let mut rng = Lcg(0x5eed_0003);
     let mut worst = 0.0f64;
     for case in 0..CASES / 4 {
-        let p = case_params(&mut rng, case);
-        let mp = random_motors(&mut rng);
-        let (q, qd) = random_q_qd(&mut rng);
-        let (v, dist) = (rng.vec2(50.0), rng.vec2(10.0));
-        let plant = Plant {
-            robot: Robot::new(Variant::Printed, p),
-            motors: mp,
-        };
-        let x = state(&q, &qd);
+        let VoltageCase {
+            plant,
+            x,
+            v,
+            dist,
+            r,
+        } = voltage_case(&mut rng, case, Variant::Printed);
+        let (p, mp) = (plant.robot.params, plant.motors);
+        let qd: Vector4<f64> = x.fixed_rows::<4>(4).into_owned();
         let act = Actuation::Voltage { v, d: dist };
-        let r = plant.respond(&x, &act).unwrap();
         let dx = plant.derivative(&x, &act).unwrap();
         assert_eq!(dx.fixed_rows::<4>(4), r.qdd.fixed_rows::<4>(0));
         let mut check = |what: &str, res: V| {
@@ -427,14 +353,7 @@ fn voltage_mode_derivative_solves_the_literal_equations_and_the_motor_equations(
         {
             check(&format!("equation {}", i + 1), res);
         }
-        let n = V::new(mp.n_gear);
-        let (k_m, k_b, B_m, J_m, R_a) = (
-            V::new(mp.k_m),
-            V::new(mp.k_b),
-            V::new(mp.B_m),
-            V::new(mp.J_m),
-            V::new(mp.R_a),
-        );
+        let (n, k_m, k_b, B_m, J_m, R_a) = motor_v(&mp);
         // Motor 1 turns with ψ, motor 2 with θ; U_1 = −T_ψ, U_2 = −T_θ.
         for (k, axis, u) in [(0, PSI, -r.wheel_torque[1]), (1, THETA, -r.wheel_torque[0])] {
             let omega = V::new(-(qd[axis] / mp.n_gear));

@@ -8,10 +8,10 @@
 
 use std::ops::{Add, Mul, Neg, Sub};
 
-use nalgebra::Vector4;
+use nalgebra::{Vector2, Vector4};
 use unicycle_model::params::{MotorParams, RobotParams};
-use unicycle_model::plant::State;
-use unicycle_model::robot::{BETA, PSI, THETA, XI};
+use unicycle_model::plant::{Actuation, Plant, Response, State};
+use unicycle_model::robot::{Robot, Variant, BETA, PSI, THETA, XI};
 
 use crate::common::Lcg;
 
@@ -23,23 +23,11 @@ pub const CASES: usize = 20_000;
 
 /// Each default value times a factor in [0.5, 1.5).
 pub fn random_params(rng: &mut Lcg) -> RobotParams {
-    let d = RobotParams::default();
-    let mut f = || rng.next(0.5, 1.5);
-    RobotParams {
-        M: d.M * f(),
-        m: d.m * f(),
-        m_s: d.m_s * f(),
-        R: d.R * f(),
-        r: d.r * f(),
-        L: d.L * f(),
-        I_Bz: d.I_Bz * f(),
-        I_Bx: d.I_Bx * f(),
-        I_wx: d.I_wx * f(),
-        I_wz: d.I_wz * f(),
-        I_Sx: d.I_Sx * f(),
-        I_Sz: d.I_Sz * f(),
-        g: d.g * f(),
-    }
+    RobotParams::from_array(
+        RobotParams::default()
+            .to_array()
+            .map(|d| d * rng.next(0.5, 1.5)),
+    )
 }
 
 /// The paper's parameters for the first 500 cases, random ones after.
@@ -77,6 +65,58 @@ pub fn random_q_qd(rng: &mut Lcg) -> (Vector4<f64>, Vector4<f64>) {
 
 pub fn state(q: &Vector4<f64>, qd: &Vector4<f64>) -> State {
     State::from_fn(|i, _| if i < 4 { q[i] } else { qd[i - 4] })
+}
+
+/// One voltage-mode case of the variant: a plant of random parameters and motors, a random state
+/// `x`, voltages `v` and disturbances `dist`, and the plant's response `r` to them.
+pub struct VoltageCase {
+    pub plant: Plant,
+    pub x: State,
+    pub v: Vector2<f64>,
+    pub dist: Vector2<f64>,
+    pub r: Response,
+}
+
+pub fn voltage_case(rng: &mut Lcg, case: usize, variant: Variant) -> VoltageCase {
+    let p = case_params(rng, case);
+    let mp = random_motors(rng);
+    let (q, qd) = random_q_qd(rng);
+    let (v, dist) = (rng.vec2(50.0), rng.vec2(10.0));
+    let plant = Plant {
+        robot: Robot::new(variant, p),
+        motors: mp,
+    };
+    let x = state(&q, &qd);
+    let r = plant
+        .respond(&x, &Actuation::Voltage { v, d: dist })
+        .unwrap();
+    VoltageCase {
+        plant,
+        x,
+        v,
+        dist,
+        r,
+    }
+}
+
+/// The motor constants as `V`s: (n, k_m, k_b, B_m, J_m, R_a).
+pub fn motor_v(mp: &MotorParams) -> (V, V, V, V, V, V) {
+    let MotorParams {
+        k_m,
+        k_b,
+        B_m,
+        J_m,
+        R_a,
+        n_gear,
+    } = *mp;
+    (
+        V::new(n_gear),
+        V::new(k_m),
+        V::new(k_b),
+        V::new(B_m),
+        V::new(J_m),
+        V::new(R_a),
+    )
 }
 
 /// |residual| / magnitude (0 for an exact zero).
