@@ -44,7 +44,7 @@ impl Function {
     }
 }
 
-// tests/conformance/tests/fuzz/main.rs holds its own copy of these rules, written from the standard:
+// tests/conformance/src/phase.rs holds its own copy of these rules, written from the standard:
 // an independent oracle of this table, kept apart on purpose.
 const ANY: &[Phase] = &Phase::ALL;
 /// Where values can be read: outputs exist from initialization mode on.

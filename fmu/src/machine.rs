@@ -19,7 +19,7 @@ macro_rules! phases {
     };
 }
 
-// The conformance fuzzer models these phases on its own (tests/conformance/tests/fuzz/main.rs): an
+// The conformance fuzzer models these phases on its own (tests/conformance/src/phase.rs): an
 // independent oracle, kept apart on purpose.
 phases! {
     Instantiated,

@@ -8,6 +8,8 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex, OnceLock};
 
+pub mod phase;
+
 pub use fmu_host::{
     stray_log_messages, Callbacks, Fmi2Api, FmuState, Instance, InstantiateArgs, LogRecord,
     LogSink, Status, FMI2_CS_FUNCTIONS,
@@ -367,6 +369,28 @@ pub fn expect(inst: &Instance, got: Status, want: Status, what: &str) {
         let tail: Vec<_> = log.iter().rev().take(6).rev().collect();
         panic!("{what}: got {got:?}, expected {want:?}; last log messages: {tail:#?}");
     }
+}
+
+/// fmi2SetFMUstate with `state`, asserting fmi2OK (`what` names the call in a failure).
+#[track_caller]
+pub fn restore(inst: &Instance, state: &Option<FmuState>, what: &str) {
+    let state = state.as_ref().expect("a state to restore");
+    expect(inst, inst.set_fmu_state(state), Status::Ok, what);
+}
+
+/// fmi2DeSerializeFMUstate of `bytes` into a new state, then [`restore`] of it, both asserting
+/// fmi2OK (`what` names the pair in a failure); the new state, for the caller to free.
+#[track_caller]
+pub fn restore_serialized(inst: &Instance, bytes: &[u8], what: &str) -> Option<FmuState> {
+    let (s, state) = inst.deserialize_fmu_state(bytes);
+    expect(
+        inst,
+        s,
+        Status::Ok,
+        &format!("{what}: fmi2DeSerializeFMUstate"),
+    );
+    restore(inst, &state, &format!("{what}: fmi2SetFMUstate"));
+    state
 }
 
 /// setupExperiment(start, stop) + enter initialization, asserting fmi2OK.

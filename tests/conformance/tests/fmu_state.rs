@@ -313,21 +313,9 @@ fn adaptive_fuzzy_estimates_survive_a_restore() {
         "F1_hat hardly adapts: {} distinct values in 100 steps",
         distinct.len()
     );
-    expect(
-        &inst,
-        inst.set_fmu_state(state.as_ref().unwrap()),
-        Status::Ok,
-        "fmi2SetFMUstate",
-    );
+    restore(&inst, &state, "fmi2SetFMUstate");
     assert_eq!(run(0.5, 100), first, "F1_hat differs after fmi2SetFMUstate");
-    let (s, mut copy) = inst.deserialize_fmu_state(&bytes);
-    expect(&inst, s, Status::Ok, "fmi2DeSerializeFMUstate");
-    expect(
-        &inst,
-        inst.set_fmu_state(copy.as_ref().unwrap()),
-        Status::Ok,
-        "fmi2SetFMUstate",
-    );
+    let mut copy = restore_serialized(&inst, &bytes, "the serialized state");
     assert_eq!(
         run(0.5, 100),
         first,
@@ -361,19 +349,7 @@ fn a_state_is_restored_whatever_valid_input_the_master_set_after_the_last_step()
         expect(&inst, inst.set_real(&[u], &[1e300]), Status::Ok, input);
         let mut state = Some(new_state(&inst));
         let bytes = inst.serialize_fmu_state(state.as_ref().unwrap()).unwrap();
-        let (s, mut copy) = inst.deserialize_fmu_state(&bytes);
-        expect(
-            &inst,
-            s,
-            Status::Ok,
-            &format!("{id}: fmi2DeSerializeFMUstate"),
-        );
-        expect(
-            &inst,
-            inst.set_fmu_state(copy.as_ref().unwrap()),
-            Status::Ok,
-            "fmi2SetFMUstate",
-        );
+        let mut copy = restore_serialized(&inst, &bytes, id);
         assert_eq!(inst.reals(&[u]).unwrap(), vec![1e300], "{id}: {input}");
         // The restored state goes on once the master corrects the input.
         expect(&inst, inst.set_real(&[u], &[0.01]), Status::Ok, input);

@@ -131,17 +131,15 @@ fn decode(inst: &Instance, vars: &Vars, bytes: Vec<u8>) -> Decoded {
         d.counters = Some(at[0]);
         // The saved last stage: Some, its time, the state it was evaluated at, the inputs, then
         // the derivative, whose first four entries are the state's rates.
-        let state = [
-            "theta",
-            "psi",
-            "beta",
-            "xi",
-            "theta_dot",
-            "psi_dot",
-            "beta_dot",
-            "xi_dot",
-        ];
-        let x = inst.reals(&state.map(|name| vars.vr(name))).unwrap();
+        // The state in the plant's order: the coordinates, then their rates.
+        let coordinates = ["theta", "psi", "beta", "xi"];
+        let rates = coordinates.map(|c| format!("{c}_dot"));
+        let state = coordinates
+            .into_iter()
+            .chain(rates.iter().map(String::as_str));
+        let x = inst
+            .reals(&state.map(|name| vars.vr(name)).collect::<Vec<_>>())
+            .unwrap();
         let mut pattern = vec![1u8];
         pattern.extend(time.to_le_bytes());
         pattern.extend(x.iter().flat_map(|v| v.to_le_bytes()));

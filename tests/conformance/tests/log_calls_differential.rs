@@ -11,6 +11,7 @@
 
 use std::sync::Arc;
 
+use conformance::phase::Phase;
 use conformance::*;
 
 const SEQUENCES: u64 = 24;
@@ -24,17 +25,6 @@ enum Arrays {
     Empty,
     NullVr,
     NullValues,
-}
-
-/// Where the twins are, as far as the answers they agreed on tell.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-enum Phase {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    Terminated,
-    Error,
 }
 
 /// The two instances: `plain` does not log calls, `logging` does.
@@ -423,16 +413,8 @@ fn get_and_set_answer_the_same_with_and_without_log_calls() {
             "{id}: {ok} OK, {refused} refused"
         );
         if seeds.len() > 1 {
-            let every = [
-                Phase::Instantiated,
-                Phase::InitializationMode,
-                Phase::StepComplete,
-                Phase::StepFailed,
-                Phase::Terminated,
-                Phase::Error,
-            ];
             // Only the plant discards steps (it falls); the controllers never do.
-            let missing: Vec<_> = every
+            let missing: Vec<_> = Phase::ALL
                 .iter()
                 .filter(|&&p| {
                     !seen.contains(&p) && (p != Phase::StepFailed || id == "UnicyclePlant")

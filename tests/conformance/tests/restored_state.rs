@@ -149,32 +149,13 @@ fn restored_alike(id: &str, held: bool) {
         let bytes = inst.serialize_fmu_state(state.as_ref().unwrap()).unwrap();
 
         let straight = outputs_on(&inst, &outs, &inputs, t0, N2);
-        expect(
-            &inst,
-            inst.set_fmu_state(state.as_ref().unwrap()),
-            Status::Ok,
-            "fmi2SetFMUstate",
-        );
+        restore(&inst, &state, "fmi2SetFMUstate");
         let via_set = outputs_on(&inst, &outs, &inputs, t0, N2);
-        let (s, mut copy) = inst.deserialize_fmu_state(&bytes);
-        expect(&inst, s, Status::Ok, "fmi2DeSerializeFMUstate");
-        expect(
-            &inst,
-            inst.set_fmu_state(copy.as_ref().unwrap()),
-            Status::Ok,
-            "set the copy",
-        );
+        let mut copy = restore_serialized(&inst, &bytes, "the copy");
         let via_bytes = outputs_on(&inst, &outs, &inputs, t0, N2);
         // In another instance, never initialized: the buffer brings everything.
         let other = instantiate(&api, "other");
-        let (s, mut elsewhere) = other.deserialize_fmu_state(&bytes);
-        expect(&other, s, Status::Ok, "fmi2DeSerializeFMUstate elsewhere");
-        expect(
-            &other,
-            other.set_fmu_state(elsewhere.as_ref().unwrap()),
-            Status::Ok,
-            "set",
-        );
+        let mut elsewhere = restore_serialized(&other, &bytes, "elsewhere");
         let via_other = outputs_on(&other, &outs, &inputs, t0, N2);
 
         if !held || id.starts_with("UnicyclePlant") {

@@ -15,8 +15,9 @@
 //! | Get*Status                            | StepComplete, StepFailed, Terminated          |                   |
 //! | CancelStep, derivatives               | never (unsupported)                           |                   |
 //!
-//! This table is a deliberate independent oracle of the runtime's own table (fmu/src/legal.rs):
-//! written from the standard, not derived from the code it checks.
+//! This table (with tests/conformance/src/phase.rs) is a deliberate independent oracle of the
+//! runtime's own table (fmu/src/legal.rs): written from the standard, not derived from the code it
+//! checks.
 //!
 //! A refused call answers fmi2Error, logs a message and changes nothing; only failed computations
 //! (fmi2ExitInitializationMode or a step) move to Error; a read in initialization mode whose
@@ -45,30 +46,10 @@ const SEQUENCES: u64 = 300;
 const CALLS: usize = 40;
 const MAX_STATES: usize = 4;
 
-// Independent oracle of fmu/src/engine.rs's Phase and fmu/src/legal.rs's tables: kept apart on
-// purpose.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-enum Phase {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    Terminated,
-    Error,
-}
-
+// The states and the tables: an independent oracle of fmu/src/legal.rs, kept apart on purpose
+// (tests/conformance/src/phase.rs).
+use conformance::phase::{Phase, READABLE, SETTABLE, STATUS};
 use Phase::*;
-
-// The tables of fmu/src/legal.rs, written again from the standard: kept apart on purpose.
-const READABLE: &[Phase] = &[
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    Terminated,
-    Error,
-];
-const SETTABLE: &[Phase] = &[Instantiated, InitializationMode, StepComplete];
-const STATUS: &[Phase] = &[StepComplete, StepFailed, Terminated];
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Val {

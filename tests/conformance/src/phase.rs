@@ -1,0 +1,36 @@
+//! The FMI 2.0 co-simulation states and which of them admit reads, writes and status queries,
+//! written from the standard: the one test-side copy, used by the call-sequence fuzzer
+//! (tests/conformance/tests/fuzz/main.rs) and the logCalls differential test
+//! (tests/conformance/tests/log_calls_differential.rs).
+//!
+//! An independent oracle of fmu/src/machine.rs's phases and fmu/src/legal.rs's tables: kept apart
+//! from them on purpose (not derived from the code it checks).
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Phase {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+}
+
+use Phase::*;
+
+impl Phase {
+    pub const ALL: [Phase; 6] = [
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ];
+}
+
+/// Where values can be read: outputs exist from initialization mode on, every state but the first.
+pub const READABLE: &[Phase] = Phase::ALL.split_at(1).1;
+pub const SETTABLE: &[Phase] = &[Instantiated, InitializationMode, StepComplete];
+/// fmi2Get*Status: about the last fmi2DoStep.
+pub const STATUS: &[Phase] = &[StepComplete, StepFailed, Terminated];
