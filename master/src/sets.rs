@@ -44,6 +44,19 @@ pub struct StartValue {
 
 /// Resolve `--set` requests: unknown instances or variables, values that do not parse as the
 /// declared type, and variables the master must not set are errors.
+/// Refuses a start value for a variable of a causality that takes none (independent, calculated
+/// parameter): the one rule of `--set` and of the SSP parameter sets. `what` names the variable,
+/// the message goes on "has causality ... and cannot be set".
+pub fn check_settable(causality: Causality, what: std::fmt::Arguments) -> Result<()> {
+    if matches!(
+        causality,
+        Causality::Independent | Causality::CalculatedParameter
+    ) {
+        bail!("{what} has causality {causality} and cannot be set");
+    }
+    Ok(())
+}
+
 pub fn resolve_sets(fmus: &[FmuInfo], sets: &[SetRequest]) -> Result<Vec<StartValue>> {
     let mut out = Vec::with_capacity(sets.len());
     for s in sets {
@@ -67,17 +80,10 @@ pub fn resolve_sets(fmus: &[FmuInfo], sets: &[SetRequest]) -> Result<Vec<StartVa
             )
         })?;
         let info = &fmus[fmu].vars[var];
-        if matches!(
+        check_settable(
             info.causality,
-            Causality::Independent | Causality::CalculatedParameter
-        ) {
-            bail!(
-                "--set {}.{}: variable has causality {} and cannot be set",
-                s.instance,
-                s.var,
-                info.causality
-            );
-        }
+            format_args!("--set {}.{}: variable", s.instance, s.var),
+        )?;
         let value = Value::parse(info.ty, &s.value)
             .with_context(|| format!("--set {}.{}", s.instance, s.var))?;
         out.push(StartValue { fmu, var, value });

@@ -14,21 +14,14 @@ const NS: &str = r#"xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescr
 
 /// G1 (Gain) -> P (Plant) -> G2 (the same Gain FMU again): G1 closes the loop, G2 watches.
 fn ssd() -> String {
+    let g1 = gain("G1", r#" type="application/x-fmu-sharedlibrary""#, "g1");
+    let g2 = gain("G2", "", "g2");
     format!(
         r#"<?xml version="1.0" encoding="UTF-8"?>
 <ssd:SystemStructureDescription {NS} version="1.0" name="twice">
   <ssd:System name="twice">
     <ssd:Elements>
-      <ssd:Component name="G1" type="application/x-fmu-sharedlibrary" source="resources/Gain.fmu">
-        <ssd:Connectors>
-          <ssd:Connector name="x" kind="input"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="u" kind="output"><ssc:Real/></ssd:Connector>
-        </ssd:Connectors>
-        <ssd:ParameterBindings>
-          <ssd:ParameterBinding source="parameters/g1.ssv"/>
-        </ssd:ParameterBindings>
-      </ssd:Component>
-      <ssd:Component name="P" source="resources/Plant.fmu">
+{g1}      <ssd:Component name="P" source="resources/Plant.fmu">
         <ssd:Connectors>
           <ssd:Connector name="u" kind="input"><ssc:Real/></ssd:Connector>
           <ssd:Connector name="x" kind="output"><ssc:Real/></ssd:Connector>
@@ -47,16 +40,7 @@ fn ssd() -> String {
           </ssd:ParameterBinding>
         </ssd:ParameterBindings>
       </ssd:Component>
-      <ssd:Component name="G2" source="resources/Gain.fmu">
-        <ssd:Connectors>
-          <ssd:Connector name="x" kind="input"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="u" kind="output"><ssc:Real/></ssd:Connector>
-        </ssd:Connectors>
-        <ssd:ParameterBindings>
-          <ssd:ParameterBinding source="parameters/g2.ssv"/>
-        </ssd:ParameterBindings>
-      </ssd:Component>
-    </ssd:Elements>
+{g2}    </ssd:Elements>
     <ssd:Connections>
       <ssd:Connection startElement="P" startConnector="x" endElement="G1" endConnector="x"/>
       <ssd:Connection startElement="G1" startConnector="u" endElement="P" endConnector="u"/>
@@ -71,6 +55,23 @@ fn ssd() -> String {
     </ssd:Annotations>
   </ssd:DefaultExperiment>
 </ssd:SystemStructureDescription>
+"#
+    )
+}
+
+/// A component of the Gain FMU (input x, output u) named `name`, with `attrs` after the name
+/// and its gain from parameters/`ssv`.ssv; a line of its own.
+fn gain(name: &str, attrs: &str, ssv: &str) -> String {
+    format!(
+        r#"      <ssd:Component name="{name}"{attrs} source="resources/Gain.fmu">
+        <ssd:Connectors>
+          <ssd:Connector name="x" kind="input"><ssc:Real/></ssd:Connector>
+          <ssd:Connector name="u" kind="output"><ssc:Real/></ssd:Connector>
+        </ssd:Connectors>
+        <ssd:ParameterBindings>
+          <ssd:ParameterBinding source="parameters/{ssv}.ssv"/>
+        </ssd:ParameterBindings>
+      </ssd:Component>
 "#
     )
 }

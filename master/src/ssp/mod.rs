@@ -27,7 +27,7 @@ use anyhow::{bail, Context, Result};
 
 use crate::connect::Connection;
 use crate::fmu::{extract_entry, Archive, FmuSlave};
-use crate::sets::StartValue;
+use crate::sets::{check_settable, StartValue};
 use crate::variables::{Causality, FmuInfo, Value, VarType};
 use ssd::Kind;
 
@@ -229,17 +229,10 @@ fn start_value(
         )
     })?;
     let v = &info.vars[var];
-    if matches!(
+    check_settable(
         v.causality,
-        Causality::Independent | Causality::CalculatedParameter
-    ) {
-        bail!(
-            "{here}: {}.{} has causality {} and cannot be set",
-            info.instance,
-            p.name,
-            v.causality
-        );
-    }
+        format_args!("{here}: {}.{}", info.instance, p.name),
+    )?;
     if var_type(p.ty) != Some(v.ty) {
         bail!(
             "{here}: {}.{} is declared {}, the set gives it a value of type {:?}",
