@@ -53,6 +53,15 @@ impl Trig {
             N: stct - ct2,
         }
     }
+
+    /// [sθ, cθ, sβ, cβ, sξ, cξ, P, N], for one-line unpacking where the terms read as printed
+    /// (always inlined: the array is never built).
+    #[inline(always)]
+    fn parts(&self) -> [f64; 8] {
+        [
+            self.st, self.ct, self.sb, self.cb, self.sx, self.cx, self.P, self.N,
+        ]
+    }
 }
 
 /// The parameter-only products and sums of the printed equations, computed once per parameter
@@ -230,16 +239,7 @@ fn mass_matrix_trig(c: &Coeffs, t: &Trig) -> Matrix4<f64> {
         I_Bz, I_Sx, I_Sz, ..
     } = c.p;
     let mR2 = c.mR2;
-    let Trig {
-        st,
-        ct,
-        sb,
-        cb,
-        sx,
-        cx,
-        P,
-        N,
-    } = *t;
+    let [st, ct, sb, cb, sx, cx, P, N] = t.parts();
     let cb2 = cb * cb;
     let cx2 = cx * cx;
     let sb2 = sb * sb;
@@ -300,19 +300,9 @@ fn mass_matrix_trig(c: &Coeffs, t: &Trig) -> Matrix4<f64> {
 
 #[inline(always)]
 fn bias_trig(c: &Coeffs, t: &Trig, qd: &Vector4<f64>) -> Vector4<f64> {
-    // The unpacking of mass_matrix_trig again, on purpose: the terms below read as printed.
     let RobotParams { R, r, L, I_Sx, .. } = c.p;
     let mR2 = c.mR2;
-    let Trig {
-        st,
-        ct,
-        sb,
-        cb,
-        sx,
-        cx,
-        P,
-        N,
-    } = *t;
+    let [st, ct, sb, cb, sx, cx, P, N] = t.parts();
     let td = qd[THETA];
     let pd = qd[PSI];
     let bd = qd[BETA];

@@ -26,52 +26,24 @@ use unicycle_model::trig;
 /// The paper's order (θ, β, ξ, ψ) → canonical index.
 const PAPER: [usize; 4] = [THETA, BETA, XI, PSI];
 
-/// sθ, cθ, sβ, cβ, sξ, cξ and the printed abbreviations P = sθ cθ + cθ², N = sθ cθ − cθ².
-struct Tr {
-    st: V,
-    ct: V,
-    sb: V,
-    cb: V,
-    sx: V,
-    cx: V,
-    P: V,
-    N: V,
-}
-
 /// sin and cos: the standard library's, or the model's own (within an ulp of it).
 type SinCos = fn(f64) -> (f64, f64);
 
-fn tr(q: &Vector4<f64>, sin_cos: SinCos) -> Tr {
+/// [sθ, cθ, sβ, cβ, sξ, cξ, P, N] with the printed abbreviations P = sθ cθ + cθ²,
+/// N = sθ cθ − cθ².
+fn tr(q: &Vector4<f64>, sin_cos: SinCos) -> [V; 8] {
     let (st, ct) = sin_cos(q[THETA]);
     let (sb, cb) = sin_cos(q[BETA]);
     let (sx, cx) = sin_cos(q[XI]);
-    let (st, ct) = (V::new(st), V::new(ct));
-    Tr {
-        st,
-        ct,
-        sb: V::new(sb),
-        cb: V::new(cb),
-        sx: V::new(sx),
-        cx: V::new(cx),
-        P: st * ct + ct * ct,
-        N: st * ct - ct * ct,
-    }
+    let [st, ct, sb, cb, sx, cx] = [st, ct, sb, cb, sx, cx].map(V::new);
+    [st, ct, sb, cb, sx, cx, st * ct + ct * ct, st * ct - ct * ct]
 }
 
 /// The mass matrix as printed, rows and columns in the paper's order (θ, β, ξ, ψ).
 fn a_printed(p: &RobotParams, q: &Vector4<f64>, sin_cos: SinCos) -> [[V; 4]; 4] {
     // The parameters as `V`s, named as printed.
     let [M, m, m_s, R, r, L, I_Bz, I_Bx, I_wx, I_wz, I_Sx, I_Sz, _] = p.to_array().map(V::new);
-    let Tr {
-        st,
-        ct,
-        sb,
-        cb,
-        sx,
-        cx,
-        P,
-        N,
-    } = tr(q, sin_cos);
+    let [st, ct, sb, cb, sx, cx, P, N] = tr(q, sin_cos);
     let zero = V::new(0.0);
 
     let A11 = (2.0 * M * R * r
@@ -130,16 +102,7 @@ fn a_printed(p: &RobotParams, q: &Vector4<f64>, sin_cos: SinCos) -> [[V; 4]; 4] 
 fn h_printed(p: &RobotParams, q: &Vector4<f64>, qd: &Vector4<f64>, sin_cos: SinCos) -> [V; 4] {
     // The parameters as `V`s, named as printed.
     let [M, m, m_s, R, r, L, I_Bz, I_Bx, I_wx, _, I_Sx, I_Sz, g] = p.to_array().map(V::new);
-    let Tr {
-        st,
-        ct,
-        sb,
-        cb,
-        sx,
-        cx,
-        P,
-        N,
-    } = tr(q, sin_cos);
+    let [st, ct, sb, cb, sx, cx, P, N] = tr(q, sin_cos);
     let td = V::new(qd[THETA]);
     let bd = V::new(qd[BETA]);
     let xd = V::new(qd[XI]);

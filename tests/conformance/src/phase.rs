@@ -1,32 +1,44 @@
 //! The FMI 2.0 co-simulation states and which of them admit reads, writes and status queries,
-//! written from the standard: the one test-side copy, used by the call-sequence fuzzer
+//! written from the standard, and how a get/set call passes its arrays: the one test-side copy, used by the call-sequence fuzzer
 //! (tests/conformance/tests/fuzz/main.rs) and the logCalls differential test
 //! (tests/conformance/tests/log_calls_differential.rs).
 //!
 //! An independent oracle of fmu/src/machine.rs's phases and fmu/src/legal.rs's tables: kept apart
 //! from them on purpose (not derived from the code it checks).
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Phase {
+/// The enum and `Phase::ALL`, in the standard's order, from one list.
+macro_rules! phases {
+    ($($p:ident),* $(,)?) => {
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub enum Phase {
+            $($p),*
+        }
+
+        impl Phase {
+            pub const ALL: [Phase; [$(Phase::$p),*].len()] = [$(Phase::$p),*];
+        }
+    };
+}
+
+phases!(
     Instantiated,
     InitializationMode,
     StepComplete,
     StepFailed,
     Terminated,
     Error,
-}
+);
 
 use Phase::*;
 
-impl Phase {
-    pub const ALL: [Phase; 6] = [
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        Terminated,
-        Error,
-    ];
+/// How the value-reference and value arrays of a get/set call are passed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Arrays {
+    Normal,
+    /// nvr = 0 (the arrays as usual or NULL, as the test chooses).
+    Empty,
+    NullVr,
+    NullValues,
 }
 
 /// Where values can be read: outputs exist from initialization mode on, every state but the first.

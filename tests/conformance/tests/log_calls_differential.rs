@@ -11,21 +11,11 @@
 
 use std::sync::Arc;
 
-use conformance::phase::Phase;
+use conformance::phase::{Arrays, Phase};
 use conformance::*;
 
 const SEQUENCES: u64 = 24;
 const CALLS: usize = 500;
-
-/// How the value-reference and value arrays are passed.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Arrays {
-    Normal,
-    /// nvr = 0 (arrays as usual or NULL).
-    Empty,
-    NullVr,
-    NullValues,
-}
 
 /// The two instances: `plain` does not log calls, `logging` does.
 struct Twins<'a> {

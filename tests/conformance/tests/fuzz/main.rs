@@ -48,7 +48,7 @@ const MAX_STATES: usize = 4;
 
 // The states and the tables: an independent oracle of fmu/src/legal.rs, kept apart on purpose
 // (tests/conformance/src/phase.rs).
-use conformance::phase::{Phase, READABLE, SETTABLE, STATUS};
+use conformance::phase::{Arrays, Phase, READABLE, SETTABLE, STATUS};
 use Phase::*;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -278,16 +278,6 @@ fn random_value(rng: &mut Rng, v: &Var, valid: bool) -> Option<Val> {
         Type::Boolean => valid.then(|| Val::Boolean(rng.chance(0.5))),
         Type::String => None,
     }
-}
-
-/// How the value-reference and value arrays are passed.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Arrays {
-    Normal,
-    /// nvr = 0 with NULL arrays.
-    Empty,
-    NullVr,
-    NullValues,
 }
 
 fn random_arrays(rng: &mut Rng) -> Arrays {
