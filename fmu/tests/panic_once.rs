@@ -11,7 +11,7 @@ use fmu::abi::fmi2Status::{self, *};
 use fmu::abi::*;
 use fmu::{shims, CoSimulation, Description, Logger, ModelInfo, StepOutcome};
 use fmu_host::{LogRecord, LogSink};
-use model_description::{Access, DefaultExperiment, Var};
+use model_description::{Access, Var};
 use serde::{Deserialize, Serialize};
 
 static SETS: AtomicUsize = AtomicUsize::new(0);
@@ -43,18 +43,8 @@ fn get_y(p: &Probe) -> f64 {
 impl CoSimulation for Probe {
     fn description() -> Description<Self> {
         let info = ModelInfo {
-            model_name: "Probe",
-            model_identifier: "Probe",
-            description: "accessors that panic",
-            version: "0",
-            default_experiment: DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 1.0,
-                tolerance: 1e-6,
-                step_size: 1e-3,
-            },
             log_categories: fmu::LOG_CATEGORIES,
-            documentation: "",
+            ..ModelInfo::minimal("Probe", "accessors that panic")
         };
         let x = Access::Real {
             get: |p: &Probe| p.x,

@@ -12,6 +12,7 @@ use nalgebra::{Matrix4, Vector4};
 
 use crate::coordinates::{BETA, PSI, THETA, XI};
 use crate::params::RobotParams;
+use crate::robot::MassBias;
 use crate::trig::RollPitch as Trig;
 
 /// Derived constants of the consistent model, computed once per parameter set.
@@ -53,11 +54,7 @@ impl Derived {
     /// signature as [`Equations::mass_matrix_and_bias`](crate::robot::Equations), which
     /// dispatches to this one.
     #[inline]
-    pub fn mass_matrix_and_bias(
-        &self,
-        q: &Vector4<f64>,
-        qd: &Vector4<f64>,
-    ) -> (Matrix4<f64>, Vector4<f64>) {
+    pub fn mass_matrix_and_bias(&self, q: &Vector4<f64>, qd: &Vector4<f64>) -> MassBias {
         let t = Trig::new(q);
         (
             mass_matrix_trig(&self.p, self, &t),
@@ -115,11 +112,7 @@ pub fn bias(p: &RobotParams, q: &Vector4<f64>, qd: &Vector4<f64>) -> Vector4<f64
 
 /// Both [`mass_matrix`] and [`bias`], sharing the trigonometry.
 #[inline]
-pub fn mass_matrix_and_bias(
-    p: &RobotParams,
-    q: &Vector4<f64>,
-    qd: &Vector4<f64>,
-) -> (Matrix4<f64>, Vector4<f64>) {
+pub fn mass_matrix_and_bias(p: &RobotParams, q: &Vector4<f64>, qd: &Vector4<f64>) -> MassBias {
     Derived::new(p).mass_matrix_and_bias(q, qd)
 }
 

@@ -18,6 +18,7 @@ use nalgebra::{Matrix4, Vector4};
 
 use crate::coordinates::{BETA, PSI, THETA, XI};
 use crate::params::RobotParams;
+use crate::robot::MassBias;
 use crate::trig::RollPitch;
 
 /// Sines, cosines and the paper's abbreviations P and N at one configuration.
@@ -200,11 +201,7 @@ impl Coeffs {
     /// signature as [`Equations::mass_matrix_and_bias`](crate::robot::Equations), which
     /// dispatches to this one.
     #[inline]
-    pub fn mass_matrix_and_bias(
-        &self,
-        q: &Vector4<f64>,
-        qd: &Vector4<f64>,
-    ) -> (Matrix4<f64>, Vector4<f64>) {
+    pub fn mass_matrix_and_bias(&self, q: &Vector4<f64>, qd: &Vector4<f64>) -> MassBias {
         let t = Trig::new(q);
         (mass_matrix_trig(self, &t), bias_trig(self, &t, qd))
     }
@@ -225,11 +222,7 @@ pub fn bias(p: &RobotParams, q: &Vector4<f64>, qd: &Vector4<f64>) -> Vector4<f64
 
 /// Both [`mass_matrix`] and [`bias`], sharing the trigonometry.
 #[inline]
-pub fn mass_matrix_and_bias(
-    p: &RobotParams,
-    q: &Vector4<f64>,
-    qd: &Vector4<f64>,
-) -> (Matrix4<f64>, Vector4<f64>) {
+pub fn mass_matrix_and_bias(p: &RobotParams, q: &Vector4<f64>, qd: &Vector4<f64>) -> MassBias {
     Coeffs::new(p).mass_matrix_and_bias(q, qd)
 }
 

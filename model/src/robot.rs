@@ -64,11 +64,7 @@ impl Robot {
     }
 
     /// M(q) and h(q, q̇) together (the trigonometry is computed once).
-    pub fn mass_matrix_and_bias(
-        &self,
-        q: &Vector4<f64>,
-        qd: &Vector4<f64>,
-    ) -> (Matrix4<f64>, Vector4<f64>) {
+    pub fn mass_matrix_and_bias(&self, q: &Vector4<f64>, qd: &Vector4<f64>) -> MassBias {
         self.equations().mass_matrix_and_bias(q, qd)
     }
 
@@ -123,6 +119,9 @@ impl Robot {
     }
 }
 
+/// M(q) and h(q, q̇), the mass matrix and the bias vector, as the equations return them.
+pub type MassBias = (Matrix4<f64>, Vector4<f64>);
+
 /// One variant's equations of motion with their parameter-only coefficients precomputed
 /// ([`Robot::equations`]); the results are bit for bit those of the [`Robot`] methods.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -135,11 +134,7 @@ pub enum Equations {
 impl Equations {
     /// M(q) and h(q, q̇).
     #[inline]
-    pub fn mass_matrix_and_bias(
-        &self,
-        q: &Vector4<f64>,
-        qd: &Vector4<f64>,
-    ) -> (Matrix4<f64>, Vector4<f64>) {
+    pub fn mass_matrix_and_bias(&self, q: &Vector4<f64>, qd: &Vector4<f64>) -> MassBias {
         match self {
             Self::Printed(c) => c.mass_matrix_and_bias(q, qd),
             Self::Consistent(d) => d.mass_matrix_and_bias(q, qd),

@@ -12,8 +12,7 @@ mod literal;
 
 use common::Lcg;
 use literal::{
-    case_params, motor_v, random_q_qd, residual_rel, state, voltage_case, VoltageCase, CASES, TOL,
-    V,
+    case_params, check_voltage_cases, equations, random_q_qd, residual_rel, state, CASES, TOL, V,
 };
 use nalgebra::{Vector2, Vector4};
 use unicycle_model::consistent;
@@ -184,53 +183,16 @@ fn fast_accelerations_solve_the_literal_consistent_equations() {
 /// motors turning with the relative angles, ω = −(ψ̇ − β̇, θ̇ − ξ̇)/n.
 #[test]
 fn voltage_mode_derivative_solves_the_literal_equations_and_the_motor_equations() {
-    let mut rng = Lcg(0x5eed_1003);
-    let mut worst = 0.0f64;
-    for case in 0..CASES / 4 {
-        let VoltageCase {
-            plant,
-            x,
-            v,
-            dist,
-            r,
-        } = voltage_case(&mut rng, case, Variant::Consistent);
-        let (p, mp) = (plant.robot.params, plant.motors);
-        let qd: Vector4<f64> = x.fixed_rows::<4>(4).into_owned();
-        let mut check = |what: String, res: V| {
-            let e = residual_rel(res);
-            worst = worst.max(e);
-            assert!(
-                e <= TOL,
-                "{what}: {res:?} at p = {p:?}, motors = {mp:?}, x = {x}"
-            );
-        };
-        for (i, res) in residual(&p, &x, &r.qdd, &r.wheel_torque)
-            .into_iter()
-            .enumerate()
-        {
-            check(format!("equation {i}"), res);
+    check_voltage_cases(0x5eed_1003, Variant::Consistent, |c| {
+        let p = c.plant.robot.params;
+        let mut res = equations(residual(&p, &c.x, &c.r.qdd, &c.r.wheel_torque));
+        let (qd, n) = (c.qd(), c.plant.motors.n_gear);
+        // Motor 1 turns with ψ − β, motor 2 with θ − ξ.
+        for (k, (a, b)) in [(0, (PSI, BETA)), (1, (THETA, XI))] {
+            let omega = V::new(-((qd[a] - qd[b]) / n));
+            let omega_dot = -((V::new(c.r.qdd[a]) - V::new(c.r.qdd[b])) * V::new(1.0 / n));
+            res.extend(c.motor_residuals(k, omega, omega_dot));
         }
-        let (n, k_m, k_b, B_m, J_m, R_a) = motor_v(&mp);
-        // Motor 1 turns with ψ − β, motor 2 with θ − ξ; U_1 = −T_ψ, U_2 = −T_θ.
-        for (k, (a, b), u) in [
-            (0, (PSI, BETA), -r.wheel_torque[1]),
-            (1, (THETA, XI), -r.wheel_torque[0]),
-        ] {
-            let omega = V::new(-((qd[a] - qd[b]) / mp.n_gear));
-            let omega_dot = -((V::new(r.qdd[a]) - V::new(r.qdd[b])) * V::new(1.0 / mp.n_gear));
-            let i = V::new(r.current[k]);
-            check(
-                format!("current {k}"),
-                i * R_a - (V::new(v[k]) - k_b * omega - V::new(dist[k])),
-            );
-            check(
-                format!("motor {k}"),
-                k_m * i - (J_m * omega_dot + B_m * omega + n * V::new(u)),
-            );
-        }
-    }
-    eprintln!(
-        "worst residual / magnitude: {:.2} eps",
-        worst / f64::EPSILON
-    );
+        res
+    });
 }

@@ -13,8 +13,7 @@ mod literal;
 
 use common::Lcg;
 use literal::{
-    case_params, motor_v, random_q_qd, residual_rel, state, voltage_case, VoltageCase, CASES, TOL,
-    V,
+    case_params, check_voltage_cases, equations, random_q_qd, residual_rel, state, CASES, TOL, V,
 };
 use nalgebra::{Vector2, Vector4};
 use unicycle_model::params::RobotParams;
@@ -285,55 +284,19 @@ fn fast_accelerations_solve_the_literal_printed_equations() {
 /// ω = −(ψ̇, θ̇)/n, i_k = (v_k − k_b ω_k − d_k)/R_a, k_m i_k = J_m ω̇_k + B_m ω_k + n U_k.
 #[test]
 fn voltage_mode_derivative_solves_the_literal_equations_and_the_motor_equations() {
-    let mut rng = Lcg(0x5eed_0003);
-    let mut worst = 0.0f64;
-    for case in 0..CASES / 4 {
-        let VoltageCase {
-            plant,
-            x,
-            v,
-            dist,
-            r,
-        } = voltage_case(&mut rng, case, Variant::Printed);
-        let (p, mp) = (plant.robot.params, plant.motors);
-        let qd: Vector4<f64> = x.fixed_rows::<4>(4).into_owned();
-        let act = Actuation::Voltage { v, d: dist };
-        let dx = plant.derivative(&x, &act).unwrap();
-        assert_eq!(dx.fixed_rows::<4>(4), r.qdd.fixed_rows::<4>(0));
-        let mut check = |what: &str, res: V| {
-            let e = residual_rel(res);
-            worst = worst.max(e);
-            assert!(
-                e <= TOL,
-                "{what}: residual {:e} of magnitude {:e} at p = {p:?}, motors = {mp:?}, x = {x}",
-                res.v,
-                res.mag
-            );
-        };
-        for (i, res) in printed_residual(&p, &x, &r.qdd, &r.wheel_torque)
-            .into_iter()
-            .enumerate()
-        {
-            check(&format!("equation {}", i + 1), res);
+    check_voltage_cases(0x5eed_0003, Variant::Printed, |c| {
+        let act = Actuation::Voltage { v: c.v, d: c.dist };
+        let dx = c.plant.derivative(&c.x, &act).unwrap();
+        assert_eq!(dx.fixed_rows::<4>(4), c.r.qdd.fixed_rows::<4>(0));
+        let p = c.plant.robot.params;
+        let mut res = equations(printed_residual(&p, &c.x, &c.r.qdd, &c.r.wheel_torque));
+        let (qd, n) = (c.qd(), c.plant.motors.n_gear);
+        // Motor 1 turns with ψ, motor 2 with θ.
+        for (k, axis) in [(0, PSI), (1, THETA)] {
+            let omega = V::new(-(qd[axis] / n));
+            let omega_dot = V::new(-(c.r.qdd[axis] / n));
+            res.extend(c.motor_residuals(k, omega, omega_dot));
         }
-        let (n, k_m, k_b, B_m, J_m, R_a) = motor_v(&mp);
-        // Motor 1 turns with ψ, motor 2 with θ; U_1 = −T_ψ, U_2 = −T_θ.
-        for (k, axis, u) in [(0, PSI, -r.wheel_torque[1]), (1, THETA, -r.wheel_torque[0])] {
-            let omega = V::new(-(qd[axis] / mp.n_gear));
-            let omega_dot = V::new(-(r.qdd[axis] / mp.n_gear));
-            let i = V::new(r.current[k]);
-            check(
-                &format!("current {}", k + 1),
-                i * R_a - (V::new(v[k]) - k_b * omega - V::new(dist[k])),
-            );
-            check(
-                &format!("motor {}", k + 1),
-                k_m * i - (J_m * omega_dot + B_m * omega + n * V::new(u)),
-            );
-        }
-    }
-    eprintln!(
-        "worst residual / magnitude: {:.2} eps",
-        worst / f64::EPSILON
-    );
+        res
+    });
 }

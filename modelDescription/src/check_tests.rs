@@ -6,7 +6,7 @@
 
 use super::*;
 use crate::ssp::{Component, Interface, ParameterSet, Port, System};
-use crate::{Causality, DefaultExperiment, Description, ModelInfo, Var};
+use crate::{Causality, Description, ModelInfo, Var};
 
 #[derive(Default)]
 struct S {
@@ -271,20 +271,7 @@ fn variable(k: usize, rule: Check) -> Var<S> {
 }
 
 fn description(variables: Vec<Var<S>>) -> Result<Description<S>, String> {
-    let info = ModelInfo {
-        model_name: "Rules",
-        model_identifier: "Rules",
-        description: "rules under test",
-        version: "0",
-        default_experiment: DefaultExperiment {
-            start_time: 0.0,
-            stop_time: 1.0,
-            tolerance: 1e-6,
-            step_size: 1e-3,
-        },
-        log_categories: &[],
-        documentation: "",
-    };
+    let info = ModelInfo::minimal("Rules", "rules under test");
     Description::new(info, variables, S::default())
 }
 

@@ -46,6 +46,28 @@ pub struct ModelInfo {
     pub documentation: &'static str,
 }
 
+impl ModelInfo {
+    /// A small model's information (tests, probes): `identifier` as model name and identifier,
+    /// version "0", a default experiment from 0 to 1 s in steps of 1 ms at tolerance 1e-6, no log
+    /// categories, no documentation; change the rest with struct update syntax.
+    pub const fn minimal(identifier: &'static str, description: &'static str) -> Self {
+        Self {
+            model_name: identifier,
+            model_identifier: identifier,
+            description,
+            version: "0",
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 1.0,
+                tolerance: 1e-6,
+                step_size: 1e-3,
+            },
+            log_categories: &[],
+            documentation: "",
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug)]
 pub struct DefaultExperiment {
     pub start_time: f64,

@@ -99,24 +99,79 @@ pub fn voltage_case(rng: &mut Lcg, case: usize, variant: Variant) -> VoltageCase
     }
 }
 
-/// The motor constants as `V`s: (n, k_m, k_b, B_m, J_m, R_a).
-pub fn motor_v(mp: &MotorParams) -> (V, V, V, V, V, V) {
-    let MotorParams {
-        k_m,
-        k_b,
-        B_m,
-        J_m,
-        R_a,
-        n_gear,
-    } = *mp;
-    (
-        V::new(n_gear),
-        V::new(k_m),
-        V::new(k_b),
-        V::new(B_m),
-        V::new(J_m),
-        V::new(R_a),
-    )
+impl VoltageCase {
+    /// q̇, the state's rates.
+    pub fn qd(&self) -> Vector4<f64> {
+        self.x.fixed_rows::<4>(4).into_owned()
+    }
+
+    /// The residuals of motor k (0: motor 1, 1: motor 2) turning at ω with ω̇ (L_a = 0,
+    /// U = (−T_ψ, −T_θ)): i_k R_a − (v_k − k_b ω_k − d_k) and k_m i_k − (J_m ω̇_k + B_m ω_k + n U_k).
+    pub fn motor_residuals(&self, k: usize, omega: V, omega_dot: V) -> [(String, V); 2] {
+        let MotorParams {
+            k_m,
+            k_b,
+            B_m,
+            J_m,
+            R_a,
+            n_gear,
+        } = self.plant.motors;
+        let [n, k_m, k_b, B_m, J_m, R_a] = [n_gear, k_m, k_b, B_m, J_m, R_a].map(V::new);
+        let (i, u) = (
+            V::new(self.r.current[k]),
+            V::new(-self.r.wheel_torque[1 - k]),
+        );
+        let (v, d) = (V::new(self.v[k]), V::new(self.dist[k]));
+        [
+            (
+                format!("current {}", k + 1),
+                i * R_a - (v - k_b * omega - d),
+            ),
+            (
+                format!("motor {}", k + 1),
+                k_m * i - (J_m * omega_dot + B_m * omega + n * u),
+            ),
+        ]
+    }
+}
+
+/// The voltage-mode test of `variant`: CASES / 4 cases from `seed` ([`voltage_case`]), each
+/// residual `residuals` names within TOL of its magnitude; prints the worst.
+pub fn check_voltage_cases(
+    seed: u64,
+    variant: Variant,
+    residuals: impl Fn(&VoltageCase) -> Vec<(String, V)>,
+) {
+    let mut rng = Lcg(seed);
+    let mut worst = 0.0f64;
+    for case in 0..CASES / 4 {
+        let c = voltage_case(&mut rng, case, variant);
+        for (what, res) in residuals(&c) {
+            let e = residual_rel(res);
+            worst = worst.max(e);
+            assert!(
+                e <= TOL,
+                "{what}: residual {:e} of magnitude {:e} at p = {:?}, motors = {:?}, x = {}",
+                res.v,
+                res.mag,
+                c.plant.robot.params,
+                c.plant.motors,
+                c.x
+            );
+        }
+    }
+    eprintln!(
+        "worst residual / magnitude: {:.2} eps",
+        worst / f64::EPSILON
+    );
+}
+
+/// "equation 1", "equation 2", ... for the residuals of the equations of motion.
+pub fn equations(res: [V; 4]) -> Vec<(String, V)> {
+    (1..)
+        .zip(res)
+        .map(|(i, r)| (format!("equation {i}"), r))
+        .collect()
 }
 
 /// |residual| / magnitude (0 for an exact zero).
