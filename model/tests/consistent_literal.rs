@@ -11,13 +11,11 @@ mod common;
 mod literal;
 
 use common::Lcg;
-use literal::{
-    case_params, check_voltage_cases, equations, random_q_qd, residual_rel, state, CASES, TOL, V,
-};
+use literal::{case_params, check_residuals, equations, random_q_qd, Mode, CASES, TOL, V};
 use nalgebra::{Vector2, Vector4};
 use unicycle_model::consistent;
 use unicycle_model::params::RobotParams;
-use unicycle_model::plant::{Actuation, Plant, State};
+use unicycle_model::plant::State;
 use unicycle_model::robot::{Robot, Variant, BETA, PSI, THETA, XI};
 use unicycle_model::trig;
 
@@ -154,28 +152,15 @@ fn residual(p: &RobotParams, x: &State, qdd: &Vector4<f64>, t: &Vector2<f64>) ->
 
 #[test]
 fn fast_accelerations_solve_the_literal_consistent_equations() {
-    let mut rng = Lcg(0x5eed_1002);
-    let mut worst = 0.0f64;
-    for case in 0..CASES {
-        let p = case_params(&mut rng, case);
-        let (q, qd) = random_q_qd(&mut rng);
-        let torque = rng.vec2(60.0);
-        let plant = Plant {
-            robot: Robot::new(Variant::Consistent, p),
-            ..Plant::default()
-        };
-        let x = state(&q, &qd);
-        let dx = plant.derivative(&x, &Actuation::Torque(torque)).unwrap();
-        let qdd: Vector4<f64> = dx.fixed_rows::<4>(4).into_owned();
-        for (i, res) in residual(&p, &x, &qdd, &torque).into_iter().enumerate() {
-            let e = residual_rel(res);
-            worst = worst.max(e);
-            assert!(e <= TOL, "equation {i}: {res:?} at p = {p:?}, x = {x}");
-        }
-    }
-    eprintln!(
-        "worst residual / magnitude: {:.2} eps",
-        worst / f64::EPSILON
+    check_residuals(
+        0x5eed_1002,
+        CASES,
+        (Variant::Consistent, Mode::Torque),
+        |c| {
+            let dx = c.plant.derivative(&c.x, &c.act).unwrap();
+            let qdd: Vector4<f64> = dx.fixed_rows::<4>(4).into_owned();
+            equations(residual(&c.plant.robot.params, &c.x, &qdd, &c.torque()))
+        },
     );
 }
 
@@ -183,16 +168,21 @@ fn fast_accelerations_solve_the_literal_consistent_equations() {
 /// motors turning with the relative angles, ω = −(ψ̇ − β̇, θ̇ − ξ̇)/n.
 #[test]
 fn voltage_mode_derivative_solves_the_literal_equations_and_the_motor_equations() {
-    check_voltage_cases(0x5eed_1003, Variant::Consistent, |c| {
-        let p = c.plant.robot.params;
-        let mut res = equations(residual(&p, &c.x, &c.r.qdd, &c.r.wheel_torque));
-        let (qd, n) = (c.qd(), c.plant.motors.n_gear);
-        // Motor 1 turns with ψ − β, motor 2 with θ − ξ.
-        for (k, (a, b)) in [(0, (PSI, BETA)), (1, (THETA, XI))] {
-            let omega = V::new(-((qd[a] - qd[b]) / n));
-            let omega_dot = -((V::new(c.r.qdd[a]) - V::new(c.r.qdd[b])) * V::new(1.0 / n));
-            res.extend(c.motor_residuals(k, omega, omega_dot));
-        }
-        res
-    });
+    check_residuals(
+        0x5eed_1003,
+        CASES / 4,
+        (Variant::Consistent, Mode::Voltage),
+        |c| {
+            let p = c.plant.robot.params;
+            let mut res = equations(residual(&p, &c.x, &c.r.qdd, &c.r.wheel_torque));
+            let (qd, n) = (c.q_qd().1, c.plant.motors.n_gear);
+            // Motor 1 turns with ψ − β, motor 2 with θ − ξ.
+            for (k, (a, b)) in [(0, (PSI, BETA)), (1, (THETA, XI))] {
+                let omega = V::new(-((qd[a] - qd[b]) / n));
+                let omega_dot = -((V::new(c.r.qdd[a]) - V::new(c.r.qdd[b])) * V::new(1.0 / n));
+                res.extend(c.motor_residuals(k, omega, omega_dot));
+            }
+            res
+        },
+    );
 }

@@ -12,12 +12,10 @@ mod common;
 mod literal;
 
 use common::Lcg;
-use literal::{
-    case_params, check_voltage_cases, equations, random_q_qd, residual_rel, state, CASES, TOL, V,
-};
+use literal::{case_params, check_residuals, equations, random_q_qd, Mode, CASES, TOL, V};
 use nalgebra::{Vector2, Vector4};
 use unicycle_model::params::RobotParams;
-use unicycle_model::plant::{Actuation, Plant, State};
+use unicycle_model::plant::State;
 use unicycle_model::printed;
 use unicycle_model::robot::{Robot, Variant, BETA, PSI, THETA, XI};
 use unicycle_model::trig;
@@ -246,37 +244,14 @@ fn printed_residual(
 /// fast q̈ put into them, is rounding (backward stable elimination: a few ε of the magnitude).
 #[test]
 fn fast_accelerations_solve_the_literal_printed_equations() {
-    let mut rng = Lcg(0x5eed_0002);
-    let mut worst = 0.0f64;
-    for case in 0..CASES {
-        let p = case_params(&mut rng, case);
-        let (q, qd) = random_q_qd(&mut rng);
-        let torque = rng.vec2(60.0);
-        let plant = Plant {
-            robot: Robot::new(Variant::Printed, p),
-            ..Plant::default()
-        };
-        let x = state(&q, &qd);
-        let dx = plant.derivative(&x, &Actuation::Torque(torque)).unwrap();
+    check_residuals(0x5eed_0002, CASES, (Variant::Printed, Mode::Torque), |c| {
+        let ((q, qd), torque) = (c.q_qd(), c.torque());
+        let dx = c.plant.derivative(&c.x, &c.act).unwrap();
         assert_eq!(dx.fixed_rows::<4>(0), qd.fixed_rows::<4>(0));
         let qdd: Vector4<f64> = dx.fixed_rows::<4>(4).into_owned();
-        assert_eq!(plant.robot.accelerations(&q, &qd, &torque).unwrap(), qdd);
-        for (i, res) in printed_residual(&p, &x, &qdd, &torque).iter().enumerate() {
-            let e = residual_rel(*res);
-            worst = worst.max(e);
-            assert!(
-                e <= TOL,
-                "equation {}: residual {:e} of magnitude {:e} at p = {p:?}, x = {x}, T = {torque}",
-                i + 1,
-                res.v,
-                res.mag
-            );
-        }
-    }
-    eprintln!(
-        "worst residual / magnitude over {CASES} cases: {:.2} eps",
-        worst / f64::EPSILON
-    );
+        assert_eq!(c.plant.robot.accelerations(&q, &qd, &torque).unwrap(), qdd);
+        equations(printed_residual(&c.plant.robot.params, &c.x, &qdd, &torque))
+    });
 }
 
 /// Voltage mode: the derivative satisfies the literal equations with the wheel torques it
@@ -284,19 +259,23 @@ fn fast_accelerations_solve_the_literal_printed_equations() {
 /// ω = −(ψ̇, θ̇)/n, i_k = (v_k − k_b ω_k − d_k)/R_a, k_m i_k = J_m ω̇_k + B_m ω_k + n U_k.
 #[test]
 fn voltage_mode_derivative_solves_the_literal_equations_and_the_motor_equations() {
-    check_voltage_cases(0x5eed_0003, Variant::Printed, |c| {
-        let act = Actuation::Voltage { v: c.v, d: c.dist };
-        let dx = c.plant.derivative(&c.x, &act).unwrap();
-        assert_eq!(dx.fixed_rows::<4>(4), c.r.qdd.fixed_rows::<4>(0));
-        let p = c.plant.robot.params;
-        let mut res = equations(printed_residual(&p, &c.x, &c.r.qdd, &c.r.wheel_torque));
-        let (qd, n) = (c.qd(), c.plant.motors.n_gear);
-        // Motor 1 turns with ψ, motor 2 with θ.
-        for (k, axis) in [(0, PSI), (1, THETA)] {
-            let omega = V::new(-(qd[axis] / n));
-            let omega_dot = V::new(-(c.r.qdd[axis] / n));
-            res.extend(c.motor_residuals(k, omega, omega_dot));
-        }
-        res
-    });
+    check_residuals(
+        0x5eed_0003,
+        CASES / 4,
+        (Variant::Printed, Mode::Voltage),
+        |c| {
+            let dx = c.plant.derivative(&c.x, &c.act).unwrap();
+            assert_eq!(dx.fixed_rows::<4>(4), c.r.qdd.fixed_rows::<4>(0));
+            let p = c.plant.robot.params;
+            let mut res = equations(printed_residual(&p, &c.x, &c.r.qdd, &c.r.wheel_torque));
+            let (qd, n) = (c.q_qd().1, c.plant.motors.n_gear);
+            // Motor 1 turns with ψ, motor 2 with θ.
+            for (k, axis) in [(0, PSI), (1, THETA)] {
+                let omega = V::new(-(qd[axis] / n));
+                let omega_dot = V::new(-(c.r.qdd[axis] / n));
+                res.extend(c.motor_residuals(k, omega, omega_dot));
+            }
+            res
+        },
+    );
 }

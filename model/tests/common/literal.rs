@@ -67,47 +67,72 @@ pub fn state(q: &Vector4<f64>, qd: &Vector4<f64>) -> State {
     State::from_fn(|i, _| if i < 4 { q[i] } else { qd[i - 4] })
 }
 
-/// One voltage-mode case of the variant: a plant of random parameters and motors, a random state
-/// `x`, voltages `v` and disturbances `dist`, and the plant's response `r` to them.
-pub struct VoltageCase {
+/// What drives a case: wheel torques, or motor voltages with disturbances.
+#[derive(Clone, Copy, PartialEq)]
+pub enum Mode {
+    Torque,
+    Voltage,
+}
+
+/// One random case: a plant of the variant with random parameters (and in voltage mode random
+/// motors), a random state `x`, a random actuation `act` and the plant's response `r` to it.
+pub struct Case {
     pub plant: Plant,
     pub x: State,
-    pub v: Vector2<f64>,
-    pub dist: Vector2<f64>,
+    pub act: Actuation,
     pub r: Response,
 }
 
-pub fn voltage_case(rng: &mut Lcg, case: usize, variant: Variant) -> VoltageCase {
+pub fn random_case(rng: &mut Lcg, case: usize, variant: Variant, mode: Mode) -> Case {
     let p = case_params(rng, case);
-    let mp = random_motors(rng);
+    let motors = match mode {
+        Mode::Torque => MotorParams::default(),
+        Mode::Voltage => random_motors(rng),
+    };
     let (q, qd) = random_q_qd(rng);
-    let (v, dist) = (rng.vec2(50.0), rng.vec2(10.0));
+    let act = match mode {
+        Mode::Torque => Actuation::Torque(rng.vec2(60.0)),
+        Mode::Voltage => {
+            let v = rng.vec2(50.0);
+            Actuation::Voltage {
+                v,
+                d: rng.vec2(10.0),
+            }
+        }
+    };
     let plant = Plant {
         robot: Robot::new(variant, p),
-        motors: mp,
+        motors,
     };
     let x = state(&q, &qd);
-    let r = plant
-        .respond(&x, &Actuation::Voltage { v, d: dist })
-        .unwrap();
-    VoltageCase {
-        plant,
-        x,
-        v,
-        dist,
-        r,
-    }
+    let r = plant.respond(&x, &act).unwrap();
+    Case { plant, x, act, r }
 }
 
-impl VoltageCase {
-    /// q̇, the state's rates.
-    pub fn qd(&self) -> Vector4<f64> {
-        self.x.fixed_rows::<4>(4).into_owned()
+impl Case {
+    /// q and q̇, the state's coordinates and rates.
+    pub fn q_qd(&self) -> (Vector4<f64>, Vector4<f64>) {
+        (
+            self.x.fixed_rows::<4>(0).into_owned(),
+            self.x.fixed_rows::<4>(4).into_owned(),
+        )
     }
 
-    /// The residuals of motor k (0: motor 1, 1: motor 2) turning at ω with ω̇ (L_a = 0,
-    /// U = (−T_ψ, −T_θ)): i_k R_a − (v_k − k_b ω_k − d_k) and k_m i_k − (J_m ω̇_k + B_m ω_k + n U_k).
+    /// The wheel torques of a torque-mode case.
+    pub fn torque(&self) -> Vector2<f64> {
+        match self.act {
+            Actuation::Torque(t) => t,
+            Actuation::Voltage { .. } => panic!("a voltage-mode case"),
+        }
+    }
+
+    /// The residuals of motor k (0: motor 1, 1: motor 2) of a voltage-mode case turning at ω with
+    /// ω̇ (L_a = 0, U = (−T_ψ, −T_θ)): i_k R_a − (v_k − k_b ω_k − d_k) and
+    /// k_m i_k − (J_m ω̇_k + B_m ω_k + n U_k).
     pub fn motor_residuals(&self, k: usize, omega: V, omega_dot: V) -> [(String, V); 2] {
+        let Actuation::Voltage { v, d } = self.act else {
+            panic!("a torque-mode case")
+        };
         let MotorParams {
             k_m,
             k_b,
@@ -121,7 +146,7 @@ impl VoltageCase {
             V::new(self.r.current[k]),
             V::new(-self.r.wheel_torque[1 - k]),
         );
-        let (v, d) = (V::new(self.v[k]), V::new(self.dist[k]));
+        let (v, d) = (V::new(v[k]), V::new(d[k]));
         [
             (
                 format!("current {}", k + 1),
@@ -135,33 +160,35 @@ impl VoltageCase {
     }
 }
 
-/// The voltage-mode test of `variant`: CASES / 4 cases from `seed` ([`voltage_case`]), each
-/// residual `residuals` names within TOL of its magnitude; prints the worst.
-pub fn check_voltage_cases(
+/// `cases` random cases of `variant` in `mode` from `seed` ([`random_case`]), each residual
+/// `residuals` names within TOL of its magnitude; prints the worst.
+pub fn check_residuals(
     seed: u64,
-    variant: Variant,
-    residuals: impl Fn(&VoltageCase) -> Vec<(String, V)>,
+    cases: usize,
+    (variant, mode): (Variant, Mode),
+    residuals: impl Fn(&Case) -> Vec<(String, V)>,
 ) {
     let mut rng = Lcg(seed);
     let mut worst = 0.0f64;
-    for case in 0..CASES / 4 {
-        let c = voltage_case(&mut rng, case, variant);
+    for case in 0..cases {
+        let c = random_case(&mut rng, case, variant, mode);
         for (what, res) in residuals(&c) {
             let e = residual_rel(res);
             worst = worst.max(e);
             assert!(
                 e <= TOL,
-                "{what}: residual {:e} of magnitude {:e} at p = {:?}, motors = {:?}, x = {}",
+                "{what}: residual {:e} of magnitude {:e} at p = {:?}, motors = {:?}, x = {}, {:?}",
                 res.v,
                 res.mag,
                 c.plant.robot.params,
                 c.plant.motors,
-                c.x
+                c.x,
+                c.act
             );
         }
     }
     eprintln!(
-        "worst residual / magnitude: {:.2} eps",
+        "worst residual / magnitude over {cases} cases: {:.2} eps",
         worst / f64::EPSILON
     );
 }
