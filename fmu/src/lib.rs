@@ -33,6 +33,32 @@ pub use model_description::{documentation_html, Description, ModelInfo, Num};
 
 use serde::{de::DeserializeOwned, Serialize};
 
+/// The information of one of the project's FMUs: `identifier` as model name and identifier, the
+/// crate's `version`, the runtime's [`LOG_CATEGORIES`], and a default experiment from 0 to
+/// `stop_time` s in steps of 1 ms at tolerance 1e-8.
+pub const fn project_info(
+    identifier: &'static str,
+    description: &'static str,
+    version: &'static str,
+    stop_time: f64,
+    documentation: &'static str,
+) -> ModelInfo {
+    ModelInfo {
+        model_name: identifier,
+        model_identifier: identifier,
+        description,
+        version,
+        default_experiment: model_description::DefaultExperiment {
+            start_time: 0.0,
+            stop_time,
+            tolerance: 1e-8,
+            step_size: 1e-3,
+        },
+        log_categories: LOG_CATEGORIES,
+        documentation,
+    }
+}
+
 /// The log categories every FMU of the project declares (name, description).
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     (

@@ -11,12 +11,11 @@ mod common;
 mod literal;
 
 use common::Lcg;
-use literal::{case_params, check_residuals, equations, random_q_qd, Mode, CASES, TOL, V};
+use literal::{check_residuals, equations, fast_m_h, random_p_q_qd, Mode, CASES, TOL, V};
 use nalgebra::{Vector2, Vector4};
-use unicycle_model::consistent;
 use unicycle_model::params::RobotParams;
 use unicycle_model::plant::State;
-use unicycle_model::robot::{Robot, Variant, BETA, PSI, THETA, XI};
+use unicycle_model::robot::{Variant, BETA, PSI, THETA, XI};
 use unicycle_model::trig;
 
 /// sin and cos: the standard library's, or the model's own (within an ulp of it).
@@ -91,11 +90,8 @@ fn fast_mass_matrix_and_bias_equal_the_literal_consistent_terms() {
     let mut rng = Lcg(0x5eed_1001);
     let mut worst = 0.0f64;
     for case in 0..CASES {
-        let p = case_params(&mut rng, case);
-        let (q, qd) = random_q_qd(&mut rng);
-        let (m, h) = consistent::mass_matrix_and_bias(&p, &q, &qd);
-        let eq = Robot::new(Variant::Consistent, p).equations();
-        assert_eq!(eq.mass_matrix_and_bias(&q, &qd), (m, h));
+        let (p, q, qd) = random_p_q_qd(&mut rng, case);
+        let (m, h) = fast_m_h(Variant::Consistent, &p, &q, &qd);
         let (a, hl) = m_h_literal(&p, &q, &qd, f64::sin_cos);
         // With the model's own sine and cosine the precomputed products change no bit (each is
         // the left-to-right start of its term).

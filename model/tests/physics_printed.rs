@@ -257,6 +257,8 @@ fn mass_matrix_at_rest_is_symmetric_positive_definite() {
 #[test]
 fn pitch_falls_at_rest_upright_with_zero_torque() {
     // Hand computation at q = 0, q̇ = 0 (sθ = sβ = sξ = 0, all cosines 1, P = 1, N = −1).
+    // An independent oracle of the transcription in tests/printed_literal.rs (a_printed), which it
+    // resembles term by term: kept apart on purpose.
     let (M, mm, ms, R, r, L) = (15.02, 0.1, 17.87, 0.25, 0.015, 0.28);
     let (IBz, IBx, Iwx, ISx, ISz, g) = (0.15, 0.13, 1.76, 0.000125, 0.000625, 9.81);
     let a11 = (2.0 * M * R * r + 66.26 * mm * R * r + 2.0 * ms * R * r + 2.0 * ms * L * r)

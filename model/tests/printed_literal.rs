@@ -12,12 +12,11 @@ mod common;
 mod literal;
 
 use common::Lcg;
-use literal::{case_params, check_residuals, equations, random_q_qd, Mode, CASES, TOL, V};
+use literal::{check_residuals, equations, fast_m_h, random_p_q_qd, Mode, CASES, TOL, V};
 use nalgebra::{Vector2, Vector4};
 use unicycle_model::params::RobotParams;
 use unicycle_model::plant::State;
-use unicycle_model::printed;
-use unicycle_model::robot::{Robot, Variant, BETA, PSI, THETA, XI};
+use unicycle_model::robot::{Variant, BETA, PSI, THETA, XI};
 use unicycle_model::trig;
 
 /// The paper's order (θ, β, ξ, ψ) → canonical index.
@@ -37,6 +36,8 @@ fn tr(q: &Vector4<f64>, sin_cos: SinCos) -> [V; 8] {
 }
 
 /// The mass matrix as printed, rows and columns in the paper's order (θ, β, ξ, ψ).
+/// The hand computation of tests/physics_printed.rs at q = 0 resembles its first terms: an
+/// independent oracle, kept apart on purpose.
 fn a_printed(p: &RobotParams, q: &Vector4<f64>, sin_cos: SinCos) -> [[V; 4]; 4] {
     // The parameters as `V`s, named as printed.
     let [M, m, m_s, R, r, L, I_Bz, I_Bx, I_wx, I_wz, I_Sx, I_Sz, _] = p.to_array().map(V::new);
@@ -183,12 +184,8 @@ fn fast_mass_matrix_and_bias_equal_the_literal_printed_terms() {
     let mut worst = [0.0f64; 2];
     let mut differ = [0usize; 2];
     for case in 0..CASES {
-        let p = case_params(&mut rng, case);
-        let (q, qd) = random_q_qd(&mut rng);
-        let (m, h) = printed::mass_matrix_and_bias(&p, &q, &qd);
-        // The cached path (what the plant integrates) gives the same bits.
-        let eq = Robot::new(Variant::Printed, p).equations();
-        assert_eq!(eq.mass_matrix_and_bias(&q, &qd), (m, h));
+        let (p, q, qd) = random_p_q_qd(&mut rng, case);
+        let (m, h) = fast_m_h(Variant::Printed, &p, &q, &qd);
         for (k, (name, sin_cos)) in sources.iter().enumerate() {
             let a = a_printed(&p, &q, *sin_cos);
             let hl = h_printed(&p, &q, &qd, *sin_cos);

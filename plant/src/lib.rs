@@ -6,8 +6,8 @@
 
 mod variables;
 
-use fmu::{Category, CoSimulation, Logger, ModelInfo, StepOutcome};
-use model_description::{DefaultExperiment, Description, Num};
+use fmu::{Category, CoSimulation, Logger, StepOutcome};
+use model_description::{Description, Num};
 use nalgebra::Vector2;
 use robot_variables::blame::{blame, explain};
 use robot_variables::{Coordinates, InitialState};
@@ -257,21 +257,14 @@ const DOCUMENTATION: &str = include_str!("../doc/plant.html");
 
 impl CoSimulation for PlantFmu {
     fn description() -> Description<Self> {
-        let info = ModelInfo {
-            model_name: "UnicyclePlant",
-            model_identifier: "UnicyclePlant",
-            description: "Electrical single-wheel robot (Fateh and Keighobadi): 4-DOF omni-wheel unicycle with two DC motors, torque or voltage strategy",
-            version: env!("CARGO_PKG_VERSION"),
-            default_experiment: DefaultExperiment {
-                start_time: 0.0,
-                // From upright with zero inputs the printed-model robot falls at 0.325 s.
-                stop_time: 0.3,
-                tolerance: 1e-8,
-                step_size: 1e-3,
-            },
-            log_categories: fmu::LOG_CATEGORIES,
-            documentation: DOCUMENTATION,
-        };
+        // From upright with zero inputs the printed-model robot falls at 0.325 s: stop before.
+        let info = fmu::project_info(
+            "UnicyclePlant",
+            "Electrical single-wheel robot (Fateh and Keighobadi): 4-DOF omni-wheel unicycle with two DC motors, torque or voltage strategy",
+            env!("CARGO_PKG_VERSION"),
+            0.3,
+            DOCUMENTATION,
+        );
         Description::new(info, variables::variables(), Self::default())
             .expect("valid plant declaration")
     }

@@ -6,8 +6,8 @@
 
 mod variables;
 
-use fmu::{CoSimulation, Logger, ModelInfo, StepOutcome};
-use model_description::{DefaultExperiment, Description, Num};
+use fmu::{CoSimulation, Logger, StepOutcome};
+use model_description::{Description, Num};
 use robot_variables::blame::{blame, explain};
 use robot_variables::{Coordinates, References};
 use serde::{Deserialize, Serialize};
@@ -239,20 +239,13 @@ robot_variables::impl_parts!(AfFmu {
 
 impl CoSimulation for AfFmu {
     fn description() -> Description<Self> {
-        let info = ModelInfo {
-            model_name: "AdaptiveFuzzy",
-            model_identifier: "AdaptiveFuzzy",
-            description: "Indirect adaptive fuzzy controller of the single-wheel robot (voltage strategy, Fateh and Keighobadi section 4)",
-            version: env!("CARGO_PKG_VERSION"),
-            default_experiment: DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 10.0,
-                tolerance: 1e-8,
-                step_size: 1e-3,
-            },
-            log_categories: fmu::LOG_CATEGORIES,
-            documentation: include_str!("../doc/adaptive_fuzzy.html"),
-        };
+        let info = fmu::project_info(
+            "AdaptiveFuzzy",
+            "Indirect adaptive fuzzy controller of the single-wheel robot (voltage strategy, Fateh and Keighobadi section 4)",
+            env!("CARGO_PKG_VERSION"),
+            10.0,
+            include_str!("../doc/adaptive_fuzzy.html"),
+        );
         Description::new(info, variables::variables(), Self::default())
             .expect("valid controller declaration")
     }

@@ -3,8 +3,8 @@
 //! control law applied to the inputs set before that call.
 #![allow(non_snake_case)]
 
-use fmu::{CoSimulation, Logger, ModelInfo, StepOutcome};
-use model_description::{field, Check, DefaultExperiment, Description, Var};
+use fmu::{CoSimulation, Logger, StepOutcome};
+use model_description::{field, Check, Description, Var};
 use robot_variables::blame::{blame, explain};
 use robot_variables::{controller_inputs, model_switch, robot_parameters, Coordinates, References};
 use serde::{Deserialize, Serialize};
@@ -135,20 +135,13 @@ impl FlFmu {
 
 impl CoSimulation for FlFmu {
     fn description() -> Description<Self> {
-        let info = ModelInfo {
-            model_name: "FeedbackLinearization",
-            model_identifier: "FeedbackLinearization",
-            description: "Feedback-linearization controller of the single-wheel robot (torque strategy, Fateh and Keighobadi section 3)",
-            version: env!("CARGO_PKG_VERSION"),
-            default_experiment: DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 5.0,
-                tolerance: 1e-8,
-                step_size: 1e-3,
-            },
-            log_categories: fmu::LOG_CATEGORIES,
-            documentation: include_str!("../doc/feedback_linearization.html"),
-        };
+        let info = fmu::project_info(
+            "FeedbackLinearization",
+            "Feedback-linearization controller of the single-wheel robot (torque strategy, Fateh and Keighobadi section 3)",
+            env!("CARGO_PKG_VERSION"),
+            5.0,
+            include_str!("../doc/feedback_linearization.html"),
+        );
         Description::new(info, variables(), Self::default()).expect("valid controller declaration")
     }
 

@@ -11,7 +11,8 @@ use std::ops::{Add, Mul, Neg, Sub};
 use nalgebra::{Vector2, Vector4};
 use unicycle_model::params::{MotorParams, RobotParams};
 use unicycle_model::plant::{Actuation, Plant, Response, State};
-use unicycle_model::robot::{Robot, Variant, BETA, PSI, THETA, XI};
+use unicycle_model::robot::{MassBias, Robot, Variant, BETA, PSI, THETA, XI};
+use unicycle_model::{consistent, printed};
 
 use crate::common::Lcg;
 
@@ -65,6 +66,34 @@ pub fn random_q_qd(rng: &mut Lcg) -> (Vector4<f64>, Vector4<f64>) {
 
 pub fn state(q: &Vector4<f64>, qd: &Vector4<f64>) -> State {
     State::from_fn(|i, _| if i < 4 { q[i] } else { qd[i - 4] })
+}
+
+/// The parameters ([`case_params`]) and coordinates ([`random_q_qd`]) of one case.
+pub fn random_p_q_qd(rng: &mut Lcg, case: usize) -> (RobotParams, Vector4<f64>, Vector4<f64>) {
+    let p = case_params(rng, case);
+    let (q, qd) = random_q_qd(rng);
+    (p, q, qd)
+}
+
+/// M and h of the variant's fast path, asserted to be the bits of the cached equations (what the
+/// plant integrates) too.
+pub fn fast_m_h(
+    variant: Variant,
+    p: &RobotParams,
+    q: &Vector4<f64>,
+    qd: &Vector4<f64>,
+) -> MassBias {
+    let m_h = match variant {
+        Variant::Printed => printed::mass_matrix_and_bias(p, q, qd),
+        Variant::Consistent => consistent::mass_matrix_and_bias(p, q, qd),
+    };
+    assert_eq!(
+        Robot::new(variant, *p)
+            .equations()
+            .mass_matrix_and_bias(q, qd),
+        m_h
+    );
+    m_h
 }
 
 /// What drives a case: wheel torques, or motor voltages with disturbances.
