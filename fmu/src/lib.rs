@@ -34,12 +34,11 @@ pub use model_description::{documentation_html, Description, ModelInfo, Num};
 use serde::{de::DeserializeOwned, Serialize};
 
 /// The information of one of the project's FMUs: `identifier` as model name and identifier, the
-/// crate's `version`, the runtime's [`LOG_CATEGORIES`], and a default experiment from 0 to
-/// `stop_time` s in steps of 1 ms at tolerance 1e-8.
+/// project's version (every crate takes the workspace's), the runtime's [`LOG_CATEGORIES`], and a
+/// default experiment from 0 to `stop_time` s in steps of 1 ms at tolerance 1e-8.
 pub const fn project_info(
     identifier: &'static str,
     description: &'static str,
-    version: &'static str,
     stop_time: f64,
     documentation: &'static str,
 ) -> ModelInfo {
@@ -47,7 +46,7 @@ pub const fn project_info(
         model_name: identifier,
         model_identifier: identifier,
         description,
-        version,
+        version: env!("CARGO_PKG_VERSION"),
         default_experiment: model_description::DefaultExperiment {
             start_time: 0.0,
             stop_time,

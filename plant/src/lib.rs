@@ -253,18 +253,13 @@ impl PlantFmu {
     }
 }
 
+const DESCRIPTION: &str = "Electrical single-wheel robot (Fateh and Keighobadi): 4-DOF omni-wheel unicycle with two DC motors, torque or voltage strategy";
 const DOCUMENTATION: &str = include_str!("../doc/plant.html");
 
 impl CoSimulation for PlantFmu {
     fn description() -> Description<Self> {
         // From upright with zero inputs the printed-model robot falls at 0.325 s: stop before.
-        let info = fmu::project_info(
-            "UnicyclePlant",
-            "Electrical single-wheel robot (Fateh and Keighobadi): 4-DOF omni-wheel unicycle with two DC motors, torque or voltage strategy",
-            env!("CARGO_PKG_VERSION"),
-            0.3,
-            DOCUMENTATION,
-        );
+        let info = fmu::project_info("UnicyclePlant", DESCRIPTION, 0.3, DOCUMENTATION);
         Description::new(info, variables::variables(), Self::default())
             .expect("valid plant declaration")
     }

@@ -237,15 +237,12 @@ robot_variables::impl_parts!(AfFmu {
     coordinates: x
 });
 
+const DOCUMENTATION: &str = include_str!("../doc/adaptive_fuzzy.html");
+const DESCRIPTION: &str = "Indirect adaptive fuzzy controller of the single-wheel robot (voltage strategy, Fateh and Keighobadi section 4)";
+
 impl CoSimulation for AfFmu {
     fn description() -> Description<Self> {
-        let info = fmu::project_info(
-            "AdaptiveFuzzy",
-            "Indirect adaptive fuzzy controller of the single-wheel robot (voltage strategy, Fateh and Keighobadi section 4)",
-            env!("CARGO_PKG_VERSION"),
-            10.0,
-            include_str!("../doc/adaptive_fuzzy.html"),
-        );
+        let info = fmu::project_info("AdaptiveFuzzy", DESCRIPTION, 10.0, DOCUMENTATION);
         Description::new(info, variables::variables(), Self::default())
             .expect("valid controller declaration")
     }

@@ -133,15 +133,12 @@ impl FlFmu {
     }
 }
 
+const DOCUMENTATION: &str = include_str!("../doc/feedback_linearization.html");
+const DESCRIPTION: &str = "Feedback-linearization controller of the single-wheel robot (torque strategy, Fateh and Keighobadi section 3)";
+
 impl CoSimulation for FlFmu {
     fn description() -> Description<Self> {
-        let info = fmu::project_info(
-            "FeedbackLinearization",
-            "Feedback-linearization controller of the single-wheel robot (torque strategy, Fateh and Keighobadi section 3)",
-            env!("CARGO_PKG_VERSION"),
-            5.0,
-            include_str!("../doc/feedback_linearization.html"),
-        );
+        let info = fmu::project_info("FeedbackLinearization", DESCRIPTION, 5.0, DOCUMENTATION);
         Description::new(info, variables(), Self::default()).expect("valid controller declaration")
     }
 
