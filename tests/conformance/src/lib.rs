@@ -467,6 +467,15 @@ pub fn api_and_vars(model_identifier: &str) -> (Arc<Fmi2Api>, Vars) {
     (api, vars)
 }
 
+/// The variables of `model_identifier` and an instance of it named `name` ([`instantiate`]),
+/// initialized ([`initialize`]).
+pub fn initialized_instance(model_identifier: &str, name: &str) -> (Vars, Instance) {
+    let (api, vars) = api_and_vars(model_identifier);
+    let inst = instantiate(&api, name);
+    initialize(&inst);
+    (vars, inst)
+}
+
 /// A new FMU state of `inst` (fmi2GetFMUstate asserted fmi2OK).
 #[track_caller]
 pub fn new_state(inst: &Instance) -> FmuState {

@@ -17,9 +17,7 @@ fn long_call(vars: &Vars, n: usize) -> (Vec<u32>, Vec<f64>) {
 #[test]
 fn short_and_long_calls_write_all_values_in_order_and_read_them_back() {
     for (id, _) in FMUS {
-        let (api, vars) = api_and_vars(id);
-        let inst = instantiate(&api, "get_set");
-        initialize(&inst);
+        let (vars, inst) = initialized_instance(id, "get_set");
         for n in [2, 8, 9, 40] {
             let (vrs, values) = long_call(&vars, n);
             expect(
@@ -46,9 +44,7 @@ fn short_and_long_calls_write_all_values_in_order_and_read_them_back() {
 #[test]
 fn a_call_with_one_bad_value_writes_none_and_names_it() {
     for (id, _) in FMUS {
-        let (api, vars) = api_and_vars(id);
-        let inst = instantiate(&api, "get_set_bad");
-        initialize(&inst);
+        let (vars, inst) = initialized_instance(id, "get_set_bad");
         for n in [2, 8, 9, 40] {
             let (vrs, good) = long_call(&vars, n);
             expect(&inst, inst.set_real(&vrs, &good), Status::Ok, "fmi2SetReal");
