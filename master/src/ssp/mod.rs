@@ -27,7 +27,7 @@ use anyhow::{bail, Context, Result};
 
 use crate::connect::Connection;
 use crate::fmu::{extract_entry, Archive, FmuSlave};
-use crate::sets::{check_settable, StartValue};
+use crate::sets::StartValue;
 use crate::variables::{Causality, FmuInfo, Value, VarType};
 use ssd::Kind;
 
@@ -229,7 +229,7 @@ fn start_value(
         )
     })?;
     let v = &info.vars[var];
-    check_settable(
+    crate::sets::check_settable(
         v.causality,
         format_args!("{here}: {}.{}", info.instance, p.name),
     )?;
