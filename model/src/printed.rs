@@ -18,6 +18,7 @@ use nalgebra::{Matrix4, Vector4};
 
 use crate::coordinates::{BETA, PSI, THETA, XI};
 use crate::params::RobotParams;
+use crate::robot::MassBias;
 use crate::trig::RollPitch;
 
 /// Sines, cosines and the paper's abbreviations P and N at one configuration.
@@ -52,6 +53,15 @@ impl Trig {
             P: stct + ct2,
             N: stct - ct2,
         }
+    }
+
+    /// [sθ, cθ, sβ, cβ, sξ, cξ, P, N], for one-line unpacking where the terms read as printed
+    /// (always inlined: the array is never built).
+    #[inline(always)]
+    fn parts(&self) -> [f64; 8] {
+        [
+            self.st, self.ct, self.sb, self.cb, self.sx, self.cx, self.P, self.N,
+        ]
     }
 }
 
@@ -124,21 +134,7 @@ pub struct Coeffs {
 
 impl Coeffs {
     pub fn new(p: &RobotParams) -> Self {
-        let RobotParams {
-            M,
-            m,
-            m_s,
-            R,
-            r,
-            L,
-            I_Bz,
-            I_Bx,
-            I_wx,
-            I_wz,
-            I_Sx,
-            I_Sz,
-            g,
-        } = *p;
+        let [M, m, m_s, R, r, L, I_Bz, I_Bx, I_wx, I_wz, I_Sx, I_Sz, g] = p.to_array();
         let mRr = m * R * r;
         let mR2 = m * R * R;
         let m32 = M + 32.0 * m + m_s;
@@ -205,11 +201,7 @@ impl Coeffs {
     /// signature as [`Equations::mass_matrix_and_bias`](crate::robot::Equations), which
     /// dispatches to this one.
     #[inline]
-    pub fn mass_matrix_and_bias(
-        &self,
-        q: &Vector4<f64>,
-        qd: &Vector4<f64>,
-    ) -> (Matrix4<f64>, Vector4<f64>) {
+    pub fn mass_matrix_and_bias(&self, q: &Vector4<f64>, qd: &Vector4<f64>) -> MassBias {
         let t = Trig::new(q);
         (mass_matrix_trig(self, &t), bias_trig(self, &t, qd))
     }
@@ -230,11 +222,7 @@ pub fn bias(p: &RobotParams, q: &Vector4<f64>, qd: &Vector4<f64>) -> Vector4<f64
 
 /// Both [`mass_matrix`] and [`bias`], sharing the trigonometry.
 #[inline]
-pub fn mass_matrix_and_bias(
-    p: &RobotParams,
-    q: &Vector4<f64>,
-    qd: &Vector4<f64>,
-) -> (Matrix4<f64>, Vector4<f64>) {
+pub fn mass_matrix_and_bias(p: &RobotParams, q: &Vector4<f64>, qd: &Vector4<f64>) -> MassBias {
     Coeffs::new(p).mass_matrix_and_bias(q, qd)
 }
 
@@ -244,16 +232,7 @@ fn mass_matrix_trig(c: &Coeffs, t: &Trig) -> Matrix4<f64> {
         I_Bz, I_Sx, I_Sz, ..
     } = c.p;
     let mR2 = c.mR2;
-    let Trig {
-        st,
-        ct,
-        sb,
-        cb,
-        sx,
-        cx,
-        P,
-        N,
-    } = *t;
+    let [st, ct, sb, cb, sx, cx, P, N] = t.parts();
     let cb2 = cb * cb;
     let cx2 = cx * cx;
     let sb2 = sb * sb;
@@ -314,19 +293,9 @@ fn mass_matrix_trig(c: &Coeffs, t: &Trig) -> Matrix4<f64> {
 
 #[inline(always)]
 fn bias_trig(c: &Coeffs, t: &Trig, qd: &Vector4<f64>) -> Vector4<f64> {
-    // The unpacking of mass_matrix_trig again, on purpose: the terms below read as printed.
     let RobotParams { R, r, L, I_Sx, .. } = c.p;
     let mR2 = c.mR2;
-    let Trig {
-        st,
-        ct,
-        sb,
-        cb,
-        sx,
-        cx,
-        P,
-        N,
-    } = *t;
+    let [st, ct, sb, cb, sx, cx, P, N] = t.parts();
     let td = qd[THETA];
     let pd = qd[PSI];
     let bd = qd[BETA];

@@ -11,12 +11,11 @@ mod common;
 mod literal;
 
 use common::Lcg;
-use literal::{case_params, random_motors, random_q_qd, residual_rel, state, CASES, TOL, V};
+use literal::{check_residuals, equations, fast_m_h, random_p_q_qd, Mode, CASES, TOL, V};
 use nalgebra::{Vector2, Vector4};
-use unicycle_model::consistent;
 use unicycle_model::params::RobotParams;
-use unicycle_model::plant::{Actuation, Plant, State};
-use unicycle_model::robot::{Robot, Variant, BETA, PSI, THETA, XI};
+use unicycle_model::plant::State;
+use unicycle_model::robot::{Variant, BETA, PSI, THETA, XI};
 use unicycle_model::trig;
 
 /// sin and cos: the standard library's, or the model's own (within an ulp of it).
@@ -91,11 +90,8 @@ fn fast_mass_matrix_and_bias_equal_the_literal_consistent_terms() {
     let mut rng = Lcg(0x5eed_1001);
     let mut worst = 0.0f64;
     for case in 0..CASES {
-        let p = case_params(&mut rng, case);
-        let (q, qd) = random_q_qd(&mut rng);
-        let (m, h) = consistent::mass_matrix_and_bias(&p, &q, &qd);
-        let eq = Robot::new(Variant::Consistent, p).equations();
-        assert_eq!(eq.mass_matrix_and_bias(&q, &qd), (m, h));
+        let (p, q, qd) = random_p_q_qd(&mut rng, case);
+        let (m, h) = fast_m_h(Variant::Consistent, &p, &q, &qd);
         let (a, hl) = m_h_literal(&p, &q, &qd, f64::sin_cos);
         // With the model's own sine and cosine the precomputed products change no bit (each is
         // the left-to-right start of its term).
@@ -152,28 +148,15 @@ fn residual(p: &RobotParams, x: &State, qdd: &Vector4<f64>, t: &Vector2<f64>) ->
 
 #[test]
 fn fast_accelerations_solve_the_literal_consistent_equations() {
-    let mut rng = Lcg(0x5eed_1002);
-    let mut worst = 0.0f64;
-    for case in 0..CASES {
-        let p = case_params(&mut rng, case);
-        let (q, qd) = random_q_qd(&mut rng);
-        let torque = rng.vec2(60.0);
-        let plant = Plant {
-            robot: Robot::new(Variant::Consistent, p),
-            ..Plant::default()
-        };
-        let x = state(&q, &qd);
-        let dx = plant.derivative(&x, &Actuation::Torque(torque)).unwrap();
-        let qdd: Vector4<f64> = dx.fixed_rows::<4>(4).into_owned();
-        for (i, res) in residual(&p, &x, &qdd, &torque).into_iter().enumerate() {
-            let e = residual_rel(res);
-            worst = worst.max(e);
-            assert!(e <= TOL, "equation {i}: {res:?} at p = {p:?}, x = {x}");
-        }
-    }
-    eprintln!(
-        "worst residual / magnitude: {:.2} eps",
-        worst / f64::EPSILON
+    check_residuals(
+        0x5eed_1002,
+        CASES,
+        (Variant::Consistent, Mode::Torque),
+        |c| {
+            let dx = c.plant.derivative(&c.x, &c.act).unwrap();
+            let qdd: Vector4<f64> = dx.fixed_rows::<4>(4).into_owned();
+            equations(residual(&c.plant.robot.params, &c.x, &qdd, &c.torque()))
+        },
     );
 }
 
@@ -181,63 +164,21 @@ fn fast_accelerations_solve_the_literal_consistent_equations() {
 /// motors turning with the relative angles, ω = −(ψ̇ − β̇, θ̇ − ξ̇)/n.
 #[test]
 fn voltage_mode_derivative_solves_the_literal_equations_and_the_motor_equations() {
-    let mut rng = Lcg(0x5eed_1003);
-    let mut worst = 0.0f64;
-    for case in 0..CASES / 4 {
-        let p = case_params(&mut rng, case);
-        let mp = random_motors(&mut rng);
-        let (q, qd) = random_q_qd(&mut rng);
-        let (v, dist) = (rng.vec2(50.0), rng.vec2(10.0));
-        let plant = Plant {
-            robot: Robot::new(Variant::Consistent, p),
-            motors: mp,
-        };
-        let x = state(&q, &qd);
-        let r = plant
-            .respond(&x, &Actuation::Voltage { v, d: dist })
-            .unwrap();
-        let mut check = |what: String, res: V| {
-            let e = residual_rel(res);
-            worst = worst.max(e);
-            assert!(
-                e <= TOL,
-                "{what}: {res:?} at p = {p:?}, motors = {mp:?}, x = {x}"
-            );
-        };
-        for (i, res) in residual(&p, &x, &r.qdd, &r.wheel_torque)
-            .into_iter()
-            .enumerate()
-        {
-            check(format!("equation {i}"), res);
-        }
-        let (n, k_m, k_b, B_m, J_m, R_a) = (
-            V::new(mp.n_gear),
-            V::new(mp.k_m),
-            V::new(mp.k_b),
-            V::new(mp.B_m),
-            V::new(mp.J_m),
-            V::new(mp.R_a),
-        );
-        // Motor 1 turns with ψ − β, motor 2 with θ − ξ; U_1 = −T_ψ, U_2 = −T_θ.
-        for (k, (a, b), u) in [
-            (0, (PSI, BETA), -r.wheel_torque[1]),
-            (1, (THETA, XI), -r.wheel_torque[0]),
-        ] {
-            let omega = V::new(-((qd[a] - qd[b]) / mp.n_gear));
-            let omega_dot = -((V::new(r.qdd[a]) - V::new(r.qdd[b])) * V::new(1.0 / mp.n_gear));
-            let i = V::new(r.current[k]);
-            check(
-                format!("current {k}"),
-                i * R_a - (V::new(v[k]) - k_b * omega - V::new(dist[k])),
-            );
-            check(
-                format!("motor {k}"),
-                k_m * i - (J_m * omega_dot + B_m * omega + n * V::new(u)),
-            );
-        }
-    }
-    eprintln!(
-        "worst residual / magnitude: {:.2} eps",
-        worst / f64::EPSILON
+    check_residuals(
+        0x5eed_1003,
+        CASES / 4,
+        (Variant::Consistent, Mode::Voltage),
+        |c| {
+            let p = c.plant.robot.params;
+            let mut res = equations(residual(&p, &c.x, &c.r.qdd, &c.r.wheel_torque));
+            let (qd, n) = (c.q_qd().1, c.plant.motors.n_gear);
+            // Motor 1 turns with ψ − β, motor 2 with θ − ξ.
+            for (k, (a, b)) in [(0, (PSI, BETA)), (1, (THETA, XI))] {
+                let omega = V::new(-((qd[a] - qd[b]) / n));
+                let omega_dot = -((V::new(c.r.qdd[a]) - V::new(c.r.qdd[b])) * V::new(1.0 / n));
+                res.extend(c.motor_residuals(k, omega, omega_dot));
+            }
+            res
+        },
     );
 }

@@ -12,126 +12,36 @@ mod common;
 mod literal;
 
 use common::Lcg;
-use literal::{case_params, random_motors, random_q_qd, residual_rel, state, CASES, TOL, V};
+use literal::{check_residuals, equations, fast_m_h, random_p_q_qd, Mode, CASES, TOL, V};
 use nalgebra::{Vector2, Vector4};
 use unicycle_model::params::RobotParams;
-use unicycle_model::plant::{Actuation, Plant, State};
-use unicycle_model::printed;
-use unicycle_model::robot::{Robot, Variant, BETA, PSI, THETA, XI};
+use unicycle_model::plant::State;
+use unicycle_model::robot::{Variant, BETA, PSI, THETA, XI};
 use unicycle_model::trig;
 
 /// The paper's order (θ, β, ξ, ψ) → canonical index.
 const PAPER: [usize; 4] = [THETA, BETA, XI, PSI];
 
-/// The parameters as `V`s, named as printed.
-struct Pv {
-    M: V,
-    m: V,
-    m_s: V,
-    R: V,
-    r: V,
-    L: V,
-    I_Bz: V,
-    I_Bx: V,
-    I_wx: V,
-    I_wz: V,
-    I_Sx: V,
-    I_Sz: V,
-    g: V,
-}
-
-fn pv(p: &RobotParams) -> Pv {
-    let RobotParams {
-        M,
-        m,
-        m_s,
-        R,
-        r,
-        L,
-        I_Bz,
-        I_Bx,
-        I_wx,
-        I_wz,
-        I_Sx,
-        I_Sz,
-        g,
-    } = *p;
-    Pv {
-        M: V::new(M),
-        m: V::new(m),
-        m_s: V::new(m_s),
-        R: V::new(R),
-        r: V::new(r),
-        L: V::new(L),
-        I_Bz: V::new(I_Bz),
-        I_Bx: V::new(I_Bx),
-        I_wx: V::new(I_wx),
-        I_wz: V::new(I_wz),
-        I_Sx: V::new(I_Sx),
-        I_Sz: V::new(I_Sz),
-        g: V::new(g),
-    }
-}
-
-/// sθ, cθ, sβ, cβ, sξ, cξ and the printed abbreviations P = sθ cθ + cθ², N = sθ cθ − cθ².
-struct Tr {
-    st: V,
-    ct: V,
-    sb: V,
-    cb: V,
-    sx: V,
-    cx: V,
-    P: V,
-    N: V,
-}
-
 /// sin and cos: the standard library's, or the model's own (within an ulp of it).
 type SinCos = fn(f64) -> (f64, f64);
 
-fn tr(q: &Vector4<f64>, sin_cos: SinCos) -> Tr {
+/// [sθ, cθ, sβ, cβ, sξ, cξ, P, N] with the printed abbreviations P = sθ cθ + cθ²,
+/// N = sθ cθ − cθ².
+fn tr(q: &Vector4<f64>, sin_cos: SinCos) -> [V; 8] {
     let (st, ct) = sin_cos(q[THETA]);
     let (sb, cb) = sin_cos(q[BETA]);
     let (sx, cx) = sin_cos(q[XI]);
-    let (st, ct) = (V::new(st), V::new(ct));
-    Tr {
-        st,
-        ct,
-        sb: V::new(sb),
-        cb: V::new(cb),
-        sx: V::new(sx),
-        cx: V::new(cx),
-        P: st * ct + ct * ct,
-        N: st * ct - ct * ct,
-    }
+    let [st, ct, sb, cb, sx, cx] = [st, ct, sb, cb, sx, cx].map(V::new);
+    [st, ct, sb, cb, sx, cx, st * ct + ct * ct, st * ct - ct * ct]
 }
 
 /// The mass matrix as printed, rows and columns in the paper's order (θ, β, ξ, ψ).
+/// The hand computation of tests/physics_printed.rs at q = 0 resembles its first terms: an
+/// independent oracle, kept apart on purpose.
 fn a_printed(p: &RobotParams, q: &Vector4<f64>, sin_cos: SinCos) -> [[V; 4]; 4] {
-    let Pv {
-        M,
-        m,
-        m_s,
-        R,
-        r,
-        L,
-        I_Bz,
-        I_Bx,
-        I_wx,
-        I_wz,
-        I_Sx,
-        I_Sz,
-        ..
-    } = pv(p);
-    let Tr {
-        st,
-        ct,
-        sb,
-        cb,
-        sx,
-        cx,
-        P,
-        N,
-    } = tr(q, sin_cos);
+    // The parameters as `V`s, named as printed.
+    let [M, m, m_s, R, r, L, I_Bz, I_Bx, I_wx, I_wz, I_Sx, I_Sz, _] = p.to_array().map(V::new);
+    let [st, ct, sb, cb, sx, cx, P, N] = tr(q, sin_cos);
     let zero = V::new(0.0);
 
     let A11 = (2.0 * M * R * r
@@ -188,31 +98,9 @@ fn a_printed(p: &RobotParams, q: &Vector4<f64>, sin_cos: SinCos) -> [[V; 4]; 4] 
 
 /// The velocity and gravity terms as printed, in the paper's order (θ, β, ξ, ψ).
 fn h_printed(p: &RobotParams, q: &Vector4<f64>, qd: &Vector4<f64>, sin_cos: SinCos) -> [V; 4] {
-    let Pv {
-        M,
-        m,
-        m_s,
-        R,
-        r,
-        L,
-        I_Bz,
-        I_Bx,
-        I_wx,
-        I_Sx,
-        I_Sz,
-        g,
-        ..
-    } = pv(p);
-    let Tr {
-        st,
-        ct,
-        sb,
-        cb,
-        sx,
-        cx,
-        P,
-        N,
-    } = tr(q, sin_cos);
+    // The parameters as `V`s, named as printed.
+    let [M, m, m_s, R, r, L, I_Bz, I_Bx, I_wx, _, I_Sx, I_Sz, g] = p.to_array().map(V::new);
+    let [st, ct, sb, cb, sx, cx, P, N] = tr(q, sin_cos);
     let td = V::new(qd[THETA]);
     let bd = V::new(qd[BETA]);
     let xd = V::new(qd[XI]);
@@ -296,12 +184,8 @@ fn fast_mass_matrix_and_bias_equal_the_literal_printed_terms() {
     let mut worst = [0.0f64; 2];
     let mut differ = [0usize; 2];
     for case in 0..CASES {
-        let p = case_params(&mut rng, case);
-        let (q, qd) = random_q_qd(&mut rng);
-        let (m, h) = printed::mass_matrix_and_bias(&p, &q, &qd);
-        // The cached path (what the plant integrates) gives the same bits.
-        let eq = Robot::new(Variant::Printed, p).equations();
-        assert_eq!(eq.mass_matrix_and_bias(&q, &qd), (m, h));
+        let (p, q, qd) = random_p_q_qd(&mut rng, case);
+        let (m, h) = fast_m_h(Variant::Printed, &p, &q, &qd);
         for (k, (name, sin_cos)) in sources.iter().enumerate() {
             let a = a_printed(&p, &q, *sin_cos);
             let hl = h_printed(&p, &q, &qd, *sin_cos);
@@ -357,37 +241,14 @@ fn printed_residual(
 /// fast q̈ put into them, is rounding (backward stable elimination: a few ε of the magnitude).
 #[test]
 fn fast_accelerations_solve_the_literal_printed_equations() {
-    let mut rng = Lcg(0x5eed_0002);
-    let mut worst = 0.0f64;
-    for case in 0..CASES {
-        let p = case_params(&mut rng, case);
-        let (q, qd) = random_q_qd(&mut rng);
-        let torque = rng.vec2(60.0);
-        let plant = Plant {
-            robot: Robot::new(Variant::Printed, p),
-            ..Plant::default()
-        };
-        let x = state(&q, &qd);
-        let dx = plant.derivative(&x, &Actuation::Torque(torque)).unwrap();
+    check_residuals(0x5eed_0002, CASES, (Variant::Printed, Mode::Torque), |c| {
+        let ((q, qd), torque) = (c.q_qd(), c.torque());
+        let dx = c.plant.derivative(&c.x, &c.act).unwrap();
         assert_eq!(dx.fixed_rows::<4>(0), qd.fixed_rows::<4>(0));
         let qdd: Vector4<f64> = dx.fixed_rows::<4>(4).into_owned();
-        assert_eq!(plant.robot.accelerations(&q, &qd, &torque).unwrap(), qdd);
-        for (i, res) in printed_residual(&p, &x, &qdd, &torque).iter().enumerate() {
-            let e = residual_rel(*res);
-            worst = worst.max(e);
-            assert!(
-                e <= TOL,
-                "equation {}: residual {:e} of magnitude {:e} at p = {p:?}, x = {x}, T = {torque}",
-                i + 1,
-                res.v,
-                res.mag
-            );
-        }
-    }
-    eprintln!(
-        "worst residual / magnitude over {CASES} cases: {:.2} eps",
-        worst / f64::EPSILON
-    );
+        assert_eq!(c.plant.robot.accelerations(&q, &qd, &torque).unwrap(), qdd);
+        equations(printed_residual(&c.plant.robot.params, &c.x, &qdd, &torque))
+    });
 }
 
 /// Voltage mode: the derivative satisfies the literal equations with the wheel torques it
@@ -395,63 +256,23 @@ fn fast_accelerations_solve_the_literal_printed_equations() {
 /// ω = −(ψ̇, θ̇)/n, i_k = (v_k − k_b ω_k − d_k)/R_a, k_m i_k = J_m ω̇_k + B_m ω_k + n U_k.
 #[test]
 fn voltage_mode_derivative_solves_the_literal_equations_and_the_motor_equations() {
-    let mut rng = Lcg(0x5eed_0003);
-    let mut worst = 0.0f64;
-    for case in 0..CASES / 4 {
-        let p = case_params(&mut rng, case);
-        let mp = random_motors(&mut rng);
-        let (q, qd) = random_q_qd(&mut rng);
-        let (v, dist) = (rng.vec2(50.0), rng.vec2(10.0));
-        let plant = Plant {
-            robot: Robot::new(Variant::Printed, p),
-            motors: mp,
-        };
-        let x = state(&q, &qd);
-        let act = Actuation::Voltage { v, d: dist };
-        let r = plant.respond(&x, &act).unwrap();
-        let dx = plant.derivative(&x, &act).unwrap();
-        assert_eq!(dx.fixed_rows::<4>(4), r.qdd.fixed_rows::<4>(0));
-        let mut check = |what: &str, res: V| {
-            let e = residual_rel(res);
-            worst = worst.max(e);
-            assert!(
-                e <= TOL,
-                "{what}: residual {:e} of magnitude {:e} at p = {p:?}, motors = {mp:?}, x = {x}",
-                res.v,
-                res.mag
-            );
-        };
-        for (i, res) in printed_residual(&p, &x, &r.qdd, &r.wheel_torque)
-            .into_iter()
-            .enumerate()
-        {
-            check(&format!("equation {}", i + 1), res);
-        }
-        let n = V::new(mp.n_gear);
-        let (k_m, k_b, B_m, J_m, R_a) = (
-            V::new(mp.k_m),
-            V::new(mp.k_b),
-            V::new(mp.B_m),
-            V::new(mp.J_m),
-            V::new(mp.R_a),
-        );
-        // Motor 1 turns with ψ, motor 2 with θ; U_1 = −T_ψ, U_2 = −T_θ.
-        for (k, axis, u) in [(0, PSI, -r.wheel_torque[1]), (1, THETA, -r.wheel_torque[0])] {
-            let omega = V::new(-(qd[axis] / mp.n_gear));
-            let omega_dot = V::new(-(r.qdd[axis] / mp.n_gear));
-            let i = V::new(r.current[k]);
-            check(
-                &format!("current {}", k + 1),
-                i * R_a - (V::new(v[k]) - k_b * omega - V::new(dist[k])),
-            );
-            check(
-                &format!("motor {}", k + 1),
-                k_m * i - (J_m * omega_dot + B_m * omega + n * V::new(u)),
-            );
-        }
-    }
-    eprintln!(
-        "worst residual / magnitude: {:.2} eps",
-        worst / f64::EPSILON
+    check_residuals(
+        0x5eed_0003,
+        CASES / 4,
+        (Variant::Printed, Mode::Voltage),
+        |c| {
+            let dx = c.plant.derivative(&c.x, &c.act).unwrap();
+            assert_eq!(dx.fixed_rows::<4>(4), c.r.qdd.fixed_rows::<4>(0));
+            let p = c.plant.robot.params;
+            let mut res = equations(printed_residual(&p, &c.x, &c.r.qdd, &c.r.wheel_torque));
+            let (qd, n) = (c.q_qd().1, c.plant.motors.n_gear);
+            // Motor 1 turns with ψ, motor 2 with θ.
+            for (k, axis) in [(0, PSI), (1, THETA)] {
+                let omega = V::new(-(qd[axis] / n));
+                let omega_dot = V::new(-(c.r.qdd[axis] / n));
+                res.extend(c.motor_residuals(k, omega, omega_dot));
+            }
+            res
+        },
     );
 }

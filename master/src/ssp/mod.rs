@@ -218,17 +218,10 @@ fn start_value(
         )
     })?;
     let v = &info.vars[var];
-    if matches!(
+    crate::sets::check_settable(
         v.causality,
-        Causality::Independent | Causality::CalculatedParameter
-    ) {
-        bail!(
-            "{here}: {}.{} has causality {} and cannot be set",
-            info.instance,
-            p.name,
-            v.causality
-        );
-    }
+        format_args!("{here}: {}.{}", info.instance, p.name),
+    )?;
     if var_type(p.ty) != Some(v.ty) {
         bail!(
             "{here}: {}.{} is declared {}, the set gives it a value of type {:?}",

@@ -8,6 +8,8 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex, OnceLock};
 
+pub mod phase;
+
 pub use fmu_host::{
     stray_log_messages, Callbacks, Fmi2Api, FmuState, Instance, InstantiateArgs, LogRecord,
     LogSink, Status, FMI2_CS_FUNCTIONS,
@@ -369,6 +371,28 @@ pub fn expect(inst: &Instance, got: Status, want: Status, what: &str) {
     }
 }
 
+/// fmi2SetFMUstate with `state`, asserting fmi2OK (`what` names the call in a failure).
+#[track_caller]
+pub fn restore(inst: &Instance, state: &Option<FmuState>, what: &str) {
+    let state = state.as_ref().expect("a state to restore");
+    expect(inst, inst.set_fmu_state(state), Status::Ok, what);
+}
+
+/// fmi2DeSerializeFMUstate of `bytes` into a new state, then [`restore`] of it, both asserting
+/// fmi2OK (`what` names the pair in a failure); the new state, for the caller to free.
+#[track_caller]
+pub fn restore_serialized(inst: &Instance, bytes: &[u8], what: &str) -> Option<FmuState> {
+    let (s, state) = inst.deserialize_fmu_state(bytes);
+    expect(
+        inst,
+        s,
+        Status::Ok,
+        &format!("{what}: fmi2DeSerializeFMUstate"),
+    );
+    restore(inst, &state, &format!("{what}: fmi2SetFMUstate"));
+    state
+}
+
 /// setupExperiment(start, stop) + enter initialization, asserting fmi2OK.
 #[track_caller]
 pub fn enter_initialization_over(inst: &Instance, start: f64, stop: Option<f64>) {
@@ -441,6 +465,15 @@ pub fn api_and_vars(model_identifier: &str) -> (Arc<Fmi2Api>, Vars) {
     let api = api(model_identifier);
     let vars = Vars::of(&api);
     (api, vars)
+}
+
+/// The variables of `model_identifier` and an instance of it named `name` ([`instantiate`]),
+/// initialized ([`initialize`]).
+pub fn initialized_instance(model_identifier: &str, name: &str) -> (Vars, Instance) {
+    let (api, vars) = api_and_vars(model_identifier);
+    let inst = instantiate(&api, name);
+    initialize(&inst);
+    (vars, inst)
 }
 
 /// A new FMU state of `inst` (fmi2GetFMUstate asserted fmi2OK).
