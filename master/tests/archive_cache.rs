@@ -30,9 +30,7 @@ fn run(cmd: &mut Command, fmu: &Path, root: &Path) -> (i32, String) {
 
 #[test]
 fn a_relative_or_empty_cache_setting_still_runs() {
-    let Some(plant) = fixture_fmu("Plant") else {
-        return;
-    };
+    let plant = fixture_fmu("Plant");
     let root = scratch("cache-relative");
     let tmp = root.join("tmp");
     std::fs::create_dir_all(&tmp).unwrap();
@@ -98,9 +96,7 @@ fn set_mode(p: &Path, m: u32) {
 #[cfg(unix)]
 #[test]
 fn a_tampered_cache_entry_is_never_loaded() {
-    let (Some(plant), Some(gain)) = (fixture_fmu("Plant"), fixture_fmu("Gain")) else {
-        return;
-    };
+    let (plant, gain) = (fixture_fmu("Plant"), fixture_fmu("Gain"));
     let root = scratch("cache-tamper");
     let (tmp, cache) = (root.join("tmp"), root.join("cache"));
     std::fs::create_dir_all(&tmp).unwrap();
@@ -222,9 +218,7 @@ fn a_tampered_cache_entry_is_never_loaded() {
 #[cfg(unix)]
 #[test]
 fn a_cache_directory_others_can_write_to_is_not_used() {
-    let Some(plant) = fixture_fmu("Plant") else {
-        return;
-    };
+    let plant = fixture_fmu("Plant");
     let root = scratch("cache-shared");
     let (tmp, cache) = (root.join("tmp"), root.join("shared"));
     std::fs::create_dir_all(&tmp).unwrap();

@@ -11,9 +11,7 @@ const MIB: u64 = 1 << 20;
 
 #[test]
 fn a_resource_bomb_with_a_lying_size_is_refused_at_the_default_limit() {
-    let Some(plant) = fixture_fmu("Plant") else {
-        return;
-    };
+    let plant = fixture_fmu("Plant");
     let root = scratch("limits-bomb");
     let tmp = root.join("tmp");
     std::fs::create_dir_all(&tmp).unwrap();
@@ -41,9 +39,7 @@ fn a_resource_bomb_with_a_lying_size_is_refused_at_the_default_limit() {
 
 #[test]
 fn a_model_description_bomb_is_refused_before_it_fills_memory() {
-    let Some(plant) = fixture_fmu("Plant") else {
-        return;
-    };
+    let plant = fixture_fmu("Plant");
     let root = scratch("limits-xml");
     let tmp = root.join("tmp");
     std::fs::create_dir_all(&tmp).unwrap();
@@ -77,9 +73,7 @@ fn a_model_description_bomb_is_refused_before_it_fills_memory() {
 
 #[test]
 fn the_unpack_limit_option_lowers_and_raises_the_limit() {
-    let Some(plant) = fixture_fmu("Plant") else {
-        return;
-    };
+    let plant = fixture_fmu("Plant");
     let root = scratch("limits-option");
     let tmp = root.join("tmp");
     std::fs::create_dir_all(&tmp).unwrap();
@@ -120,9 +114,7 @@ fn the_unpack_limit_option_lowers_and_raises_the_limit() {
 
 #[test]
 fn too_many_files_are_refused() {
-    let Some(plant) = fixture_fmu("Plant") else {
-        return;
-    };
+    let plant = fixture_fmu("Plant");
     let root = scratch("limits-files");
     let tmp = root.join("tmp");
     std::fs::create_dir_all(&tmp).unwrap();
@@ -147,9 +139,7 @@ fn too_many_files_are_refused() {
 /// same limit, checked while inflating; each FMU's own unpacking against another.
 #[test]
 fn a_system_file_is_unpacked_within_the_limit_too() {
-    let Some(plant) = fixture_fmu("Plant") else {
-        return;
-    };
+    let plant = fixture_fmu("Plant");
     let root = scratch("limits-ssp");
     let tmp = root.join("tmp");
     std::fs::create_dir_all(&tmp).unwrap();

@@ -74,9 +74,7 @@ fn refused_untouched(root: &Path, tmp: &Path, cache: &Path, fmu: &Path, message:
 
 #[test]
 fn a_model_identifier_with_a_path_is_refused_and_nothing_outside_is_touched() {
-    let Some(plant) = fixture_fmu("Plant") else {
-        return;
-    };
+    let plant = fixture_fmu("Plant");
     let (root, tmp, cache) = tree("names-identifier");
     let entries = read_entries(&plant);
     let absolute = root.join("victim/authorized_keys");
@@ -126,9 +124,7 @@ fn a_model_identifier_with_a_path_is_refused_and_nothing_outside_is_touched() {
 
 #[test]
 fn resources_leading_out_or_linking_are_refused_and_nothing_outside_is_touched() {
-    let Some(plant) = fixture_fmu("Plant") else {
-        return;
-    };
+    let plant = fixture_fmu("Plant");
     let (root, tmp, cache) = tree("names-resources");
     let entries = read_entries(&plant);
     let cases: [(Entry, &str); 5] = [

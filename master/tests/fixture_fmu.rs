@@ -7,24 +7,24 @@ use std::path::PathBuf;
 
 use common::{fixture_fmu, run, scratch, simulate, Csv};
 
-fn fixtures() -> Option<(String, String)> {
-    let gain = fixture_fmu("Gain")?;
-    let plant = fixture_fmu("Plant")?;
-    Some((
+fn fixtures() -> (String, String) {
+    let gain = fixture_fmu("Gain");
+    let plant = fixture_fmu("Plant");
+    (
         gain.to_string_lossy().into_owned(),
         plant.to_string_lossy().into_owned(),
-    ))
+    )
 }
 
-/// Gain and Plant in a loop (`simulate` with both); None if the fixtures are not built.
+/// Gain and Plant in a loop (`simulate` with both).
 fn closed_loop(
     dir: &str,
     step: &str,
     stop: &str,
     extra: &[&str],
-) -> Option<(i32, String, String, PathBuf)> {
-    let (gain, plant) = fixtures()?;
-    Some(simulate(dir, &[&gain, &plant], step, stop, extra))
+) -> (i32, String, String, PathBuf) {
+    let (gain, plant) = fixtures();
+    simulate(dir, &[&gain, &plant], step, stop, extra)
 }
 
 /// Expected closed loop: u_k = -g x_k (Gauss-Seidel, no delay), then n Euler substeps of
@@ -52,9 +52,7 @@ fn closed_loop_gauss_seidel_with_sets() {
         "Gain.g=2",
         "--set=Plant.x=-0.25",
     ];
-    let Some((code, stdout, stderr, out)) = closed_loop("fixture-gs", "0.01", "0.5", extra) else {
-        return;
-    };
+    let (code, stdout, stderr, out) = closed_loop("fixture-gs", "0.01", "0.5", extra);
     assert_eq!(code, 0, "stdout:\n{stdout}\nstderr:\n{stderr}");
     assert!(stdout.contains("Gain.u -> Plant.u (Real)"), "{stdout}");
     assert!(stdout.contains("Plant.x -> Gain.x (Real)"), "{stdout}");
@@ -97,9 +95,7 @@ fn closed_loop_gauss_seidel_with_sets() {
 #[test]
 fn jacobi_delays_by_one_step() {
     let extra = &["--algorithm", "jacobi", "--set=Plant.substeps=1", "--quiet"];
-    let Some((code, stdout, stderr, out)) = closed_loop("fixture-jacobi", "0.1", "1", extra) else {
-        return;
-    };
+    let (code, stdout, stderr, out) = closed_loop("fixture-jacobi", "0.1", "1", extra);
     assert_eq!(code, 0, "{stdout}\n{stderr}");
     assert!(stdout.is_empty(), "--quiet printed: {stdout}");
     let csv = Csv::read(&out);
@@ -116,7 +112,7 @@ fn jacobi_delays_by_one_step() {
 
 #[test]
 fn discard_is_reported_with_exit_code_3() {
-    let Some((_, plant)) = fixtures() else { return };
+    let (_, plant) = fixtures();
     // Open loop, unstable: x' = 3x from x = 1 exceeds 1.5 after ~0.135 s.
     let (code, stdout, stderr, out) = simulate(
         "fixture-discard",
@@ -140,9 +136,7 @@ fn discard_is_reported_with_exit_code_3() {
 
 #[test]
 fn bad_sets_are_clean_errors() {
-    let Some((gain, plant)) = fixtures() else {
-        return;
-    };
+    let (gain, plant) = fixtures();
     let dir = scratch("fixture-bad");
     let out = dir.join("b.csv");
     let out = out.to_str().unwrap();
@@ -171,10 +165,7 @@ fn bad_sets_are_clean_errors() {
 
 #[test]
 fn a_library_without_fmi2dostep_is_refused_at_load_by_name() {
-    let (Some(broken), Some(plant)) = (fixture_fmu("GainWithoutDoStep"), fixture_fmu("Plant"))
-    else {
-        return;
-    };
+    let (broken, plant) = (fixture_fmu("GainWithoutDoStep"), fixture_fmu("Plant"));
     let (broken, plant) = (broken.to_string_lossy(), plant.to_string_lossy());
     let (code, stdout, stderr, _) =
         simulate("fixture-no-step", &[&broken, &plant], "0.1", "1", &[]);

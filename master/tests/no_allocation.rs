@@ -43,10 +43,7 @@ static ALLOCATOR: Counting = Counting;
 
 /// Allocations made inside `sim::run` for a run of `steps` steps of Gain + Plant.
 fn allocations(steps: u32, algorithm: Algorithm, output_every: u64) -> u64 {
-    let (Some(gain), Some(plant)) = (common::fixture_fmu("Gain"), common::fixture_fmu("Plant"))
-    else {
-        return u64::MAX;
-    };
+    let (gain, plant) = (common::fixture_fmu("Gain"), common::fixture_fmu("Plant"));
     let mut slaves = vec![
         FmuSlave::load(&gain).unwrap(),
         FmuSlave::load(&plant).unwrap(),
@@ -79,9 +76,6 @@ fn the_stepping_loop_allocates_nothing() {
         (Algorithm::GaussSeidel, 7),
     ] {
         let short = allocations(10, algorithm, every);
-        if short == u64::MAX {
-            return; // no C compiler: SKIPPED printed by the fixture builder
-        }
         let long = allocations(1000, algorithm, every);
         println!("{algorithm:?}, a row every {every} steps: {short} allocations for 10 steps, {long} for 1000");
         assert_eq!(short, long, "{algorithm:?}: the stepping loop allocates");

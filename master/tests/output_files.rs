@@ -24,19 +24,17 @@ fn run_in(dir: &Path, args: &[&str]) -> (i32, String, String) {
 }
 
 /// A private copy of the fixture `name` in a fresh scratch directory: (directory, FMU path).
-fn fixture_copy(dir: &str, name: &str) -> Option<(PathBuf, PathBuf)> {
-    let fixture = fixture_fmu(name)?;
+fn fixture_copy(dir: &str, name: &str) -> (PathBuf, PathBuf) {
+    let fixture = fixture_fmu(name);
     let dir = scratch(dir);
     let fmu = dir.join("Plant.fmu");
     std::fs::copy(fixture, &fmu).unwrap();
-    Some((dir, fmu))
+    (dir, fmu)
 }
 
 #[test]
 fn an_output_that_is_an_input_fmu_or_the_other_output_is_a_usage_error() {
-    let Some((dir, fmu)) = fixture_copy("outputs-alias", "Plant") else {
-        return;
-    };
+    let (dir, fmu) = fixture_copy("outputs-alias", "Plant");
     let bytes = std::fs::read(&fmu).unwrap();
     std::fs::create_dir(dir.join("sub")).unwrap();
     #[cfg(unix)]
@@ -151,9 +149,7 @@ fn rfc4180(text: &str) -> Vec<Vec<String>> {
 
 #[test]
 fn variable_names_with_commas_quotes_and_newlines_are_quoted_in_both_files() {
-    let Some((dir, fmu)) = fixture_copy("outputs-odd-names", "OddNames") else {
-        return;
-    };
+    let (dir, fmu) = fixture_copy("outputs-odd-names", "OddNames");
     let (out, iv) = (dir.join("r.csv"), dir.join("iv.csv"));
     let set = format!("Plant.{}=-0.25", ODD_NAMES[0]);
     let args = [
@@ -201,9 +197,7 @@ fn variable_names_with_commas_quotes_and_newlines_are_quoted_in_both_files() {
 
 #[test]
 fn a_bad_initial_values_path_is_named_and_out_is_left_alone() {
-    let Some((dir, fmu)) = fixture_copy("outputs-bad-iv", "Plant") else {
-        return;
-    };
+    let (dir, fmu) = fixture_copy("outputs-bad-iv", "Plant");
     let out = dir.join("r.csv");
     std::fs::write(&out, "an earlier result\n").unwrap();
     let iv = dir.join("no-such-dir/iv.csv");

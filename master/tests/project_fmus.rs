@@ -8,7 +8,7 @@ use std::path::PathBuf;
 
 use common::{project_fmu, simulate, Csv, STATES};
 
-/// The plant alone, open loop from beta = 0.1, until `stop`; None if it is not built.
+/// The plant alone, open loop from beta = 0.1, until `stop`.
 fn open_loop(dir: &str, stop: &str) -> (i32, String, String, PathBuf) {
     let plant = project_fmu("UnicyclePlant");
     let plant = plant.to_str().unwrap();

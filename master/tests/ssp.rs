@@ -102,11 +102,10 @@ fn g2() -> String {
     )
 }
 
-/// An .ssp in scratch directory `dir` with `ssd`, the two fixture FMUs and `files`; None if the
-/// fixtures cannot be built.
-fn archive(dir: &str, ssd: &str, files: &[(&str, String)]) -> Option<PathBuf> {
-    let gain = std::fs::read(fixture_fmu("Gain")?).unwrap();
-    let plant = std::fs::read(fixture_fmu("Plant")?).unwrap();
+/// An .ssp in scratch directory `dir` with `ssd`, the two fixture FMUs and `files`.
+fn archive(dir: &str, ssd: &str, files: &[(&str, String)]) -> PathBuf {
+    let gain = std::fs::read(fixture_fmu("Gain")).unwrap();
+    let plant = std::fs::read(fixture_fmu("Plant")).unwrap();
     let path = scratch(dir).join("system.ssp");
     let mut zip = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
     let opts = zip::write::SimpleFileOptions::default();
@@ -121,10 +120,10 @@ fn archive(dir: &str, ssd: &str, files: &[(&str, String)]) -> Option<PathBuf> {
         zip.write_all(&bytes).unwrap();
     }
     zip.finish().unwrap();
-    Some(path)
+    path
 }
 
-fn standard(dir: &str) -> Option<PathBuf> {
+fn standard(dir: &str) -> PathBuf {
     archive(
         dir,
         &ssd(),
@@ -158,9 +157,7 @@ fn expected(x0: f64, a: f64, g: f64, n: i32, h: f64, steps: usize) -> Vec<f64> {
 
 #[test]
 fn one_fmu_twice_under_two_instance_names() {
-    let Some(path) = standard("ssp-twice") else {
-        return;
-    };
+    let path = standard("ssp-twice");
     let (code, stdout, stderr, out) = run_ssp(&path, &["--algorithm", "gauss-seidel"]);
     assert_eq!(code, 0, "{stdout}\n{stderr}");
     for line in [
@@ -207,9 +204,7 @@ fn one_fmu_twice_under_two_instance_names() {
 
 #[test]
 fn the_grid_and_the_algorithm_come_from_the_file_unless_given() {
-    let Some(path) = standard("ssp-grid") else {
-        return;
-    };
+    let path = standard("ssp-grid");
     let rows = |extra: &[&str]| {
         let (code, stdout, stderr, out) = run_ssp(&path, extra);
         assert_eq!(code, 0, "{extra:?}: {stdout}\n{stderr}");
@@ -229,9 +224,7 @@ fn the_grid_and_the_algorithm_come_from_the_file_unless_given() {
 
 #[test]
 fn parameter_sets_select_bindings_and_set_applies_last() {
-    let Some(path) = standard("ssp-sets") else {
-        return;
-    };
+    let path = standard("ssp-sets");
     let (code, _, stderr, out) = run_ssp(&path, &["--parameter-set", "g2", "--quiet"]);
     assert_eq!(code, 0, "{stderr}");
     let csv = Csv::read(&out);
@@ -264,9 +257,7 @@ fn refused(path: &std::path::Path, extra: &[&str], code: i32, want: &[&str]) {
 
 #[test]
 fn bad_command_lines_and_files_are_refused() {
-    let Some(path) = standard("ssp-refusals") else {
-        return;
-    };
+    let path = standard("ssp-refusals");
     let p = path.to_str().unwrap();
     refused(
         &path,
@@ -337,13 +328,11 @@ fn bad_system_structures_are_refused_by_element_and_rule() {
         let text = ssd();
         assert!(text.contains(from), "case {k}: no '{from}' in the .ssd");
         let bad = text.replacen(from, to, 1);
-        let Some(path) = archive(
+        let path = archive(
             &format!("ssp-bad-{k}"),
             &bad,
             &[("parameters/g1.ssv", g1()), ("parameters/g2.ssv", g2())],
-        ) else {
-            return;
-        };
+        );
         refused(&path, &[], 1, &[path.to_str().unwrap(), want]);
     }
 }
@@ -369,13 +358,11 @@ fn bad_parameter_files_are_refused_by_element_and_rule() {
         ),
     ];
     for (k, (text, want)) in cases.into_iter().enumerate() {
-        let Some(path) = archive(
+        let path = archive(
             &format!("ssp-bad-ssv-{k}"),
             &ssd(),
             &[("parameters/g1.ssv", text), ("parameters/g2.ssv", g2())],
-        ) else {
-            return;
-        };
+        );
         refused(&path, &[], 1, &[want]);
     }
 }

@@ -115,7 +115,7 @@ pub fn fmu_dir() -> PathBuf {
         .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/fmu"))
 }
 
-/// Path of a project FMU, or None (with a message) if it has not been built.
+/// Path of a project FMU; the test fails, naming the command that builds it, if it is missing.
 pub fn project_fmu(name: &str) -> PathBuf {
     let p = fmu_dir().join(format!("{name}.fmu"));
     assert!(
@@ -173,13 +173,13 @@ fn odd_names_xml() -> String {
 
 /// Build the fixture FMU `Plant`, `OddNames` (Plant's, see [`ODD_NAMES`]), `Gain` or
 /// `GainWithoutDoStep` (Gain's library without fmi2DoStep) from tests/fixture/fixture.c with the
-/// system C compiler (`cc`), once per test process; None (with a message) if no compiler is
-/// available.
-pub fn fixture_fmu(name: &str) -> Option<PathBuf> {
+/// system C compiler (`cc`), once per test process; a test fails if it cannot be built
+/// (scripts/setup.sh installs gcc).
+pub fn fixture_fmu(name: &str) -> PathBuf {
     use std::collections::HashMap;
     use std::sync::{Mutex, OnceLock};
     // Tests run in parallel threads: build each fixture once, never while another test reads it.
-    static BUILT: OnceLock<Mutex<HashMap<String, Option<PathBuf>>>> = OnceLock::new();
+    static BUILT: OnceLock<Mutex<HashMap<String, PathBuf>>> = OnceLock::new();
     let mut built = BUILT.get_or_init(Default::default).lock().unwrap();
     built
         .entry(name.to_owned())
@@ -187,7 +187,7 @@ pub fn fixture_fmu(name: &str) -> Option<PathBuf> {
         .clone()
 }
 
-fn build_fixture(name: &str) -> Option<PathBuf> {
+fn build_fixture(name: &str) -> PathBuf {
     // (defines, modelDescription.xml, model identifier)
     let (defines, xml, id): (&[&str], _, _) = match name {
         "Plant" => (&["FIXTURE_PLANT"], PLANT_XML.to_owned(), "Plant"),
@@ -218,10 +218,11 @@ fn build_fixture(name: &str) -> Option<PathBuf> {
         .status();
     match status {
         Ok(s) if s.success() => {}
-        other => {
-            println!("SKIPPED: cannot compile the fixture FMU with cc ({other:?})");
-            return None;
-        }
+        other => panic!(
+            "cannot compile the fixture FMU {name} from {} with cc ({other:?}): a C compiler is \
+             needed (scripts/setup.sh installs it)",
+            src.display()
+        ),
     }
     let fmu = dir.join(format!("{name}.fmu"));
     let tmp = dir.join(format!("{name}.{pid}.fmu.tmp"));
@@ -237,5 +238,5 @@ fn build_fixture(name: &str) -> Option<PathBuf> {
     zip.finish().unwrap();
     let _ = std::fs::remove_file(&so);
     std::fs::rename(&tmp, &fmu).unwrap();
-    Some(fmu)
+    fmu
 }
