@@ -314,7 +314,7 @@ where
                     "--initial-values" => initial_values.replace(PathBuf::from(v)).is_some(),
                     "--ssp" => ssp.replace(PathBuf::from(v)).is_some(),
                     "--unpack-limit" => unpack_limit
-                        .replace(crate::fmu::parse_size(opt, v)?)
+                        .replace(crate::limits::parse_size(opt, v)?)
                         .is_some(),
                     _ => out.replace(PathBuf::from(v)).is_some(),
                 };
@@ -381,7 +381,7 @@ where
         quiet,
         output_interval,
         initial_values,
-        unpack_limit: unpack_limit.unwrap_or(crate::fmu::DEFAULT_UNPACK_LIMIT),
+        unpack_limit: unpack_limit.unwrap_or(crate::limits::DEFAULT_UNPACK_LIMIT),
     }))
 }
 

@@ -8,6 +8,7 @@
 //! * [`sim`]: the Gauss-Seidel / Jacobi master loop over the [`sim::Slave`] trait,
 //! * [`fmu`]: FMUs loaded with the `fmi` crate, implementing [`sim::Slave`] (all of the
 //!   crate's `unsafe` code),
+//! * [`limits`]: how much one archive may unpack (`--unpack-limit`),
 //! * [`csv`]: the result file, [`report`]: what the run prints and its exit code.
 #![deny(unsafe_op_in_unsafe_fn)]
 
@@ -16,6 +17,7 @@ pub mod connect;
 pub mod csv;
 pub mod fmu;
 pub mod initial_values;
+pub mod limits;
 pub mod paths;
 pub mod report;
 pub mod sets;

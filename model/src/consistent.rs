@@ -10,9 +10,8 @@
 
 use nalgebra::{Matrix4, Vector4};
 
-use crate::coordinates::{BETA, PSI, THETA, XI};
+use crate::coordinates::{MassBias, BETA, PSI, THETA, XI};
 use crate::params::RobotParams;
-use crate::robot::MassBias;
 use crate::trig::RollPitch as Trig;
 
 /// Derived constants of the consistent model, computed once per parameter set.

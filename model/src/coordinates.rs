@@ -1,6 +1,7 @@
 //! The generalized coordinates q = (θ, ψ, β, ξ) in the paper's state order: the index of each in
 //! q (and, offset by 4, of its rate in the state x = (q, q̇)). Their own module so that the model
-//! variants and the interface over them all depend on it, not on each other.
+//! variants and the interface over them all depend on it, not on each other (the same for
+//! [`MassBias`], the shape of their equations).
 
 /// Wheel (big wheel) angle θ.
 pub const THETA: usize = 0;
@@ -10,3 +11,6 @@ pub const PSI: usize = 1;
 pub const BETA: usize = 2;
 /// Pitch angle ξ.
 pub const XI: usize = 3;
+
+/// M(q) and h(q, q̇), the mass matrix and the bias vector, as the equations return them.
+pub type MassBias = (nalgebra::Matrix4<f64>, nalgebra::Vector4<f64>);

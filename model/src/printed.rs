@@ -16,9 +16,8 @@
 
 use nalgebra::{Matrix4, Vector4};
 
-use crate::coordinates::{BETA, PSI, THETA, XI};
+use crate::coordinates::{MassBias, BETA, PSI, THETA, XI};
 use crate::params::RobotParams;
-use crate::robot::MassBias;
 use crate::trig::RollPitch;
 
 /// Sines, cosines and the paper's abbreviations P and N at one configuration.

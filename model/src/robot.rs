@@ -12,7 +12,7 @@ use crate::linear::{solve4, Lu4};
 use crate::params::RobotParams;
 use crate::{consistent, printed};
 
-pub use crate::coordinates::{BETA, PSI, THETA, XI};
+pub use crate::coordinates::{MassBias, BETA, PSI, THETA, XI};
 
 /// Which equations of motion describe the robot.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -118,9 +118,6 @@ impl Robot {
         (m[(BETA, BETA)], m[(XI, XI)])
     }
 }
-
-/// M(q) and h(q, q̇), the mass matrix and the bias vector, as the equations return them.
-pub type MassBias = (Matrix4<f64>, Vector4<f64>);
 
 /// One variant's equations of motion with their parameter-only coefficients precomputed
 /// ([`Robot::equations`]); the results are bit for bit those of the [`Robot`] methods.

@@ -18,8 +18,8 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::traits::FmiImport;
 
 use super::cache::{self, Trouble};
-use super::limits::{Budget, InflateError};
 use super::names;
+use crate::limits::{Budget, InflateError};
 
 pub(crate) type Archive = zip::ZipArchive<BufReader<File>>;
 
@@ -249,8 +249,8 @@ fn inflate_to(
 
 #[cfg(test)]
 mod tests {
-    use super::super::limits::DEFAULT_UNPACK_LIMIT;
     use super::*;
+    use crate::limits::DEFAULT_UNPACK_LIMIT;
     use std::io::Write;
     use zip::write::SimpleFileOptions;
 

@@ -33,7 +33,7 @@ use std::time::{Duration, SystemTime};
 
 use sha2::{Digest, Sha256};
 
-use super::limits::{Budget, InflateError};
+use crate::limits::{Budget, InflateError};
 
 type Archive = zip::ZipArchive<BufReader<File>>;
 

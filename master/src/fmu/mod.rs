@@ -13,15 +13,14 @@
 mod archive;
 mod cache;
 mod describe;
-mod limits;
 mod logger;
 mod names;
 
-pub use limits::{parse_size, DEFAULT_UNPACK_LIMIT, MAX_FILES};
+pub use crate::limits::{parse_size, DEFAULT_UNPACK_LIMIT, MAX_FILES};
 
 // For the .ssp loader, which unpacks FMUs from another archive by the same rules.
+pub(crate) use crate::limits::Budget;
 pub(crate) use archive::{extract as extract_entry, read_text, Archive};
-pub(crate) use limits::Budget;
 
 use std::ffi::CString;
 use std::path::Path;
