@@ -1,6 +1,6 @@
 """The paper's experiments 5-1 and 5-2 as data: experiments/paper.json, the one place their numbers
 are written. scripts/experiment.py, the study, the tests (and, in Rust, the SSP writer
-modelDescription/src/ssp/experiments.rs) all read it.
+export/model-description/src/ssp/experiments.rs) all read it.
 
     from experiments import EXPERIMENTS, MODELS, PLANT
     e = EXPERIMENTS["5-1"]

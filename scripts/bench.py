@@ -45,7 +45,7 @@ def fmu(name: str) -> Path:
 
 
 def model_direct() -> float | None:
-    """criterion's estimate of PlantFmu::do_step (plant/benches/do_step.rs, torque strategy)."""
+    """criterion's estimate of PlantFmu::do_step (export/unicycle-plant/benches/do_step.rs, torque strategy)."""
     out = subprocess.run(["cargo", "bench", "-q", "-p", "unicycle-plant", "--bench", "do_step", "--",
                           "--warm-up-time", "1", "--measurement-time", "3", "do_step_1ms_torque"],
                          cwd=REPO, capture_output=True, text=True).stdout

@@ -48,7 +48,7 @@ REPO_ROOT = _find_repo_root()
 if str(REPO_ROOT) not in sys.path:
     sys.path.insert(1, str(REPO_ROOT))
 FMU_DIR = REPO_ROOT / "target" / "fmu"
-MODEL_DESCRIPTION_DIR = REPO_ROOT / "modelDescription"
+MODEL_DESCRIPTION_DIR = REPO_ROOT / "export" / "model-description"
 BUILD_HINT = "run `cargo run --release -p fmu-pack` in " + str(REPO_ROOT)
 
 #: The FMUs every run of the suite needs.
@@ -266,7 +266,7 @@ STATE_NAMES = ("theta", "psi", "beta", "xi", "theta_dot", "psi_dot", "beta_dot",
 
 @pytest.fixture(scope="session")
 def rust_open_loop():
-    """Runs plant/examples/open_loop.rs (built once) and returns its CSV rows as float lists."""
+    """Runs export/unicycle-plant/examples/open_loop.rs (built once) and returns its CSV rows as float lists."""
     build = subprocess.run(
         ["cargo", "build", "--release", "-q", "-p", "unicycle-plant", "--example", "open_loop"],
         cwd=REPO_ROOT,

@@ -3,7 +3,7 @@ variable; the instance keeps working afterwards (a valid set and a step succeed)
 
 Oracle: fmpy is the independent importer here; the conformance suite (tests/conformance/tests/
 hardening.rs and the fuzzer in tests/conformance/tests/fuzz/main.rs, which models the admission
-rules on its own) is the exhaustive check through fmu-host. This file checks that a third-party
+rules on its own) is the exhaustive check through fmu-loader. This file checks that a third-party
 master sees the same refusals.
 """
 

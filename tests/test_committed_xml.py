@@ -1,6 +1,6 @@
-"""The committed modelDescription/<id>.xml is byte for byte the modelDescription.xml inside
+"""The committed export/model-description/<id>.xml is byte for byte the modelDescription.xml inside
 each built FMU. The packer writes the XML that the FMU crate's `*-describe` program prints from
-the same declarations as the library (fmu-pack/src/describe.rs), so this catches a committed file
+the same declarations as the library (tools/fmu-pack/src/describe.rs), so this catches a committed file
 that lags behind the code, or FMUs built from another tree than the one checked out."""
 
 import zipfile

@@ -16,7 +16,7 @@ from experiments import DATA, EXPERIMENTS, MODELS, PLANT, DataError, load
 
 #: Where the experiments were once written out: every consumer of the data.
 SOURCES = (
-    [REPO_ROOT / "modelDescription" / "src" / "ssp", REPO_ROOT / "fmu-pack" / "src"],
+    [REPO_ROOT / "export" / "model-description" / "src" / "ssp", REPO_ROOT / "tools" / "fmu-pack" / "src"],
     [REPO_ROOT / "scripts", REPO_ROOT / "study", REPO_ROOT / "tests"],
 )
 

@@ -2,7 +2,7 @@
 in which |beta| or |xi| passes fall_angle is discarded at the crossing, located by the integrator
 whatever the communication step, and the instance reports it the way FMI 2.0 masters expect.
 
-Oracle: this file is the one a master sees (fmpy, through the built .fmu); plant/tests/fall.rs checks
+Oracle: this file is the one a master sees (fmpy, through the built .fmu); export/unicycle-plant/tests/fall.rs checks
 the same crossing on the plant's Rust API, without the C boundary, and is the faster inner-loop check.
 The two must agree; a disagreement is a defect of the FMU layer.
 """

@@ -3,7 +3,7 @@ identically in a fresh instance, and altered or truncated buffers are refused wi
 
 Oracle: fmpy is the independent importer here (its own ctypes bindings); the conformance suite
 (tests/conformance/tests/fmu_state.rs, restored_state.rs, forged_relations.rs) covers the same calls in
-depth through the project's own loader, fmu-host. This file checks that a third-party master sees the
+depth through the project's own loader, fmu-loader. This file checks that a third-party master sees the
 same behaviour.
 """
 

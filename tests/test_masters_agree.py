@@ -3,7 +3,7 @@ FMU2Slave here, and the Rust co-simulation master (target/release/cosim-master, 
 the FMUs through the `fmi` crate). Both must give the same trajectories; experiment 5-2 must stay
 finite and within the 50 V limit for 10 s on both models.
 
-Oracle: the fmpy loop written here is the independent reference; master/tests/project_fmus.rs
+Oracle: the fmpy loop written here is the independent reference; import/cosim-master/tests/project_fmus.rs
 checks the Rust master alone against the analytic 5-1 response.
 """
 

@@ -1,5 +1,5 @@
 """Open-loop runs through fmpy equal the same runs through the plant's Rust API
-(plant/examples/open_loop.rs), in both strategies and both models: same code, same inputs,
+(export/unicycle-plant/examples/open_loop.rs), in both strategies and both models: same code, same inputs,
 same communication points, so the trajectories agree to rounding (in fact bit for bit)."""
 
 import pytest

@@ -5,8 +5,8 @@
 - Each repository path named in a comment or docstring of the code (.rs, .py, .sh, .toml, .c),
   in the text of a Markdown file or in an HTML documentation page exists, and so do the line of
   `path:LINE` and the heading of `docs/spec/README.md#notation`. A repository path is a token
-  that starts with a top-level folder of the repository followed by `/` (`fmu/src/legal.rs`,
-  `model/src/integrator/`, `tests/test_fall.py:93`, `modelDescription/*.xml`); inside a crate
+  that starts with a top-level folder of the repository followed by `/` (`export/fmi-export/src/legal.rs`,
+  `model/unicycle-model/src/integrator/`, `tests/test_fall.py:93`, `export/model-description/*.xml`); inside a crate
   it may also be relative to the crate's folder (the nearest folder above the file that holds a
   Cargo.toml), and one that starts with `src/`, `csrc/`, `benches/`, `examples/` or `doc/` is.
   A Markdown file named without a folder must exist under that name somewhere.
@@ -428,16 +428,16 @@ def test_checker_finds_what_is_broken():
     assert check_link("README.md", "docs/nothing.md") == "docs/nothing.md does not exist"
     assert check_link("README.md", "README.md#no-such-heading") == "README.md has no heading with anchor #no-such-heading"
     assert check_link("docs/study.md", "../../outside.md") == "leaves the repository"
-    assert check_path("fmu/src/lib.rs", "fmu/src/legal.rs") is None
+    assert check_path("export/fmi-export/src/lib.rs", "export/fmi-export/src/legal.rs") is None
     assert check_path("x.rs", "docs/spec/motors.md", "voltage-strategy-actuation--2") is None
     assert check_path("x.rs", "docs/spec/motors.md", "nothing") == (
         "docs/spec/motors.md has no heading with anchor #nothing")
     assert check_path("tests/conformance/tests/x.rs", "src/bin/hostile_handles.rs") is None
-    assert check_path("master/README.md", "src/fmu/nothing.rs") == "master/src/fmu/nothing.rs does not exist"
-    assert check_path("fmu/src/lib.rs", "model/src/integrator/") is None
-    assert check_path("fmu/src/lib.rs", "modelDescription/*.xml") is None
-    assert check_path("fmu/src/lib.rs", "master/src/fmu.rs") == "master/src/fmu.rs does not exist"
-    assert check_path("plant/src/lib.rs", "tests/fall.rs") is None  # the crate's own
+    assert check_path("import/cosim-master/README.md", "src/fmu/nothing.rs") == "import/cosim-master/src/fmu/nothing.rs does not exist"
+    assert check_path("export/fmi-export/src/lib.rs", "model/unicycle-model/src/integrator/") is None
+    assert check_path("export/fmi-export/src/lib.rs", "export/model-description/*.xml") is None
+    assert check_path("export/fmi-export/src/lib.rs", "import/cosim-master/src/fmu.rs") == "import/cosim-master/src/fmu.rs does not exist"
+    assert check_path("export/unicycle-plant/src/lib.rs", "tests/fall.rs") is None  # the crate's own
     assert check_path("README.md", "tests/fall.rs") == "tests/fall.rs does not exist"
     assert check_path("x.rs", "tests/conftest.py", None, "1", "3") is None
     assert check_path("x.rs", "tests/conftest.py", None, "1", "100000") == (
@@ -445,16 +445,16 @@ def test_checker_finds_what_is_broken():
 
 
 def test_comment_extraction():
-    code = 'let s = "not // a comment"; // see fmu/src/a.rs\n/* block\n model/x.rs */ let c = \'"\';\n'
-    assert _rust_c_comments(code, rust=True) == [(1, " see fmu/src/a.rs"), (2, " block"), (3, " model/x.rs ")]
-    raw = 'let r = r#"fmu/src/in_string.rs // no"#; // yes\n'
+    code = 'let s = "not // a comment"; // see export/fmi-export/src/a.rs\n/* block\n model/unicycle-model/x.rs */ let c = \'"\';\n'
+    assert _rust_c_comments(code, rust=True) == [(1, " see export/fmi-export/src/a.rs"), (2, " block"), (3, " model/unicycle-model/x.rs ")]
+    raw = 'let r = r#"export/fmi-export/src/in_string.rs // no"#; // yes\n'
     assert _rust_c_comments(raw, rust=True) == [(1, " yes")]
     assert _hash_comments('echo "a # b" # c\nx=$#\n') == [(1, " c")]
     py = '"""Doc tests/a.py."""\nx = "# no"  # yes\n'
     assert sorted(_python_comments(py)) == [(1, "Doc tests/a.py."), (2, " yes")]
-    text = "see fmu/src/legal.rs:12, `tests/test_fall.py`, docs/spec/README.md#notation, https://x/fmu/y, a/fmu/b."
+    text = "see export/fmi-export/src/legal.rs:12, `tests/test_fall.py`, docs/spec/README.md#notation, https://x/fmu/y, a/fmu/b."
     assert [m.group(0) for m in PATH.finditer(text)] == [
-        "fmu/src/legal.rs:12", "tests/test_fall.py", "docs/spec/README.md#notation"]
+        "export/fmi-export/src/legal.rs:12", "tests/test_fall.py", "docs/spec/README.md#notation"]
     assert [m.group(1) for m in BARE_MD.finditer("models.md, docs/models.md and x-y.md.")] == ["models.md", "x-y.md"]
     # The literals are split so that this file does not match its own pattern.
     assert [m.group(0) for m in OUTSIDE.finditer("Issue" " 9, item" "s 2 and 3, ../Shared" "/spec")] == [

@@ -2,7 +2,7 @@
 instance initializes exactly like a fresh one (start values back), for every FMU.
 
 Oracle: fmpy is the independent importer here; tests/conformance/tests/reset.rs checks the same
-through the project's own loader, fmu-host, also after fmi2Error. This file checks that a
+through the project's own loader, fmu-loader, also after fmi2Error. This file checks that a
 third-party master sees the same behaviour.
 """
 

@@ -8,7 +8,7 @@ omega = -(psi_dot - beta_dot, theta_dot - xi_dot)/n for the consistent one. For 
 model the robot's mechanical energy T + V (docs/spec/consistent-model.md) plus the rotors'
 1/2 J_m omega^2 never increases, and decreases by the dissipated energy
 int (k_m k_b / R_a + B_m) |omega|^2 dt.
-(The printed model is not passive, see model/tests/motors.rs, so no energy statement is made
+(The printed model is not passive, see model/unicycle-model/tests/motors.rs, so no energy statement is made
 for it.)"""
 
 import math

@@ -15,7 +15,7 @@ from .plotting import finish_axes, fmt, plt, savefig
 
 CTRL = "AdaptiveFuzzy"
 # The controller's partition parameters, per fuzzy input: mf_sets_<input>, mf_span_<input>,
-# mf_sigma_<input>, mf_centre_<input> (declared in controllers/adaptive-fuzzy).
+# mf_sigma_<input>, mf_centre_<input> (declared in export/adaptive-fuzzy).
 MF_INPUTS = ("angle", "rate")
 
 

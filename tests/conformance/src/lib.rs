@@ -1,7 +1,7 @@
 //! Shared helpers of the conformance tests: where the built FMU libraries are, their variables
 //! (read from the model description each library reports about itself), a tiny XML tree, a
 //! seeded PRNG and a few driving shortcuts. The tests call the FMUs only through their C ABI,
-//! via [`fmu_host::Fmi2Api`]; this crate contains no unsafe code.
+//! via [`fmu_loader::Fmi2Api`]; this crate contains no unsafe code.
 #![forbid(unsafe_code)]
 
 use std::collections::HashMap;
@@ -10,7 +10,7 @@ use std::sync::{Arc, Mutex, OnceLock};
 
 pub mod phase;
 
-pub use fmu_host::{
+pub use fmu_loader::{
     stray_log_messages, Callbacks, Fmi2Api, FmuState, Instance, InstantiateArgs, LogRecord,
     LogSink, Status, FMI2_CS_FUNCTIONS,
 };

@@ -3,7 +3,7 @@
 //! (tests/conformance/tests/fuzz/main.rs) and the logCalls differential test
 //! (tests/conformance/tests/log_calls_differential.rs).
 //!
-//! An independent oracle of fmu/src/machine.rs's phases and fmu/src/legal.rs's tables: kept apart
+//! An independent oracle of export/fmi-export/src/machine.rs's phases and export/fmi-export/src/legal.rs's tables: kept apart
 //! from them on purpose (not derived from the code it checks).
 
 /// The enum and `Phase::ALL`, in the standard's order, from one list.

@@ -148,7 +148,7 @@ fn check_flags(origin: &str, xml: &str) {
 fn capability_flags_match_the_implementation() {
     for (id, _) in FMUS {
         let committed = workspace_root()
-            .join("modelDescription")
+            .join("export/model-description")
             .join(format!("{id}.xml"));
         let xml = std::fs::read_to_string(&committed)
             .unwrap_or_else(|e| panic!("{}: {e}", committed.display()));

@@ -1,4 +1,4 @@
-//! The committed modelDescription/*.xml (and the XML each built library reports) against the
+//! The committed export/model-description/*.xml (and the XML each built library reports) against the
 //! rules fmpy's validation and FMIL apply, read with the fmi-schema crate (attributes fmi-schema
 //! 0.8 does not model, such as a variable's unit, are read from the raw XML tree).
 #![forbid(unsafe_code)]
@@ -12,8 +12,8 @@ use fmi_schema::fmi2::{
     ScalarVariableElement, Variability,
 };
 
-// Independent oracle of the exporter's spellings (modelDescription/src/kinds.rs) and of the
-// master's (master/src/variables.rs), through fmi-schema's enums: kept apart on purpose.
+// Independent oracle of the exporter's spellings (export/model-description/src/kinds.rs) and of the
+// master's (import/cosim-master/src/variables.rs), through fmi-schema's enums: kept apart on purpose.
 fn causality_name(c: &Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
@@ -464,7 +464,7 @@ fn check_each_fmu(source: impl Fn(&str) -> (String, String)) {
 fn committed_model_descriptions_follow_the_fmpy_and_fmil_rules() {
     check_each_fmu(|id| {
         let path = conformance::workspace_root()
-            .join("modelDescription")
+            .join("export/model-description")
             .join(format!("{id}.xml"));
         let xml =
             std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
@@ -486,7 +486,8 @@ fn the_libraries_report_model_descriptions_that_follow_the_rules() {
 /// The checker itself: each broken variant of a valid description is caught.
 #[test]
 fn the_checker_catches_broken_descriptions() {
-    let path = conformance::workspace_root().join("modelDescription/FeedbackLinearization.xml");
+    let path =
+        conformance::workspace_root().join("export/model-description/FeedbackLinearization.xml");
     let good = std::fs::read_to_string(path).unwrap();
     assert!(check("FeedbackLinearization", &good).is_empty());
     let first_param = r#"causality="parameter" variability="fixed" initial="exact">"#;

@@ -1,6 +1,6 @@
 //! A call-sequence fuzzer: for every FMU, SEQUENCES seeded random sequences of CALLS fmi2 calls
 //! (legal and illegal, with valid and invalid arguments) checked against a model of the FMI 2.0
-//! co-simulation state machine as this runtime implements it (fmu/src/engine.rs and shims.rs):
+//! co-simulation state machine as this runtime implements it (export/fmi-export/src/engine.rs and shims.rs):
 //!
 //! | call                                  | allowed in                                    | moves to          |
 //! |---------------------------------------|-----------------------------------------------|-------------------|
@@ -16,7 +16,7 @@
 //! | CancelStep, derivatives               | never (unsupported)                           |                   |
 //!
 //! This table (with tests/conformance/src/phase.rs) is a deliberate independent oracle of the
-//! runtime's own table (fmu/src/legal.rs): written from the standard, not derived from the code it
+//! runtime's own table (export/fmi-export/src/legal.rs): written from the standard, not derived from the code it
 //! checks.
 //!
 //! A refused call answers fmi2Error, logs a message and changes nothing; only failed computations
@@ -46,7 +46,7 @@ const SEQUENCES: u64 = 300;
 const CALLS: usize = 40;
 const MAX_STATES: usize = 4;
 
-// The states and the tables: an independent oracle of fmu/src/legal.rs, kept apart on purpose
+// The states and the tables: an independent oracle of export/fmi-export/src/legal.rs, kept apart on purpose
 // (tests/conformance/src/phase.rs).
 use conformance::phase::{Arrays, Phase, READABLE, SETTABLE, STATUS};
 use Phase::*;

@@ -1,0 +1,329 @@
+//! FMU `AdaptiveFuzzy`: the paper's decentralized indirect adaptive fuzzy controller (section 4)
+//! with the voltage strategy. The outputs after fmi2ExitInitializationMode and after each
+//! fmi2DoStep(t, h) are the control law applied to the inputs set before that call; during the
+//! step the consequents f̂ integrate the adaptation law with those inputs held.
+#![allow(non_snake_case)]
+
+mod variables;
+
+use fmi_export::{CoSimulation, Logger, StepOutcome};
+use model_description::{Description, Num};
+use robot_variables::blame::{blame, explain};
+use robot_variables::{Coordinates, References};
+use serde::{Deserialize, Serialize};
+use unicycle_model::control::adaptive_fuzzy::{
+    nominal_gains, AdaptiveFuzzy, FuzzyInputs, LoopConfig, PAPER_Q, PAPER_V_MAX,
+};
+use unicycle_model::control::fuzzy::FuzzyLayout;
+use unicycle_model::params::{MotorParams, RobotParams};
+use unicycle_model::robot::{Robot, Variant};
+
+/// The settable configuration (FMU parameters).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Config {
+    pub kp1: f64,
+    pub kd1: f64,
+    pub kp2: f64,
+    pub kd2: f64,
+    pub gamma1: f64,
+    pub gamma2: f64,
+    pub q11: f64,
+    pub q12: f64,
+    pub q22: f64,
+    pub v_max: f64,
+    pub g1: f64,
+    pub g2: f64,
+    pub mf_sets_angle: i32,
+    pub mf_sets_rate: i32,
+    pub mf_span_angle: f64,
+    pub mf_span_rate: f64,
+    pub mf_sigma_angle: f64,
+    pub mf_sigma_rate: f64,
+    pub mf_centre_angle: f64,
+    pub mf_centre_rate: f64,
+    pub fuzzy_inputs: i32,
+    pub f_hat_init: f64,
+    pub projection_bound: f64,
+    pub freeze_when_saturated: bool,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        let layout = LoopConfig::default_layout();
+        Self {
+            kp1: 400.0,
+            kd1: 40.0,
+            kp2: 400.0,
+            kd2: 40.0,
+            gamma1: 1000.0,
+            gamma2: 20.0,
+            q11: PAPER_Q[0][0],
+            q12: PAPER_Q[0][1],
+            q22: PAPER_Q[1][1],
+            v_max: PAPER_V_MAX,
+            g1: 0.0,
+            g2: 0.0,
+            mf_sets_angle: layout.sets[0] as i32,
+            mf_sets_rate: layout.sets[1] as i32,
+            mf_span_angle: layout.span[0],
+            mf_span_rate: layout.span[1],
+            mf_sigma_angle: 0.0,
+            mf_sigma_rate: 0.0,
+            mf_centre_angle: 0.0,
+            mf_centre_rate: 0.0,
+            fuzzy_inputs: 1,
+            f_hat_init: 0.0,
+            projection_bound: 0.0,
+            freeze_when_saturated: false,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Outputs {
+    pub v1: f64,
+    pub v2: f64,
+    pub F1_hat: f64,
+    pub F2_hat: f64,
+    pub v1_unsat: f64,
+    pub v2_unsat: f64,
+    pub saturated1: bool,
+    pub saturated2: bool,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AfFmu {
+    pub cfg: Config,
+    pub model: i32,
+    pub robot: RobotParams,
+    pub motors: MotorParams,
+    pub x: Coordinates,
+    pub refs: References,
+    pub out: Outputs,
+    /// Built at initialization; holds the adaptive parameter vectors f̂1, f̂2.
+    pub controller: Option<AdaptiveFuzzy>,
+}
+
+impl Default for AfFmu {
+    fn default() -> Self {
+        Self {
+            cfg: Config::default(),
+            model: 1,
+            robot: RobotParams::default(),
+            motors: MotorParams::default(),
+            x: Coordinates::default(),
+            refs: References::default(),
+            out: Outputs::default(),
+            controller: None,
+        }
+    }
+}
+
+impl AfFmu {
+    /// The gains g1, g2 in use: set by hand, or from the nominal model at upright.
+    pub fn gains(&self) -> [f64; 2] {
+        let nominal = nominal_gains(
+            &Robot::new(Variant::from_number(self.model), self.robot),
+            &self.motors,
+        );
+        [
+            if self.cfg.g1 > 0.0 {
+                self.cfg.g1
+            } else {
+                nominal[0]
+            },
+            if self.cfg.g2 > 0.0 {
+                self.cfg.g2
+            } else {
+                nominal[1]
+            },
+        ]
+    }
+
+    fn build(&self) -> Result<AdaptiveFuzzy, String> {
+        let c = &self.cfg;
+        let mut layout = FuzzyLayout::even(
+            [c.mf_sets_angle as usize, c.mf_sets_rate as usize],
+            [c.mf_span_angle, c.mf_span_rate],
+        );
+        for (j, sigma) in [c.mf_sigma_angle, c.mf_sigma_rate].into_iter().enumerate() {
+            if sigma > 0.0 {
+                layout.sigma[j] = sigma;
+            }
+        }
+        layout.offset = [c.mf_centre_angle, c.mf_centre_rate];
+        let inputs = if c.fuzzy_inputs == 2 {
+            FuzzyInputs::ErrorRate
+        } else {
+            FuzzyInputs::AngleRate
+        };
+        let g = self.gains();
+        let q = [[c.q11, c.q12], [c.q12, c.q22]];
+        let make = |kp, kd, gamma, g| LoopConfig {
+            kp,
+            kd,
+            gamma,
+            q,
+            g,
+            inputs,
+            layout,
+            f_hat_init: c.f_hat_init,
+            projection_bound: (c.projection_bound > 0.0).then_some(c.projection_bound),
+            freeze_when_saturated: c.freeze_when_saturated,
+        };
+        AdaptiveFuzzy::new(
+            [
+                make(c.kp1, c.kd1, c.gamma1, g[0]),
+                make(c.kp2, c.kd2, c.gamma2, g[1]),
+            ],
+            c.v_max,
+        )
+        .map_err(|e| e.to_string())
+    }
+
+    fn signals(&self) -> ([f64; 2], [f64; 2], [f64; 2]) {
+        (
+            [self.x.beta, self.x.xi],
+            [self.x.beta_dot, self.x.xi_dot],
+            [self.refs.beta_ref, self.refs.xi_ref],
+        )
+    }
+
+    /// The control law with the current f̂ and inputs.
+    fn law(&mut self) -> Result<Outputs, String> {
+        let (s, s_dot, s_ref) = self.signals();
+        let c = self
+            .controller
+            .as_mut()
+            .ok_or("the controller is not initialized")?;
+        let o = c
+            .output(s, s_dot, s_ref)
+            .map_err(|e| format!("adaptive fuzzy law failed: {e}"))?;
+        Ok(Outputs {
+            v1: o.v_sat[0],
+            v2: o.v_sat[1],
+            F1_hat: o.f_hat[0],
+            F2_hat: o.f_hat[1],
+            v1_unsat: o.v_unsat[0],
+            v2_unsat: o.v_unsat[1],
+            saturated1: o.saturated[0],
+            saturated2: o.saturated[1],
+        })
+    }
+
+    fn update_outputs(&mut self) -> Result<(), String> {
+        match self.law() {
+            Ok(out) => {
+                self.out = out;
+                Ok(())
+            }
+            Err(e) => Err(self.explained(&e, |p| p.clone().law().is_ok())),
+        }
+    }
+
+    /// `what` failed: name the parameter or input the master set without which `works` passes.
+    fn explained(&self, what: &str, works: impl Fn(&Self) -> bool) -> String {
+        explain(
+            what,
+            blame(&variables::variables(), self, &Self::default(), works),
+        )
+    }
+}
+
+robot_variables::impl_parts!(AfFmu {
+    robot: robot,
+    motors: motors,
+    references: refs,
+    coordinates: x
+});
+
+const DOCUMENTATION: &str = include_str!("../doc/adaptive_fuzzy.html");
+const DESCRIPTION: &str = "Indirect adaptive fuzzy controller of the single-wheel robot (voltage strategy, Fateh and Keighobadi section 4)";
+
+impl CoSimulation for AfFmu {
+    fn description() -> Description<Self> {
+        let info = fmi_export::project_info("AdaptiveFuzzy", DESCRIPTION, 10.0, DOCUMENTATION);
+        Description::new(info, variables::variables(), Self::default())
+            .expect("valid controller declaration")
+    }
+
+    fn initialize(&mut self, _start_time: f64, log: &Logger) -> Result<(), String> {
+        self.controller = Some(
+            self.build()
+                .map_err(|e| self.explained(&e, |p| p.build().is_ok()))?,
+        );
+        self.update_outputs()?;
+        let g = self.gains();
+        log.event(&format!(
+            "g1 = {} V.s2/rad, g2 = {} V.s2/rad",
+            Num(g[0]),
+            Num(g[1])
+        ));
+        Ok(())
+    }
+
+    fn do_step(&mut self, _time: f64, step: f64, _log: &Logger) -> Result<StepOutcome, String> {
+        self.update_outputs()?;
+        let (s, s_dot, s_ref) = self.signals();
+        let c = self
+            .controller
+            .as_mut()
+            .ok_or("the controller is not initialized")?;
+        if let Err(e) = c.adapt(s, s_dot, s_ref, step) {
+            let adapts = |p: &Self| {
+                let (s, s_dot, s_ref) = p.signals();
+                let mut c = p.controller.clone();
+                c.as_mut()
+                    .is_some_and(|c| c.adapt(s, s_dot, s_ref, step).is_ok())
+            };
+            return Err(self.explained(&format!("adaptation failed: {e}"), adapts));
+        }
+        Ok(StepOutcome::Completed)
+    }
+}
+
+fmi_export::export_fmi2!(AfFmu);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn committed_model_description_matches_the_code() {
+        model_description::check_committed("AdaptiveFuzzy", &fmu_description().xml()).unwrap();
+    }
+
+    #[test]
+    fn nominal_gains_follow_the_spec() {
+        let fmu = AfFmu::default();
+        let g = fmu.gains();
+        // R_a / k_m * n * A22(0) with A22(0) = (M + 15.96 m + m_s) R^2 (printed model).
+        let p = RobotParams::default();
+        let a22 = (p.M + 15.96 * p.m + p.m_s) * p.R * p.R;
+        let a33 = p.m_s * p.L * p.L + p.I_Sx;
+        assert!((g[0] - 1.6 / 0.26 * 0.26 * a22).abs() < 1e-12, "{g:?}");
+        assert!((g[1] - 1.6 / 0.26 * 0.26 * a33).abs() < 1e-12, "{g:?}");
+    }
+
+    #[test]
+    fn fuzzy_inputs_and_partition_centre_reach_the_law() {
+        let log = Logger::silent();
+        let run = |fuzzy_inputs: i32, centre: f64| {
+            let mut fmu = AfFmu::default();
+            fmu.cfg.fuzzy_inputs = fuzzy_inputs;
+            fmu.cfg.mf_centre_angle = centre;
+            fmu.x.beta = 0.03;
+            fmu.x.beta_dot = 0.2;
+            fmu.refs.beta_ref = 0.1;
+            fmu.initialize(0.0, &log).unwrap();
+            for k in 0..50 {
+                fmu.do_step(k as f64 * 1e-3, 1e-3, &log).unwrap();
+            }
+            fmu.out.F1_hat
+        };
+        let base = run(1, 0.1);
+        assert!(base.abs() > 1e-6, "the adaptation moved F1_hat: {base}");
+        assert!((run(2, 0.1) - base).abs() > 1e-6 * base.abs());
+        assert!((run(1, 0.0) - base).abs() > 1e-6 * base.abs());
+    }
+}

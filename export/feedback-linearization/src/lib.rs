@@ -1,0 +1,167 @@
+//! FMU `FeedbackLinearization`: the paper's model-based controller (section 3) with the torque
+//! strategy. Its outputs after fmi2ExitInitializationMode and after each fmi2DoStep(t, h) are the
+//! control law applied to the inputs set before that call.
+#![allow(non_snake_case)]
+
+use fmi_export::{CoSimulation, Logger, StepOutcome};
+use model_description::{field, Check, Description, Var};
+use robot_variables::blame::{blame, explain};
+use robot_variables::{controller_inputs, model_switch, robot_parameters, Coordinates, References};
+use serde::{Deserialize, Serialize};
+use unicycle_model::control::feedback_linearization::{torque, FlGains};
+use unicycle_model::params::RobotParams;
+use unicycle_model::robot::{Equations, EquationsCache, Robot, Variant};
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FlFmu {
+    pub robot: RobotParams,
+    pub model: i32,
+    pub gains: Gains,
+    /// 0 = no limit.
+    pub torque_limit: f64,
+    pub x: Coordinates,
+    pub refs: References,
+    pub T_theta: f64,
+    pub T_psi: f64,
+    /// A cache, not state: the equations' parameter-only coefficients.
+    #[serde(skip)]
+    pub equations: EquationsCache,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Gains {
+    pub kp1: f64,
+    pub kd1: f64,
+    pub kp2: f64,
+    pub kd2: f64,
+}
+
+impl Default for FlFmu {
+    fn default() -> Self {
+        let g = FlGains::default();
+        Self {
+            robot: RobotParams::default(),
+            model: 1,
+            gains: Gains {
+                kp1: g.kp[0],
+                kd1: g.kd[0],
+                kp2: g.kp[1],
+                kd2: g.kd[1],
+            },
+            torque_limit: 0.0,
+            x: Coordinates::default(),
+            refs: References::default(),
+            T_theta: 0.0,
+            T_psi: 0.0,
+            equations: EquationsCache::default(),
+        }
+    }
+}
+
+robot_variables::impl_parts!(FlFmu {
+    robot: robot,
+    references: refs,
+    coordinates: x
+});
+
+type S = FlFmu;
+
+fn variables() -> Vec<Var<S>> {
+    let mut v = vec![
+        Var::parameter("kp1", "1/s2", "Proportional gain of the roll (beta) loop", field!(S: gains.kp1)).check(Check::POSITIVE),
+        Var::parameter("kd1", "1/s", "Derivative gain of the roll (beta) loop", field!(S: gains.kd1)).check(Check::POSITIVE),
+        Var::parameter("kp2", "1/s2", "Proportional gain of the pitch (xi) loop", field!(S: gains.kp2)).check(Check::POSITIVE),
+        Var::parameter("kd2", "1/s", "Derivative gain of the pitch (xi) loop", field!(S: gains.kd2)).check(Check::POSITIVE),
+        Var::parameter("torque_limit", "N.m", "Clamp each output torque to +-torque_limit; 0 = no limit", field!(S: torque_limit)).check(Check::NON_NEGATIVE),
+        model_switch(field!(S: model), "Integer switch, internal model of the law: 1 = equations as printed in the paper; 2 = physically consistent variant"),
+    ];
+    v.extend(robot_parameters::<S>());
+    v.extend(controller_inputs::<S>());
+    v.extend([
+        Var::output(
+            "T_theta",
+            "N.m",
+            "Torque on the big wheel",
+            field!(S: T_theta),
+        ),
+        Var::output(
+            "T_psi",
+            "N.m",
+            "Torque on the small wheels",
+            field!(S: T_psi),
+        ),
+    ]);
+    v
+}
+
+impl FlFmu {
+    fn robot(&self) -> Robot {
+        Robot::new(Variant::from_number(self.model), self.robot)
+    }
+
+    /// The torques for the current inputs, with `equations` those of [`FlFmu::robot`].
+    fn torques(&self, equations: &Equations) -> Result<[f64; 2], String> {
+        let g = &self.gains;
+        let gains = FlGains {
+            kp: [g.kp1, g.kp2],
+            kd: [g.kd1, g.kd2],
+        };
+        let limit = (self.torque_limit > 0.0).then_some(self.torque_limit);
+        let t = torque(
+            equations,
+            &self.x.to_state(),
+            [self.refs.beta_ref, self.refs.xi_ref],
+            &gains,
+            limit,
+        )
+        .map_err(|e| format!("feedback linearization failed: {e}"))?;
+        Ok([t[0], t[1]])
+    }
+
+    fn law(&mut self) -> Result<(), String> {
+        // Parameter-only coefficients once per parameter set, not per step.
+        self.equations.refresh(&self.robot());
+        let t = self.torques(self.equations.current()).map_err(|e| {
+            let culprit = blame(&variables(), self, &Self::default(), |p| {
+                p.torques(&p.robot().equations()).is_ok()
+            });
+            explain(&e, culprit)
+        })?;
+        self.T_theta = t[0];
+        self.T_psi = t[1];
+        Ok(())
+    }
+}
+
+const DOCUMENTATION: &str = include_str!("../doc/feedback_linearization.html");
+const DESCRIPTION: &str = "Feedback-linearization controller of the single-wheel robot (torque strategy, Fateh and Keighobadi section 3)";
+
+impl CoSimulation for FlFmu {
+    fn description() -> Description<Self> {
+        let info =
+            fmi_export::project_info("FeedbackLinearization", DESCRIPTION, 5.0, DOCUMENTATION);
+        Description::new(info, variables(), Self::default()).expect("valid controller declaration")
+    }
+
+    fn initialize(&mut self, _start_time: f64, _log: &Logger) -> Result<(), String> {
+        self.law()
+    }
+
+    fn do_step(&mut self, _time: f64, _step: f64, _log: &Logger) -> Result<StepOutcome, String> {
+        self.law()?;
+        Ok(StepOutcome::Completed)
+    }
+}
+
+fmi_export::export_fmi2!(FlFmu);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn committed_model_description_matches_the_code() {
+        model_description::check_committed("FeedbackLinearization", &fmu_description().xml())
+            .unwrap();
+    }
+}

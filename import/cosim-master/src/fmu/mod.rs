@@ -1,0 +1,343 @@
+//! FMUs loaded with the `fmi` crate, implementing [`Slave`].
+//!
+//! [`archive`] extracts what is needed and the `fmi` crate parses modelDescription.xml and loads
+//! the shared library (`Fmi2Import::binding`). The instance itself is created here with
+//! fmi2Instantiate on that binding rather than with `Fmi2Import::instantiate_cs`, because the
+//! crate always passes its own logger callback, which drops the log category; ours
+//! ([`logger`]) prints instance, status and category to stderr and checks the
+//! componentEnvironment the FMU passes back.
+//!
+//! This is the master's FFI boundary: every `unsafe` block in the crate is in this module and
+//! its [`logger`], each with the reason it is sound.
+
+mod archive;
+mod cache;
+mod info;
+mod logger;
+mod names;
+
+pub use crate::limits::{parse_size, DEFAULT_UNPACK_LIMIT, MAX_FILES};
+
+// For the .ssp loader, which unpacks FMUs from another archive by the same rules.
+pub(crate) use crate::limits::Budget;
+pub(crate) use archive::{extract as extract_entry, read_text, Archive};
+
+use std::ffi::CString;
+use std::path::Path;
+
+use anyhow::{bail, Context, Result};
+use fmi::fmi2::binding;
+use fmi::fmi2::import::Fmi2Import;
+use fmi::traits::FmiImport;
+
+use crate::sim::{Slave, Status};
+use crate::variables::FmuInfo;
+use logger::LogEnv;
+
+/// How an archive is opened.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct LoadOptions {
+    /// Bytes that everything extracted from the archive may inflate to in all (`--unpack-limit`).
+    pub unpack_limit: u64,
+}
+
+impl Default for LoadOptions {
+    fn default() -> LoadOptions {
+        LoadOptions {
+            unpack_limit: DEFAULT_UNPACK_LIMIT,
+        }
+    }
+}
+
+/// One instantiated FMU. Field order matters for dropping: the instance is freed in `Drop`, then
+/// the library is unloaded, then the extracted files are deleted.
+pub struct FmuSlave {
+    /// A live instance of `binding`, from fmi2Instantiate; freed only in `Drop`.
+    component: binding::fmi2Component,
+    binding: binding::Fmi2Binding,
+    step_calls: StepCalls,
+    _callbacks: Box<binding::fmi2CallbackFunctions>,
+    _env: Box<LogEnv>,
+    /// fmi2Boolean buffer of get_boolean/set_boolean, kept so a step allocates nothing.
+    booleans: Vec<binding::fmi2Boolean>,
+    pub info: FmuInfo,
+    pub model_name: String,
+    pub can_handle_variable_step: bool,
+    _import: Fmi2Import,
+}
+
+impl FmuSlave {
+    /// Open the FMU, load its library and instantiate it for co-simulation (visible = false,
+    /// loggingOn = false). The instance name is the modelIdentifier.
+    pub fn load(path: &Path) -> Result<FmuSlave> {
+        Self::load_as(path, None)
+    }
+
+    /// [`FmuSlave::load`] under the instance name `instance` (None: the modelIdentifier), so
+    /// one FMU may be instantiated twice under two names.
+    pub fn load_as(path: &Path, instance: Option<&str>) -> Result<FmuSlave> {
+        Self::load_with(path, instance, &LoadOptions::default())
+    }
+
+    /// [`FmuSlave::load_as`] with other options.
+    pub fn load_with(
+        path: &Path,
+        instance: Option<&str>,
+        options: &LoadOptions,
+    ) -> Result<FmuSlave> {
+        if !path.is_file() {
+            bail!("{}: no such file", path.display());
+        }
+        let import = archive::open(path, options.unpack_limit)
+            .with_context(|| format!("{}: cannot import FMU", path.display()))?;
+        let md = import.model_description();
+        if !md.fmi_version.trim().starts_with("2.") {
+            bail!(
+                "{}: fmiVersion is '{}', this master handles FMI 2.0",
+                path.display(),
+                md.fmi_version
+            );
+        }
+        let cs = md.co_simulation.as_ref().with_context(|| {
+            format!(
+                "{}: the FMU does not support co-simulation (no <CoSimulation> element)",
+                path.display()
+            )
+        })?;
+        let mid = cs.model_identifier.clone();
+        let name = instance.unwrap_or(&mid);
+        let info = info::fmu_info(name, md);
+        let binding = import.binding(&mid).with_context(|| {
+            format!(
+                "{}: cannot load the shared library of {mid}",
+                path.display()
+            )
+        })?;
+        let step_calls =
+            StepCalls::of(&binding, &mid).with_context(|| path.display().to_string())?;
+        let env = LogEnv::register(name);
+        let callbacks = Box::new(binding::fmi2CallbackFunctions {
+            logger: logger::callback(),
+            allocateMemory: Some(libc::calloc),
+            freeMemory: Some(libc::free),
+            stepFinished: None,
+            componentEnvironment: env.as_ptr(),
+        });
+        let resources = import.canonical_resource_path_string();
+        let component = instantiate(&binding, name, &md.guid, &resources, &callbacks)
+            .with_context(|| path.display().to_string())?;
+        let model_name = md.model_name.clone();
+        let can_handle_variable_step = cs
+            .can_handle_variable_communication_step_size
+            .unwrap_or(false);
+        Ok(FmuSlave {
+            component,
+            binding,
+            step_calls,
+            _callbacks: callbacks,
+            _env: env,
+            booleans: Vec::new(),
+            info,
+            model_name,
+            can_handle_variable_step,
+            _import: import,
+        })
+    }
+}
+
+/// The functions every communication step calls, taken out of the binding once at load (where
+/// a missing one is refused by name) instead of unwrapped from it on every call.
+struct StepCalls {
+    set_real: unsafe extern "C" fn(
+        binding::fmi2Component,
+        *const binding::fmi2ValueReference,
+        usize,
+        *const binding::fmi2Real,
+    ) -> binding::fmi2Status,
+    get_real: unsafe extern "C" fn(
+        binding::fmi2Component,
+        *const binding::fmi2ValueReference,
+        usize,
+        *mut binding::fmi2Real,
+    ) -> binding::fmi2Status,
+    do_step: unsafe extern "C" fn(
+        binding::fmi2Component,
+        binding::fmi2Real,
+        binding::fmi2Real,
+        binding::fmi2Boolean,
+    ) -> binding::fmi2Status,
+}
+
+impl StepCalls {
+    fn of(binding: &binding::Fmi2Binding, mid: &str) -> Result<StepCalls> {
+        let missing = |name: &str| anyhow::anyhow!("the library of {mid} does not export {name}");
+        Ok(StepCalls {
+            set_real: *binding
+                .fmi2SetReal
+                .as_ref()
+                .map_err(|_| missing("fmi2SetReal"))?,
+            get_real: *binding
+                .fmi2GetReal
+                .as_ref()
+                .map_err(|_| missing("fmi2GetReal"))?,
+            do_step: *binding
+                .fmi2DoStep
+                .as_ref()
+                .map_err(|_| missing("fmi2DoStep"))?,
+        })
+    }
+}
+
+/// fmi2Instantiate of instance `name` for co-simulation, invisible, logging off. `callbacks` (and the
+/// componentEnvironment in it) must outlive the instance: the caller keeps both boxed in the
+/// FmuSlave.
+fn instantiate(
+    binding: &binding::Fmi2Binding,
+    name: &str,
+    guid: &str,
+    resources: &str,
+    callbacks: &binding::fmi2CallbackFunctions,
+) -> Result<binding::fmi2Component> {
+    let c_name = CString::new(name).context("the instance name contains NUL")?;
+    let c_guid = CString::new(guid).context("guid contains NUL")?;
+    let c_res = CString::new(resources).context("resource path contains NUL")?;
+    // SAFETY: the strings are NUL-terminated and outlive the call; the callback struct outlives
+    // the instance (see above), as FMI requires of it and of the componentEnvironment.
+    let component = unsafe {
+        binding.fmi2Instantiate(
+            c_name.as_ptr(),
+            binding::fmi2Type_fmi2CoSimulation,
+            c_guid.as_ptr(),
+            c_res.as_ptr(),
+            callbacks,
+            0,
+            0,
+        )
+    };
+    if component.is_null() {
+        bail!("fmi2Instantiate(\"{name}\", fmi2CoSimulation, guid {guid}) returned NULL");
+    }
+    Ok(component)
+}
+
+impl Drop for FmuSlave {
+    fn drop(&mut self) {
+        // SAFETY: `component` is live (never freed elsewhere) and is not used after this.
+        unsafe { self.binding.fmi2FreeInstance(self.component) };
+    }
+}
+
+fn st(s: binding::fmi2Status) -> Status {
+    Status::from_raw(s)
+}
+
+/// A get or set whose values the FMU reads or writes in the caller's slice itself.
+/// `step_calls.f`: through the pointer resolved at load; `binding.f`: through the binding.
+macro_rules! direct {
+    ($name:ident, step_calls.$call:ident, $values:ty, $ptr:ident) => {
+        fn $name(&mut self, vrs: &[u32], values: $values) -> Status {
+            assert_eq!(vrs.len(), values.len());
+            let (c, n) = (self.component, vrs.len());
+            // SAFETY: see the impl.
+            st(unsafe { (self.step_calls.$call)(c, vrs.as_ptr(), n, values.$ptr()) })
+        }
+    };
+    ($name:ident, binding.$call:ident, $values:ty, $ptr:ident) => {
+        fn $name(&mut self, vrs: &[u32], values: $values) -> Status {
+            assert_eq!(vrs.len(), values.len());
+            let (c, n) = (self.component, vrs.len());
+            // SAFETY: see the impl.
+            st(unsafe { self.binding.$call(c, vrs.as_ptr(), n, values.$ptr()) })
+        }
+    };
+}
+
+// SAFETY (every call below): `component` is a live instance of `binding` (see the field), and
+// each (pointer, length) pair comes from one slice of that length; the asserts keep the vr
+// and value slices the same length, so the FMU reads and writes only inside them.
+impl Slave for FmuSlave {
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
+        let (defined, stop) = (stop.is_some() as binding::fmi2Boolean, stop.unwrap_or(0.0));
+        // SAFETY: see the impl.
+        st(unsafe {
+            self.binding
+                .fmi2SetupExperiment(self.component, 0, 0.0, start, defined, stop)
+        })
+    }
+
+    fn enter_initialization_mode(&mut self) -> Status {
+        // SAFETY: see the impl.
+        st(unsafe { self.binding.fmi2EnterInitializationMode(self.component) })
+    }
+
+    fn exit_initialization_mode(&mut self) -> Status {
+        // SAFETY: see the impl.
+        st(unsafe { self.binding.fmi2ExitInitializationMode(self.component) })
+    }
+
+    direct!(set_real, step_calls.set_real, &[f64], as_ptr);
+
+    direct!(set_integer, binding.fmi2SetInteger, &[i32], as_ptr);
+
+    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Status {
+        assert_eq!(vrs.len(), values.len());
+        self.booleans.clear();
+        self.booleans
+            .extend(values.iter().map(|&b| b as binding::fmi2Boolean));
+        let (c, n) = (self.component, vrs.len());
+        // SAFETY: see the impl; `booleans` now has n elements.
+        st(unsafe {
+            self.binding
+                .fmi2SetBoolean(c, vrs.as_ptr(), n, self.booleans.as_ptr())
+        })
+    }
+
+    direct!(get_real, step_calls.get_real, &mut [f64], as_mut_ptr);
+
+    direct!(get_integer, binding.fmi2GetInteger, &mut [i32], as_mut_ptr);
+
+    fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Status {
+        assert_eq!(vrs.len(), values.len());
+        self.booleans.clear();
+        self.booleans.resize(vrs.len(), 0);
+        let (c, n) = (self.component, vrs.len());
+        // SAFETY: see the impl; `booleans` now has n elements.
+        let s = st(unsafe {
+            self.binding
+                .fmi2GetBoolean(c, vrs.as_ptr(), n, self.booleans.as_mut_ptr())
+        });
+        for (o, &i) in values.iter_mut().zip(&self.booleans) {
+            *o = i != 0;
+        }
+        s
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Status {
+        // SAFETY: see the impl.
+        st(unsafe { (self.step_calls.do_step)(self.component, t, h, 1) })
+    }
+
+    fn last_successful_time(&mut self) -> Option<f64> {
+        let mut t = f64::NAN;
+        let kind = binding::fmi2StatusKind_fmi2LastSuccessfulTime;
+        // SAFETY: see the impl; `t` is a valid out-pointer for the call.
+        let s = st(unsafe { self.binding.fmi2GetRealStatus(self.component, kind, &mut t) });
+        s.is_success().then_some(t)
+    }
+
+    fn terminated(&mut self) -> Option<bool> {
+        let mut b: binding::fmi2Boolean = 0;
+        let kind = binding::fmi2StatusKind_fmi2Terminated;
+        // SAFETY: see the impl; `b` is a valid out-pointer for the call.
+        let s = st(unsafe {
+            self.binding
+                .fmi2GetBooleanStatus(self.component, kind, &mut b)
+        });
+        s.is_success().then_some(b != 0)
+    }
+
+    fn terminate(&mut self) -> Status {
+        // SAFETY: see the impl.
+        st(unsafe { self.binding.fmi2Terminate(self.component) })
+    }
+}
