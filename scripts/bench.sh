@@ -4,6 +4,14 @@
 # (--no-criterion skips the criterion bench of the model, slow to build the first time).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+for a in "$@"; do
+  case "$a" in
+    -h|--help)
+      # The options only: nothing is built.
+      [ -x .venv/bin/python ] || { echo "bench.sh: .venv is missing: run scripts/setup.sh first" >&2; exit 2; }
+      exec .venv/bin/python scripts/bench.py --help ;;
+  esac
+done
 cargo run --release -p fmu-pack
 cargo build --release -p cosim-master --bins --examples
 .venv/bin/python scripts/bench.py "$@"
