@@ -107,9 +107,16 @@ def test_ssp_file_matches_the_fmus_inside(name, tmp_path):
             for c in root.iter(f"{{{NS['ssd']}}}Connection")}
     want = {("Plant", s, "Controller", s) for s in STATE_NAMES} | {("Controller", a, "Plant", a) for a in e.commands}
     assert cons == want
-    # The step size libcosim needs.
+    # The step size libcosim needs, and the one OMSimulator's fixed-step master reads.
     m = re.search(r'<osp:FixedStepAlgorithm baseStepSize="([^"]+)"/>', ssd_text)
     assert m and float(m.group(1)) == e.step == H
+    oms = root.find("ssd:System/ssd:Annotations/ssc:Annotation[@type='org.openmodelica']", NS)
+    step = oms.find(".//{*}FixedStepMaster") if oms is not None else None
+    assert step is not None and float(step.get("stepSize")) == e.step, ssd_text[-800:]
+    # Identifiers inside, as OMSimulator needs them for its model name: exp5_1_printed.
+    ident = "exp" + name.replace("-", "_")
+    assert root.get("name") == ident and root.find("ssd:System", NS).get("name") == ident
+    assert re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", ident)
     de = root.find("ssd:DefaultExperiment", NS)
     assert float(de.get("stopTime")) == SYSTEMS[name]
     # The experiment's numbers (to the bit), and nothing else in the sets.

@@ -124,6 +124,19 @@ pub struct System {
 }
 
 impl System {
+    /// The name inside the .ssd (of the SystemStructureDescription and of its System): an
+    /// identifier, `exp5_1_printed` for the file 5-1-printed.ssp, because OMSimulator takes it
+    /// for its model name and refuses one that is not (`"5-1-printed" is not a valid ident`).
+    pub fn identifier(&self) -> String {
+        let mut id = String::from("exp");
+        id.extend(
+            self.name
+                .chars()
+                .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' }),
+        );
+        id
+    }
+
     pub fn component(&self, name: &str) -> Option<&Component> {
         self.components.iter().find(|c| c.name == name)
     }

@@ -1,5 +1,5 @@
 //! The text of SystemStructure.ssd and of the .ssv parameter sets. libcosim reads them with a
-//! namespace-blind parser, so the prefixes are exactly ssd:, ssc:, ssv: and osp:.
+//! namespace-blind parser, so the prefixes are exactly ssd:, ssc:, ssv:, osp: and oms:.
 
 use std::fmt::Write;
 
@@ -8,7 +8,7 @@ use crate::units::unit_definition;
 use crate::xml::{base_unit_attributes, escape};
 use crate::{metadata, Causality, Value};
 
-const NAMESPACES: &str = r#"xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" xmlns:osp="https://opensimulationplatform.com/xsd/OspModelDescription""#;
+const NAMESPACES: &str = r#"xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" xmlns:osp="https://opensimulationplatform.com/xsd/OspModelDescription" xmlns:oms="https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd""#;
 
 fn top_level_metadata() -> String {
     format!(
@@ -66,7 +66,7 @@ pub fn ssd(s: &System) -> Result<String, String> {
     let _ = writeln!(
         w,
         r#"<ssd:SystemStructureDescription {NAMESPACES} version="1.0" name="{}" description="{}" {}>"#,
-        escape(s.name),
+        s.identifier(),
         escape(&s.description),
         top_level_metadata()
     );
@@ -79,7 +79,7 @@ pub fn ssd(s: &System) -> Result<String, String> {
                 .iter()
                 .any(|k| k.end_element == c.name && k.end_connector == p.name)
     };
-    let _ = writeln!(w, r#"  <ssd:System name="{}">"#, escape(s.name));
+    let _ = writeln!(w, r#"  <ssd:System name="{}">"#, s.identifier());
     let _ = writeln!(w, "    <ssd:Elements>");
     for c in &s.components {
         let _ = writeln!(
@@ -129,6 +129,16 @@ pub fn ssd(s: &System) -> Result<String, String> {
         }
         let _ = writeln!(w, "    </ssd:Connections>");
     }
+    // OMSimulator's fixed-step master at the experiment's step (it reads no OSP annotation).
+    let _ = writeln!(w, "    <ssd:Annotations>");
+    let _ = writeln!(w, r#"      <ssc:Annotation type="org.openmodelica">"#);
+    let _ = writeln!(
+        w,
+        r#"        <oms:Annotations><oms:SimulationInformation><oms:FixedStepMaster description="oms-ma" stepSize="{}"/></oms:SimulationInformation></oms:Annotations>"#,
+        s.step_size
+    );
+    let _ = writeln!(w, "      </ssc:Annotation>");
+    let _ = writeln!(w, "    </ssd:Annotations>");
     let _ = writeln!(w, "  </ssd:System>");
     let used = sorted(
         s.components
