@@ -92,11 +92,13 @@ def extract(model_id: str, folder: str, directory: Path, name: str) -> Path:
 @pytest.mark.parametrize("folder", FOLDERS)
 @pytest.mark.parametrize("model_id", REQUIRED_FMUS)
 def test_every_fmu_carries_a_binary_of_at_most_1_mb(manifest, model_id, folder):
+    """At most 1 MB per architecture: the universal darwin64 file holds two."""
     need_platform(manifest, folder)
-    size = len(binary_bytes(model_id, folder))
-    print(f"{model_id} binaries/{folder}: {size} bytes")
-    assert size > 0
-    assert size <= MAX_BINARY_BYTES
+    data = binary_bytes(model_id, folder)
+    sizes = [len(s) for s in macho_slices(data).values()] if "darwin" in folder else [len(data)]
+    print(f"{model_id} binaries/{folder}: {len(data)} bytes, per architecture {sizes}")
+    assert len(data) > 0
+    assert max(sizes) <= MAX_BINARY_BYTES
 
 
 def test_no_debug_information_in_the_fmus():
@@ -246,18 +248,43 @@ def macho_dylib_exports(data: bytes, cpu: int) -> set[str]:
     return {n[1:] for n in names if n.startswith("_")}
 
 
+def macho_slices(data: bytes) -> dict[int, bytes]:
+    """CPU type -> thin Mach-O file: the slices of a universal file (`<mach-o/fat.h>`, big-endian
+    header), or the file itself when it is thin."""
+    magic, = struct.unpack_from(">I", data, 0)
+    if magic != 0xCAFEBABE:
+        return {struct.unpack_from("<i", data, 4)[0]: data}
+    n, = struct.unpack_from(">I", data, 4)
+    slices = {}
+    for i in range(n):
+        cputype, _, offset, size, align = struct.unpack_from(">iiIII", data, 8 + 20 * i)
+        assert offset % (1 << align) == 0, (hex(cputype), offset, align)
+        slices[cputype] = data[offset:offset + size]
+    return slices
+
+
 @pytest.mark.parametrize("folder", ("darwin64", "aarch64-darwin"))
 @pytest.mark.parametrize("model_id", REQUIRED_FMUS)
-def test_macos_binary_is_a_dylib_of_its_architecture_exporting_every_fmi2_function(manifest, model_id, folder):
-    """macOS binaries are built but cannot run here: their headers and exports are checked."""
+def test_macos_binary_is_a_dylib_of_its_architectures_exporting_every_fmi2_function(manifest, model_id, folder):
+    """macOS binaries are built but cannot run here: their headers and exports are checked.
+    binaries/darwin64 is universal (x86_64 and arm64, the only macOS folder FMI 2.0 importers
+    read); its arm64 slice is the aarch64-darwin library byte for byte."""
     need_platform(manifest, folder)
-    exports = macho_dylib_exports(binary_bytes(model_id, folder), MACHO_CPU[folder])
-    fmi2 = sorted(e for e in exports if e.startswith("fmi2"))
-    print(f"{model_id} {folder}: {len(exports)} exports, {len(fmi2)} of them fmi2 functions")
-    missing = set(FMI2_FUNCTIONS) - exports
-    assert not missing, missing
-    # Only the FMU's interface: a linker that ignores rustc's export list exports every Rust symbol.
-    assert exports <= set(FMI2_FUNCTIONS) | EXTRA_EXPORTS, sorted(exports - set(FMI2_FUNCTIONS))[:10]
+    slices = macho_slices(binary_bytes(model_id, folder))
+    if folder == "darwin64":
+        need_platform(manifest, "aarch64-darwin")
+        assert set(slices) == set(MACHO_CPU.values()), [hex(c) for c in slices]
+        assert slices[MACHO_CPU["aarch64-darwin"]] == binary_bytes(model_id, "aarch64-darwin")
+    else:
+        assert set(slices) == {MACHO_CPU[folder]}
+    for cpu, data in slices.items():
+        exports = macho_dylib_exports(data, cpu)
+        fmi2 = sorted(e for e in exports if e.startswith("fmi2"))
+        print(f"{model_id} {folder} {cpu:#x}: {len(exports)} exports, {len(fmi2)} of them fmi2 functions")
+        missing = set(FMI2_FUNCTIONS) - exports
+        assert not missing, missing
+        # Only the FMU's interface: a linker that ignores rustc's export list exports every Rust symbol.
+        assert exports <= set(FMI2_FUNCTIONS) | EXTRA_EXPORTS, sorted(exports - set(FMI2_FUNCTIONS))[:10]
 
 
 def test_the_aarch64_linux_fmi2_variant_validates_and_carries_the_aarch64_binary(manifest):

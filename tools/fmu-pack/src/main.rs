@@ -15,6 +15,7 @@ mod describe;
 mod macos_sdk;
 mod platforms;
 mod ssp;
+mod universal;
 mod workspace;
 
 use std::path::{Path, PathBuf};
@@ -73,17 +74,54 @@ fn build_all(ws: &Workspace, host: Built) -> Result<Vec<Built>, String> {
     Ok(built)
 }
 
-fn binaries(built: &[Built], c: &workspace::FmuCrate, id: &str) -> Vec<Binary> {
-    built
-        .iter()
-        .filter_map(|b| {
-            let dir = b.result.as_ref().ok()?;
-            Some(Binary {
-                entry: b.platform.entry(id),
-                file: cargo_build::library(dir, &b.platform, c),
-            })
-        })
-        .collect()
+fn binaries(
+    ws: &Workspace,
+    built: &[Built],
+    c: &workspace::FmuCrate,
+    id: &str,
+) -> Result<Vec<Binary>, String> {
+    let library = |folder: &str| {
+        let b = built.iter().find(|b| b.platform.folder == folder)?;
+        Some(cargo_build::library(
+            b.result.as_ref().ok()?,
+            &b.platform,
+            c,
+        ))
+    };
+    let mut out = Vec::new();
+    for b in built {
+        let Some(file) = library(b.platform.folder) else {
+            continue;
+        };
+        let file = match (b.platform.folder, library("aarch64-darwin")) {
+            ("darwin64", Some(arm64)) => universal_dylib(ws, id, &file, &arm64)?,
+            _ => file,
+        };
+        out.push(Binary {
+            entry: b.platform.entry(id),
+            file,
+        });
+    }
+    Ok(out)
+}
+
+/// binaries/darwin64 holds x86_64 and arm64 in one file (target/universal/<id>.dylib), so FMI
+/// 2.0 importers on Apple silicon, which look only there, load it natively.
+fn universal_dylib(
+    ws: &Workspace,
+    id: &str,
+    x86_64: &Path,
+    arm64: &Path,
+) -> Result<PathBuf, String> {
+    let read = |p: &Path| std::fs::read(p).map_err(|e| format!("{}: {e}", p.display()));
+    let (x, a) = (read(x86_64)?, read(arm64)?);
+    let (xn, an) = (x86_64.display().to_string(), arm64.display().to_string());
+    let fat = universal::universal(&[(&xn, &x), (&an, &a)])?;
+    let dir = ws.target.join("universal");
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let path = dir.join(format!("{id}.dylib"));
+    std::fs::write(&path, fat).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(path)
 }
 
 /// The aarch64 library again under binaries/linux64, for FMI 2.0 importers on aarch64 Linux.
@@ -144,12 +182,13 @@ fn pack(ws: &Workspace, host_dir: &Path, built: &[Built]) -> Result<Vec<Interfac
         let texts = describe::texts(host_dir, c)?;
         let id = texts.model_identifier.clone();
         let path = out_dir.join(format!("{id}.fmu"));
-        archive::write_fmu(&path, &texts, &binaries(built, c, &id))?;
+        let icon = c.dir.join("doc").join("model.png");
+        archive::write_fmu(&path, &texts, &icon, &binaries(ws, built, c, &id)?)?;
         println!("fmu-pack: {} -> {}", c.package, path.display());
         if let Some(bins) = aarch64_linux_fmi2(built, c, &id) {
             std::fs::create_dir_all(&variant_dir).map_err(|e| e.to_string())?;
             let path = variant_dir.join(format!("{id}.fmu"));
-            archive::write_fmu(&path, &texts, &bins)?;
+            archive::write_fmu(&path, &texts, &icon, &bins)?;
             println!(
                 "fmu-pack: {} (aarch64 Linux, FMI 2.0 importers) -> {}",
                 c.package,

@@ -10,6 +10,8 @@ pub struct FmuCrate {
     pub lib_name: String,
     /// The bin that prints the FMU's modelIdentifier, XML and documentation.
     pub describe_bin: String,
+    /// The package's folder, where the FMU's icon lies (`model.png` in its `doc` folder).
+    pub dir: PathBuf,
 }
 
 pub struct Workspace {
@@ -48,7 +50,13 @@ fn fmu_crate(p: &serde_json::Value) -> Result<Option<FmuCrate>, String> {
         .find(|n| n.ends_with("-describe"))
         .ok_or_else(|| format!("FMU crate {package} has no *-describe bin"))?
         .to_string();
+    let dir = p["manifest_path"]
+        .as_str()
+        .and_then(|m| std::path::Path::new(m).parent())
+        .map(PathBuf::from)
+        .ok_or_else(|| format!("cargo metadata gave no manifest_path for {package}"))?;
     Ok(Some(FmuCrate {
+        dir,
         package,
         lib_name: lib["name"].as_str().unwrap_or_default().replace('-', "_"),
         describe_bin,
