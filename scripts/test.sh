@@ -12,6 +12,7 @@ cargo clippy --workspace --all-targets -- -D warnings
 pack_start=$SECONDS
 cargo run --release -p fmu-pack -- --all-platforms
 echo "test: fmu-pack --all-platforms took $((SECONDS - pack_start)) s"
+.venv/bin/python tools/unicycle-fmu/build_wheel.py
 cargo build --release -p cosim-master
 cargo test --workspace
 # Again optimised, as the FMUs ship: what the optimiser changes (a dropped check, a miscompile such
