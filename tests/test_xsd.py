@@ -1,8 +1,9 @@
 """Every XML file the project ships validates against the official schemas that fmpy carries:
 each modelDescription.xml (in the built .fmu files, also the aarch64-linux-fmi2 ones and inside the
-.ssp archives, and the committed copies) against FMI 2.0's fmi2ModelDescription.xsd, and every
-.ssd and .ssv of the .ssp files against SSP 1.0's SystemStructureDescription.xsd and
-SystemStructureParameterValues.xsd.
+.ssp archives, and the committed copies) against FMI 2.0's fmi2ModelDescription.xsd, the FMI 3.0
+descriptions generated from the same declarations (export/model-description/fmi3/, not packed
+yet) against fmi3ModelDescription.xsd and fmpy's FMI 3.0 rules, and every .ssd and .ssv of the
+.ssp files against SSP 1.0's SystemStructureDescription.xsd and SystemStructureParameterValues.xsd.
 
 fmpy's `validate` also checks the schema, but only of an FMU's own modelDescription.xml; the SSP
 files are checked nowhere else.
@@ -16,12 +17,15 @@ from pathlib import Path
 
 import fmpy
 import pytest
+from fmpy import read_model_description
+from fmpy.validation import validate_model_description
 from lxml import etree
 
 from conftest import FMU_DIR, MODEL_DESCRIPTION_DIR, REPO_ROOT, REQUIRED_FMUS, fmu_path
 
 FMPY = Path(fmpy.__file__).parent
 FMI2_XSD = FMPY / "schema" / "fmi2" / "fmi2ModelDescription.xsd"
+FMI3_XSD = FMPY / "schema" / "fmi3" / "fmi3ModelDescription.xsd"
 SSD_XSD = FMPY / "ssp" / "schema" / "SystemStructureDescription.xsd"
 SSV_XSD = FMPY / "ssp" / "schema" / "SystemStructureParameterValues.xsd"
 SSP_DIR = REPO_ROOT / "target" / "ssp"
@@ -72,6 +76,23 @@ def test_every_model_description_validates_against_the_fmi_2_0_schema():
     # Three built FMUs, three committed copies, two FMUs in each of the four systems.
     assert len(files) >= 3 + 3 + 8, [name for name, _ in files]
     assert [p for name, data in files for p in problems(xsd, name, data)] == []
+
+
+def test_the_fmi_3_0_descriptions_validate_against_the_schema_and_fmpys_rules():
+    xsd = schema(FMI3_XSD)
+    files = sorted((MODEL_DESCRIPTION_DIR / "fmi3").glob("*.xml"))
+    assert [p.stem for p in files] == sorted(REQUIRED_FMUS)
+    assert [p for f in files for p in problems(xsd, str(f), f.read_bytes())] == []
+    for f in files:
+        md = read_model_description(str(f), validate=True)
+        assert md.fmiVersion == "3.0"
+        assert validate_model_description(md, validate_variable_names=True) == [], f
+        fmi2 = read_model_description(str(MODEL_DESCRIPTION_DIR / f"{f.stem}.xml"))
+        # The same variables under the same value references, and the one independent time.
+        assert [(v.name, v.valueReference, v.causality) for v in md.modelVariables if v.causality != "independent"] == [
+            (v.name, v.valueReference, v.causality) for v in fmi2.modelVariables]
+        assert [v.name for v in md.modelVariables if v.causality == "independent"] == ["time"]
+        assert md.instantiationToken == fmi2.guid
 
 
 def test_every_ssd_and_ssv_validates_against_the_ssp_1_0_schemas():

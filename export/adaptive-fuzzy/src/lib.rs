@@ -290,7 +290,7 @@ mod tests {
 
     #[test]
     fn committed_model_description_matches_the_code() {
-        model_description::check_committed("AdaptiveFuzzy", &fmu_description().xml()).unwrap();
+        model_description::check_committed(fmu_description()).unwrap();
     }
 
     #[test]

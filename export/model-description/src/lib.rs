@@ -19,10 +19,11 @@ pub mod ssp;
 mod units;
 mod variable;
 mod xml;
+mod xml3;
 
 pub use access::{Access, Scalar};
 pub use check::{Check, Min, Why};
-pub use committed::{check_committed, committed_path};
+pub use committed::{check_committed, committed_path, committed_path_fmi3};
 pub use describe::describe_main;
 pub use guid::guid_of;
 pub use html::documentation_html;
@@ -125,5 +126,10 @@ impl<S> Description<S> {
     /// modelDescription.xml.
     pub fn xml(&self) -> String {
         xml::render(self, &self.guid)
+    }
+
+    /// The FMI 3.0 modelDescription.xml of the same declarations.
+    pub fn xml_fmi3(&self) -> String {
+        xml3::render(self)
     }
 }

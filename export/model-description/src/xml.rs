@@ -74,7 +74,7 @@ pub(crate) fn base_unit_attributes(unit: &str) -> String {
         .collect()
 }
 
-fn unit_definitions(w: &mut String, units: &[&str]) {
+pub(crate) fn unit_definitions(w: &mut String, units: &[&str]) {
     if units.is_empty() {
         return;
     }
@@ -94,7 +94,7 @@ fn unit_definitions(w: &mut String, units: &[&str]) {
     let _ = writeln!(w, "  </UnitDefinitions>");
 }
 
-fn log_categories(w: &mut String, categories: &[(&str, &str)]) {
+pub(crate) fn log_categories(w: &mut String, categories: &[(&str, &str)]) {
     if categories.is_empty() {
         return;
     }
@@ -110,7 +110,7 @@ fn log_categories(w: &mut String, categories: &[(&str, &str)]) {
     let _ = writeln!(w, "  </LogCategories>");
 }
 
-fn default_experiment<S>(w: &mut String, d: &Description<S>) {
+pub(crate) fn default_experiment<S>(w: &mut String, d: &Description<S>) {
     let e = &d.info.default_experiment;
     let _ = writeln!(
         w,
@@ -164,6 +164,17 @@ fn scalar_variable<S>(w: &mut String, vr: usize, v: &Var<S>, defaults: &S) {
     let _ = writeln!(w, "    </ScalarVariable>");
 }
 
+/// The value references of the InitialUnknowns (FMI 2.0 and 3.0 alike): outputs whose initial
+/// value is approx or calculated, and calculated parameters.
+pub(crate) fn initial_unknowns<S>(variables: &[Var<S>]) -> impl Iterator<Item = usize> + '_ {
+    variables.iter().enumerate().filter_map(|(vr, v)| {
+        ((v.causality == Causality::Output
+            && matches!(v.initial, Some(Initial::Calculated | Initial::Approx)))
+            || v.causality == Causality::CalculatedParameter)
+            .then_some(vr)
+    })
+}
+
 /// Outputs and InitialUnknowns (1-based indices into ModelVariables).
 ///
 /// FMI 2.0.4 defines an output's `dependencies` "at Communication Points (CoSimulation)": what the
@@ -181,14 +192,7 @@ fn model_structure<S>(w: &mut String, variables: &[Var<S>]) {
         .filter(|(_, v)| v.causality == Causality::Output)
         .map(|(i, _)| i)
         .collect();
-    let initial_unknowns: Vec<usize> = indexed()
-        .filter(|(_, v)| {
-            (v.causality == Causality::Output
-                && matches!(v.initial, Some(Initial::Calculated | Initial::Approx)))
-                || v.causality == Causality::CalculatedParameter
-        })
-        .map(|(i, _)| i)
-        .collect();
+    let initial_unknowns: Vec<usize> = initial_unknowns(variables).map(|vr| vr + 1).collect();
     let _ = writeln!(w, "  <ModelStructure>");
     if !outputs.is_empty() {
         let _ = writeln!(w, "    <Outputs>");

@@ -458,6 +458,6 @@ mod tests {
     #[test]
     fn committed_model_description_matches_the_code() {
         let d = fmu_description();
-        model_description::check_committed("UnicyclePlant", &d.xml()).unwrap();
+        model_description::check_committed(d).unwrap();
     }
 }

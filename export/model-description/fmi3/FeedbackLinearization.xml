@@ -1,0 +1,82 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="FeedbackLinearization" instantiationToken="{f2160cd0-b6c6-0f3b-ab27-678f1a33f99e}" description="Feedback-linearization controller of the single-wheel robot (torque strategy, Fateh and Keighobadi section 3)" author="The unicycle-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 the unicycle-fmu authors" license="MIT OR Apache-2.0" generationTool="unicycle-fmu model-description" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="FeedbackLinearization" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
+  <UnitDefinitions>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: illegal calls, refused values, failed computations (always logged)"/>
+    <Category name="logStatusDiscard" description="Discarded steps: a fall, a singular system, a non-finite state (always logged)"/>
+    <Category name="logEvents" description="Initialization and step summaries: initial state, integrator statistics"/>
+    <Category name="logCalls" description="Every fmi2 function call with its arguments (very verbose; enable explicitly)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="5" tolerance="0.00000001" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="kp1" valueReference="0" description="Proportional gain of the roll (beta) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0" start="81"/>
+    <Float64 name="kd1" valueReference="1" description="Derivative gain of the roll (beta) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0" start="18"/>
+    <Float64 name="kp2" valueReference="2" description="Proportional gain of the pitch (xi) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0" start="64"/>
+    <Float64 name="kd2" valueReference="3" description="Derivative gain of the pitch (xi) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0" start="16"/>
+    <Float64 name="torque_limit" valueReference="4" description="Clamp each output torque to +-torque_limit; 0 = no limit" causality="parameter" variability="fixed" initial="exact" unit="N.m" min="0" start="0"/>
+    <Int32 name="model" valueReference="5" description="Integer switch, internal model of the law: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
+    <Float64 name="M" valueReference="6" description="Big wheel mass" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="15.02"/>
+    <Float64 name="m" valueReference="7" description="Mass of one of the 32 small wheels" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="0.1"/>
+    <Float64 name="m_s" valueReference="8" description="Seat plus rider mass" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="17.87"/>
+    <Float64 name="R" valueReference="9" description="Big wheel radius" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.25"/>
+    <Float64 name="r" valueReference="10" description="Small wheel radius" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.015"/>
+    <Float64 name="L" valueReference="11" description="Distance from the wheel centre to the seat&apos;s centre of mass" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.28"/>
+    <Float64 name="I_Bz" valueReference="12" description="Big wheel inertia about z (paper I_WBigz)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.15"/>
+    <Float64 name="I_Bx" valueReference="13" description="Big wheel inertia about x (paper I_WBigx)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.13"/>
+    <Float64 name="I_wx" valueReference="14" description="Small wheel inertia about x (paper I_Wsmallx, as printed)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="1.76"/>
+    <Float64 name="I_wz" valueReference="15" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="1.74"/>
+    <Float64 name="I_Sx" valueReference="16" description="Seat inertia about x" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.000125"/>
+    <Float64 name="I_Sz" valueReference="17" description="Seat inertia about z" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.000625"/>
+    <Float64 name="g" valueReference="18" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0" start="9.81"/>
+    <Float64 name="theta" valueReference="19" description="Rotation angle of the big wheel" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="psi" valueReference="20" description="Rotation angle of the small wheels" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="beta" valueReference="21" description="Roll: left-right lean" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="xi" valueReference="22" description="Pitch: forward-back lean" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="theta_dot" valueReference="23" description="Rate of theta" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0"/>
+    <Float64 name="psi_dot" valueReference="24" description="Rate of psi" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0"/>
+    <Float64 name="beta_dot" valueReference="25" description="Roll rate" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0"/>
+    <Float64 name="xi_dot" valueReference="26" description="Pitch rate" causality="input" variability="continuous" unit="rad/s" displayUnit="deg/s" start="0"/>
+    <Float64 name="beta_ref" valueReference="27" description="Roll reference (held constant between steps)" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="xi_ref" valueReference="28" description="Pitch reference (held constant between steps)" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="T_theta" valueReference="29" description="Torque on the big wheel" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="T_psi" valueReference="30" description="Torque on the small wheels" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="time" valueReference="31" description="Simulation time" causality="independent" variability="continuous"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="29" dependencies=""/>
+    <Output valueReference="30" dependencies=""/>
+    <InitialUnknown valueReference="29"/>
+    <InitialUnknown valueReference="30"/>
+  </ModelStructure>
+</fmiModelDescription>

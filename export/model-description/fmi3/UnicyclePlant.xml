@@ -1,0 +1,151 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="UnicyclePlant" instantiationToken="{aad5fe29-95bf-fab9-6887-fa2d4442a190}" description="Electrical single-wheel robot (Fateh and Keighobadi): 4-DOF omni-wheel unicycle with two DC motors, torque or voltage strategy" author="The unicycle-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 the unicycle-fmu authors" license="MIT OR Apache-2.0" generationTool="unicycle-fmu model-description" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="UnicyclePlant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="A">
+      <BaseUnit A="1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N.m/A">
+      <BaseUnit kg="1" m="2" s="-2" A="-1"/>
+    </Unit>
+    <Unit name="Ohm">
+      <BaseUnit kg="1" m="2" s="-3" A="-2"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="V.s/rad">
+      <BaseUnit kg="1" m="2" s="-2" A="-1" rad="-1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: illegal calls, refused values, failed computations (always logged)"/>
+    <Category name="logStatusDiscard" description="Discarded steps: a fall, a singular system, a non-finite state (always logged)"/>
+    <Category name="logEvents" description="Initialization and step summaries: initial state, integrator statistics"/>
+    <Category name="logCalls" description="Every fmi2 function call with its arguments (very verbose; enable explicitly)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="0.3" tolerance="0.00000001" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="M" valueReference="0" description="Big wheel mass" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="15.02"/>
+    <Float64 name="m" valueReference="1" description="Mass of one of the 32 small wheels" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="0.1"/>
+    <Float64 name="m_s" valueReference="2" description="Seat plus rider mass" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="17.87"/>
+    <Float64 name="R" valueReference="3" description="Big wheel radius" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.25"/>
+    <Float64 name="r" valueReference="4" description="Small wheel radius" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.015"/>
+    <Float64 name="L" valueReference="5" description="Distance from the wheel centre to the seat&apos;s centre of mass" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.28"/>
+    <Float64 name="I_Bz" valueReference="6" description="Big wheel inertia about z (paper I_WBigz)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.15"/>
+    <Float64 name="I_Bx" valueReference="7" description="Big wheel inertia about x (paper I_WBigx)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.13"/>
+    <Float64 name="I_wx" valueReference="8" description="Small wheel inertia about x (paper I_Wsmallx, as printed)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="1.76"/>
+    <Float64 name="I_wz" valueReference="9" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="1.74"/>
+    <Float64 name="I_Sx" valueReference="10" description="Seat inertia about x" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.000125"/>
+    <Float64 name="I_Sz" valueReference="11" description="Seat inertia about z" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.000625"/>
+    <Float64 name="g" valueReference="12" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0" start="9.81"/>
+    <Float64 name="k_m" valueReference="13" description="Motor torque constant (both motors)" causality="parameter" variability="fixed" initial="exact" unit="N.m/A" min="0" start="0.26"/>
+    <Float64 name="k_b" valueReference="14" description="Motor back-EMF constant" causality="parameter" variability="fixed" initial="exact" unit="V.s/rad" min="0" start="0.01"/>
+    <Float64 name="B_m" valueReference="15" description="Motor viscous friction" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" min="0" start="0.001"/>
+    <Float64 name="J_m" valueReference="16" description="Motor rotor inertia" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.00002"/>
+    <Float64 name="R_a" valueReference="17" description="Motor armature resistance" causality="parameter" variability="fixed" initial="exact" unit="Ohm" min="0" start="1.6"/>
+    <Float64 name="n_gear" valueReference="18" description="Gear ratio n (the paper&apos;s r): wheel rate = -n x motor shaft speed" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" start="0.26"/>
+    <Int32 name="actuation" valueReference="19" description="Integer switch: 1 = torque strategy (inputs T_theta, T_psi); 2 = voltage strategy (inputs v1, v2 drive the DC motors)" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
+    <Int32 name="model" valueReference="20" description="Integer switch: 1 = equations of motion as printed in the paper; 2 = physically consistent variant (motors act on relative angles)" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
+    <Float64 name="d_amplitude" valueReference="21" description="Amplitude of the built-in disturbance voltage d_amplitude*sin(d_omega*t) on both motors (voltage strategy)" causality="parameter" variability="fixed" initial="exact" unit="V" start="0"/>
+    <Float64 name="d_omega" valueReference="22" description="Angular frequency of the built-in disturbance voltage" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0" start="0"/>
+    <Float64 name="fall_angle" valueReference="23" description="The robot has fallen when |beta| or |xi| exceeds this: fmi2DoStep returns fmi2Discard" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="0.000001" max="3.141592653589793" start="1.5707963267948966"/>
+    <Float64 name="rtol" valueReference="24" description="Relative tolerance of the Dormand-Prince 5(4) integrator" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.00000000000001" max="1" start="0.00000001"/>
+    <Float64 name="atol" valueReference="25" description="Absolute tolerance of the integrator (on angles in rad and rates in rad/s alike)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.0000000000000001" max="1" start="0.0000000001"/>
+    <Float64 name="h_max" valueReference="26" description="Largest internal integrator step; 0 = limited only by the communication step" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0"/>
+    <Float64 name="T_theta" valueReference="27" description="Torque on the big wheel (torque strategy)" causality="input" variability="continuous" unit="N.m" start="0"/>
+    <Float64 name="T_psi" valueReference="28" description="Torque on the small wheels (torque strategy)" causality="input" variability="continuous" unit="N.m" start="0"/>
+    <Float64 name="v1" valueReference="29" description="Voltage of motor 1, which drives the small wheels (roll actuator; voltage strategy)" causality="input" variability="continuous" unit="V" start="0"/>
+    <Float64 name="v2" valueReference="30" description="Voltage of motor 2, which drives the big wheel (pitch actuator; voltage strategy)" causality="input" variability="continuous" unit="V" start="0"/>
+    <Float64 name="d1" valueReference="31" description="Disturbance voltage on motor 1, added to the built-in one" causality="input" variability="continuous" unit="V" start="0"/>
+    <Float64 name="d2" valueReference="32" description="Disturbance voltage on motor 2, added to the built-in one" causality="input" variability="continuous" unit="V" start="0"/>
+    <Float64 name="theta" valueReference="33" description="Rotation angle of the big wheel; the run starts from this start value unless parameter theta_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="psi" valueReference="34" description="Rotation angle of the small wheels; the run starts from this start value unless parameter psi_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="beta" valueReference="35" description="Roll: left-right lean; the run starts from this start value unless parameter beta_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="xi" valueReference="36" description="Pitch: forward-back lean; the run starts from this start value unless parameter xi_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="theta_dot" valueReference="37" description="Rate of theta; the run starts from this start value unless parameter theta_dot_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx" unit="rad/s" displayUnit="deg/s" start="0"/>
+    <Float64 name="psi_dot" valueReference="38" description="Rate of psi; the run starts from this start value unless parameter psi_dot_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx" unit="rad/s" displayUnit="deg/s" start="0"/>
+    <Float64 name="beta_dot" valueReference="39" description="Roll rate; the run starts from this start value unless parameter beta_dot_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx" unit="rad/s" displayUnit="deg/s" start="0"/>
+    <Float64 name="xi_dot" valueReference="40" description="Pitch rate; the run starts from this start value unless parameter xi_dot_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx" unit="rad/s" displayUnit="deg/s" start="0"/>
+    <Float64 name="T_theta_applied" valueReference="41" description="Torque actually applied to the big wheel (the input, or the motor&apos;s torque through the gear)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="T_psi_applied" valueReference="42" description="Torque actually applied to the small wheels" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="i1" valueReference="43" description="Armature current of motor 1 (0 in the torque strategy)" causality="output" variability="continuous" initial="calculated" unit="A"/>
+    <Float64 name="i2" valueReference="44" description="Armature current of motor 2 (0 in the torque strategy)" causality="output" variability="continuous" initial="calculated" unit="A"/>
+    <Int32 name="n_steps" valueReference="45" description="Accepted integrator steps since initialization" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="n_rejected" valueReference="46" description="Rejected integrator steps since initialization (error estimate above the tolerance)" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="n_rhs" valueReference="47" description="Evaluations of the equations of motion by the integrator since initialization" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="theta_0" valueReference="48" description="Initial value of theta (Rotation angle of the big wheel); when nonzero it wins over the start value of output theta, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="psi_0" valueReference="49" description="Initial value of psi (Rotation angle of the small wheels); when nonzero it wins over the start value of output psi, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="beta_0" valueReference="50" description="Initial value of beta (Roll: left-right lean); when nonzero it wins over the start value of output beta, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="xi_0" valueReference="51" description="Initial value of xi (Pitch: forward-back lean); when nonzero it wins over the start value of output xi, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="theta_dot_0" valueReference="52" description="Initial value of theta_dot (Rate of theta); when nonzero it wins over the start value of output theta_dot, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="deg/s" start="0"/>
+    <Float64 name="psi_dot_0" valueReference="53" description="Initial value of psi_dot (Rate of psi); when nonzero it wins over the start value of output psi_dot, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="deg/s" start="0"/>
+    <Float64 name="beta_dot_0" valueReference="54" description="Initial value of beta_dot (Roll rate); when nonzero it wins over the start value of output beta_dot, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="deg/s" start="0"/>
+    <Float64 name="xi_dot_0" valueReference="55" description="Initial value of xi_dot (Pitch rate); when nonzero it wins over the start value of output xi_dot, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="deg/s" start="0"/>
+    <Float64 name="time" valueReference="56" description="Simulation time" causality="independent" variability="continuous"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="33" dependencies=""/>
+    <Output valueReference="34" dependencies=""/>
+    <Output valueReference="35" dependencies=""/>
+    <Output valueReference="36" dependencies=""/>
+    <Output valueReference="37" dependencies=""/>
+    <Output valueReference="38" dependencies=""/>
+    <Output valueReference="39" dependencies=""/>
+    <Output valueReference="40" dependencies=""/>
+    <Output valueReference="41" dependencies=""/>
+    <Output valueReference="42" dependencies=""/>
+    <Output valueReference="43" dependencies=""/>
+    <Output valueReference="44" dependencies=""/>
+    <Output valueReference="45" dependencies=""/>
+    <Output valueReference="46" dependencies=""/>
+    <Output valueReference="47" dependencies=""/>
+    <InitialUnknown valueReference="33"/>
+    <InitialUnknown valueReference="34"/>
+    <InitialUnknown valueReference="35"/>
+    <InitialUnknown valueReference="36"/>
+    <InitialUnknown valueReference="37"/>
+    <InitialUnknown valueReference="38"/>
+    <InitialUnknown valueReference="39"/>
+    <InitialUnknown valueReference="40"/>
+    <InitialUnknown valueReference="41"/>
+    <InitialUnknown valueReference="42"/>
+    <InitialUnknown valueReference="43"/>
+    <InitialUnknown valueReference="44"/>
+    <InitialUnknown valueReference="45"/>
+    <InitialUnknown valueReference="46"/>
+    <InitialUnknown valueReference="47"/>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,116 @@
+//! The FMI 3.0 modelDescription.xml of the same declarations as the FMI 2.0 one (`xml.rs`), in
+//! the order the FMI 3.0 schema fixes: typed variable elements (`<Float64>`, `<Int32>`,
+//! `<Boolean>`) with the value reference of the FMI 2.0 description, the one `independent`
+//! variable `time` after them (value reference = the number of declared variables), and a
+//! ModelStructure by value reference. Units, log categories and the default experiment are
+//! written as for FMI 2.0. The instantiationToken is the FMI 2.0 GUID: both come from one
+//! description.
+
+use std::fmt::Write;
+
+use crate::xml::{
+    default_experiment, escape, initial_unknowns, log_categories, unit_definitions, used_units,
+};
+use crate::{metadata, Causality, Description, ValueType, Var};
+
+pub(crate) fn render<S>(d: &Description<S>) -> String {
+    let mut x = String::new();
+    header(&mut x, d);
+    unit_definitions(&mut x, &used_units(&d.variables));
+    log_categories(&mut x, d.info.log_categories);
+    default_experiment(&mut x, d);
+    model_variables(&mut x, d);
+    model_structure(&mut x, &d.variables);
+    x.push_str("</fmiModelDescription>\n");
+    x
+}
+
+fn header<S>(w: &mut String, d: &Description<S>) {
+    let info = &d.info;
+    let _ = writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    let _ = writeln!(
+        w,
+        r#"<fmiModelDescription fmiVersion="3.0" modelName="{}" instantiationToken="{}" description="{}" author="{}" version="{}" copyright="{}" license="{}" generationTool="unicycle-fmu model-description" generationDateAndTime="{}" variableNamingConvention="flat">"#,
+        escape(info.model_name),
+        d.guid,
+        escape(info.description),
+        escape(metadata::AUTHOR),
+        escape(info.version),
+        escape(metadata::COPYRIGHT),
+        escape(metadata::LICENSE),
+        metadata::GENERATION_DATE_AND_TIME,
+    );
+    let _ = writeln!(
+        w,
+        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>"#,
+        info.model_identifier
+    );
+}
+
+fn element(ty: ValueType) -> &'static str {
+    match ty {
+        ValueType::Real => "Float64",
+        ValueType::Integer => "Int32",
+        ValueType::Boolean => "Boolean",
+    }
+}
+
+fn model_variables<S>(w: &mut String, d: &Description<S>) {
+    let _ = writeln!(w, "  <ModelVariables>");
+    for (vr, v) in d.variables.iter().enumerate() {
+        variable(w, vr, v, &d.defaults);
+    }
+    let _ = writeln!(
+        w,
+        r#"    <Float64 name="time" valueReference="{}" description="Simulation time" causality="independent" variability="continuous"/>"#,
+        d.variables.len()
+    );
+    let _ = writeln!(w, "  </ModelVariables>");
+}
+
+fn variable<S>(w: &mut String, vr: usize, v: &Var<S>, defaults: &S) {
+    let ty = v.value_type();
+    let _ = write!(
+        w,
+        r#"    <{} name="{}" valueReference="{vr}" description="{}" causality="{}" variability="{}""#,
+        element(ty),
+        escape(v.name),
+        escape(v.description),
+        v.causality.fmi_name(),
+        v.variability.fmi_name()
+    );
+    if let Some(i) = v.initial.filter(|_| v.causality != Causality::Input) {
+        let _ = write!(w, r#" initial="{}""#, i.fmi_name());
+    }
+    if let Some(u) = v.unit {
+        let _ = write!(w, r#" unit="{}""#, escape(u));
+    }
+    if let Some(u) = v.display_unit {
+        let _ = write!(w, r#" displayUnit="{}""#, escape(u));
+    }
+    let (min, max) = v.check.bounds();
+    for (name, bound) in [("min", min), ("max", max)] {
+        if let Some(b) = bound {
+            let _ = write!(w, r#" {name}="{b}""#);
+        }
+    }
+    if v.has_start() {
+        let _ = write!(w, r#" start="{}""#, v.get(defaults));
+    }
+    let _ = writeln!(w, "/>");
+}
+
+/// The same Outputs and InitialUnknowns as FMI 2.0's (see `xml::model_structure` for why every
+/// output has `dependencies=""`), by value reference.
+fn model_structure<S>(w: &mut String, variables: &[Var<S>]) {
+    let _ = writeln!(w, "  <ModelStructure>");
+    for (vr, v) in variables.iter().enumerate() {
+        if v.causality == Causality::Output {
+            let _ = writeln!(w, r#"    <Output valueReference="{vr}" dependencies=""/>"#);
+        }
+    }
+    for vr in initial_unknowns(variables) {
+        let _ = writeln!(w, r#"    <InitialUnknown valueReference="{vr}"/>"#);
+    }
+    let _ = writeln!(w, "  </ModelStructure>");
+}
