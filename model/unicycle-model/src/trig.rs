@@ -53,8 +53,12 @@ const COS: [f64; 8] = [
     -1.5619206968586225e-16,
 ];
 
+/// Starts from the last coefficient rather than from 0·z + c[7]: the same bits for the finite z
+/// the kernel sees, two operations fewer (the compiler may not drop 0·z, which is NaN for
+/// infinite z).
+#[inline(always)]
 fn horner(z: f64, c: &[f64; 8]) -> f64 {
-    c.iter().rev().fold(0.0, |acc, &ci| acc * z + ci)
+    c[..7].iter().rev().fold(c[7], |acc, &ci| acc * z + ci)
 }
 
 /// sin and cos of r, |r| <= π/4.
@@ -73,6 +77,19 @@ fn kernel(r: f64) -> (f64, f64) {
     (sin, cos)
 }
 
+/// `y.round()` (half away from zero) for |y| < 2^51, without the call to libm's `round` that
+/// the baseline x86-64 target makes (SSE2 has no rounding instruction): adding 1.5·2^52 rounds
+/// to an integer, ties to even, and subtracting it again is exact; a tie that went down (to
+/// even) goes up instead.
+#[inline(always)]
+fn round_half_away(y: f64) -> f64 {
+    const SHIFT: f64 = 6_755_399_441_055_744.0;
+    let a = y.abs();
+    let n = (a + SHIFT) - SHIFT;
+    let n = if a - n == 0.5 { n + 1.0 } else { n };
+    n.copysign(y)
+}
+
 /// `x.sin_cos()` within one unit in the last place of the standard library's (tested), for about
 /// two thirds of libm's instructions on the model's angles (callgrind: the plant's 1 ms step went
 /// from 9,963 to 9,232 with three of these per evaluation): one reduction to |r| <= π/4 and two
@@ -85,7 +102,7 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if x.is_nan() || x.abs() > REDUCED_UP_TO {
         return x.sin_cos();
     }
-    let k = (x * std::f64::consts::FRAC_2_PI).round();
+    let k = round_half_away(x * std::f64::consts::FRAC_2_PI);
     // x - k·π/2 as r + lo: the first subtraction is exact, the second's rounding error is kept.
     let r1 = x - k * PIO2_1;
     let w = k * PIO2_2;
@@ -160,5 +177,41 @@ mod tests {
             );
         }
         eprintln!("worst: {worst} ulp");
+    }
+
+    #[test]
+    fn round_half_away_is_f64_round() {
+        let mut ys = vec![
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.5,
+            -1.5,
+            2.5,
+            -2.5,
+            0.49999999999999994,
+        ];
+        ys.extend([
+            -0.49999999999999994,
+            4503599627370495.5,
+            -4503599627370495.5,
+        ]);
+        ys.extend([2f64.powi(51) - 0.5, 1e-300, 63661.5, -63662.5, 0.7, -3.3]);
+        let mut bits: u64 = 0x2545_F491_4F6C_DD1D;
+        for _ in 0..200_000 {
+            bits ^= bits << 13;
+            bits ^= bits >> 7;
+            bits ^= bits << 17;
+            let u = (bits >> 11) as f64 / (1u64 << 53) as f64;
+            let y = (u - 0.5) * 2f64.powi((bits % 52) as i32);
+            // Exact ties and their neighbours as well as arbitrary values.
+            let tie = (y.trunc() + 0.5).copysign(y);
+            ys.extend([y, tie, tie.next_up(), tie.next_down()]);
+        }
+        for y in ys.into_iter().filter(|y| y.abs() < 2f64.powi(51)) {
+            let r = super::round_half_away(y);
+            assert_eq!(r.to_bits(), y.round().to_bits(), "y = {y:e}: {r:e}");
+        }
     }
 }
