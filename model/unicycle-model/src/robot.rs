@@ -147,8 +147,8 @@ impl Equations {
         qd: &Vector4<f64>,
         torque: &Vector2<f64>,
     ) -> Result<Vector4<f64>, DynamicsError> {
-        let (m, h) = self.mass_matrix_and_bias(q, qd);
-        solve_accelerations(&m, &(generalized_forces(torque) - h))
+        let mb = self.mass_matrix_and_bias(q, qd);
+        solve_accelerations(&mb.0, &(generalized_forces(torque) - mb.1))
     }
 }
 
@@ -247,6 +247,7 @@ pub fn generalized_forces(torque: &Vector2<f64>) -> Vector4<f64> {
 /// infinite entry of `a` or `rhs` reaches the solution through the arithmetic (the only
 /// comparisons are in the pivot search and cannot drop an entry), so a finite solution from a
 /// successful factorization means finite inputs.
+#[inline]
 pub fn solve_accelerations(
     a: &Matrix4<f64>,
     rhs: &Vector4<f64>,
@@ -256,15 +257,22 @@ pub fn solve_accelerations(
             return Ok(qdd);
         }
     }
+    Err(why_unsolvable(a, rhs))
+}
+
+/// Why [`solve_accelerations`] failed; out of line, so that the success path inlines.
+#[cold]
+#[inline(never)]
+fn why_unsolvable(a: &Matrix4<f64>, rhs: &Vector4<f64>) -> DynamicsError {
     if !all_finite(a.as_slice()) {
-        return Err(DynamicsError::NonFinite("mass matrix"));
+        return DynamicsError::NonFinite("mass matrix");
     }
     if !all_finite(rhs.as_slice()) {
-        return Err(DynamicsError::NonFinite("generalized forces"));
+        return DynamicsError::NonFinite("generalized forces");
     }
     match Lu4::factor(a) {
-        Err(_) => Err(DynamicsError::SingularMassMatrix),
-        Ok(_) => Err(DynamicsError::NonFinite("accelerations")),
+        Err(_) => DynamicsError::SingularMassMatrix,
+        Ok(_) => DynamicsError::NonFinite("accelerations"),
     }
 }
 
