@@ -93,12 +93,20 @@ fn round_half_away(y: f64) -> f64 {
 /// `x.sin_cos()` within one unit in the last place of the standard library's (tested), for about
 /// two thirds of libm's instructions on the model's angles (callgrind: the plant's 1 ms step went
 /// from 9,963 to 9,232 with three of these per evaluation): one reduction to |r| <= π/4 and two
-/// short polynomials.
-#[inline]
+/// short polynomials. The common case |x| <= π/4 inlines into the equations; the reduction
+/// stays a call of its own.
+#[inline(always)]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     if x.abs() <= std::f64::consts::FRAC_PI_4 {
-        return kernel(x);
+        kernel(x)
+    } else {
+        sin_cos_reduced(x)
     }
+}
+
+/// [`sin_cos`] for |x| > π/4 (and NaN).
+#[inline(never)]
+fn sin_cos_reduced(x: f64) -> (f64, f64) {
     if x.is_nan() || x.abs() > REDUCED_UP_TO {
         return x.sin_cos();
     }
