@@ -19,37 +19,58 @@ pub const SINGULAR_PIVOT: f64 = 1e-12;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Singular;
 
+// The scan and the pivot search that solve4 and Lu4::factor share, as macros: the same code at
+// both places, written once; a helper function instead cost about 110 instructions more per
+// plant step (callgrind, inlined or not).
+
+/// `let mut $u` = the rows of `$a`; `let $tiny` = [`SINGULAR_PIVOT`] times its largest |entry|.
+macro_rules! rows_and_threshold {
+    ($a:expr => $u:ident, $tiny:ident) => {
+        let mut $u = [[0.0; 4]; 4];
+        let mut scale = 0.0f64;
+        for (i, row) in $u.iter_mut().enumerate() {
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = $a[(i, j)];
+                // Plain comparison (not f64::max): NaN entries are caught by the pivot test.
+                let m = v.abs();
+                if m > scale {
+                    scale = m;
+                }
+            }
+        }
+        let $tiny = SINGULAR_PIVOT * scale;
+    };
+}
+
+/// The pivot row of column `$i`: the largest |entry| on or below the diagonal. Returns
+/// `Err(Singular)` from the enclosing function when that pivot is at most `$tiny` or NaN.
+macro_rules! pivot_row {
+    ($u:ident, $i:expr, $tiny:expr) => {{
+        let mut piv = $i;
+        for r in $i + 1..4 {
+            if $u[r][$i].abs() > $u[piv][$i].abs() {
+                piv = r;
+            }
+        }
+        let pivot = $u[piv][$i].abs();
+        if pivot <= $tiny || pivot.is_nan() {
+            return Err(Singular);
+        }
+        piv
+    }};
+}
+
 /// The solution x of `a x = b` by Gaussian elimination with partial pivoting on `[a | b]`: the
 /// operations of [`Lu4::factor`] followed by [`Lu4::solve`], in the same order on the same
 /// numbers (the row swaps and the forward substitution applied to `b` as each column is
 /// eliminated), so bit for bit their result, without storing L or the permutation (the plant's
 /// right-hand side solves one system per factorization). `Err(Singular)` as [`Lu4::factor`].
 pub fn solve4(a: &Matrix4<f64>, b: &Vector4<f64>) -> Result<Vector4<f64>, Singular> {
-    let mut u = [[0.0; 4]; 4];
-    let mut scale = 0.0f64;
-    for (i, row) in u.iter_mut().enumerate() {
-        for (j, v) in row.iter_mut().enumerate() {
-            *v = a[(i, j)];
-            let m = v.abs();
-            if m > scale {
-                scale = m;
-            }
-        }
-    }
-    let tiny = SINGULAR_PIVOT * scale;
+    rows_and_threshold!(a => u, tiny);
     let mut x = [b[0], b[1], b[2], b[3]];
     #[allow(clippy::needless_range_loop)] // index loops unroll; iterator chains cost more here
     for i in 0..4 {
-        let mut piv = i;
-        for r in i + 1..4 {
-            if u[r][i].abs() > u[piv][i].abs() {
-                piv = r;
-            }
-        }
-        let pivot = u[piv][i].abs();
-        if pivot <= tiny || pivot.is_nan() {
-            return Err(Singular);
-        }
+        let piv = pivot_row!(u, i, tiny);
         if piv != i {
             u.swap(i, piv);
             x.swap(i, piv);
@@ -87,35 +108,11 @@ impl Lu4 {
     /// |a_ij| (so an all-zero matrix is singular too). NaN and infinite entries give
     /// `Err(Singular)` as well (a NaN reaches a pivot, an infinity makes the threshold infinite).
     pub fn factor(a: &Matrix4<f64>) -> Result<Self, Singular> {
-        // The scan and pivot test of solve4, written twice on purpose: a shared helper cost
-        // about 110 instructions more per plant step (callgrind, inlined or not).
-        let mut lu = [[0.0; 4]; 4];
-        let mut scale = 0.0f64;
-        for (i, row) in lu.iter_mut().enumerate() {
-            for (j, v) in row.iter_mut().enumerate() {
-                *v = a[(i, j)];
-                // Plain comparison (not f64::max): NaN entries are caught by the pivot test.
-                let m = v.abs();
-                if m > scale {
-                    scale = m;
-                }
-            }
-        }
-        let tiny = SINGULAR_PIVOT * scale;
+        rows_and_threshold!(a => lu, tiny);
         let mut swap = [0; 4];
         #[allow(clippy::needless_range_loop)] // index loops unroll; iterator chains cost more here
         for i in 0..4 {
-            let mut piv = i;
-            for r in i + 1..4 {
-                if lu[r][i].abs() > lu[piv][i].abs() {
-                    piv = r;
-                }
-            }
-            // A NaN pivot is singular too.
-            let pivot = lu[piv][i].abs();
-            if pivot <= tiny || pivot.is_nan() {
-                return Err(Singular);
-            }
+            let piv = pivot_row!(lu, i, tiny);
             lu.swap(i, piv);
             swap[i] = piv;
             let inv = 1.0 / lu[i][i];
