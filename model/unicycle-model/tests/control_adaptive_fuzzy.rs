@@ -383,10 +383,16 @@ fn state_round_trips() {
     // A state with the wrong number of parameters is rejected.
     let mut bad = state;
     bad.f_hat.pop();
-    assert!(matches!(
-        AdaptiveLoop::try_from(bad),
-        Err(AfError::WrongLength { .. })
-    ));
+    let rules = lp.rules();
+    let err = AdaptiveLoop::try_from(bad).unwrap_err();
+    assert!(matches!(err, AfError::WrongLength(_)), "{err:?}");
+    assert_eq!(
+        err.to_string(),
+        format!(
+            "f_hat has {} entries, the fuzzy system has {rules} rules",
+            rules - 1
+        )
+    );
     // Invalid configurations are rejected.
     let mut cfg = LoopConfig::paper(1.0, 1.0);
     cfg.kd = 0.0;

@@ -44,7 +44,7 @@
 use nalgebra::Matrix2;
 use serde::{Deserialize, Serialize};
 
-use crate::control::fuzzy::{FuzzyError, FuzzyLayout, FuzzySystem};
+use crate::control::fuzzy::{FuzzyError, FuzzyLayout, FuzzySystem, WrongLength};
 use crate::control::lyapunov::{self, LyapunovError};
 use crate::params::MotorParams;
 use crate::robot::Robot;
@@ -157,22 +157,17 @@ pub enum AfError {
     /// The named input is NaN or infinite (or, for dt, negative).
     NonFinite(&'static str),
     /// A parameter vector of the wrong length.
-    WrongLength {
-        expected: usize,
-        got: usize,
-    },
+    WrongLength(WrongLength),
 }
 
 impl std::fmt::Display for AfError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Self::InvalidConfig(why) => write!(f, "invalid adaptive loop: {why}"),
-            Self::Lyapunov(e) => write!(f, "{e}"),
-            Self::Fuzzy(e) => write!(f, "{e}"),
+            Self::Lyapunov(e) => std::fmt::Display::fmt(e, f),
+            Self::Fuzzy(e) => std::fmt::Display::fmt(e, f),
             Self::NonFinite(what) => write!(f, "{what} is not finite"),
-            Self::WrongLength { expected, got } => {
-                write!(f, "expected {expected} fuzzy parameters, got {got}")
-            }
+            Self::WrongLength(e) => std::fmt::Display::fmt(e, f),
         }
     }
 }
@@ -295,10 +290,11 @@ impl AdaptiveLoop {
     /// Overwrite f̂ (same length; finite values). No allocation.
     pub fn set_f_hat(&mut self, f_hat: &[f64]) -> Result<(), AfError> {
         if f_hat.len() != self.f_hat.len() {
-            return Err(AfError::WrongLength {
+            return Err(AfError::WrongLength(WrongLength {
+                what: "f_hat",
                 expected: self.f_hat.len(),
                 got: f_hat.len(),
-            });
+            }));
         }
         if f_hat.iter().any(|v| !v.is_finite()) {
             return Err(AfError::NonFinite("f_hat"));

@@ -107,11 +107,8 @@ pub enum FuzzyError {
     InvalidLayout(&'static str),
     /// An input is NaN or infinite.
     NonFiniteInput,
-    /// The output slice does not have one entry per rule.
-    WrongLength {
-        expected: usize,
-        got: usize,
-    },
+    /// A slice does not have one entry per rule.
+    WrongLength(WrongLength),
 }
 
 impl std::fmt::Display for FuzzyError {
@@ -119,13 +116,31 @@ impl std::fmt::Display for FuzzyError {
         match self {
             Self::InvalidLayout(why) => write!(f, "invalid fuzzy layout: {why}"),
             Self::NonFiniteInput => write!(f, "non-finite input to the fuzzy system"),
-            Self::WrongLength { expected, got } => {
-                write!(
-                    f,
-                    "basis slice has {got} entries, the fuzzy system has {expected} rules"
-                )
-            }
+            Self::WrongLength(e) => std::fmt::Display::fmt(e, f),
         }
+    }
+}
+
+/// A slice (`what`: the basis, the consequents, the adapted parameters) whose length is not
+/// the fuzzy system's number of rules; the fuzzy system's and the adaptive loop's error alike.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct WrongLength {
+    pub what: &'static str,
+    pub expected: usize,
+    pub got: usize,
+}
+
+impl std::fmt::Display for WrongLength {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let Self {
+            what,
+            expected,
+            got,
+        } = self;
+        write!(
+            f,
+            "{what} has {got} entries, the fuzzy system has {expected} rules"
+        )
     }
 }
 
@@ -219,10 +234,11 @@ impl FuzzySystem {
         let n0 = self.layout.sets[0];
         let n1 = self.layout.sets[1];
         if out.len() != n0 * n1 {
-            return Err(FuzzyError::WrongLength {
+            return Err(FuzzyError::WrongLength(WrongLength {
+                what: "the basis slice",
                 expected: n0 * n1,
                 got: out.len(),
-            });
+            }));
         }
         if !(x[0].is_finite() && x[1].is_finite()) {
             return Err(FuzzyError::NonFiniteInput);
@@ -255,10 +271,11 @@ impl FuzzySystem {
         scratch: &mut [f64],
     ) -> Result<f64, FuzzyError> {
         if theta.len() != self.rules() {
-            return Err(FuzzyError::WrongLength {
+            return Err(FuzzyError::WrongLength(WrongLength {
+                what: "theta",
                 expected: self.rules(),
                 got: theta.len(),
-            });
+            }));
         }
         self.basis(x, scratch)?;
         Ok(theta.iter().zip(scratch.iter()).map(|(a, b)| a * b).sum())
@@ -291,10 +308,23 @@ mod tests {
             f.basis([f64::NAN, 0.0], &mut b),
             Err(FuzzyError::NonFiniteInput)
         );
-        assert!(matches!(
-            f.basis([0.0, 0.0], &mut b[..5]),
-            Err(FuzzyError::WrongLength { .. })
-        ));
+        let err = f.basis([0.0, 0.0], &mut b[..5]).unwrap_err();
+        assert!(matches!(err, FuzzyError::WrongLength(_)), "{err:?}");
+        assert_eq!(
+            err.to_string(),
+            format!(
+                "the basis slice has 5 entries, the fuzzy system has {} rules",
+                f.rules()
+            )
+        );
+        let err = f.evaluate(&[1.0; 3], [0.0, 0.0], &mut b).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            format!(
+                "theta has 3 entries, the fuzzy system has {} rules",
+                f.rules()
+            )
+        );
         // Each bad layout differs from a good one in one field.
         let good = FuzzyLayout::even([2, 2], [1.0, 1.0]);
         assert!(FuzzySystem::new(good).is_ok());
