@@ -100,16 +100,6 @@ impl Robot {
         w
     }
 
-    /// q̈ for given wheel torques (T_θ, T_ψ); `Err` when M(q) is singular or the result is not finite.
-    pub fn accelerations(
-        &self,
-        q: &Vector4<f64>,
-        qd: &Vector4<f64>,
-        torque: &Vector2<f64>,
-    ) -> Result<Vector4<f64>, DynamicsError> {
-        self.equations().accelerations(q, qd, torque)
-    }
-
     /// Diagonal entries of the mass matrix for β and ξ at q = 0 (printed: A22 and A33;
     /// consistent: M_ββ and M_ξξ): the nominal A_2 = diag(·,·) of the adaptive controller's
     /// g_i = R_a k_m⁻¹ n A_2,ii.
@@ -138,8 +128,8 @@ impl Equations {
         }
     }
 
-    /// q̈ for given wheel torques (T_θ, T_ψ), as [`Robot::accelerations`] (the same signature:
-    /// that one builds the coefficients first and calls this).
+    /// q̈ for given wheel torques (T_θ, T_ψ); `Err` when M(q) is singular or the result is not
+    /// finite. For one evaluation: `robot.equations().accelerations(q, qd, torque)`.
     #[inline]
     pub fn accelerations(
         &self,

@@ -26,7 +26,7 @@ fn the_law_imposes_the_linear_output_dynamics() {
         let t = torque(&r.equations(), &x, reference, &gains, None).unwrap();
         let q = x.fixed_rows::<4>(0).into_owned();
         let qd = x.fixed_rows::<4>(4).into_owned();
-        let qdd = r.accelerations(&q, &qd, &t).unwrap();
+        let qdd = r.equations().accelerations(&q, &qd, &t).unwrap();
         for (i, k) in [BETA, XI].into_iter().enumerate() {
             let v = gains.kd[i] * (0.0 - x[4 + k]) + gains.kp[i] * (reference[i] - x[k]);
             assert!(

@@ -40,6 +40,25 @@ fn rate_map(variant: Variant) -> Matrix2x4<f64> {
     }
 }
 
+/// `count` random cases per variant, the same sequence for each: a state (angles within ±1 rad,
+/// rates within ±`rate`), an input (voltages or torques) within ±`input` and disturbance
+/// voltages within ±10 V.
+fn random_cases(
+    seed: u64,
+    count: usize,
+    rate: f64,
+    input: f64,
+) -> impl Iterator<Item = (Variant, State, Vector2<f64>, Vector2<f64>)> {
+    VARIANTS.into_iter().flat_map(move |variant| {
+        let mut rng = Lcg(seed);
+        (0..count).map(move |_| {
+            let x = rng.state(1.0, rate);
+            let u = rng.vec2(input);
+            (variant, x, u, rng.vec2(10.0))
+        })
+    })
+}
+
 const ZERO_V: Actuation = Actuation::Voltage {
     v: Vector2::new(0.0, 0.0),
     d: Vector2::new(0.0, 0.0),
@@ -49,34 +68,28 @@ const ZERO_V: Actuation = Actuation::Voltage {
 /// the mechanics M q̈ + h = B T hold for what `respond` returns, at random states and voltages.
 #[test]
 fn motor_and_mechanical_equations_hold_together() {
-    for variant in VARIANTS {
+    for (variant, x, v, d) in random_cases(31, 300, 4.0, 50.0) {
         let (pl, mp, n, w) = motorized(variant);
-        let mut rng = Lcg(31);
-        for _ in 0..300 {
-            let x = rng.state(1.0, 4.0);
-            let v = rng.vec2(50.0);
-            let d = rng.vec2(10.0);
-            let r = pl.respond(&x, &Actuation::Voltage { v, d }).unwrap();
-            let (q, qd) = split(&x);
-            let omega = -(w * qd) / n;
-            let omega_dot = -(w * r.qdd) / n;
-            assert_eq!(pl.motor_speeds(&x), omega);
-            let u = Vector2::new(-r.wheel_torque[1], -r.wheel_torque[0]);
-            for k in 0..2 {
-                let i = (v[k] - mp.k_b * omega[k] - d[k]) / mp.R_a;
-                assert!((r.current[k] - i).abs() < 1e-12, "current {k}");
-                let lhs = mp.k_m * r.current[k];
-                let rhs = mp.J_m * omega_dot[k] + mp.B_m * omega[k] + n * u[k];
-                assert!(
-                    (lhs - rhs).abs() < 1e-10,
-                    "{variant:?} motor {k}: {lhs} vs {rhs}"
-                );
-            }
-            let rb = pl.robot;
-            let res =
-                rb.mass_matrix(&q) * r.qdd + rb.bias(&q, &qd) - rb.torque_matrix() * r.wheel_torque;
-            assert!(res.amax() < 1e-9, "{variant:?} residual {res}");
+        let r = pl.respond(&x, &Actuation::Voltage { v, d }).unwrap();
+        let (q, qd) = split(&x);
+        let omega = -(w * qd) / n;
+        let omega_dot = -(w * r.qdd) / n;
+        assert_eq!(pl.motor_speeds(&x), omega);
+        let u = Vector2::new(-r.wheel_torque[1], -r.wheel_torque[0]);
+        for k in 0..2 {
+            let i = (v[k] - mp.k_b * omega[k] - d[k]) / mp.R_a;
+            assert!((r.current[k] - i).abs() < 1e-12, "current {k}");
+            let lhs = mp.k_m * r.current[k];
+            let rhs = mp.J_m * omega_dot[k] + mp.B_m * omega[k] + n * u[k];
+            assert!(
+                (lhs - rhs).abs() < 1e-10,
+                "{variant:?} motor {k}: {lhs} vs {rhs}"
+            );
         }
+        let rb = pl.robot;
+        let res =
+            rb.mass_matrix(&q) * r.qdd + rb.bias(&q, &qd) - rb.torque_matrix() * r.wheel_torque;
+        assert!(res.amax() < 1e-9, "{variant:?} residual {res}");
     }
 }
 
@@ -135,30 +148,24 @@ fn stalled_motors() {
 /// Choosing the voltages that produce a given torque reproduces torque mode exactly.
 #[test]
 fn voltage_mode_reproduces_torque_mode() {
-    for variant in VARIANTS {
+    for (variant, x, t, d) in random_cases(5, 200, 3.0, 40.0) {
         let (pl, mp, n, w) = motorized(variant);
-        let mut rng = Lcg(5);
-        for _ in 0..200 {
-            let x = rng.state(1.0, 3.0);
-            let t = rng.vec2(40.0);
-            let d = rng.vec2(10.0);
-            let rt = pl.respond(&x, &Actuation::Torque(t)).unwrap();
-            assert_eq!(rt.wheel_torque, t);
-            assert_eq!(rt.current, Vector2::zeros());
-            let (_, qd) = split(&x);
-            let omega = -(w * qd) / n;
-            let omega_dot = -(w * rt.qdd) / n;
-            let u = Vector2::new(-t[1], -t[0]);
-            let i = (omega_dot * mp.J_m + omega * mp.B_m + u * n) / mp.k_m;
-            let v = i * mp.R_a + omega * mp.k_b + d;
-            let rv = pl.respond(&x, &Actuation::Voltage { v, d }).unwrap();
-            assert!(
-                (rv.qdd - rt.qdd).amax() < 1e-9 * (1.0 + rt.qdd.amax()),
-                "{variant:?}"
-            );
-            assert!((rv.wheel_torque - t).amax() < 1e-9, "{variant:?}");
-            assert!((rv.current - i).amax() < 1e-9, "{variant:?}");
-        }
+        let rt = pl.respond(&x, &Actuation::Torque(t)).unwrap();
+        assert_eq!(rt.wheel_torque, t);
+        assert_eq!(rt.current, Vector2::zeros());
+        let (_, qd) = split(&x);
+        let omega = -(w * qd) / n;
+        let omega_dot = -(w * rt.qdd) / n;
+        let u = Vector2::new(-t[1], -t[0]);
+        let i = (omega_dot * mp.J_m + omega * mp.B_m + u * n) / mp.k_m;
+        let v = i * mp.R_a + omega * mp.k_b + d;
+        let rv = pl.respond(&x, &Actuation::Voltage { v, d }).unwrap();
+        assert!(
+            (rv.qdd - rt.qdd).amax() < 1e-9 * (1.0 + rt.qdd.amax()),
+            "{variant:?}"
+        );
+        assert!((rv.wheel_torque - t).amax() < 1e-9, "{variant:?}");
+        assert!((rv.current - i).amax() < 1e-9, "{variant:?}");
     }
 }
 

@@ -27,7 +27,10 @@ fn total_energy(p: &RobotParams, x: &X) -> f64 {
 fn free_derivative(rb: &Robot, x: &X) -> X {
     let q: Vector4<f64> = x.fixed_rows::<4>(0).into();
     let qd: Vector4<f64> = x.fixed_rows::<4>(4).into();
-    let qdd = rb.accelerations(&q, &qd, &Vector2::zeros()).unwrap();
+    let qdd = rb
+        .equations()
+        .accelerations(&q, &qd, &Vector2::zeros())
+        .unwrap();
     let mut dx = X::zeros();
     dx.fixed_rows_mut::<4>(0).copy_from(&qd);
     dx.fixed_rows_mut::<4>(4).copy_from(&qdd);
@@ -138,7 +141,10 @@ fn upright_is_an_equilibrium_for_any_wheel_motion() {
     for _ in 0..200 {
         let q = Vector4::new(rng.next(-10.0, 10.0), rng.next(-10.0, 10.0), 0.0, 0.0);
         let qd = Vector4::new(rng.next(-20.0, 20.0), rng.next(-20.0, 20.0), 0.0, 0.0);
-        let qdd = rb.accelerations(&q, &qd, &Vector2::zeros()).unwrap();
+        let qdd = rb
+            .equations()
+            .accelerations(&q, &qd, &Vector2::zeros())
+            .unwrap();
         assert!(qdd.amax() < 1e-14, "q̈ = {qdd} at q={q} qd={qd}");
     }
 }

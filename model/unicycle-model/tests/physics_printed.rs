@@ -256,41 +256,16 @@ fn mass_matrix_at_rest_is_symmetric_positive_definite() {
 /// Upright at rest with zero torque: only the θ–ξ block is excited, by the gravity terms h1, h3.
 #[test]
 fn pitch_falls_at_rest_upright_with_zero_torque() {
-    // Hand computation at q = 0, q̇ = 0 (sθ = sβ = sξ = 0, all cosines 1, P = 1, N = −1).
-    // An independent oracle of the transcription in tests/printed_literal.rs (a_printed), which it
-    // resembles term by term: kept apart on purpose.
-    let (M, mm, ms, R, r, L) = (15.02, 0.1, 17.87, 0.25, 0.015, 0.28);
-    let (IBz, IBx, Iwx, ISx, ISz, g) = (0.15, 0.13, 1.76, 0.000125, 0.000625, 9.81);
-    let a11 = (2.0 * M * R * r + 66.26 * mm * R * r + 2.0 * ms * R * r + 2.0 * ms * L * r)
-        + (ISx - ISz + IBx - IBz)
-        + (M * R * R + 51.22 * mm * R * R + ms * R * R)
-        + (ms * L * L + 2.0 * ms * L * R)
-        + IBz
-        + 32.0 * Iwx
-        + ISz
-        + 15.0 * mm * R * R
-        + M * r * r
-        + 32.0 * mm * r * r
-        + ms * r * r;
-    let a13 = ms * (L * L + L * R) + ISx + ms * L * r;
-    let a31 = a13;
-    let a33 = ms * L * L + ISx;
-    let h1 = ms * g * L + (M + 32.0 * mm + ms) * g * (R + r);
-    let h3 = ms * g * L;
-    let det = a11 * a33 - a13 * a31;
-    let xidd = (a31 * h1 - a11 * h3) / det;
-    let thdd = (a13 * h3 - a33 * h1) / det;
-
     let qdd = robot()
+        .equations()
         .accelerations(&Vector4::zeros(), &Vector4::zeros(), &Vector2::zeros())
         .unwrap();
-    assert!(close(qdd[XI], xidd, 1e-12), "{} vs {xidd}", qdd[XI]);
-    assert!(close(qdd[THETA], thdd, 1e-12), "{} vs {thdd}", qdd[THETA]);
     assert!(qdd[BETA].abs() < 1e-14 && qdd[PSI].abs() < 1e-14, "{qdd}");
-    // The numbers (also from the mechanically parsed formula text): ξ̈ ≈ −33.44, θ̈ ≈ −0.82.
-    assert!((qdd[XI] - -33.441443074855776).abs() < 1e-9, "{}", qdd[XI]);
+    // ξ̈ ≈ −33.44, θ̈ ≈ −0.82, from the mechanically parsed formula text (as REFERENCES; the
+    // transcription in tests/printed_literal.rs checks every term elsewhere).
+    assert!(close(qdd[XI], -33.441443074855776, 1e-12), "{}", qdd[XI]);
     assert!(
-        (qdd[THETA] - -0.8175047368118856).abs() < 1e-9,
+        close(qdd[THETA], -0.8175047368118856, 1e-12),
         "{}",
         qdd[THETA]
     );
@@ -305,7 +280,7 @@ fn accelerations_satisfy_the_equations_at_random_states() {
         let q = rng.vec4(3.0);
         let qd = rng.vec4(4.0);
         let t = rng.vec2(50.0);
-        let qdd = rb.accelerations(&q, &qd, &t).unwrap();
+        let qdd = rb.equations().accelerations(&q, &qd, &t).unwrap();
         let m = rb.mass_matrix(&q);
         let res = m * qdd + rb.bias(&q, &qd) - b * t;
         let scale = m.amax() * qdd.amax() + 1.0;
@@ -337,12 +312,13 @@ fn errors_are_reported() {
     let rb = robot();
     let nan = Vector4::new(f64::NAN, 0.0, 0.0, 0.0);
     assert!(matches!(
-        rb.accelerations(&nan, &Vector4::zeros(), &Vector2::zeros()),
+        rb.equations()
+            .accelerations(&nan, &Vector4::zeros(), &Vector2::zeros()),
         Err(DynamicsError::NonFinite(_))
     ));
     let inf_rate = Vector4::new(0.0, 0.0, f64::INFINITY, 0.0);
     assert!(matches!(
-        rb.accelerations(
+        rb.equations().accelerations(
             &Vector4::new(0.1, 0.0, 0.2, 0.0),
             &inf_rate,
             &Vector2::zeros()

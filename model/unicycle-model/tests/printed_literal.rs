@@ -36,8 +36,6 @@ fn tr(q: &Vector4<f64>, sin_cos: SinCos) -> [V; 8] {
 }
 
 /// The mass matrix as printed, rows and columns in the paper's order (θ, β, ξ, ψ).
-/// The hand computation of tests/physics_printed.rs at q = 0 resembles its first terms: an
-/// independent oracle, kept apart on purpose.
 fn a_printed(p: &RobotParams, q: &Vector4<f64>, sin_cos: SinCos) -> [[V; 4]; 4] {
     // The parameters as `V`s, named as printed.
     let [M, m, m_s, R, r, L, I_Bz, I_Bx, I_wx, I_wz, I_Sx, I_Sz, _] = p.to_array().map(V::new);
@@ -246,7 +244,14 @@ fn fast_accelerations_solve_the_literal_printed_equations() {
         let dx = c.plant.derivative(&c.x, &c.act).unwrap();
         assert_eq!(dx.fixed_rows::<4>(0), qd.fixed_rows::<4>(0));
         let qdd: Vector4<f64> = dx.fixed_rows::<4>(4).into_owned();
-        assert_eq!(c.plant.robot.accelerations(&q, &qd, &torque).unwrap(), qdd);
+        assert_eq!(
+            c.plant
+                .robot
+                .equations()
+                .accelerations(&q, &qd, &torque)
+                .unwrap(),
+            qdd
+        );
         equations(printed_residual(&c.plant.robot.params, &c.x, &qdd, &torque))
     });
 }
