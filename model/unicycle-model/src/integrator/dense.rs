@@ -3,14 +3,13 @@
 
 use nalgebra::SVector;
 
-// Coefficients of the continuous extension (Hairer, DOPRI5); a table of numbers like the
-// step's own in mod.rs, not the same logic.
-const D1: f64 = -12715105075.0 / 11282082432.0;
-const D3: f64 = 87487479700.0 / 32700410799.0;
-const D4: f64 = -10690763975.0 / 1880347072.0;
-const D5: f64 = 701980252875.0 / 199316789632.0;
-const D6: f64 = -1453857185.0 / 822651844.0;
-const D7: f64 = 69997945.0 / 29380423.0;
+// Coefficients of the continuous extension (Hairer, DOPRI5), of k1 and k3..k7 like the
+// tableau's error weights in mod.rs.
+#[rustfmt::skip]
+const D: [f64; 6] = [
+    -12715105075.0 / 11282082432.0, 87487479700.0 / 32700410799.0, -10690763975.0 / 1880347072.0,
+    701980252875.0 / 199316789632.0, -1453857185.0 / 822651844.0, 69997945.0 / 29380423.0,
+];
 
 /// The interpolating polynomial of one accepted step from (t, y0) to (t + h, y1).
 pub struct DenseStep<const N: usize> {
@@ -42,7 +41,7 @@ impl<const N: usize> DenseStep<N> {
             r2: ydiff,
             r3: bspl,
             r4: ydiff - k7 * h - bspl,
-            r5: (k1 * D1 + k3 * D3 + k4 * D4 + k5 * D5 + k6 * D6 + k7 * D7) * h,
+            r5: (k1 * D[0] + k3 * D[1] + k4 * D[2] + k5 * D[3] + k6 * D[4] + k7 * D[5]) * h,
         }
     }
 

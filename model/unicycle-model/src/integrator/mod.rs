@@ -196,38 +196,29 @@ pub struct Dopri5 {
     pub state: IntegratorState,
 }
 
-// Dormand–Prince coefficients (Hairer's DOPRI5). Tables of numbers, not logic: their shape
-// resembles the error and dense-output tables, their values do not.
-const C2: f64 = 1.0 / 5.0;
-const C3: f64 = 3.0 / 10.0;
-const C4: f64 = 4.0 / 5.0;
-const C5: f64 = 8.0 / 9.0;
-const A21: f64 = 1.0 / 5.0;
-const A31: f64 = 3.0 / 40.0;
-const A32: f64 = 9.0 / 40.0;
-const A41: f64 = 44.0 / 45.0;
-const A42: f64 = -56.0 / 15.0;
-const A43: f64 = 32.0 / 9.0;
-const A51: f64 = 19372.0 / 6561.0;
-const A52: f64 = -25360.0 / 2187.0;
-const A53: f64 = 64448.0 / 6561.0;
-const A54: f64 = -212.0 / 729.0;
-const A61: f64 = 9017.0 / 3168.0;
-const A62: f64 = -355.0 / 33.0;
-const A63: f64 = 46732.0 / 5247.0;
-const A64: f64 = 49.0 / 176.0;
-const A65: f64 = -5103.0 / 18656.0;
-const A71: f64 = 35.0 / 384.0;
-const A73: f64 = 500.0 / 1113.0;
-const A74: f64 = 125.0 / 192.0;
-const A75: f64 = -2187.0 / 6784.0;
-const A76: f64 = 11.0 / 84.0;
-const E1: f64 = 71.0 / 57600.0;
-const E3: f64 = -71.0 / 16695.0;
-const E4: f64 = 71.0 / 1920.0;
-const E5: f64 = -17253.0 / 339200.0;
-const E6: f64 = 22.0 / 525.0;
-const E7: f64 = -1.0 / 40.0;
+// Dormand–Prince coefficients (Hairer's DOPRI5), the tableau one row a line: the nodes c2..c5
+// (c6 = c7 = 1) and for stage i the weights a_ij of the stages before it; k2 has no weight in
+// y_new (B = a7j, k1 and k3..k6) nor in the error estimate (E, k1 and k3..k7).
+#[rustfmt::skip]
+mod tableau {
+    pub const C: [f64; 4] = [1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0];
+    pub const A2: f64 = 1.0 / 5.0;
+    pub const A3: [f64; 2] = [3.0 / 40.0, 9.0 / 40.0];
+    pub const A4: [f64; 3] = [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0];
+    pub const A5: [f64; 4] = [
+        19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0,
+    ];
+    pub const A6: [f64; 5] = [
+        9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0,
+    ];
+    pub const B: [f64; 5] = [
+        35.0 / 384.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0,
+    ];
+    pub const E: [f64; 6] = [
+        71.0 / 57600.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0,
+    ];
+}
+use tableau::{A2, A3, A4, A5, A6, B, C, E};
 
 /// How [`Dopri5::integrate_until`] ended without an error.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -329,8 +320,8 @@ impl Dopri5 {
 
             let plan = StepPlan::new(t, h, t1).map_err(|e| fail(t, stats, e))?;
             h = plan.h;
-            let stage = stages(t, h, plan.t_new, y, &k1, &mut f, &mut stats)
-                .map_err(|e| fail(t, stats, e))?;
+            let stage =
+                stages(t, &plan, y, &k1, &mut f, &mut stats).map_err(|e| fail(t, stats, e))?;
             let err = finite_error_norm(&cfg, t, h, y, &stage).map_err(|e| fail(t, stats, e))?;
 
             match control.judge(h, err, plan.shortened()) {
@@ -378,11 +369,7 @@ impl Dopri5 {
         t1: f64,
         y: &SVector<f64, N>,
         start: Option<SVector<f64, N>>,
-        f: &mut impl FnMut(
-            f64,
-            &SVector<f64, N>,
-            &mut Stats,
-        ) -> Result<SVector<f64, N>, IntegratorError<E>>,
+        f: &mut impl Rhs<N, E>,
         stats: &mut Stats,
     ) -> Result<(SVector<f64, N>, f64), IntegratorError<E>> {
         let cfg = &self.config;
@@ -404,6 +391,18 @@ impl Dopri5 {
             err_old: control.err_old,
         };
     }
+}
+
+/// The right-hand side as the steps call it, `f(t, y, stats)`: it counts the evaluation in
+/// `stats` and wraps an error of the caller's right-hand side in [`IntegratorError::Rhs`].
+trait Rhs<const N: usize, E>:
+    FnMut(f64, &SVector<f64, N>, &mut Stats) -> Result<SVector<f64, N>, IntegratorError<E>>
+{
+}
+
+impl<const N: usize, E, F> Rhs<N, E> for F where
+    F: FnMut(f64, &SVector<f64, N>, &mut Stats) -> Result<SVector<f64, N>, IntegratorError<E>>
+{
 }
 
 /// The error norm of a step, refused when it is not finite.
@@ -478,33 +477,31 @@ impl<const N: usize> Stages<N> {
     }
 }
 
-/// One step of size h from (t, y) with f(t, y) = k1; t_new = t + h (exactly t1 on the last step).
-fn stages<const N: usize, E, F>(
+/// One step from (t, y) with f(t, y) = k1, of the plan's size h to its t_new (t + h, exactly t1
+/// on the last step).
+fn stages<const N: usize, E>(
     t: f64,
-    h: f64,
-    t_new: f64,
+    plan: &StepPlan,
     y: &SVector<f64, N>,
     k1: &SVector<f64, N>,
-    f: &mut F,
+    f: &mut impl Rhs<N, E>,
     stats: &mut Stats,
-) -> Result<Stages<N>, IntegratorError<E>>
-where
-    F: FnMut(f64, &SVector<f64, N>, &mut Stats) -> Result<SVector<f64, N>, IntegratorError<E>>,
-{
+) -> Result<Stages<N>, IntegratorError<E>> {
+    let (h, t_new) = (plan.h, plan.t_new);
     let k1 = *k1;
-    let y1 = *y + k1 * (A21 * h);
-    let k2 = f(t + C2 * h, &y1, stats)?;
-    let y1 = *y + (k1 * A31 + k2 * A32) * h;
-    let k3 = f(t + C3 * h, &y1, stats)?;
-    let y1 = *y + (k1 * A41 + k2 * A42 + k3 * A43) * h;
-    let k4 = f(t + C4 * h, &y1, stats)?;
-    let y1 = *y + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h;
-    let k5 = f(t + C5 * h, &y1, stats)?;
-    let y1 = *y + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h;
+    let y1 = *y + k1 * (A2 * h);
+    let k2 = f(t + C[0] * h, &y1, stats)?;
+    let y1 = *y + (k1 * A3[0] + k2 * A3[1]) * h;
+    let k3 = f(t + C[1] * h, &y1, stats)?;
+    let y1 = *y + (k1 * A4[0] + k2 * A4[1] + k3 * A4[2]) * h;
+    let k4 = f(t + C[2] * h, &y1, stats)?;
+    let y1 = *y + (k1 * A5[0] + k2 * A5[1] + k3 * A5[2] + k4 * A5[3]) * h;
+    let k5 = f(t + C[3] * h, &y1, stats)?;
+    let y1 = *y + (k1 * A6[0] + k2 * A6[1] + k3 * A6[2] + k4 * A6[3] + k5 * A6[4]) * h;
     let k6 = f(t_new, &y1, stats)?;
-    let y_new = *y + (k1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h;
+    let y_new = *y + (k1 * B[0] + k3 * B[1] + k4 * B[2] + k5 * B[3] + k6 * B[4]) * h;
     let k7 = f(t_new, &y_new, stats)?;
-    let error = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
+    let error = (k1 * E[0] + k3 * E[1] + k4 * E[2] + k5 * E[3] + k6 * E[4] + k7 * E[5]) * h;
     Ok(Stages {
         k: [k1, k3, k4, k5, k6],
         y_new,
@@ -534,18 +531,15 @@ fn error_norm<const N: usize>(
 }
 
 /// Hairer's starting step size (`HINIT` of DOPRI5), bounded by the interval length.
-fn initial_step<const N: usize, E, F>(
+fn initial_step<const N: usize, E>(
     cfg: &DopriConfig,
     t: f64,
     span: f64,
     y: &SVector<f64, N>,
     f0: &SVector<f64, N>,
-    f: &mut F,
+    f: &mut impl Rhs<N, E>,
     stats: &mut Stats,
-) -> Result<f64, IntegratorError<E>>
-where
-    F: FnMut(f64, &SVector<f64, N>, &mut Stats) -> Result<SVector<f64, N>, IntegratorError<E>>,
-{
+) -> Result<f64, IntegratorError<E>> {
     let h_max = cfg.h_max.unwrap_or(f64::INFINITY).min(span);
     let norm = |v: &SVector<f64, N>| {
         let mut s = 0.0;
