@@ -1,6 +1,11 @@
-"""One closed-loop run through the FMUs, in the worker's process: Gauss-Seidel with a fixed
-communication step (controller stepped first, then the plant, as cosim-master and
-scripts/experiment.py do), the small per-run results of the study, optionally the trace.
+"""The study's test oracle and benchmark row, no longer its production path: one closed-loop run
+through fmpy's ctypes bindings, in process. The study runs its loops through cosim-master's own
+loop (study/rust_loop.py, the extension module of import/cosim-master-py);
+tests/test_study_rust_loop.py checks the two bit for bit and `python -m study.bench` times both.
+
+Gauss-Seidel with a fixed communication step (controller stepped first, then the plant, as
+cosim-master and scripts/experiment.py do), the small per-run results of the study, optionally
+the trace.
 
 The loop calls fmi2SetReal/fmi2DoStep/fmi2GetReal through fmpy's ctypes bindings on preallocated
 buffers: the plant's outputs land in one buffer whose first eight values are the controller's
@@ -18,9 +23,9 @@ import numpy as np
 from . import fmus
 from .configs import CONFIGS, PLANT, STATE
 from .fmus import FmuRef
+from .metrics import PLANT_OUTPUTS, STATUS, metrics, settling_time  # noqa: F401 - the oracle's API
+from .metrics import trace as trace_of
 
-STATUS = ("fmi2OK", "fmi2Warning", "fmi2Discard", "fmi2Error", "fmi2Fatal", "fmi2Pending")
-PLANT_OUTPUTS = STATE + ("T_theta_applied", "T_psi_applied")
 FMI2_LAST_SUCCESSFUL_TIME = 2
 
 
@@ -79,17 +84,6 @@ def _stepper(s: fmus.Slave, inputs: tuple, outputs: tuple, statuses: list[str]):
     return step
 
 
-def settling_time(t: np.ndarray, y: np.ndarray, y0: float, tol: float = 0.02) -> float:
-    """First time after which |y| stays within tol*|y0|; NaN if the last sample is outside
-    (the definition of scripts/experiment.py)."""
-    outside = np.nonzero(np.abs(y) > tol * abs(y0))[0]
-    if outside.size == 0:
-        return float(t[0])
-    if outside[-1] == len(t) - 1:
-        return math.nan
-    return float(t[outside[-1] + 1])
-
-
 def run_one(config: str, plant_values: dict[str, float], controller_values: dict[str, float],
             refs: dict[str, FmuRef], data: dict[str, bytes] | None = None, stop: float | None = None,
             step: float = 1e-3, upright_deg: float = 1.0, keep_trace: bool = False):
@@ -144,48 +138,10 @@ def run_one(config: str, plant_values: dict[str, float], controller_values: dict
         else:
             outcome = "error"
     message = next((m for _, s, _, m in fmus.LOG if s >= 2), "")[:300]
-    row = _metrics(cfg, X[: completed + 1], U[:completed], step, outcome, last_time, upright_deg)
+    row = metrics(cfg, X[: completed + 1], U[:completed], step, outcome, last_time, upright_deg)
     row["statuses"] = "; ".join(statuses)
     row["message"] = message
     trace = None
     if keep_trace:
-        t = np.arange(completed + 1) * step
-        trace = {"time": t, **{n: X[: completed + 1, i] for i, n in enumerate(PLANT_OUTPUTS)}}
-        for i, name in enumerate(cfg.commands + cfg.extra_outputs):
-            trace[f"{cfg.controller}.{name}"] = np.concatenate([[math.nan], U[:completed, i]])
+        trace = trace_of(cfg, X[: completed + 1], U[:completed], step)
     return row, trace, time.perf_counter() - t_start
-
-
-def _metrics(cfg, X, U, step, outcome, last_time, upright_deg) -> dict:
-    t = np.arange(len(X)) * step
-    beta, xi = X[:, 2], X[:, 3]
-    ok = outcome == "ok"
-    last = t >= t[-1] - 1.0 - 1e-12
-    nan = math.nan
-    row = {
-        "outcome": outcome,
-        "fell": outcome == "fell",
-        "end_time": float(last_time),
-        "settling_beta": settling_time(t, beta, beta[0]) if ok else nan,
-        "settling_xi": settling_time(t, xi, xi[0]) if ok else nan,
-        "max_abs_beta": float(np.max(np.abs(beta))),
-        "max_abs_xi": float(np.max(np.abs(xi))),
-        "final_abs_beta": float(abs(beta[-1])),
-        "final_abs_xi": float(abs(xi[-1])),
-        "rms_beta": float(np.sqrt(np.mean(beta**2))),
-        "rms_xi": float(np.sqrt(np.mean(xi**2))),
-        "max_abs_dev_last_1s": float(max(np.max(np.abs(beta[last])), np.max(np.abs(xi[last])))),
-    }
-    row["success"] = bool(ok and row["max_abs_dev_last_1s"] <= math.radians(upright_deg))
-    applied = X[1:, 8:10]  # the torque the plant applied, row k+1 after step k
-    row["peak_abs_T_theta"] = float(np.max(np.abs(applied[:, 0]))) if len(applied) else nan
-    row["peak_abs_T_psi"] = float(np.max(np.abs(applied[:, 1]))) if len(applied) else nan
-    if cfg.strategy == "voltage" and len(U):
-        row["peak_abs_v1"] = float(np.max(np.abs(U[:, 0])))
-        row["peak_abs_v2"] = float(np.max(np.abs(U[:, 1])))
-        saturated = (U[:, 0] != U[:, 2]) | (U[:, 1] != U[:, 3])
-        row["time_saturated"] = float(np.count_nonzero(saturated) * step)
-    else:
-        row["peak_abs_v1"] = row["peak_abs_v2"] = nan
-        row["time_saturated"] = 0.0 if cfg.strategy == "torque" else nan
-    return row

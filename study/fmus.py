@@ -1,9 +1,10 @@
-"""FMU files as a worker sees them, and the instances each worker process keeps.
+"""FMU files as a worker sees them, and the fmpy instances of the oracle loop (closed_loop.py).
 
 An FMU handle never crosses a process: a task carries an `FmuRef` (the model identifier, the
 SHA-256 of the archive and either a path every worker can read or the archive's bytes, which the
 client scatters to the workers once), and each worker process extracts and instantiates the FMUs
-itself, once, then reuses them with fmi2Reset between runs.
+itself, once, then reuses them with fmi2Reset between runs (the production loop's instances
+are kept by rust_loop.py; `archive` gives both the checked .fmu file).
 """
 
 from __future__ import annotations
@@ -90,9 +91,10 @@ class Slave:
         return self.variables[name].type
 
 
-def extract(model_id: str, data: bytes | None, path: str | None, sha: str) -> Path:
-    """Extract the archive into a fresh temporary directory, after checking its hash (so a
-    worker never runs an FMU other than the one the study was launched with)."""
+def archive(model_id: str, data: bytes | None, path: str | None, sha: str) -> Path:
+    """The .fmu file to load, after checking its hash (so a worker never runs an FMU other than
+    the one the study was launched with): the shared path itself, or the scattered bytes written
+    to a fresh temporary directory."""
     if data is None:
         if path is None or not Path(path).is_file():
             raise FileNotFoundError(f"{model_id}: {path} is not readable on this worker "
@@ -102,10 +104,19 @@ def extract(model_id: str, data: bytes | None, path: str | None, sha: str) -> Pa
     if got != sha:
         raise RuntimeError(f"{model_id}: the archive on this worker has SHA-256 {got[:12]}, "
                            f"the study was launched with {sha[:12]}")
+    if path is not None:
+        return Path(path)
     target = Path(tempfile.mkdtemp(prefix=f"study-{model_id}-"))
-    archive = target / f"{model_id}.fmu"
-    archive.write_bytes(data)
-    with zipfile.ZipFile(archive) as z:
+    out = target / f"{model_id}.fmu"
+    out.write_bytes(data)
+    return out
+
+
+def extract(model_id: str, data: bytes | None, path: str | None, sha: str) -> Path:
+    """Extract the checked archive into a fresh temporary directory (the fmpy oracle's loop)."""
+    fmu = archive(model_id, data, path, sha)
+    target = Path(tempfile.mkdtemp(prefix=f"study-{model_id}-"))
+    with zipfile.ZipFile(fmu) as z:
         z.extractall(target / "unzipped")
     return target / "unzipped"
 

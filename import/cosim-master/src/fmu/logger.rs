@@ -3,6 +3,7 @@
 
 use std::collections::HashSet;
 use std::ffi::{c_char, c_void, CStr};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Mutex;
 
 use fmi::fmi2::binding;
@@ -77,6 +78,34 @@ fn registered_instance(env: *mut c_void) -> Option<String> {
     Some(unsafe { &*(env as *const LogEnv) }.instance.clone())
 }
 
+/// One message an FMU logged, as [`take_messages`] returns it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct LogMessage {
+    pub instance: String,
+    pub status: Status,
+    pub category: String,
+    pub message: String,
+}
+
+/// Whether messages are kept for [`take_messages`] instead of printed (an in-process caller that
+/// reads them itself, e.g. the Python module, which decides a fall by the plant's message).
+static CAPTURE: AtomicBool = AtomicBool::new(false);
+static CAPTURED: Mutex<Vec<LogMessage>> = Mutex::new(Vec::new());
+
+/// Keep every FMU message of this process for [`take_messages`] (`true`) or print them to stderr
+/// (`false`, the default and what the command line does).
+pub fn capture_messages(on: bool) {
+    CAPTURE.store(on, Ordering::Relaxed);
+}
+
+/// The messages kept since the last call, oldest first.
+pub fn take_messages() -> Vec<LogMessage> {
+    CAPTURED
+        .lock()
+        .map(|mut g| std::mem::take(&mut *g))
+        .unwrap_or_default()
+}
+
 /// # Safety
 /// `p` is NULL or a NUL-terminated string valid for the duration of the call.
 unsafe fn opt_str<'a>(p: *const c_char) -> Option<std::borrow::Cow<'a, str>> {
@@ -120,6 +149,17 @@ extern "C" fn cosim_master_log_sink(
             .map(|s| s.into_owned())
             .or(env_instance)
             .unwrap_or_else(|| "?".to_owned());
+        if CAPTURE.load(Ordering::Relaxed) {
+            if let Ok(mut g) = CAPTURED.lock() {
+                g.push(LogMessage {
+                    instance: who,
+                    status: Status::from_raw(status),
+                    category: category.as_deref().unwrap_or("<NULL>").to_owned(),
+                    message: message.as_deref().unwrap_or("<NULL message>").to_owned(),
+                });
+            }
+            return;
+        }
         let mut line = format!(
             "[{who}] {} [{}]: {}",
             Status::from_raw(status),

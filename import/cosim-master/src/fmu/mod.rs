@@ -33,6 +33,7 @@ use fmi::traits::FmiImport;
 use crate::sim::{Slave, Status};
 use crate::variables::FmuInfo;
 use logger::LogEnv;
+pub use logger::{capture_messages, take_messages, LogMessage};
 
 /// How an archive is opened.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -218,6 +219,15 @@ fn instantiate(
         bail!("fmi2Instantiate(\"{name}\", fmi2CoSimulation, guid {guid}) returned NULL");
     }
     Ok(component)
+}
+
+impl FmuSlave {
+    /// fmi2Reset: the instance back to the state after fmi2Instantiate, for the next run of an
+    /// in-process caller (the command line runs once and never resets).
+    pub fn reset(&mut self) -> Status {
+        // SAFETY: `component` is a live instance of `binding` (see the field).
+        st(unsafe { self.binding.fmi2Reset(self.component) })
+    }
 }
 
 impl Drop for FmuSlave {
