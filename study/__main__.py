@@ -115,7 +115,7 @@ def spec_from_args(a, nominal) -> StudySpec:
 def rerun(out: Path, run: int, fmu_dir: Path) -> int:
     import pandas as pd
 
-    from .closed_loop import run_one
+    from .rust_loop import run_one
     from .engine import load_meta, rows_frame
     from .fmus import ref_for
     from .tasks import METRICS

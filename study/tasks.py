@@ -1,6 +1,7 @@
 """What a Dask task does in its worker: a batch of (run, configuration) pairs, one row each.
 
-A Python exception in a run becomes that run's row (outcome "exception"), so it never takes the
+Each run goes through cosim-master's loop in process (rust_loop.py). A Python exception in a
+run (a bad parameter name or value included) becomes that run's row (outcome "exception"), so it never takes the
 batch down; a crash of an FMU kills the worker process, and the client then re-runs the batch's
 pairs one by one to record which one crashed (engine.py).
 """
@@ -11,7 +12,7 @@ import math
 import os
 import traceback
 
-from .closed_loop import run_one
+from .rust_loop import run_one
 from .configs import CONFIGS
 
 METRICS = ("outcome", "fell", "success", "end_time", "settling_beta", "settling_xi", "max_abs_beta",
