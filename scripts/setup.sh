@@ -36,6 +36,22 @@ if [ ! -x "$venv/bin/python" ] || ! cmp -s "$root/tests/requirements.txt" "$stam
   cp "$root/tests/requirements.txt" "$stamp"
 fi
 
+# The study's closed loop: cosim-master as the Python module cosim_master (import/cosim-master-py,
+# PyO3), built by maturin (PyPI) into .venv in the workspace's target/ (so it shares the master's
+# compiled dependencies), again only when its sources, the master's or Cargo.lock change.
+maturin_pin="maturin==1.16.0"
+py_stamp="$venv/.cosim-master-py"
+py_hash="$maturin_pin $(cd "$root" && find import/cosim-master-py import/cosim-master/src \
+  import/cosim-master/csrc import/cosim-master/build.rs import/cosim-master/Cargo.toml Cargo.lock \
+  -type f ! -name '*.pyc' | sort | xargs sha256sum | sha256sum | cut -d' ' -f1)"
+if [ "$(cat "$py_stamp" 2>/dev/null)" != "$py_hash" ] || ! "$venv/bin/python" -c 'import cosim_master' 2>/dev/null; then
+  echo "setup: building the Python module cosim_master (import/cosim-master-py) into .venv"
+  "$venv/bin/pip" install -q --disable-pip-version-check "$maturin_pin"
+  VIRTUAL_ENV="$venv" "$venv/bin/maturin" develop --release -q \
+    -m "$root/import/cosim-master-py/Cargo.toml"
+  echo "$py_hash" >"$py_stamp"
+fi
+
 # Cross builds. rustup targets for every platform an .fmu carries.
 for target in x86_64-pc-windows-gnu aarch64-unknown-linux-gnu x86_64-apple-darwin aarch64-apple-darwin; do
   if ! rustup target list --installed 2>/dev/null | grep -qx "$target"; then

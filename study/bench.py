@@ -1,9 +1,13 @@
-"""Benchmark of the study's engine, all figures measured in one run of this script:
+"""Benchmark of the study's engine, all figures measured in one run of this script, both loops
+side by side on the same FMUs:
 
-1. the per-run path: a 5 s experiment 5-1 through cosim-master (process start, CSV written and
-   read back) against the in-process fmpy loop the workers use;
-2. runs per second on a LocalCluster with 1 and 2 worker processes, and Dask's overhead per run:
-   wall time x workers minus the time the workers spent in the runs, per run.
+1. the per-run path: a 5 s experiment 5-1 through cosim-master's loop in process (the extension
+   module cosim_master, the study's production path), through the fmpy oracle loop
+   (closed_loop.py), and through the cosim-master command (process start, CSV written and read
+   back); the binding's own cost (the PyO3 call around the loop, against one ctypes call into an
+   FMU library, of which the fmpy loop makes six per communication step);
+2. loops per second on a LocalCluster with 1 and 2 worker processes, each loop path, and Dask's
+   overhead per loop: wall time x workers minus the time the workers spent in the loops, per loop.
 
     PYTHONPATH=. .venv/bin/python -m study.bench [--runs 12] [--out out/bench.json]
 """
@@ -24,10 +28,14 @@ from pathlib import Path
 
 import numpy as np
 
-from .closed_loop import _metrics, run_one
+from . import closed_loop, rust_loop
 from .configs import CONFIGS, PLANT
 from .fmus import ref_for
+from .metrics import metrics
 from .tasks import run_pairs
+
+#: The two loops: the production path first.
+PATHS = {"rust": rust_loop.run_one, "fmpy": closed_loop.run_one}
 
 
 def load_csv(path: Path) -> tuple[list[str], np.ndarray]:
@@ -43,9 +51,12 @@ REPO = Path(__file__).resolve().parent.parent
 def per_run_paths(fmu_dir: Path, master: Path, reps: int) -> dict:
     refs = {m: ref_for(fmu_dir / f"{m}.fmu") for m in (PLANT, "FeedbackLinearization")}
     cfg = CONFIGS["fl-printed"]
-    run_one(cfg.name, {}, {}, refs)  # instantiate once, as a worker does
-    inproc = [run_one(cfg.name, {}, {}, refs)[2] for _ in range(reps)]
-    out = {"in_process_fmpy_s": statistics.median(inproc)}
+    out = {}
+    for name, run_one in PATHS.items():
+        run_one(cfg.name, {}, {}, refs)  # instantiate once, as a worker does
+        out[f"in_process_{name}_s"] = statistics.median(
+            run_one(cfg.name, {}, {}, refs)[2] for _ in range(reps))
+    out |= binding_costs(refs, cfg, reps)
     if master.is_file():
         times, times_only = [], []
         with tempfile.TemporaryDirectory() as d:
@@ -65,7 +76,7 @@ def per_run_paths(fmu_dir: Path, master: Path, reps: int) -> dict:
                              ("theta", "psi", "beta", "xi", "theta_dot", "psi_dot", "beta_dot",
                               "xi_dot", "T_theta_applied", "T_psi_applied")]]
                 U = data[1:, [col["FeedbackLinearization.T_theta"], col["FeedbackLinearization.T_psi"]]]
-                _metrics(cfg, X, U, 1e-3, "ok", 5.0, 1.0)
+                metrics(cfg, X, U, 1e-3, "ok", 5.0, 1.0)
                 times.append(time.perf_counter() - t0)
                 times_only.append(t1 - t0)
         out["master_with_csv_s"] = statistics.median(times)
@@ -73,7 +84,32 @@ def per_run_paths(fmu_dir: Path, master: Path, reps: int) -> dict:
     return out
 
 
-def dask_throughput(fmu_dir: Path, runs: int, workers: int) -> dict:
+def binding_costs(refs, cfg, reps: int) -> dict:
+    """The PyO3 call's own cost per loop (time in Python around ClosedLoop.run minus the time
+    inside it, parameters in and arrays out included) and one ctypes call into an FMU library
+    (fmi2GetReal of the plant's ten outputs through fmpy's binding, as the fmpy loop calls it)."""
+    import ctypes
+    import timeit
+
+    from . import fmus
+
+    loop = rust_loop.closed_loop(refs[PLANT], refs[cfg.controller], cfg, {})
+    plant, ctrl = dict(cfg.plant_sets), dict(cfg.controller_sets)
+    around = []
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        r = loop.run(plant, ctrl, 1e-3, 5.0)
+        around.append(time.perf_counter() - t0 - r["loop_s"])
+    s = fmus.slave(refs[PLANT])
+    vr = s.refs(("theta", "psi", "beta", "xi", "theta_dot", "psi_dot", "beta_dot", "xi_dot",
+                 "T_theta_applied", "T_psi_applied"))
+    buf = (ctypes.c_double * 10)()
+    n = 20000
+    per_call = min(timeit.repeat(lambda: s.get_real(s.c, vr, 10, buf), number=n, repeat=3)) / n
+    return {"pyo3_call_per_loop_s": statistics.median(around), "ctypes_call_s": per_call}
+
+
+def dask_throughput(fmu_dir: Path, runs: int, workers: int, path: str = "rust") -> dict:
     import dask
     from dask.distributed import Client, LocalCluster, wait
 
@@ -83,17 +119,19 @@ def dask_throughput(fmu_dir: Path, runs: int, workers: int) -> dict:
                       dashboard_address=None, scheduler_kwargs={"dashboard": False}, silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
         # warm-up: every worker extracts and instantiates the FMUs before the clock starts
         warm = [(0, c) for c in CONFIGS]
+        loop = PATHS[path]
         wait([client.submit(run_pairs, warm, {0: ({}, {})}, refs, None, 0.01, 1e-3, 1.0, set(),
-                            pure=False, workers=[w]) for w in client.scheduler_info()["workers"]])
+                            loop, pure=False, workers=[w])
+              for w in client.scheduler_info()["workers"]])
         pairs = [[(r, c) for c in CONFIGS] for r in range(runs)]  # one run (4 loops) per task
         t0 = time.perf_counter()
         futures = [client.submit(run_pairs, p, {p[0][0]: ({}, {})}, refs, None, None, 1e-3, 1.0,
-                                 set(), pure=False) for p in pairs]
+                                 set(), loop, pure=False) for p in pairs]
         results = client.gather(futures)
         wall = time.perf_counter() - t0
     costs = [row["cost_s"] for batch in results for row, _ in batch]
     n = len(costs)
-    return {"workers": workers, "loops": n, "wall_s": wall, "loops_per_s": n / wall,
+    return {"path": path, "workers": workers, "loops": n, "wall_s": wall, "loops_per_s": n / wall,
             "mean_cost_in_worker_s": sum(costs) / n,
             "overhead_per_loop_s": (wall * workers - sum(costs)) / n}
 
@@ -110,25 +148,32 @@ def main(argv=None) -> int:
     res["per_run_5s_experiment_5_1"] = paths = per_run_paths(a.fmu_dir, a.master, a.reps)
     print("5 s experiment 5-1, median of", a.reps, "runs:")
     for k, v in paths.items():
-        print(f"  {k:24s} {v * 1e3:8.1f} ms")
-    if "master_with_csv_s" in paths:
-        print(f"  master / in-process = {paths['master_with_csv_s'] / paths['in_process_fmpy_s']:.2f}")
-    one = dask_throughput(a.fmu_dir, a.runs, 1)
-    two = dask_throughput(a.fmu_dir, a.runs, 2)
-    res["dask"] = [one, two]
-    res["speedup_2_over_1"] = two["loops_per_s"] / one["loops_per_s"]
+        unit, scale = ("us", 1e6) if k in ("pyo3_call_per_loop_s", "ctypes_call_s") else ("ms", 1e3)
+        print(f"  {k:24s} {v * scale:8.1f} {unit}")
+    print(f"  fmpy / rust in process = {paths['in_process_fmpy_s'] / paths['in_process_rust_s']:.2f}")
+    res["dask"] = runs = [dask_throughput(a.fmu_dir, a.runs, w, path)
+                          for path in PATHS for w in (1, 2)]
     res["load_average_at_end"] = os.getloadavg()
-    for r in (one, two):
-        print(f"Dask, {r['workers']} worker(s): {r['loops']} closed loops in {r['wall_s']:.2f} s = "
-              f"{r['loops_per_s']:.2f} loops/s; mean cost in the worker {r['mean_cost_in_worker_s'] * 1e3:.1f} ms; "
-              f"Dask overhead {r['overhead_per_loop_s'] * 1e3:.2f} ms per loop "
-              f"({100 * r['overhead_per_loop_s'] / r['mean_cost_in_worker_s']:.2f} % of a loop)")
-    print(f"speed-up with 2 workers: {res['speedup_2_over_1']:.2f}x "
-          f"(load average {res['load_average_at_start'][0]:.2f} at the start, "
-          f"{res['load_average_at_end'][0]:.2f} at the end)")
+    by = {(r["path"], r["workers"]): r for r in runs}
+    print(f"Dask, {a.runs} robots x 4 loops (5 s FL, 10 s AF) per measurement:")
+    print(f"  {'':28s} {'rust, 1 worker':>15s} {'rust, 2':>10s} {'fmpy, 1 worker':>15s} {'fmpy, 2':>10s}")
+    rows = [("loops per second", "loops_per_s", 1, "{:.2f}"),
+            ("mean cost of a loop [ms]", "mean_cost_in_worker_s", 1e3, "{:.1f}"),
+            ("Dask overhead per loop [ms]", "overhead_per_loop_s", 1e3, "{:.2f}")]
+    for label, key, scale, f in rows:
+        cells = [f.format(by[(p, w)][key] * scale) for p in PATHS for w in (1, 2)]
+        print(f"  {label:28s} {cells[0]:>15s} {cells[1]:>10s} {cells[2]:>15s} {cells[3]:>10s}")
+    for p in PATHS:
+        one, two = by[(p, 1)], by[(p, 2)]
+        res[f"speedup_2_over_1_{p}"] = two["loops_per_s"] / one["loops_per_s"]
+    res["rust_over_fmpy_per_worker"] = by[("rust", 1)]["loops_per_s"] / by[("fmpy", 1)]["loops_per_s"]
+    print(f"  per worker, rust / fmpy: {res['rust_over_fmpy_per_worker']:.2f}x loops per second; "
+          f"2 workers / 1: rust {res['speedup_2_over_1_rust']:.2f}x, fmpy "
+          f"{res['speedup_2_over_1_fmpy']:.2f}x (load average {res['load_average_at_start'][0]:.2f} "
+          f"at the start, {res['load_average_at_end'][0]:.2f} at the end)")
     a.out.parent.mkdir(parents=True, exist_ok=True)
     a.out.write_text(json.dumps(res, indent=1) + "\n")
-    return 0 if all(math.isfinite(r["wall_s"]) for r in (one, two)) else 1
+    return 0 if all(math.isfinite(r["wall_s"]) for r in runs) else 1
 
 
 if __name__ == "__main__":

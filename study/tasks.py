@@ -1,9 +1,9 @@
 """What a Dask task does in its worker: a batch of (run, configuration) pairs, one row each.
 
 Each run goes through cosim-master's loop in process (rust_loop.py). A Python exception in a
-run (a bad parameter name or value included) becomes that run's row (outcome "exception"), so it never takes the
-batch down; a crash of an FMU kills the worker process, and the client then re-runs the batch's
-pairs one by one to record which one crashed (engine.py).
+run (a bad parameter name or value included) becomes that run's row (outcome "exception"), so
+it never takes the batch down; a crash of an FMU kills the worker process, and the client then
+re-runs the batch's pairs one by one to record which one crashed (engine.py).
 """
 
 from __future__ import annotations
@@ -30,9 +30,10 @@ def failed_row(outcome: str, message: str) -> dict:
     return row
 
 
-def run_pairs(pairs, samples, refs, data, stop, step, upright_deg, trace_runs):
+def run_pairs(pairs, samples, refs, data, stop, step, upright_deg, trace_runs, run_one=run_one):
     """pairs: [(run, config)]; samples: {run: (plant values, controller values)}.
-    Returns [(row, trace or None)] in the order of `pairs`."""
+    Returns [(row, trace or None)] in the order of `pairs`. `run_one`: the loop (the benchmark
+    passes the fmpy oracle's)."""
     crash = os.environ.get(CRASH_ENV)
     out = []
     for run, config in pairs:
