@@ -262,10 +262,7 @@ impl Inner {
                 ))
             })?;
             let var = info.find(&name).ok_or_else(|| {
-                value_error(format!(
-                    "{}: has no variable named '{name}'",
-                    info.instance
-                ))
+                value_error(format!("{}: has no variable named '{name}'", info.instance))
             })?;
             let v = &info.vars[var];
             check_settable(
