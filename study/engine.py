@@ -23,6 +23,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from . import rust_loop
 from .configs import PLANT
 from .fmus import ref_for
 from .lock import StudyLock
@@ -260,6 +261,7 @@ def run_study(spec: StudySpec, out: Path, fmu_dir: Path, workers: int = 2,
     is written to `out` but the lock until the cluster answers; directories this call created
     are removed again if the study ends before writing anything into them."""
     spec.validate()  # before anything starts
+    rust_loop.require()
     if batch is not None and batch < 1:
         raise SpecError(f"--batch: {batch}: at least one run per task")
     needed = [PLANT] + sorted({c.split("-")[0] for c in spec.configs})

@@ -31,9 +31,17 @@ except ImportError as e:  # the one line a worker without the module reports
 _LOOPS: dict[tuple, object] = {}
 
 
+def require() -> None:
+    """Refuse, in one line, a study whose client has no cosim_master (before anything starts)."""
+    if cosim_master is None:
+        from .spec import SpecError
+
+        raise SpecError(_MISSING)
+
+
 def closed_loop(plant: FmuRef, controller: FmuRef, cfg, data: dict[str, bytes]):
     """This process's ClosedLoop of the two archives, loaded on first use."""
-    if cosim_master is None:
+    if cosim_master is None:  # a remote worker without the module: the run's exception
         raise RuntimeError(_MISSING)
     outputs = cfg.commands + cfg.extra_outputs
     key = (plant.sha256, controller.sha256, cfg.commands, outputs)

@@ -2,12 +2,15 @@
 module cosim_master) against its oracle (study/closed_loop.py: the same loop through fmpy's
 ctypes bindings): every result of perturbed runs of the committed docs study equal to the bit,
 falls included; the traces equal but for the applied torques at t = 0; a value the FMU refuses
-worded alike; bad names and values refused by a ValueError that names them."""
+worded alike; bad names and values refused by a ValueError that names them; a study whose Python
+lacks the module refused in one line."""
 
 from __future__ import annotations
 
 import json
 import math
+import os
+import subprocess
 import sys
 
 import numpy as np
@@ -112,3 +115,19 @@ def test_bad_loop_arguments_are_refused_by_name(refs):
         cosim_master.ClosedLoop(plant, fl, ["M"], [], list(PLANT_OUTPUTS), [])
     with pytest.raises(RuntimeError, match="missing.fmu: no such file"):
         cosim_master.ClosedLoop(str(FMU_DIR / "missing.fmu"), fl, [], [], [], [])
+
+
+def test_a_study_without_the_module_is_refused_in_one_line(tmp_path):
+    """A client whose Python lacks cosim_master: exit code 2, one line, nothing written."""
+    fake = tmp_path / "fake"
+    fake.mkdir()
+    (fake / "cosim_master.py").write_text("raise ImportError('simulated: not built')\n")
+    env = dict(os.environ, PYTHONPATH=f"{fake}{os.pathsep}{REPO_ROOT}")
+    out = tmp_path / "out"
+    res = subprocess.run([sys.executable, "-m", "study", "--runs", "1", "--out", str(out),
+                          "--no-progress"], cwd=REPO_ROOT, env=env, capture_output=True, text=True)
+    assert res.returncode == 2, res.stderr
+    assert res.stderr == ("error: the extension module cosim_master is not installed (simulated: "
+                          "not built) (scripts/setup.sh builds it into .venv; elsewhere: pip "
+                          "install import/cosim-master-py)\n"), res.stderr
+    assert not out.exists()
