@@ -379,6 +379,9 @@ struct RunResult {
     loop_s: f64,
 }
 
+/// A call as Python sees it: (instance, call, status, time, variable).
+type CallRow = (String, &'static str, String, Option<f64>, Option<String>);
+
 fn bytes<'py>(py: Python<'py>, values: &[f64]) -> Bound<'py, PyBytes> {
     let raw: Vec<u8> = values.iter().flat_map(|v| v.to_ne_bytes()).collect();
     PyBytes::new(py, &raw)
@@ -533,7 +536,7 @@ impl ClosedLoop {
         out.set_item("last_successful_time", last)?;
         out.set_item("x", bytes(py, &result.x))?;
         out.set_item("u", bytes(py, &result.u))?;
-        let calls: Vec<(String, &str, String, Option<f64>, Option<String>)> = (result.calls)
+        let calls: Vec<CallRow> = (result.calls)
             .iter()
             .map(|c| {
                 let var = c.var.map(|v| fmus[c.fmu].vars[v].name.clone());
