@@ -119,16 +119,14 @@ pub enum Algorithm {
     Jacobi,
 }
 
-impl std::str::FromStr for Algorithm {
-    type Err = anyhow::Error;
-    fn from_str(s: &str) -> Result<Self> {
-        match s.to_ascii_lowercase().as_str() {
-            "gauss-seidel" | "gaussseidel" | "gauss_seidel" | "gs" => Ok(Algorithm::GaussSeidel),
-            "jacobi" => Ok(Algorithm::Jacobi),
-            _ => bail!("unknown algorithm '{s}' (use gauss-seidel or jacobi)"),
-        }
-    }
-}
+/// The spellings of `--algorithm` (any case).
+const ALGORITHMS: &[(&str, Algorithm)] = &[
+    ("gauss-seidel", Algorithm::GaussSeidel),
+    ("gaussseidel", Algorithm::GaussSeidel),
+    ("gauss_seidel", Algorithm::GaussSeidel),
+    ("gs", Algorithm::GaussSeidel),
+    ("jacobi", Algorithm::Jacobi),
+];
 
 /// What connected inputs hold before the outputs of the first communication step exist.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -141,14 +139,18 @@ pub enum ConnectionsStart {
     Zero,
 }
 
-impl std::str::FromStr for ConnectionsStart {
-    type Err = anyhow::Error;
-    fn from_str(s: &str) -> Result<Self> {
-        match s.to_ascii_lowercase().as_str() {
-            "initial" => Ok(ConnectionsStart::Initial),
-            "zero" => Ok(ConnectionsStart::Zero),
-            _ => bail!("unknown --connections-start '{s}' (use initial or zero)"),
-        }
+/// The spellings of `--connections-start` (any case).
+const CONNECTIONS_STARTS: &[(&str, ConnectionsStart)] = &[
+    ("initial", ConnectionsStart::Initial),
+    ("zero", ConnectionsStart::Zero),
+];
+
+/// The value spelt `s` (in any case) in `names`, or an error naming `what`, `s` and the choices.
+fn choose<T: Copy>(s: &str, what: &str, choices: &str, names: &[(&str, T)]) -> Result<T> {
+    let lower = s.to_ascii_lowercase();
+    match names.iter().find(|(name, _)| *name == lower) {
+        Some(&(_, value)) => Ok(value),
+        None => bail!("unknown {what} '{s}' (use {choices})"),
     }
 }
 
@@ -306,10 +308,14 @@ where
                     "--step" => step.replace(parse_time(opt, v)?).is_some(),
                     "--stop" => stop.replace(parse_time(opt, v)?).is_some(),
                     "--start" => start.replace(parse_time(opt, v)?).is_some(),
-                    "--algorithm" => algorithm.replace(v.parse::<Algorithm>()?).is_some(),
-                    "--connections-start" => connections_start
-                        .replace(v.parse::<ConnectionsStart>()?)
-                        .is_some(),
+                    "--algorithm" => {
+                        let choice = choose(v, "algorithm", "gauss-seidel or jacobi", ALGORITHMS)?;
+                        algorithm.replace(choice).is_some()
+                    }
+                    "--connections-start" => {
+                        let choice = choose(v, opt, "initial or zero", CONNECTIONS_STARTS)?;
+                        connections_start.replace(choice).is_some()
+                    }
                     "--output-interval" => output_interval.replace(parse_time(opt, v)?).is_some(),
                     "--initial-values" => initial_values.replace(PathBuf::from(v)).is_some(),
                     "--ssp" => ssp.replace(PathBuf::from(v)).is_some(),

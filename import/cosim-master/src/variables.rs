@@ -40,8 +40,6 @@ pub enum Causality {
     Independent,
 }
 
-// The spellings again in tests/conformance/tests/model_description.rs (through fmi-schema): an
-// independent oracle of these, kept apart on purpose.
 impl fmt::Display for Causality {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(match self {

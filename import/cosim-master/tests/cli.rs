@@ -7,7 +7,7 @@ use common::STATES;
 
 use std::path::PathBuf;
 
-use cosim_master::cli::{parse, Algorithm, Args, Command};
+use cosim_master::cli::{parse, Algorithm, Args, Command, ConnectionsStart};
 use cosim_master::connect::connect;
 use cosim_master::sets::{resolve_sets, SetRequest};
 use cosim_master::variables::{Causality, FmuInfo, Value, VarInfo, VarType};
@@ -73,6 +73,30 @@ fn defaults_and_equals_form() {
 }
 
 #[test]
+fn the_choices_are_read_in_any_case() {
+    let base = "--fmu x.fmu --step 0.1 --stop 1 --out o";
+    let algorithms = [
+        ("Gauss-Seidel", Algorithm::GaussSeidel),
+        ("GAUSSSEIDEL", Algorithm::GaussSeidel),
+        ("gauss_seidel", Algorithm::GaussSeidel),
+        ("gs", Algorithm::GaussSeidel),
+        ("Jacobi", Algorithm::Jacobi),
+    ];
+    for (spelling, want) in algorithms {
+        let a = run_args(&format!("{base} --algorithm {spelling}"));
+        assert_eq!(a.algorithm, want, "--algorithm {spelling}");
+    }
+    let starts = [
+        ("INITIAL", ConnectionsStart::Initial),
+        ("zero", ConnectionsStart::Zero),
+    ];
+    for (spelling, want) in starts {
+        let a = run_args(&format!("{base} --connections-start {spelling}"));
+        assert_eq!(a.connections_start, want, "--connections-start {spelling}");
+    }
+}
+
+#[test]
 fn usage_errors() {
     let cases = [
         ("--step 0.1 --stop 1 --out o.csv", "--fmu"),
@@ -90,7 +114,11 @@ fn usage_errors() {
         ("--fmu x.fmu --step abc --stop 1 --out o", "not a number"),
         (
             "--fmu x.fmu --step 0.1 --stop 1 --out o --algorithm rk4",
-            "unknown algorithm",
+            "unknown algorithm 'rk4' (use gauss-seidel or jacobi)",
+        ),
+        (
+            "--fmu x.fmu --step 0.1 --stop 1 --out o --connections-start First",
+            "unknown --connections-start 'First' (use initial or zero)",
         ),
         (
             "--fmu x.fmu --step 0.1 --stop 1 --out o --set beta=1",

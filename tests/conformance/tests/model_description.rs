@@ -12,19 +12,6 @@ use fmi_schema::fmi2::{
     ScalarVariableElement, Variability,
 };
 
-// Independent oracle of the exporter's spellings (export/model-description/src/kinds.rs) and of the
-// master's (import/cosim-master/src/variables.rs), through fmi-schema's enums: kept apart on purpose.
-fn causality_name(c: &Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-        Causality::Independent => "independent",
-    }
-}
-
 /// The FMI 2.0 table of causality × variability (section 2.2.7): which `initial` values are
 /// allowed (None in the list = the attribute may be absent only because none is allowed), and
 /// the default when it is absent. Err for an illegal combination.
@@ -48,10 +35,9 @@ fn initial_rule(
         (C::Output | C::Local, V::Discrete | V::Continuous) => Ok((ANY, Some(Initial::Calculated))),
         (C::Input, V::Discrete | V::Continuous) => Ok((NONE, None)),
         (C::Independent, V::Continuous) => Ok((NONE, None)),
-        (c, v) => Err(format!(
-            "causality {} with variability {v:?} is illegal",
-            causality_name(c)
-        )),
+        // fmi-schema's own spelling of the causality (its Display), independent of the
+        // exporter's and of the master's.
+        (c, v) => Err(format!("causality {c} with variability {v:?} is illegal")),
     }
 }
 
@@ -94,7 +80,7 @@ fn check_variable(sv: &ScalarVariable, problems: &mut Vec<String>) {
         (Some(i), _) if !allowed.contains(i) => {
             problems.push(format!(
                 "{name}: initial=\"{i}\" is not allowed for causality {} / variability {variability:?} (allowed: {allowed:?})",
-                causality_name(&sv.causality)
+                sv.causality
             ));
             return;
         }

@@ -130,6 +130,21 @@ fn only(e: &Element, allowed: &[(&str, &str)]) -> Result<()> {
     Ok(())
 }
 
+/// The `item` children of `e`'s optional `list` child, which holds nothing else, each read by
+/// `read`; none if there is no list.
+fn listed<'a, T>(
+    e: &'a Element,
+    list: &str,
+    item: &'a str,
+    read: impl Fn(&'a Element) -> Result<T>,
+) -> Result<Vec<T>> {
+    let Some(l) = e.child(SSD, list)? else {
+        return Ok(Vec::new());
+    };
+    only(l, &[(SSD, item)])?;
+    l.children_named(SSD, item).map(read).collect()
+}
+
 fn connector(e: &Element) -> Result<Connector> {
     let name = e.required("name")?.to_owned();
     let kind = e.required("kind")?.to_owned();
@@ -196,49 +211,41 @@ pub fn parameter_set(root: &Element) -> Result<ParameterSet> {
     Ok(ParameterSet { name, parameters })
 }
 
-fn bindings(e: &Element) -> Result<Vec<Binding>> {
-    let Some(list) = e.child(SSD, "ParameterBindings")? else {
-        return Ok(Vec::new());
-    };
-    only(list, &[(SSD, "ParameterBinding")])?;
-    let mut out = Vec::new();
-    for b in list.children_named(SSD, "ParameterBinding") {
-        only(b, &[(SSD, "ParameterValues")])?;
-        let ty = b.attr("type").unwrap_or("application/x-ssp-parameter-set");
-        if ty != "application/x-ssp-parameter-set" {
-            bail!(
-                "{}: type=\"{ty}\" is not supported (only application/x-ssp-parameter-set)",
-                b.at()
-            );
-        }
-        if b.attr("prefix").is_some_and(|p| !p.is_empty()) {
-            bail!("{}: the prefix attribute is not supported", b.at());
-        }
-        let inline = b.child(SSD, "ParameterValues")?;
-        let source = match (b.attr("source"), inline) {
-            (Some(_), Some(_)) => bail!(
-                "{}: a binding has either a source or inline ssd:ParameterValues, not both",
-                b.at()
-            ),
-            (Some(s), None) => Source::File(s.to_owned()),
-            (None, Some(values)) => {
-                let sets: Vec<&Element> = values.children.iter().collect();
-                match sets.as_slice() {
-                    [set] => Source::Inline(parameter_set(set)?),
-                    _ => bail!(
-                        "{}: ssd:ParameterValues must hold one ssv:ParameterSet",
-                        values.at()
-                    ),
-                }
-            }
-            (None, None) => bail!(
-                "{}: a binding needs a source or inline ssd:ParameterValues",
-                b.at()
-            ),
-        };
-        out.push(Binding { source, at: b.at() });
+fn binding(b: &Element) -> Result<Binding> {
+    only(b, &[(SSD, "ParameterValues")])?;
+    let ty = b.attr("type").unwrap_or("application/x-ssp-parameter-set");
+    if ty != "application/x-ssp-parameter-set" {
+        bail!(
+            "{}: type=\"{ty}\" is not supported (only application/x-ssp-parameter-set)",
+            b.at()
+        );
     }
-    Ok(out)
+    if b.attr("prefix").is_some_and(|p| !p.is_empty()) {
+        bail!("{}: the prefix attribute is not supported", b.at());
+    }
+    let inline = b.child(SSD, "ParameterValues")?;
+    let source = match (b.attr("source"), inline) {
+        (Some(_), Some(_)) => bail!(
+            "{}: a binding has either a source or inline ssd:ParameterValues, not both",
+            b.at()
+        ),
+        (Some(s), None) => Source::File(s.to_owned()),
+        (None, Some(values)) => {
+            let sets: Vec<&Element> = values.children.iter().collect();
+            match sets.as_slice() {
+                [set] => Source::Inline(parameter_set(set)?),
+                _ => bail!(
+                    "{}: ssd:ParameterValues must hold one ssv:ParameterSet",
+                    values.at()
+                ),
+            }
+        }
+        (None, None) => bail!(
+            "{}: a binding needs a source or inline ssd:ParameterValues",
+            b.at()
+        ),
+    };
+    Ok(Binding { source, at: b.at() })
 }
 
 fn component(e: &Element) -> Result<Component> {
@@ -266,19 +273,36 @@ fn component(e: &Element) -> Result<Component> {
             (SSD, "ElementGeometry"),
         ],
     )?;
-    let mut connectors = Vec::new();
-    if let Some(list) = e.child(SSD, "Connectors")? {
-        only(list, &[(SSD, "Connector")])?;
-        for c in list.children_named(SSD, "Connector") {
-            connectors.push(connector(c)?);
-        }
-    }
+    let connectors = listed(e, "Connectors", "Connector", connector)?;
     Ok(Component {
         name,
         source: e.required("source")?.to_owned(),
         connectors,
-        bindings: bindings(e)?,
+        bindings: listed(e, "ParameterBindings", "ParameterBinding", binding)?,
         at: e.at(),
+    })
+}
+
+fn connection(c: &Element) -> Result<Connection> {
+    only(c, &[(SSD, "ConnectionGeometry")])?;
+    let Some(start_element) = c.attr("startElement") else {
+        bail!(
+            "{}: a connection from the system's own connectors (no startElement) is not supported",
+            c.at()
+        );
+    };
+    let Some(end_element) = c.attr("endElement") else {
+        bail!(
+            "{}: a connection to the system's own connectors (no endElement) is not supported",
+            c.at()
+        );
+    };
+    Ok(Connection {
+        start_element: start_element.to_owned(),
+        start_connector: c.required("startConnector")?.to_owned(),
+        end_element: end_element.to_owned(),
+        end_connector: c.required("endConnector")?.to_owned(),
+        at: c.at(),
     })
 }
 
@@ -325,39 +349,8 @@ pub fn system_structure(root: &Element) -> Result<Ssd> {
             (SSD, "GraphicalElements"),
         ],
     )?;
-    let mut components = Vec::new();
-    if let Some(elements) = system.child(SSD, "Elements")? {
-        only(elements, &[(SSD, "Component")])?;
-        for c in elements.children_named(SSD, "Component") {
-            components.push(component(c)?);
-        }
-    }
-    let mut connections = Vec::new();
-    if let Some(list) = system.child(SSD, "Connections")? {
-        only(list, &[(SSD, "Connection")])?;
-        for c in list.children_named(SSD, "Connection") {
-            only(c, &[(SSD, "ConnectionGeometry")])?;
-            let Some(start_element) = c.attr("startElement") else {
-                bail!(
-                    "{}: a connection from the system's own connectors (no startElement) is not supported",
-                    c.at()
-                );
-            };
-            let Some(end_element) = c.attr("endElement") else {
-                bail!(
-                    "{}: a connection to the system's own connectors (no endElement) is not supported",
-                    c.at()
-                );
-            };
-            connections.push(Connection {
-                start_element: start_element.to_owned(),
-                start_connector: c.required("startConnector")?.to_owned(),
-                end_element: end_element.to_owned(),
-                end_connector: c.required("endConnector")?.to_owned(),
-                at: c.at(),
-            });
-        }
-    }
+    let components = listed(system, "Elements", "Component", component)?;
+    let connections = listed(system, "Connections", "Connection", connection)?;
     let (mut start_time, mut stop_time, mut step_size) = (None, None, None);
     if let Some(de) = root.child(SSD, "DefaultExperiment")? {
         start_time = number(de, "startTime")?;

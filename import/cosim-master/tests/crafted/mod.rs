@@ -115,34 +115,28 @@ pub fn write_zip(path: &Path, entries: &[Entry]) {
         let method = if e.deflated { 8 } else { 0 };
         let flags = if e.name.is_ascii() { 0 } else { 0x0800 };
         let name = e.name.as_bytes();
+        // The fields the local and the central header share, from "version needed" to
+        // "extra field length".
+        let mut shared = Vec::new();
+        for half in [20, flags, method, 0, 0x21] {
+            le16(&mut shared, half);
+        }
+        for word in [crc, e.data.len() as u32, size] {
+            le32(&mut shared, word);
+        }
+        le16(&mut shared, name.len() as u16);
+        le16(&mut shared, 0);
         // Local header.
         le32(&mut out, 0x0403_4b50);
-        le16(&mut out, 20);
-        le16(&mut out, flags);
-        le16(&mut out, method);
-        le16(&mut out, 0);
-        le16(&mut out, 0x21);
-        le32(&mut out, crc);
-        le32(&mut out, e.data.len() as u32);
-        le32(&mut out, size);
-        le16(&mut out, name.len() as u16);
-        le16(&mut out, 0);
+        out.extend_from_slice(&shared);
         out.extend_from_slice(name);
         out.extend_from_slice(&e.data);
-        // Central directory header, made on Unix (for the mode).
+        // Central directory header, made on Unix (for the mode): comment length, disk number,
+        // internal attributes, external attributes (the mode), local header offset.
         let mode: u32 = if e.symlink { 0o120777 } else { 0o100644 };
         le32(&mut central, 0x0201_4b50);
         le16(&mut central, 0x031e);
-        le16(&mut central, 20);
-        le16(&mut central, flags);
-        le16(&mut central, method);
-        le16(&mut central, 0);
-        le16(&mut central, 0x21);
-        le32(&mut central, crc);
-        le32(&mut central, e.data.len() as u32);
-        le32(&mut central, size);
-        le16(&mut central, name.len() as u16);
-        le16(&mut central, 0);
+        central.extend_from_slice(&shared);
         le16(&mut central, 0);
         le16(&mut central, 0);
         le16(&mut central, 0);
