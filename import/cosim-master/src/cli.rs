@@ -229,6 +229,21 @@ fn parse_time(opt: &str, text: &str) -> Result<f64> {
     Ok(v)
 }
 
+/// The options that may be given once, as given.
+#[derive(Default)]
+struct GivenOnce {
+    step: Option<f64>,
+    stop: Option<f64>,
+    start: Option<f64>,
+    algorithm: Option<Algorithm>,
+    connections_start: Option<ConnectionsStart>,
+    out: Option<PathBuf>,
+    output_interval: Option<f64>,
+    initial_values: Option<PathBuf>,
+    ssp: Option<PathBuf>,
+    unpack_limit: Option<u64>,
+}
+
 /// Parse the arguments (without the program name) and check them: the time grid, and that no
 /// output file is an input FMU or the other output (the only look at the file system).
 pub fn parse<I, S>(args: I) -> Result<Command>
@@ -238,19 +253,10 @@ where
 {
     let args: Vec<String> = args.into_iter().map(Into::into).collect();
     let mut fmus = Vec::new();
-    let mut step = None;
-    let mut stop = None;
-    let mut start = None;
-    let mut algorithm = None;
-    let mut connections_start = None;
+    let mut once = GivenOnce::default();
     let mut sets = Vec::new();
-    let mut out = None;
     let mut quiet = false;
-    let mut output_interval = None;
-    let mut initial_values = None;
-    let mut ssp = None;
     let mut parameter_sets = Vec::new();
-    let mut unpack_limit = None;
 
     let mut i = 0;
     while i < args.len() {
@@ -305,24 +311,27 @@ where
                 }
                 let v = &v[0];
                 let slot_was_set = match opt {
-                    "--step" => step.replace(parse_time(opt, v)?).is_some(),
-                    "--stop" => stop.replace(parse_time(opt, v)?).is_some(),
-                    "--start" => start.replace(parse_time(opt, v)?).is_some(),
+                    "--step" => once.step.replace(parse_time(opt, v)?).is_some(),
+                    "--stop" => once.stop.replace(parse_time(opt, v)?).is_some(),
+                    "--start" => once.start.replace(parse_time(opt, v)?).is_some(),
                     "--algorithm" => {
                         let choice = choose(v, "algorithm", "gauss-seidel or jacobi", ALGORITHMS)?;
-                        algorithm.replace(choice).is_some()
+                        once.algorithm.replace(choice).is_some()
                     }
                     "--connections-start" => {
                         let choice = choose(v, opt, "initial or zero", CONNECTIONS_STARTS)?;
-                        connections_start.replace(choice).is_some()
+                        once.connections_start.replace(choice).is_some()
                     }
-                    "--output-interval" => output_interval.replace(parse_time(opt, v)?).is_some(),
-                    "--initial-values" => initial_values.replace(PathBuf::from(v)).is_some(),
-                    "--ssp" => ssp.replace(PathBuf::from(v)).is_some(),
-                    "--unpack-limit" => unpack_limit
+                    "--output-interval" => {
+                        once.output_interval.replace(parse_time(opt, v)?).is_some()
+                    }
+                    "--initial-values" => once.initial_values.replace(PathBuf::from(v)).is_some(),
+                    "--ssp" => once.ssp.replace(PathBuf::from(v)).is_some(),
+                    "--unpack-limit" => once
+                        .unpack_limit
                         .replace(crate::limits::parse_size(opt, v)?)
                         .is_some(),
-                    _ => out.replace(PathBuf::from(v)).is_some(),
+                    _ => once.out.replace(PathBuf::from(v)).is_some(),
                 };
                 if slot_was_set {
                     bail!("{opt} given twice");
@@ -332,6 +341,18 @@ where
         }
     }
 
+    let GivenOnce {
+        step,
+        stop,
+        start,
+        algorithm,
+        connections_start,
+        out,
+        output_interval,
+        initial_values,
+        ssp,
+        unpack_limit,
+    } = once;
     let (ssp, step, stop, start) = match ssp {
         Some(file) => {
             if !fmus.is_empty() {
