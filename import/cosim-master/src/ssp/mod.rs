@@ -38,9 +38,8 @@ pub struct System {
     pub connections: Vec<Connection>,
     /// The parameter bindings as start values, in the order they apply.
     pub starts: Vec<StartValue>,
-    pub start_time: Option<f64>,
-    pub stop_time: Option<f64>,
-    pub step_size: Option<f64>,
+    /// The time grid the .ssd gives.
+    pub experiment: ssd::Experiment,
     /// Where the FMUs were extracted; after `slaves`, so it is removed after they are freed.
     dir: tempfile::TempDir,
 }
@@ -324,9 +323,7 @@ fn load_parts(
         fmus,
         connections,
         starts,
-        start_time: d.start_time,
-        stop_time: d.stop_time,
-        step_size: d.step_size,
+        experiment: d.experiment,
         dir,
     })
 }

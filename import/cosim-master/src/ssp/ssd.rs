@@ -93,14 +93,20 @@ pub struct ParameterSet {
     pub parameters: Vec<Parameter>,
 }
 
-#[derive(Debug, Clone, PartialEq)]
-pub struct Ssd {
-    pub components: Vec<Component>,
-    pub connections: Vec<Connection>,
+/// The time grid of the ssd:DefaultExperiment, as far as it is given.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Experiment {
     pub start_time: Option<f64>,
     pub stop_time: Option<f64>,
     /// The OSP FixedStepAlgorithm's baseStepSize.
     pub step_size: Option<f64>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ssd {
+    pub components: Vec<Component>,
+    pub connections: Vec<Connection>,
+    pub experiment: Experiment,
 }
 
 fn number(e: &Element, attr: &str) -> Result<Option<f64>> {
@@ -351,17 +357,17 @@ pub fn system_structure(root: &Element) -> Result<Ssd> {
     )?;
     let components = listed(system, "Elements", "Component", component)?;
     let connections = listed(system, "Connections", "Connection", connection)?;
-    let (mut start_time, mut stop_time, mut step_size) = (None, None, None);
+    let mut experiment = Experiment::default();
     if let Some(de) = root.child(SSD, "DefaultExperiment")? {
-        start_time = number(de, "startTime")?;
-        stop_time = number(de, "stopTime")?;
-        step_size = osp_step(de)?;
+        experiment = Experiment {
+            start_time: number(de, "startTime")?,
+            stop_time: number(de, "stopTime")?,
+            step_size: osp_step(de)?,
+        };
     }
     Ok(Ssd {
         components,
         connections,
-        start_time,
-        stop_time,
-        step_size,
+        experiment,
     })
 }
