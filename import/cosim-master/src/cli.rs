@@ -160,6 +160,13 @@ fn choose<T: Copy>(s: &str, what: &str, choices: &str, names: &[(&str, T)]) -> R
 pub struct SspArgs {
     pub file: PathBuf,
     pub parameter_sets: Vec<String>,
+    pub grid: GivenGrid,
+}
+
+/// The time grid as far as it is given: by `--start`, `--step` and `--stop`, or by an .ssd's
+/// DefaultExperiment (the step from the OSP FixedStepAlgorithm's baseStepSize).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct GivenGrid {
     pub start: Option<f64>,
     pub step: Option<f64>,
     pub stop: Option<f64>,
@@ -232,9 +239,7 @@ fn parse_time(opt: &str, text: &str) -> Result<f64> {
 /// The options that may be given once, as given.
 #[derive(Default)]
 struct GivenOnce {
-    step: Option<f64>,
-    stop: Option<f64>,
-    start: Option<f64>,
+    grid: GivenGrid,
     algorithm: Option<Algorithm>,
     connections_start: Option<ConnectionsStart>,
     out: Option<PathBuf>,
@@ -311,9 +316,9 @@ where
                 }
                 let v = &v[0];
                 let slot_was_set = match opt {
-                    "--step" => once.step.replace(parse_time(opt, v)?).is_some(),
-                    "--stop" => once.stop.replace(parse_time(opt, v)?).is_some(),
-                    "--start" => once.start.replace(parse_time(opt, v)?).is_some(),
+                    "--step" => once.grid.step.replace(parse_time(opt, v)?).is_some(),
+                    "--stop" => once.grid.stop.replace(parse_time(opt, v)?).is_some(),
+                    "--start" => once.grid.start.replace(parse_time(opt, v)?).is_some(),
                     "--algorithm" => {
                         let choice = choose(v, "algorithm", "gauss-seidel or jacobi", ALGORITHMS)?;
                         once.algorithm.replace(choice).is_some()
@@ -342,9 +347,7 @@ where
     }
 
     let GivenOnce {
-        step,
-        stop,
-        start,
+        grid,
         algorithm,
         connections_start,
         out,
@@ -361,9 +364,7 @@ where
             let given = SspArgs {
                 file,
                 parameter_sets,
-                start,
-                step,
-                stop,
+                grid,
             };
             (Some(Box::new(given)), f64::NAN, f64::NAN, f64::NAN)
         }
@@ -374,9 +375,9 @@ where
             if fmus.is_empty() {
                 bail!("at least one --fmu (or --ssp) is required");
             }
-            let step = step.context("--step is required")?;
-            let stop = stop.context("--stop is required")?;
-            let start = start.unwrap_or(0.0);
+            let step = grid.step.context("--step is required")?;
+            let stop = grid.stop.context("--stop is required")?;
+            let start = grid.start.unwrap_or(0.0);
             (None, step, stop, start)
         }
     };

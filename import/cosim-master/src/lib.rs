@@ -62,17 +62,17 @@ fn run_ssp(args: &Args, given: &SspArgs) -> Result<i32> {
     };
     let system = ssp::load(&given.file, &given.parameter_sets, args.quiet, &options)?;
     let file = &given.file;
-    let start = given.start.or(system.experiment.start_time).unwrap_or(0.0);
+    let start = given.grid.start.or(system.experiment.start).unwrap_or(0.0);
     let stop = ssp::grid_value(
-        given.stop,
-        system.experiment.stop_time,
+        given.grid.stop,
+        system.experiment.stop,
         "--stop",
         "stopTime",
         file,
     )?;
     let step = ssp::grid_value(
-        given.step,
-        system.experiment.step_size,
+        given.grid.step,
+        system.experiment.step,
         "--step",
         "step size (OSP FixedStepAlgorithm baseStepSize)",
         file,

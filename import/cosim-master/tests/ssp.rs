@@ -369,7 +369,7 @@ fn bad_parameter_files_are_refused_by_element_and_rule() {
 
 #[test]
 fn ssp_options_parse() {
-    use cosim_master::cli::{parse, Algorithm, Command, SspArgs};
+    use cosim_master::cli::{parse, Algorithm, Command, GivenGrid, SspArgs};
     let args = |line: &str| match parse(line.split_whitespace()) {
         Ok(Command::Run(a)) => Ok(a),
         Ok(Command::Help) => panic!("help"),
@@ -381,9 +381,11 @@ fn ssp_options_parse() {
         Some(&SspArgs {
             file: "s.ssp".into(),
             parameter_sets: vec!["a".into(), "b".into(), "c".into()],
-            start: None,
-            step: None,
-            stop: Some(2.0),
+            grid: GivenGrid {
+                start: None,
+                step: None,
+                stop: Some(2.0),
+            },
         })
     );
     assert_eq!(

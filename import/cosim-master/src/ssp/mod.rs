@@ -39,7 +39,7 @@ pub struct System {
     /// The parameter bindings as start values, in the order they apply.
     pub starts: Vec<StartValue>,
     /// The time grid the .ssd gives.
-    pub experiment: ssd::Experiment,
+    pub experiment: crate::cli::GivenGrid,
     /// Where the FMUs were extracted; after `slaves`, so it is removed after they are freed.
     dir: tempfile::TempDir,
 }

@@ -7,6 +7,7 @@
 use anyhow::{bail, Result};
 
 use super::xml::{Element, OSP, SSC, SSD, SSV};
+use crate::cli::GivenGrid;
 
 /// The type of a connector or parameter value as the file gives it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -93,20 +94,12 @@ pub struct ParameterSet {
     pub parameters: Vec<Parameter>,
 }
 
-/// The time grid of the ssd:DefaultExperiment, as far as it is given.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Experiment {
-    pub start_time: Option<f64>,
-    pub stop_time: Option<f64>,
-    /// The OSP FixedStepAlgorithm's baseStepSize.
-    pub step_size: Option<f64>,
-}
-
 #[derive(Debug, Clone, PartialEq)]
 pub struct Ssd {
     pub components: Vec<Component>,
     pub connections: Vec<Connection>,
-    pub experiment: Experiment,
+    /// The ssd:DefaultExperiment.
+    pub experiment: GivenGrid,
 }
 
 fn number(e: &Element, attr: &str) -> Result<Option<f64>> {
@@ -357,12 +350,12 @@ pub fn system_structure(root: &Element) -> Result<Ssd> {
     )?;
     let components = listed(system, "Elements", "Component", component)?;
     let connections = listed(system, "Connections", "Connection", connection)?;
-    let mut experiment = Experiment::default();
+    let mut experiment = GivenGrid::default();
     if let Some(de) = root.child(SSD, "DefaultExperiment")? {
-        experiment = Experiment {
-            start_time: number(de, "startTime")?,
-            stop_time: number(de, "stopTime")?,
-            step_size: osp_step(de)?,
+        experiment = GivenGrid {
+            start: number(de, "startTime")?,
+            stop: number(de, "stopTime")?,
+            step: osp_step(de)?,
         };
     }
     Ok(Ssd {
