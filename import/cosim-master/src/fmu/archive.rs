@@ -320,38 +320,28 @@ mod tests {
 
     #[test]
     fn an_entry_leaving_the_directory_is_refused() {
-        let path = archive(
-            "escape",
-            &[
-                ("modelDescription.xml", XML),
-                ("resources/../../escaped.txt", "x"),
-            ],
-        );
-        let err = format!(
-            "{:#}",
-            open_with_cache(&path, None, DEFAULT_UNPACK_LIMIT).unwrap_err()
-        );
-        assert!(err.contains("leaves the FMU's directory"), "{err}");
-        std::fs::remove_file(path).unwrap();
-        // Also where the master would never extract it.
-        let path = archive(
-            "escape-doc",
-            &[
-                ("modelDescription.xml", XML),
-                ("documentation/../../../escaped.txt", "x"),
-            ],
-        );
-        let err = format!(
-            "{:#}",
-            open_with_cache(&path, None, DEFAULT_UNPACK_LIMIT).unwrap_err()
-        );
-        assert!(
-            err.contains(
-                "archive entry 'documentation/../../../escaped.txt' leaves the FMU's directory"
+        let cases = [
+            (
+                "escape",
+                "resources/../../escaped.txt",
+                "leaves the FMU's directory",
             ),
-            "{err}"
-        );
-        std::fs::remove_file(path).unwrap();
+            // Also where the master would never extract it.
+            (
+                "escape-doc",
+                "documentation/../../../escaped.txt",
+                "archive entry 'documentation/../../../escaped.txt' leaves the FMU's directory",
+            ),
+        ];
+        for (tag, entry, message) in cases {
+            let path = archive(tag, &[("modelDescription.xml", XML), (entry, "x")]);
+            let err = format!(
+                "{:#}",
+                open_with_cache(&path, None, DEFAULT_UNPACK_LIMIT).unwrap_err()
+            );
+            assert!(err.contains(message), "{err}");
+            std::fs::remove_file(path).unwrap();
+        }
     }
 
     #[test]
