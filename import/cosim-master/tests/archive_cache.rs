@@ -8,8 +8,8 @@ mod crafted;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use common::{fixture_fmu, scratch};
-use crafted::{is_empty, master_in, one_step};
+use common::fixture_fmu;
+use crafted::{is_empty, master_in, one_step, scratch_and_tmp};
 
 /// The cache's entries for library `file` in `dir` (every file whose name ends in `-<file>`).
 fn entries(dir: &Path, file: &str) -> Vec<PathBuf> {
@@ -28,12 +28,23 @@ fn run(cmd: &mut Command, fmu: &Path, root: &Path) -> (i32, String) {
     (code, format!("{stdout}{stderr}"))
 }
 
+/// A run of the fixture plant in `root` with COSIM_MASTER_CACHE=`cache` succeeds without the
+/// cache, with the warning "binary cache not used: `why`"; `what` names the case.
+fn runs_without_the_cache(root: &Path, tmp: &Path, cache: &Path, why: &str, what: &str) {
+    let plant = fixture_fmu("Plant");
+    let (code, text) = run(&mut master_in(root, tmp, Some(cache)), &plant, root);
+    assert_eq!(code, 0, "{what}:\n{text}");
+    let warning = format!("warning: binary cache not used: {why}");
+    assert!(
+        text.contains(&warning),
+        "{what}: no '{warning}' in:\n{text}"
+    );
+}
+
 #[test]
 fn a_relative_or_empty_cache_setting_still_runs() {
     let plant = fixture_fmu("Plant");
-    let root = scratch("cache-relative");
-    let tmp = root.join("tmp");
-    std::fs::create_dir_all(&tmp).unwrap();
+    let (root, tmp) = scratch_and_tmp("cache-relative");
 
     // COSIM_MASTER_CACHE=rel: the cache is ./rel, taken from the current directory.
     let mut cmd = master_in(&root, &tmp, Some(Path::new("rel")));
@@ -59,15 +70,8 @@ fn a_relative_or_empty_cache_setting_still_runs() {
     // A cache that cannot be made (a file is in the way): a warning, then as without one.
     let blocker = root.join("a-file");
     std::fs::write(&blocker, b"user data").unwrap();
-    let (code, text) = run(&mut master_in(&root, &tmp, Some(&blocker)), &plant, &root);
-    assert_eq!(code, 0, "COSIM_MASTER_CACHE=a file:\n{text}");
-    assert!(
-        text.contains(&format!(
-            "warning: binary cache not used: cannot create cache directory {}",
-            blocker.display()
-        )),
-        "{text}"
-    );
+    let why = format!("cannot create cache directory {}", blocker.display());
+    runs_without_the_cache(&root, &tmp, &blocker, &why, "COSIM_MASTER_CACHE=a file");
     assert_eq!(std::fs::read(&blocker).unwrap(), b"user data");
     assert!(is_empty(&tmp));
 
@@ -97,9 +101,8 @@ fn set_mode(p: &Path, m: u32) {
 #[test]
 fn a_tampered_cache_entry_is_never_loaded() {
     let (plant, gain) = (fixture_fmu("Plant"), fixture_fmu("Gain"));
-    let root = scratch("cache-tamper");
-    let (tmp, cache) = (root.join("tmp"), root.join("cache"));
-    std::fs::create_dir_all(&tmp).unwrap();
+    let (root, tmp) = scratch_and_tmp("cache-tamper");
+    let cache = root.join("cache");
     let cmd = || master_in(&root, &tmp, Some(&cache));
 
     let (code, text) = run(&mut cmd(), &plant, &root);
@@ -218,21 +221,15 @@ fn a_tampered_cache_entry_is_never_loaded() {
 #[cfg(unix)]
 #[test]
 fn a_cache_directory_others_can_write_to_is_not_used() {
-    let plant = fixture_fmu("Plant");
-    let root = scratch("cache-shared");
-    let (tmp, cache) = (root.join("tmp"), root.join("shared"));
-    std::fs::create_dir_all(&tmp).unwrap();
+    let (root, tmp) = scratch_and_tmp("cache-shared");
+    let cache = root.join("shared");
     std::fs::create_dir_all(&cache).unwrap();
     set_mode(&cache, 0o777);
-    let (code, text) = run(&mut master_in(&root, &tmp, Some(&cache)), &plant, &root);
-    assert_eq!(code, 0, "{text}");
-    assert!(
-        text.contains(&format!(
-            "warning: binary cache not used: cache directory {} is writable by others (mode 777)",
-            cache.display()
-        )),
-        "{text}"
+    let why = format!(
+        "cache directory {} is writable by others (mode 777)",
+        cache.display()
     );
+    runs_without_the_cache(&root, &tmp, &cache, &why, "a shared cache directory");
     assert!(
         is_empty(&cache),
         "an entry was written into a shared directory"

@@ -245,6 +245,23 @@ pub fn snapshot(root: &Path, skip: &[&Path]) -> BTreeMap<PathBuf, String> {
     out
 }
 
+/// A test's fresh scratch directory and in it `tmp/`, empty, for the master's TMPDIR.
+pub fn scratch_and_tmp(name: &str) -> (PathBuf, PathBuf) {
+    let root = crate::common::scratch(name);
+    let tmp = root.join("tmp");
+    std::fs::create_dir_all(&tmp).unwrap();
+    (root, tmp)
+}
+
+/// The fixture FMU `fixture` with `extra` entries added, written as `root/name`.
+pub fn fixture_with(fixture: &str, extra: Vec<Entry>, root: &Path, name: &str) -> PathBuf {
+    let mut entries = read_entries(&crate::common::fixture_fmu(fixture));
+    entries.extend(extra);
+    let fmu = root.join(name);
+    write_zip(&fmu, &entries);
+    fmu
+}
+
 /// The master with TMPDIR and COSIM_MASTER_CACHE of a test's own, run in `cwd`.
 pub fn master_in(cwd: &Path, tmp: &Path, cache: Option<&Path>) -> Command {
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_cosim-master"));
