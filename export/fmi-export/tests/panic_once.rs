@@ -135,6 +135,29 @@ fn errors(sink: &LogSink) -> Vec<LogRecord> {
         .collect()
 }
 
+/// `call` answers fmi2Error, the accessor counted by `runs` ran exactly once (its panic is not
+/// answered by a second try), and one error is logged, with `message`: that record.
+fn refused_after_one_run(
+    call: impl FnOnce() -> fmi2Status,
+    runs: &AtomicUsize,
+    sink: &LogSink,
+    log_calls: bool,
+    accessor: &str,
+    message: &str,
+) -> LogRecord {
+    let before = runs.load(Ordering::SeqCst);
+    assert_eq!(call(), fmi2Error, "logCalls {log_calls}");
+    assert_eq!(
+        runs.load(Ordering::SeqCst) - before,
+        1,
+        "logCalls {log_calls}: the {accessor} that panicked ran again"
+    );
+    let log = errors(sink);
+    assert_eq!(log.len(), 1, "logCalls {log_calls}: {log:?}");
+    assert_eq!(log[0].message, message);
+    log[0].clone()
+}
+
 #[test]
 fn a_panicking_accessor_runs_once_and_the_call_answers_fmi2error_with_a_message() {
     for log_calls in [false, true] {
@@ -142,21 +165,16 @@ fn a_panicking_accessor_runs_once_and_the_call_answers_fmi2error_with_a_message(
         let c = initialized(&sink, log_calls);
         sink.clear();
 
-        let before = SETS.load(Ordering::SeqCst);
-        assert_eq!(set_x_to(c, 13.0), fmi2Error, "logCalls {log_calls}");
-        assert_eq!(
-            SETS.load(Ordering::SeqCst) - before,
-            1,
-            "logCalls {log_calls}: the setter that panicked ran again"
-        );
-        let log = errors(&sink);
-        assert_eq!(log.len(), 1, "logCalls {log_calls}: {log:?}");
-        assert_eq!(
-            log[0].message,
-            "fmi2SetReal: internal error: the setter of x met 13"
+        let record = refused_after_one_run(
+            || set_x_to(c, 13.0),
+            &SETS,
+            &sink,
+            log_calls,
+            "setter",
+            "fmi2SetReal: internal error: the setter of x met 13",
         );
         assert_eq!(
-            (log[0].status, log[0].category.as_str()),
+            (record.status, record.category.as_str()),
             (3, "logStatusError")
         );
         // The instance is in the error state: no more sets.
@@ -175,18 +193,13 @@ fn a_panicking_accessor_runs_once_and_the_call_answers_fmi2error_with_a_message(
         }
         assert_eq!(set_x_to(c, 7.0), fmi2OK);
         sink.clear();
-        let before = GETS.load(Ordering::SeqCst);
-        assert_eq!(get_y_of(c), fmi2Error, "logCalls {log_calls}");
-        assert_eq!(
-            GETS.load(Ordering::SeqCst) - before,
-            1,
-            "logCalls {log_calls}: the getter that panicked ran again"
-        );
-        let log = errors(&sink);
-        assert_eq!(log.len(), 1, "logCalls {log_calls}: {log:?}");
-        assert_eq!(
-            log[0].message,
-            "fmi2GetReal: internal error: the getter of y after x = 7"
+        refused_after_one_run(
+            || get_y_of(c),
+            &GETS,
+            &sink,
+            log_calls,
+            "getter",
+            "fmi2GetReal: internal error: the getter of y after x = 7",
         );
         // SAFETY: a live instance, freed once.
         unsafe { shims::free_instance::<Probe>(c) };
