@@ -23,6 +23,27 @@ fn fresh_run(id: &str) -> Vec<Vec<u64>> {
     )
 }
 
+/// The value of `vr` that `get` reads, which must answer fmi2OK (`function` names it).
+#[track_caller]
+fn read_one<T: Copy + Default>(
+    inst: &Instance,
+    vr: u32,
+    get: fn(&Instance, &[u32], &mut [T]) -> Status,
+    function: &str,
+) -> T {
+    let mut got = [T::default()];
+    expect(inst, get(inst, &[vr], &mut got), Status::Ok, function);
+    got[0]
+}
+
+/// The variables of `id`, an instance named `name`, and the outputs of a fresh run
+/// ([`fresh_run`]) to compare it with after a reset.
+fn instance_and_reference(id: &str, name: &str) -> (Vars, Instance, Vec<Vec<u64>>) {
+    let (api, vars) = api_and_vars(id);
+    let reference = fresh_run(id);
+    (vars, instantiate(&api, name), reference)
+}
+
 /// Every variable that has a start value reads back as that start value.
 #[track_caller]
 fn assert_start_values(id: &str, inst: &Instance, vars: &Vars) {
@@ -41,24 +62,12 @@ fn assert_start_values(id: &str, inst: &Instance, vars: &Vars) {
                 );
             }
             Type::Integer => {
-                let mut got = [0];
-                expect(
-                    inst,
-                    inst.get_integer(&[v.vr], &mut got),
-                    Status::Ok,
-                    "fmi2GetInteger",
-                );
-                assert_eq!(got[0], v.start_integer(), "{id}: {}", v.name);
+                let got = read_one(inst, v.vr, Instance::get_integer, "fmi2GetInteger");
+                assert_eq!(got, v.start_integer(), "{id}: {}", v.name);
             }
             Type::Boolean => {
-                let mut got = [false];
-                expect(
-                    inst,
-                    inst.get_boolean(&[v.vr], &mut got),
-                    Status::Ok,
-                    "fmi2GetBoolean",
-                );
-                assert_eq!(got[0], v.start_boolean(), "{id}: {}", v.name);
+                let got = read_one(inst, v.vr, Instance::get_boolean, "fmi2GetBoolean");
+                assert_eq!(got, v.start_boolean(), "{id}: {}", v.name);
             }
             Type::String => unreachable!("no String variables"),
         }
@@ -104,9 +113,7 @@ fn some_parameter(vars: &Vars) -> (&Var, f64) {
 #[test]
 fn reset_restores_start_values_and_fresh_behaviour() {
     for (id, _) in FMUS {
-        let (api, vars) = api_and_vars(id);
-        let reference = fresh_run(id);
-        let inst = instantiate(&api, "reset");
+        let (vars, inst, reference) = instance_and_reference(id, "reset");
         let (param, value) = some_parameter(&vars);
         // A start value: the plant's initial roll (output, initial = exact) or a controller input.
         let beta = vars.vr("beta");
@@ -155,9 +162,7 @@ fn reset_restores_start_values_and_fresh_behaviour() {
 #[test]
 fn reset_works_after_an_illegal_call() {
     for (id, _) in FMUS {
-        let (api, vars) = api_and_vars(id);
-        let reference = fresh_run(id);
-        let inst = instantiate(&api, "illegal");
+        let (vars, inst, reference) = instance_and_reference(id, "illegal");
         let sink = inst.log().unwrap().clone();
         // DoStep before initialization, ExitInitializationMode without Enter, GetReal too early.
         expect(
@@ -275,9 +280,7 @@ fn initialize_expecting_error(inst: &Instance) {
 #[test]
 fn reset_and_free_work_after_a_computation_error() {
     for (id, _) in FMUS {
-        let (api, vars) = api_and_vars(id);
-        let reference = fresh_run(id);
-        let inst = instantiate(&api, "failing");
+        let (vars, inst, reference) = instance_and_reference(id, "failing");
         let sink = inst.log().unwrap().clone();
         let why = provoke_computation_error(id, &inst, &vars);
         let log = sink.records();
@@ -328,6 +331,7 @@ fn reset_and_free_work_after_a_computation_error() {
         free_state(&inst, &mut state);
         assert_log_clean(&inst);
         // A second instance is freed straight from the Error state.
+        let api = inst.api().clone();
         let other = instantiate(&api, "failing2");
         provoke_computation_error(id, &other, &vars);
         other.free();
