@@ -115,26 +115,24 @@ fn instantiate_refuses_bad_arguments_with_a_message() {
             let sink = LogSink::new();
             check(what, change(args(&guid, &sink), &wrong_guid), &sink, needle);
         }
-        // Without a way to log, still NULL and no crash.
-        for callbacks in [Callbacks::Null, Callbacks::NoLogger] {
+        // Without a way to log, still NULL and no crash; no functions at all, NULL even with the
+        // right GUID.
+        let silent = [
+            (Callbacks::Null, &wrong_guid, "wrong GUID without a logger"),
+            (
+                Callbacks::NoLogger,
+                &wrong_guid,
+                "wrong GUID without a logger",
+            ),
+            (Callbacks::Null, &guid, "functions = NULL must give NULL"),
+        ];
+        for (callbacks, guid, what) in silent {
             let a = InstantiateArgs {
                 callbacks,
-                guid: Some(&wrong_guid),
-                ..args(&guid, &LogSink::new())
+                ..args(guid, &LogSink::new())
             };
-            assert!(
-                api.instantiate(a).is_none(),
-                "{id}: wrong GUID without a logger"
-            );
+            assert!(api.instantiate(a).is_none(), "{id}: {what}");
         }
-        let a = InstantiateArgs {
-            callbacks: Callbacks::Null,
-            ..args(&guid, &LogSink::new())
-        };
-        assert!(
-            api.instantiate(a).is_none(),
-            "{id}: functions = NULL must give NULL"
-        );
         // A NULL logger with otherwise good arguments is fine (logging is optional).
         let a = InstantiateArgs {
             callbacks: Callbacks::NoLogger,
@@ -304,8 +302,7 @@ fn the_logger_gets_our_environment_the_instance_name_and_a_declared_category() {
 #[test]
 fn stepping_past_a_defined_stop_time_is_an_error() {
     for (id, _) in FMUS {
-        let api = api(id);
-        let inst = instantiate(&api, "stop");
+        let inst = instantiate(&api(id), "stop");
         let stop = 0.01;
         initialize_over(&inst, 0.0, Some(stop));
         // Ten steps of 1 ms end at the stop time (up to rounding): all allowed.
@@ -380,8 +377,7 @@ fn getters_in_initialization_mode_follow_the_values_set() {
 fn hash_signs_in_messages_are_escaped_for_fmil() {
     // FMIL expands "#r<vr>#" in log messages: a literal '#' must arrive as "##".
     for (id, _) in FMUS {
-        let api = api(id);
-        let inst = instantiate(&api, "hash");
+        let inst = instantiate(&api(id), "hash");
         expect(
             &inst,
             inst.set_debug_logging(true, &["cat#r1#"]),
