@@ -467,11 +467,16 @@ pub fn api_and_vars(model_identifier: &str) -> (Arc<Fmi2Api>, Vars) {
     (api, vars)
 }
 
-/// The variables of `model_identifier` and an instance of it named `name` ([`instantiate`]),
-/// initialized ([`initialize`]).
-pub fn initialized_instance(model_identifier: &str, name: &str) -> (Vars, Instance) {
+/// The variables of `model_identifier` and an instance of it named `name` ([`instantiate`]).
+pub fn vars_and_instance(model_identifier: &str, name: &str) -> (Vars, Instance) {
     let (api, vars) = api_and_vars(model_identifier);
     let inst = instantiate(&api, name);
+    (vars, inst)
+}
+
+/// [`vars_and_instance`], initialized ([`initialize`]).
+pub fn initialized_instance(model_identifier: &str, name: &str) -> (Vars, Instance) {
+    let (vars, inst) = vars_and_instance(model_identifier, name);
     initialize(&inst);
     (vars, inst)
 }

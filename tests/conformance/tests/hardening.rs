@@ -25,6 +25,13 @@ fn ready_at(id: &str, start: f64) -> Instance {
     inst
 }
 
+/// An instance ready at 0 ([`ready_at`]) and a state of it, to free or to forge from.
+fn ready_with_a_state(id: &str) -> (Instance, Option<FmuState>) {
+    let inst = ready_at(id, 0.0);
+    let state = Some(new_state(&inst));
+    (inst, state)
+}
+
 /// The error messages logged since the last call of this function.
 fn errors(inst: &Instance) -> Vec<String> {
     inst.log()
@@ -57,8 +64,7 @@ fn other(id: &str) -> &'static str {
 fn freed_and_foreign_fmu_states_are_refused_with_a_message() {
     let _serial = serial();
     for (id, _) in FMUS {
-        let inst = ready_at(id, 0.0);
-        let mut state = Some(new_state(&inst));
+        let (inst, mut state) = ready_with_a_state(id);
         let address = state.as_ref().unwrap().address();
         free_state(&inst, &mut state);
         let freed = FmuState::forge(address, &inst);
@@ -344,8 +350,7 @@ fn forged_state_buffers_with_inadmissible_values_are_refused_naming_the_variable
 fn an_undecodable_payload_is_refused_in_the_fmus_own_words() {
     let _serial = serial();
     for (id, _) in FMUS {
-        let inst = ready_at(id, 0.0);
-        let mut state = Some(new_state(&inst));
+        let (inst, mut state) = ready_with_a_state(id);
         let mut bytes = inst.serialize_fmu_state(state.as_ref().unwrap()).unwrap();
         inst.free_fmu_state(&mut state);
         // The payload starts after magic, version, GUID length, GUID and payload length; its
@@ -371,8 +376,7 @@ fn an_undecodable_payload_is_refused_in_the_fmus_own_words() {
 #[test]
 fn a_read_that_cannot_be_computed_yet_leaves_the_instance_in_initialization_mode() {
     let _serial = serial();
-    let (api, vars) = api_and_vars("UnicyclePlant");
-    let inst = instantiate(&api, "early reader");
+    let (vars, inst) = vars_and_instance("UnicyclePlant", "early reader");
     expect(
         &inst,
         inst.set_integer(&[vars.vr("model")], &[2]),
@@ -441,15 +445,14 @@ fn messages_write_reals_shortest_with_an_exponent() {
 #[test]
 fn log_calls_shows_the_arguments() {
     let _serial = serial();
-    let (api, vars) = api_and_vars("UnicyclePlant");
-    let inst = instantiate(&api, "chatty");
+    let (vars, inst) = vars_and_instance("UnicyclePlant", "chatty");
+    let beta = vars.vr("beta");
     expect(
         &inst,
         inst.set_debug_logging(true, &["logCalls"]),
         Status::Ok,
         "logCalls on",
     );
-    let beta = vars.vr("beta");
     expect(
         &inst,
         inst.set_real(&[beta], &[0.25]),
