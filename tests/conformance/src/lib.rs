@@ -150,6 +150,52 @@ impl Var {
     }
 }
 
+/// The values of one fmi2Set<Type> call (Booleans as raw fmi2Boolean integers, so that values
+/// other than 0 and 1 can be sent).
+#[derive(Clone, PartialEq)]
+pub enum SetValues {
+    Real(Vec<f64>),
+    Integer(Vec<i32>),
+    Boolean(Vec<i32>),
+}
+
+impl std::fmt::Debug for SetValues {
+    /// The values alone, as a list.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SetValues::Real(v) => v.fmt(f),
+            SetValues::Integer(v) | SetValues::Boolean(v) => v.fmt(f),
+        }
+    }
+}
+
+impl SetValues {
+    /// The FMI function that sets these values.
+    pub fn function(&self) -> &'static str {
+        match self {
+            SetValues::Real(_) => "fmi2SetReal",
+            SetValues::Integer(_) => "fmi2SetInteger",
+            SetValues::Boolean(_) => "fmi2SetBoolean",
+        }
+    }
+
+    /// The raw call with `vr` (None = NULL) and `n`; `null_values`: a NULL value array.
+    pub fn set_raw(
+        &self,
+        inst: &Instance,
+        vr: Option<&[u32]>,
+        n: usize,
+        null_values: bool,
+    ) -> Status {
+        let keep = !null_values;
+        match self {
+            SetValues::Real(v) => inst.set_real_raw(vr, n, keep.then_some(&v[..])),
+            SetValues::Integer(v) => inst.set_integer_raw(vr, n, keep.then_some(&v[..])),
+            SetValues::Boolean(v) => inst.set_boolean_raw(vr, n, keep.then_some(&v[..])),
+        }
+    }
+}
+
 /// The variables of a model description, in ModelVariables order.
 #[derive(Clone, Debug)]
 pub struct Vars {

@@ -200,35 +200,18 @@ impl Twins<'_> {
         let nulls = arrays == Arrays::NullValues && n > 0;
         // The variable the value is for, if it is of the call's type.
         let var = |vr: u32| vars.by_vr(vr).filter(|v| v.ty == ty);
-        match ty {
-            Type::Real => {
-                let v: Vec<f64> = vrs
-                    .iter()
-                    .map(|&r| real_value(&mut self.rng, var(r)))
-                    .collect();
-                let what = format!("set Real {vrs:?} = {v:?} n = {n} {arrays:?}");
-                self.both(&what, Some("fmi2SetReal"), |inst| {
-                    (inst.set_real_raw(vr, n, (!nulls).then_some(&v[..])), ())
-                })
-            }
+        let rng = &mut self.rng;
+        let values = match ty {
+            Type::Real => SetValues::Real(vrs.iter().map(|&r| real_value(rng, var(r))).collect()),
             Type::Integer => {
-                let v: Vec<i32> = vrs
-                    .iter()
-                    .map(|&r| integer_value(&mut self.rng, var(r)))
-                    .collect();
-                let what = format!("set Integer {vrs:?} = {v:?} n = {n} {arrays:?}");
-                self.both(&what, Some("fmi2SetInteger"), |inst| {
-                    (inst.set_integer_raw(vr, n, (!nulls).then_some(&v[..])), ())
-                })
+                SetValues::Integer(vrs.iter().map(|&r| integer_value(rng, var(r))).collect())
             }
-            _ => {
-                let v: Vec<i32> = vrs.iter().map(|_| boolean_value(&mut self.rng)).collect();
-                let what = format!("set Boolean {vrs:?} = {v:?} n = {n} {arrays:?}");
-                self.both(&what, Some("fmi2SetBoolean"), |inst| {
-                    (inst.set_boolean_raw(vr, n, (!nulls).then_some(&v[..])), ())
-                })
-            }
+            _ => SetValues::Boolean(vrs.iter().map(|_| boolean_value(rng)).collect()),
         };
+        let what = format!("set {ty:?} {vrs:?} = {values:?} n = {n} {arrays:?}");
+        self.both(&what, Some(values.function()), |inst| {
+            (values.set_raw(inst, vr, n, nulls), ())
+        });
     }
 
     /// Every variable of every type read in one call per type.

@@ -58,6 +58,31 @@ enum Val {
     Boolean(bool),
 }
 
+impl Val {
+    /// The Real value, or 0 if it is of another type.
+    fn real(&self) -> f64 {
+        if let Val::Real(x) = self {
+            *x
+        } else {
+            0.0
+        }
+    }
+
+    /// The Integer value, or 0 if it is of another type.
+    fn integer(&self) -> i32 {
+        if let Val::Integer(x) = self {
+            *x
+        } else {
+            0
+        }
+    }
+
+    /// The Boolean value as an fmi2Boolean: 1 if true, 0 if false or of another type.
+    fn boolean(&self) -> i32 {
+        i32::from(matches!(self, Val::Boolean(true)))
+    }
+}
+
 /// What the model knows about the instance; saved along with each FMU state.
 #[derive(Clone, Debug)]
 struct Snapshot {

@@ -78,40 +78,30 @@ impl Fuzzer<'_> {
             return true;
         }
         let vr = (arrays != Arrays::NullVr && n > 0).then_some(&vrs[..]);
+        let null_out = arrays == Arrays::NullValues || n == 0;
+        let len = vrs.len();
         let (got, values, name): (Status, Vec<Val>, &'static str) = match ty {
             Type::Real => {
-                let mut out = vec![f64::NAN; vrs.len()];
-                let o = (arrays != Arrays::NullValues && n > 0).then_some(&mut out[..]);
-                (
-                    inst.get_real_raw(vr, n, o),
-                    out.into_iter().map(Val::Real).collect(),
-                    "fmi2GetReal",
-                )
+                let (got, out) = read_raw(f64::NAN, len, null_out, |o| inst.get_real_raw(vr, n, o));
+                (got, out.into_iter().map(Val::Real).collect(), "fmi2GetReal")
             }
             Type::Integer => {
-                let mut out = vec![i32::MIN; vrs.len()];
-                let o = (arrays != Arrays::NullValues && n > 0).then_some(&mut out[..]);
-                (
-                    inst.get_integer_raw(vr, n, o),
-                    out.into_iter().map(Val::Integer).collect(),
-                    "fmi2GetInteger",
-                )
+                let get = |o: Option<&mut [i32]>| inst.get_integer_raw(vr, n, o);
+                let (got, out) = read_raw(i32::MIN, len, null_out, get);
+                let values = out.into_iter().map(Val::Integer).collect();
+                (got, values, "fmi2GetInteger")
             }
             _ => {
-                let mut out = vec![-7; vrs.len()];
-                let o = (arrays != Arrays::NullValues && n > 0).then_some(&mut out[..]);
-                let got = inst.get_boolean_raw(vr, n, o);
+                let get = |o: Option<&mut [i32]>| inst.get_boolean_raw(vr, n, o);
+                let (got, out) = read_raw(-7, len, null_out, get);
                 if got == Status::Ok && n > 0 && out.iter().any(|&b| b != 0 && b != 1) {
                     check.fail(
                         "fmi2GetBoolean: value other than fmi2True/fmi2False".into(),
                         format!("{out:?}"),
                     );
                 }
-                (
-                    got,
-                    out.into_iter().map(|b| Val::Boolean(b != 0)).collect(),
-                    "fmi2GetBoolean",
-                )
+                let values = out.into_iter().map(|b| Val::Boolean(b != 0)).collect();
+                (got, values, "fmi2GetBoolean")
             }
         };
         let desc =
@@ -205,38 +195,13 @@ impl Fuzzer<'_> {
         }
         let vr = (arrays != Arrays::NullVr && n > 0).then_some(&vrs[..]);
         let nulls = arrays == Arrays::NullValues && n > 0;
-        let (got, name) = match ty {
-            Type::Real => {
-                let v: Vec<f64> = values
-                    .iter()
-                    .map(|x| if let Val::Real(x) = x { *x } else { 0.0 })
-                    .collect();
-                (
-                    inst.set_real_raw(vr, n, (!nulls).then_some(&v[..])),
-                    "fmi2SetReal",
-                )
-            }
-            Type::Integer => {
-                let v: Vec<i32> = values
-                    .iter()
-                    .map(|x| if let Val::Integer(x) = x { *x } else { 0 })
-                    .collect();
-                (
-                    inst.set_integer_raw(vr, n, (!nulls).then_some(&v[..])),
-                    "fmi2SetInteger",
-                )
-            }
-            _ => {
-                let v: Vec<i32> = values
-                    .iter()
-                    .map(|x| i32::from(matches!(x, Val::Boolean(true))))
-                    .collect();
-                (
-                    inst.set_boolean_raw(vr, n, (!nulls).then_some(&v[..])),
-                    "fmi2SetBoolean",
-                )
-            }
+        // A value of another type than the call's is sent as 0 (false).
+        let typed = match ty {
+            Type::Real => SetValues::Real(values.iter().map(Val::real).collect()),
+            Type::Integer => SetValues::Integer(values.iter().map(Val::integer).collect()),
+            _ => SetValues::Boolean(values.iter().map(Val::boolean).collect()),
         };
+        let (got, name) = (typed.set_raw(inst, vr, n, nulls), typed.function());
         let desc = format!("{vrs:?} = {values:?} n = {n} {arrays:?}");
         let ok = self.judge(check, name, &desc, got, Self::expected(legal));
         if ok && legal {
@@ -251,4 +216,17 @@ impl Fuzzer<'_> {
         }
         ok
     }
+}
+
+/// A raw fmi2Get<Type> by `get` into `len` elements filled with `fill` first, to see what the
+/// call wrote (`null`: a NULL value array instead): the status and the elements.
+fn read_raw<T: Copy>(
+    fill: T,
+    len: usize,
+    null: bool,
+    get: impl FnOnce(Option<&mut [T]>) -> Status,
+) -> (Status, Vec<T>) {
+    let mut out = vec![fill; len];
+    let got = get((!null).then_some(&mut out[..]));
+    (got, out)
 }
