@@ -139,7 +139,17 @@ impl Fuzzer<'_> {
                 (true, false) => &[Status::Discard],
             }
         };
-        match self.rng.below(6) {
+        let which = self.rng.below(6);
+        // The Real and the Boolean one, now and then with a NULL value pointer.
+        if which >= 3 && self.rng.chance(0.1) {
+            let (got, function) = match which {
+                3 => (inst.get_real_status_null(kind), "fmi2GetRealStatus"),
+                _ => (inst.get_boolean_status_null(kind), "fmi2GetBooleanStatus"),
+            };
+            self.judge(check, function, "NULL value", got, &[Status::Error]);
+            return;
+        }
+        match which {
             0 => {
                 let (got, _) = inst.get_status(kind);
                 self.judge(check, "fmi2GetStatus", &desc, got, want(false));
@@ -153,17 +163,6 @@ impl Fuzzer<'_> {
                 self.judge(check, "fmi2GetStringStatus", &desc, got, want(false));
             }
             3 => {
-                if self.rng.chance(0.1) {
-                    let got = inst.get_real_status_null(kind);
-                    self.judge(
-                        check,
-                        "fmi2GetRealStatus",
-                        "NULL value",
-                        got,
-                        &[Status::Error],
-                    );
-                    return;
-                }
                 let (got, value) = inst.get_real_status(kind);
                 let ok = self.judge(check, "fmi2GetRealStatus", &desc, got, want(kind == 2));
                 if ok && got == Status::Ok {
@@ -181,17 +180,6 @@ impl Fuzzer<'_> {
                 }
             }
             _ => {
-                if self.rng.chance(0.1) {
-                    let got = inst.get_boolean_status_null(kind);
-                    self.judge(
-                        check,
-                        "fmi2GetBooleanStatus",
-                        "NULL value",
-                        got,
-                        &[Status::Error],
-                    );
-                    return;
-                }
                 let (got, value) = inst.get_boolean_status(kind);
                 let ok = self.judge(check, "fmi2GetBooleanStatus", &desc, got, want(kind == 3));
                 if ok && got == Status::Ok && value != i32::from(self.model.now.terminated) {
