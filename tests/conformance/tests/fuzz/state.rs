@@ -43,13 +43,8 @@ impl Fuzzer<'_> {
         let got = self
             .inst
             .set_fmu_state(self.model.saved[k].0.as_ref().unwrap());
-        let ok = self.judge(
-            check,
-            "fmi2SetFMUstate",
-            &format!("saved #{k}"),
-            got,
-            &[Status::Ok],
-        );
+        let saved = format!("saved #{k}");
+        let ok = self.judge(check, "fmi2SetFMUstate", &saved, got, &[Status::Ok]);
         if ok {
             self.model.now = self.model.saved[k].1.clone();
         }
@@ -82,13 +77,8 @@ impl Fuzzer<'_> {
                 let k = self.rng.below(self.model.saved.len());
                 let (mut state, snapshot) = self.model.saved.remove(k);
                 let got = self.inst.free_fmu_state(&mut state);
-                let ok = self.judge(
-                    check,
-                    "fmi2FreeFMUstate",
-                    &format!("saved #{k}"),
-                    got,
-                    &[Status::Ok],
-                );
+                let saved = format!("saved #{k}");
+                let ok = self.judge(check, "fmi2FreeFMUstate", &saved, got, &[Status::Ok]);
                 if state.is_some() {
                     check.fail(
                         "fmi2FreeFMUstate did not clear the pointer".into(),
