@@ -69,17 +69,17 @@ fn a_call_with_one_bad_value_writes_none_and_names_it() {
     }
 }
 
+/// The first variable of `id` that `wanted` holds for (`what` names it in the panic if none).
+fn first<'a>(vars: &'a Vars, id: &str, what: &str, wanted: impl Fn(&Var) -> bool) -> &'a Var {
+    let found = vars.list.iter().find(|v| wanted(v));
+    found.unwrap_or_else(|| panic!("{id} has no {what}"))
+}
+
 #[test]
 fn a_read_with_one_vr_of_another_type_is_refused_by_name() {
     for (id, _) in FMUS {
-        let (api, vars) = api_and_vars(id);
-        let integer = vars
-            .list
-            .iter()
-            .find(|v| v.ty == Type::Integer)
-            .unwrap_or_else(|| panic!("{id} has no Integer variable"));
-        let inst = instantiate(&api, "get_set_type");
-        initialize(&inst);
+        let (vars, inst) = initialized_instance(id, "get_set_type");
+        let integer = first(&vars, id, "Integer variable", |v| v.ty == Type::Integer);
         for n in [2, 9] {
             let (mut vrs, _) = long_call(&vars, n);
             vrs[n - 1] = integer.vr;
@@ -110,14 +110,10 @@ fn an_input_set_in_a_state_that_forbids_it_is_refused_in_short_and_long_calls() 
     // A parameter (fixed, or tunable only before initialization) is not settable while
     // stepping: the tables of the step phase do not hold it.
     for (id, _) in FMUS {
-        let (api, vars) = api_and_vars(id);
-        let fixed = vars
-            .list
-            .iter()
-            .find(|v| v.ty == Type::Real && v.causality == "parameter" && !v.settable_stepping())
-            .unwrap_or_else(|| panic!("{id} has no fixed Real parameter"));
-        let inst = instantiate(&api, "get_set_phase");
-        initialize(&inst);
+        let (vars, inst) = initialized_instance(id, "get_set_phase");
+        let fixed = first(&vars, id, "fixed Real parameter", |v| {
+            v.ty == Type::Real && v.causality == "parameter" && !v.settable_stepping()
+        });
         for n in [2, 9] {
             let (mut vrs, mut values) = long_call(&vars, n);
             vrs[0] = fixed.vr;
