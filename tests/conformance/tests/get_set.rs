@@ -14,59 +14,64 @@ fn long_call(vars: &Vars, n: usize) -> (Vec<u32>, Vec<f64>) {
     (vrs, values)
 }
 
-#[test]
-fn short_and_long_calls_write_all_values_in_order_and_read_them_back() {
+/// `check(id, vars, inst, n)` for every FMU, on one initialized instance named `name` each, and
+/// every call length n: short, 8 (the most the runtime keeps on the stack), 9, and long.
+fn for_every_length(name: &str, check: impl Fn(&str, &Vars, &Instance, usize)) {
     for (id, _) in FMUS {
-        let (vars, inst) = initialized_instance(id, "get_set");
+        let (vars, inst) = initialized_instance(id, name);
         for n in [2, 8, 9, 40] {
-            let (vrs, values) = long_call(&vars, n);
-            expect(
-                &inst,
-                inst.set_real(&vrs, &values),
-                Status::Ok,
-                "fmi2SetReal",
-            );
-            // Read back in one call of the same length: each vr holds its last value.
-            let got = inst.reals(&vrs).unwrap();
-            for (k, &vr) in vrs.iter().enumerate() {
-                let last = vrs.iter().rposition(|&v| v == vr).unwrap();
-                assert_eq!(got[k], values[last], "{id}, {n} values: vr {vr}");
-            }
-            // And one value at a time gives the same.
-            for (k, &vr) in vrs.iter().enumerate() {
-                assert_eq!(inst.reals(&[vr]).unwrap()[0], got[k], "{id}: vr {vr}");
-            }
+            check(id, &vars, &inst, n);
         }
-        assert_log_clean(&inst);
     }
 }
 
 #[test]
-fn a_call_with_one_bad_value_writes_none_and_names_it() {
-    for (id, _) in FMUS {
-        let (vars, inst) = initialized_instance(id, "get_set_bad");
-        for n in [2, 8, 9, 40] {
-            let (vrs, good) = long_call(&vars, n);
-            expect(&inst, inst.set_real(&vrs, &good), Status::Ok, "fmi2SetReal");
-            let before = inst.reals(&vrs).unwrap();
-            let mut bad: Vec<f64> = good.iter().map(|x| x + 0.5).collect();
-            bad[n - 1] = f64::NAN;
-            inst.log().unwrap().take();
-            expect(&inst, inst.set_real(&vrs, &bad), Status::Error, "NaN last");
-            let log = inst.log().unwrap().take();
-            let name = &vars.by_vr(vrs[n - 1]).unwrap().name;
-            assert!(
-                log.iter()
-                    .any(|r| r.message.contains(name.as_str()) && r.message.contains("NaN")),
-                "{id}, {n} values: the refusal does not name {name} = NaN: {log:?}"
-            );
-            assert_eq!(
-                bits(&inst.reals(&vrs).unwrap()),
-                bits(&before),
-                "{id}, {n} values: a refused call wrote some of its values"
-            );
+fn short_and_long_calls_write_all_values_in_order_and_read_them_back() {
+    for_every_length("get_set", |id, vars, inst, n| {
+        let (vrs, values) = long_call(vars, n);
+        expect(
+            inst,
+            inst.set_real(&vrs, &values),
+            Status::Ok,
+            "fmi2SetReal",
+        );
+        // Read back in one call of the same length: each vr holds its last value.
+        let got = inst.reals(&vrs).unwrap();
+        for (k, &vr) in vrs.iter().enumerate() {
+            let last = vrs.iter().rposition(|&v| v == vr).unwrap();
+            assert_eq!(got[k], values[last], "{id}, {n} values: vr {vr}");
         }
-    }
+        // And one value at a time gives the same.
+        for (k, &vr) in vrs.iter().enumerate() {
+            assert_eq!(inst.reals(&[vr]).unwrap()[0], got[k], "{id}: vr {vr}");
+        }
+        assert_log_clean(inst);
+    });
+}
+
+#[test]
+fn a_call_with_one_bad_value_writes_none_and_names_it() {
+    for_every_length("get_set_bad", |id, vars, inst, n| {
+        let (vrs, good) = long_call(vars, n);
+        expect(inst, inst.set_real(&vrs, &good), Status::Ok, "fmi2SetReal");
+        let before = inst.reals(&vrs).unwrap();
+        let mut bad: Vec<f64> = good.iter().map(|x| x + 0.5).collect();
+        bad[n - 1] = f64::NAN;
+        inst.log().unwrap().take();
+        expect(inst, inst.set_real(&vrs, &bad), Status::Error, "NaN last");
+        let log = inst.log().unwrap().take();
+        let name = &vars.by_vr(vrs[n - 1]).unwrap().name;
+        assert!(
+            log.iter()
+                .any(|r| r.message.contains(name.as_str()) && r.message.contains("NaN")),
+            "{id}, {n} values: the refusal does not name {name} = NaN: {log:?}"
+        );
+        assert_eq!(
+            bits(&inst.reals(&vrs).unwrap()),
+            bits(&before),
+            "{id}, {n} values: a refused call wrote some of its values"
+        );
+    });
 }
 
 /// The first variable of `id` that `wanted` holds for (`what` names it in the panic if none).
