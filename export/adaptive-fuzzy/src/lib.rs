@@ -242,9 +242,14 @@ const DESCRIPTION: &str = "Indirect adaptive fuzzy controller of the single-whee
 
 impl CoSimulation for AfFmu {
     fn description() -> Description<Self> {
-        let info = fmi_export::project_info("AdaptiveFuzzy", DESCRIPTION, 10.0, DOCUMENTATION);
-        Description::new(info, variables::variables(), Self::default())
-            .expect("valid controller declaration")
+        let variables = variables::variables();
+        fmi_export::project_description(
+            "AdaptiveFuzzy",
+            DESCRIPTION,
+            10.0,
+            DOCUMENTATION,
+            variables,
+        )
     }
 
     fn initialize(&mut self, _start_time: f64, log: &Logger) -> Result<(), String> {

@@ -138,9 +138,8 @@ const DESCRIPTION: &str = "Feedback-linearization controller of the single-wheel
 
 impl CoSimulation for FlFmu {
     fn description() -> Description<Self> {
-        let info =
-            fmi_export::project_info("FeedbackLinearization", DESCRIPTION, 5.0, DOCUMENTATION);
-        Description::new(info, variables(), Self::default()).expect("valid controller declaration")
+        let id = "FeedbackLinearization";
+        fmi_export::project_description(id, DESCRIPTION, 5.0, DOCUMENTATION, variables())
     }
 
     fn initialize(&mut self, _start_time: f64, _log: &Logger) -> Result<(), String> {

@@ -58,6 +58,20 @@ pub const fn project_info(
     }
 }
 
+/// The checked description of one of the project's FMUs: [`project_info`], `variables` and the
+/// model's defaults. An invalid declaration is a bug of the model's crate: it panics, naming it.
+pub fn project_description<M: Default>(
+    identifier: &'static str,
+    description: &'static str,
+    stop_time: f64,
+    documentation: &'static str,
+    variables: Vec<model_description::Var<M>>,
+) -> Description<M> {
+    let info = project_info(identifier, description, stop_time, documentation);
+    Description::new(info, variables, M::default())
+        .unwrap_or_else(|e| panic!("{identifier}: invalid declaration: {e}"))
+}
+
 /// The log categories every FMU of the project declares (name, description).
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     (

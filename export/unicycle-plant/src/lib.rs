@@ -259,9 +259,8 @@ const DOCUMENTATION: &str = include_str!("../doc/plant.html");
 impl CoSimulation for PlantFmu {
     fn description() -> Description<Self> {
         // From upright with zero inputs the printed-model robot falls at 0.325 s: stop before.
-        let info = fmi_export::project_info("UnicyclePlant", DESCRIPTION, 0.3, DOCUMENTATION);
-        Description::new(info, variables::variables(), Self::default())
-            .expect("valid plant declaration")
+        let variables = variables::variables();
+        fmi_export::project_description("UnicyclePlant", DESCRIPTION, 0.3, DOCUMENTATION, variables)
     }
 
     fn initialize(&mut self, start_time: f64, log: &Logger) -> Result<(), String> {
