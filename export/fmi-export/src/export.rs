@@ -56,14 +56,9 @@ macro_rules! export_fmi2 {
             pub extern "C" fn fmi2GetVersion() -> *const c_char {
                 s::get_version()
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(
-                c: fmi2Component,
-                on: fmi2Boolean,
-                n: usize,
-                cats: *const fmi2String,
-            ) -> fmi2Status {
-                s::set_debug_logging::<M>(c, on, n, cats)
+            $crate::__fmi2_forward! {
+                fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String)
+                    => set_debug_logging;
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Instantiate(
@@ -81,253 +76,143 @@ macro_rules! export_fmi2 {
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
                 s::free_instance::<M>(c)
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetupExperiment(
-                c: fmi2Component,
-                tol_defined: fmi2Boolean,
-                tol: fmi2Real,
-                start: fmi2Real,
-                stop_defined: fmi2Boolean,
-                stop: fmi2Real,
-            ) -> fmi2Status {
-                s::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop)
+            $crate::__fmi2_forward! {
+                fmi2SetupExperiment(
+                    c: fmi2Component,
+                    tol_defined: fmi2Boolean,
+                    tol: fmi2Real,
+                    start: fmi2Real,
+                    stop_defined: fmi2Boolean,
+                    stop: fmi2Real
+                ) => setup_experiment;
+                fmi2EnterInitializationMode(c: fmi2Component) => enter_initialization_mode;
+                fmi2ExitInitializationMode(c: fmi2Component) => exit_initialization_mode;
+                fmi2Terminate(c: fmi2Component) => terminate;
+                fmi2Reset(c: fmi2Component) => reset;
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                s::enter_initialization_mode::<M>(c)
+            $crate::__fmi2_values! {
+                fmi2GetReal, fmi2SetReal: fmi2Real => get_real, set_real;
+                fmi2GetInteger, fmi2SetInteger: fmi2Integer => get_integer, set_integer;
+                fmi2GetBoolean, fmi2SetBoolean: fmi2Boolean => get_boolean, set_boolean;
+                fmi2GetString, fmi2SetString: fmi2String => get_string, set_string;
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                s::exit_initialization_mode::<M>(c)
+            $crate::__fmi2_forward! {
+                fmi2GetFMUstate(c: fmi2Component, st: *mut fmi2FMUstate) => get_fmu_state;
+                fmi2SetFMUstate(c: fmi2Component, st: fmi2FMUstate) => set_fmu_state;
+                fmi2FreeFMUstate(c: fmi2Component, st: *mut fmi2FMUstate) => free_fmu_state;
+                fmi2SerializedFMUstateSize(c: fmi2Component, st: fmi2FMUstate, size: *mut usize)
+                    => serialized_fmu_state_size;
+                fmi2SerializeFMUstate(
+                    c: fmi2Component,
+                    st: fmi2FMUstate,
+                    buf: *mut fmi2Byte,
+                    size: usize
+                ) => serialize_fmu_state;
+                fmi2DeSerializeFMUstate(
+                    c: fmi2Component,
+                    buf: *const fmi2Byte,
+                    size: usize,
+                    st: *mut fmi2FMUstate
+                ) => deserialize_fmu_state;
+                fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, no_set_prior: fmi2Boolean)
+                    => do_step;
+                fmi2GetRealStatus(c: fmi2Component, kind: c_int, v: *mut fmi2Real)
+                    => get_real_status;
+                fmi2GetBooleanStatus(c: fmi2Component, kind: c_int, v: *mut fmi2Boolean)
+                    => get_boolean_status;
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                s::terminate::<M>(c)
+            // The functions of capabilities the model description declares absent: refused,
+            // with the capability flag that says so.
+            $crate::__fmi2_unsupported! {
+                fmi2GetDirectionalDerivative(
+                    _u: *const fmi2ValueReference,
+                    _nu: usize,
+                    _z: *const fmi2ValueReference,
+                    _nz: usize,
+                    _dv: *const fmi2Real,
+                    _dz: *mut fmi2Real
+                ): "providesDirectionalDerivative is false";
+                fmi2SetRealInputDerivatives(
+                    _vr: *const fmi2ValueReference,
+                    _n: usize,
+                    _order: *const fmi2Integer,
+                    _v: *const fmi2Real
+                ): "canInterpolateInputs is false";
+                fmi2GetRealOutputDerivatives(
+                    _vr: *const fmi2ValueReference,
+                    _n: usize,
+                    _order: *const fmi2Integer,
+                    _v: *mut fmi2Real
+                ): "maxOutputDerivativeOrder is 0";
+                fmi2CancelStep(): "no asynchronous step is pending (canRunAsynchronuously is false)";
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                s::reset::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Real,
-            ) -> fmi2Status {
-                s::get_real::<M>(c, vr, n, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Integer,
-            ) -> fmi2Status {
-                s::get_integer::<M>(c, vr, n, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                s::get_boolean::<M>(c, vr, n, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2String,
-            ) -> fmi2Status {
-                s::get_string::<M>(c, vr, n, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2Real,
-            ) -> fmi2Status {
-                s::set_real::<M>(c, vr, n, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2Integer,
-            ) -> fmi2Status {
-                s::set_integer::<M>(c, vr, n, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2Boolean,
-            ) -> fmi2Status {
-                s::set_boolean::<M>(c, vr, n, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2String,
-            ) -> fmi2Status {
-                s::set_string::<M>(c, vr, n, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetFMUstate(
-                c: fmi2Component,
-                st: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                s::get_fmu_state::<M>(c, st)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetFMUstate(
-                c: fmi2Component,
-                st: fmi2FMUstate,
-            ) -> fmi2Status {
-                s::set_fmu_state::<M>(c, st)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(
-                c: fmi2Component,
-                st: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                s::free_fmu_state::<M>(c, st)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-                c: fmi2Component,
-                st: fmi2FMUstate,
-                size: *mut usize,
-            ) -> fmi2Status {
-                s::serialized_fmu_state_size::<M>(c, st, size)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(
-                c: fmi2Component,
-                st: fmi2FMUstate,
-                buf: *mut fmi2Byte,
-                size: usize,
-            ) -> fmi2Status {
-                s::serialize_fmu_state::<M>(c, st, buf, size)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-                c: fmi2Component,
-                buf: *const fmi2Byte,
-                size: usize,
-                st: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                s::deserialize_fmu_state::<M>(c, buf, size, st)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: fmi2Component,
-                _u: *const fmi2ValueReference,
-                _nu: usize,
-                _z: *const fmi2ValueReference,
-                _nz: usize,
-                _dv: *const fmi2Real,
-                _dz: *mut fmi2Real,
-            ) -> fmi2Status {
-                s::unsupported::<M>(
-                    c,
-                    &$crate::legal::fmi2GetDirectionalDerivative,
-                    "providesDirectionalDerivative is false",
-                )
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-                c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _order: *const fmi2Integer,
-                _v: *const fmi2Real,
-            ) -> fmi2Status {
-                s::unsupported::<M>(
-                    c,
-                    &$crate::legal::fmi2SetRealInputDerivatives,
-                    "canInterpolateInputs is false",
-                )
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-                c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _order: *const fmi2Integer,
-                _v: *mut fmi2Real,
-            ) -> fmi2Status {
-                s::unsupported::<M>(
-                    c,
-                    &$crate::legal::fmi2GetRealOutputDerivatives,
-                    "maxOutputDerivativeOrder is 0",
-                )
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2DoStep(
-                c: fmi2Component,
-                t: fmi2Real,
-                h: fmi2Real,
-                no_set_prior: fmi2Boolean,
-            ) -> fmi2Status {
-                s::do_step::<M>(c, t, h, no_set_prior)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                s::unsupported::<M>(
-                    c,
-                    &$crate::legal::fmi2CancelStep,
-                    "no asynchronous step is pending (canRunAsynchronuously is false)",
-                )
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStatus(
-                c: fmi2Component,
-                kind: c_int,
-                v: *mut c_int,
-            ) -> fmi2Status {
-                s::no_status::<M, _>(c, &$crate::legal::fmi2GetStatus, kind, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealStatus(
-                c: fmi2Component,
-                kind: c_int,
-                v: *mut fmi2Real,
-            ) -> fmi2Status {
-                s::get_real_status::<M>(c, kind, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(
-                c: fmi2Component,
-                kind: c_int,
-                v: *mut fmi2Integer,
-            ) -> fmi2Status {
-                s::no_status::<M, _>(c, &$crate::legal::fmi2GetIntegerStatus, kind, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(
-                c: fmi2Component,
-                kind: c_int,
-                v: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                s::get_boolean_status::<M>(c, kind, v)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStringStatus(
-                c: fmi2Component,
-                kind: c_int,
-                v: *mut fmi2String,
-            ) -> fmi2Status {
-                s::no_status::<M, _>(c, &$crate::legal::fmi2GetStringStatus, kind, v)
+            // The status kinds no model of this runtime answers (fmi2Discard, with the reason).
+            $crate::__fmi2_no_status! {
+                fmi2GetStatus: c_int;
+                fmi2GetIntegerStatus: fmi2Integer;
+                fmi2GetStringStatus: fmi2String;
             }
         }
+    };
+}
+
+/// Exported functions of [`export_fmi2!`] that return fmi2Status and pass all their arguments on
+/// to the shim of the same name (`s::$shim::<M>`), in one place.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_forward {
+    ($($name:ident($($arg:ident: $ty:ty),* $(,)?) => $shim:ident;)*) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $name($($arg: $ty),*) -> fmi2Status {
+                s::$shim::<M>($($arg),*)
+            }
+        )*
+    };
+}
+
+/// fmi2Get<Type> and fmi2Set<Type> of each type of [`export_fmi2!`]: the same four parameters,
+/// the value array `*mut` for the getter and `*const` for the setter.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_values {
+    ($($get:ident, $set:ident: $c:ty => $get_shim:ident, $set_shim:ident;)*) => {
+        $(
+            $crate::__fmi2_forward! {
+                $get(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut $c)
+                    => $get_shim;
+                $set(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const $c)
+                    => $set_shim;
+            }
+        )*
+    };
+}
+
+/// Exported functions of [`export_fmi2!`] for a capability the model lacks: fmi2Error with
+/// `$why`, the model description's flag that says so (the other arguments are not read).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_unsupported {
+    ($($name:ident($($arg:ident: $ty:ty),* $(,)?): $why:literal;)*) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $name(c: fmi2Component, $($arg: $ty),*) -> fmi2Status {
+                s::unsupported::<M>(c, &$crate::legal::$name, $why)
+            }
+        )*
+    };
+}
+
+/// fmi2Get<Type>Status of [`export_fmi2!`] for the types whose status kinds no model answers.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_no_status {
+    ($($name:ident: $c:ty;)*) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $name(c: fmi2Component, kind: c_int, v: *mut $c) -> fmi2Status {
+                s::no_status::<M, _>(c, &$crate::legal::$name, kind, v)
+            }
+        )*
     };
 }
