@@ -19,8 +19,9 @@ macro_rules! phases {
     };
 }
 
-// The conformance fuzzer models these phases on its own (tests/conformance/src/phase.rs): an
-// independent oracle, kept apart on purpose.
+// The conformance fuzzer models these phases on its own (tests/conformance/src/phase.rs, written
+// from the standard): an independent oracle of this list, kept apart on purpose (derived from it,
+// the fuzzer would agree with any mistake here).
 phases! {
     Instantiated,
     InitializationMode,

@@ -8,7 +8,8 @@
 use std::fmt;
 
 // import/fmu-loader/src/status.rs, the test host's own reading of the same codes, is kept apart on
-// purpose: the two importers are independent oracles of each other.
+// purpose: the two importers are independent oracles of each other, and the master does not link
+// fmu-loader, which builds on the exporter's fmi-export crate.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Status {
     Ok,

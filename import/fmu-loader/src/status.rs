@@ -3,8 +3,9 @@
 use std::ffi::c_int;
 
 /// An fmi2Status as returned by the library (an out-of-range value is kept, not trusted). The
-/// master's own Status (import/cosim-master/src/status.rs) is an independent oracle of this importer: kept
-/// apart on purpose.
+/// master's own Status (import/cosim-master/src/status.rs) is an independent oracle of this
+/// importer: kept apart on purpose (the master does not link this crate, which builds on the
+/// exporter's fmi-export).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Status {
     Ok,
