@@ -7,111 +7,9 @@ use anyhow::{bail, Context, Result};
 use crate::paths;
 use crate::sets::SetRequest;
 
-pub const USAGE: &str = "\
-cosim-master: FMI 2.0 co-simulation master (Gauss-Seidel or Jacobi, fixed communication step)
+mod usage;
 
-USAGE:
-    cosim-master --fmu PATH [--fmu PATH ...] --step H --stop T [--start T0]
-                 [--algorithm gauss-seidel|jacobi] [--connections-start initial|zero]
-                 [--set INSTANCE.VAR=VALUE ...]
-                 --out CSV [--output-interval DT]
-                 [--initial-values CSV] [--unpack-limit SIZE] [--quiet]
-    cosim-master --ssp FILE [--parameter-set NAME ...] [--step H] [--stop T] [--start T0]
-                 [other options as above] --out CSV
-
-OPTIONS:
-    --fmu PATH        FMI 2.0 co-simulation FMU (.fmu archive). Repeatable; the order is the
-                      Gauss-Seidel stepping order. The instance name is the FMU's modelIdentifier.
-    --ssp FILE        run the system of an SSP file instead of --fmu: components under their
-                      .ssd names (one FMU may appear twice), the .ssd's connections, its
-                      parameter bindings as start values (before --set), start and stop time
-                      from ssd:DefaultExperiment, the step from the OSP FixedStepAlgorithm
-                      annotation (--start, --stop, --step override them); the algorithm
-                      defaults to jacobi, as in libcosim. See import/cosim-master/README.md.
-    --parameter-set NAME
-                      with --ssp: apply only the bound parameter sets of these names
-                      (repeatable) [default: every binding of the .ssd]
-    --step H          communication step size in s (> 0; see TIME GRID)
-    --stop T          stop time in s (> start)
-    --start T0        start time in s [default: 0]
-    --algorithm A     gauss-seidel (default; also 'gs') or jacobi
-    --connections-start C
-                      initial (default): in initialization every connected input gets the
-                      initial outputs of its source (as libcosim does); zero: no input is set
-                      in initialization and every FMU's first fmi2DoStep sees 0 (0.0, false)
-                      on each connected input (as fmpy.ssp does)
-    --set I.V=VALUE   start value for variable V of instance I, set before
-                      fmi2EnterInitializationMode; parsed as the declared type (Real, Integer,
-                      Boolean: true/false/1/0). Repeatable; several I.V=VALUE may follow one --set.
-    --out CSV         result file: time and every output and input of every FMU (I.V columns),
-                      one row at T0 after initialization and one per communication step
-                      (see RESULT FILES)
-    --output-interval DT
-                      write a row every DT s instead (a whole multiple of H; the row at T is
-                      always written); the loop still exchanges values every step, and the
-                      other columns are only read from the FMUs at the rows written
-    --initial-values CSV
-                      also write every parameter, calculated parameter and --set variable as
-                      the FMUs report it after initialization (columns variable, causality,
-                      set = the --set value or empty, value)
-                      Neither output file may be an --fmu or the other output, under any
-                      spelling, symlink or hard link: refused before anything is loaded.
-    --unpack-limit SIZE
-                      the most that everything extracted from one .fmu (modelDescription.xml,
-                      this platform's binary, resources/) may inflate to, counted while
-                      inflating whatever the archive declares; bytes, or with K, M or G
-                      (KiB, MiB, GiB) [default: 256M]. An archive also extracts at most
-                      10000 files. Beyond either it is refused (exit code 1)
-    --quiet           do not print the connection list and the run summary
-    -h, --help        print this help
-
-CONNECTIONS (--fmu; --ssp takes the .ssd's):
-    Every input of an FMU is connected to the output of the same name of another FMU (Real,
-    Integer and Boolean; types must agree). Unmatched inputs keep their start values.
-
-ALGORITHMS:
-    gauss-seidel  for each FMU in --fmu order: set its inputs from the latest outputs of the
-                  others, fmi2DoStep(t, h), read its outputs
-    jacobi        set all inputs from the outputs at t, then step all FMUs
-
-TIME GRID:
-    Communication points are t_k = T0 + k*H (the last one is T); each step passes
-    h = t_(k+1) - t_k. T0, H, T and DT must be finite, H and DT > 0, (T - T0)/H at most 1e12,
-    and every t_(k+1) must be later than t_k in floating point (so h > 0): --start 1e16
-    --step 1 is refused, as 1e16 + 1 rounds to 1e16. Grids of more than 1e6 points are
-    checked by a rounding bound that holds whenever H > 9e-16 * (|T0| + |T|); one that the
-    bound does not cover is refused.
-
-RESULT FILES:
-    --out and --initial-values are comma-separated, lines end with LF. A variable name
-    containing a comma, a double quote, CR or LF is written between double quotes, each
-    double quote doubled (RFC 4180); other names, and every number, as is. A name starting
-    with =, +, - or @ is not prefixed or escaped either: spreadsheets may take such a cell for
-    a formula, so import the files as data.
-
-ARCHIVES:
-    A modelIdentifier must be one safe file name (1 to 128 of A-Z a-z 0-9 _ - ., starting with
-    a letter, digit or _); resources/ entries must be relative paths without '.', '..' or empty
-    components, and not symbolic links. An archive breaking a rule is refused (exit code 1)
-    before any file is written. Files are extracted into a fresh directory under TMPDIR
-    (default /tmp), deleted at exit.
-
-ENVIRONMENT:
-    COSIM_MASTER_CACHE  binary cache directory (a relative one is taken from the current
-                      directory); 'off' or empty: no cache. Default: $XDG_CACHE_HOME/cosim-master,
-                      or $HOME/.cache/cosim-master when XDG_CACHE_HOME is unset, empty or
-                      relative; no cache without an absolute HOME. The directory is created with
-                      mode 0700 and used only if it belongs to the user and nobody else can
-                      write to it; an entry is used only if its SHA-256 still matches
-                      (otherwise it is rewritten, with a warning). A cache that cannot be used
-                      gives a warning and the binary is extracted as without one.
-
-EXIT CODES:
-    0 success   1 error (files, model description, instantiation, initialization)
-    2 usage error (options, the time grid, an output file that is an input)
-    3 an FMU returned fmi2Discard from fmi2DoStep (result written up to the last completed
-    communication point)   4 an FMU returned fmi2Error/fmi2Fatal while stepping
-";
+pub use usage::USAGE;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Algorithm {
@@ -119,16 +17,14 @@ pub enum Algorithm {
     Jacobi,
 }
 
-impl std::str::FromStr for Algorithm {
-    type Err = anyhow::Error;
-    fn from_str(s: &str) -> Result<Self> {
-        match s.to_ascii_lowercase().as_str() {
-            "gauss-seidel" | "gaussseidel" | "gauss_seidel" | "gs" => Ok(Algorithm::GaussSeidel),
-            "jacobi" => Ok(Algorithm::Jacobi),
-            _ => bail!("unknown algorithm '{s}' (use gauss-seidel or jacobi)"),
-        }
-    }
-}
+/// The spellings of `--algorithm` (any case).
+const ALGORITHMS: &[(&str, Algorithm)] = &[
+    ("gauss-seidel", Algorithm::GaussSeidel),
+    ("gaussseidel", Algorithm::GaussSeidel),
+    ("gauss_seidel", Algorithm::GaussSeidel),
+    ("gs", Algorithm::GaussSeidel),
+    ("jacobi", Algorithm::Jacobi),
+];
 
 /// What connected inputs hold before the outputs of the first communication step exist.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -141,14 +37,18 @@ pub enum ConnectionsStart {
     Zero,
 }
 
-impl std::str::FromStr for ConnectionsStart {
-    type Err = anyhow::Error;
-    fn from_str(s: &str) -> Result<Self> {
-        match s.to_ascii_lowercase().as_str() {
-            "initial" => Ok(ConnectionsStart::Initial),
-            "zero" => Ok(ConnectionsStart::Zero),
-            _ => bail!("unknown --connections-start '{s}' (use initial or zero)"),
-        }
+/// The spellings of `--connections-start` (any case).
+const CONNECTIONS_STARTS: &[(&str, ConnectionsStart)] = &[
+    ("initial", ConnectionsStart::Initial),
+    ("zero", ConnectionsStart::Zero),
+];
+
+/// The value spelt `s` (in any case) in `names`, or an error naming `what`, `s` and the choices.
+fn choose<T: Copy>(s: &str, what: &str, choices: &str, names: &[(&str, T)]) -> Result<T> {
+    let lower = s.to_ascii_lowercase();
+    match names.iter().find(|(name, _)| *name == lower) {
+        Some(&(_, value)) => Ok(value),
+        None => bail!("unknown {what} '{s}' (use {choices})"),
     }
 }
 
@@ -158,6 +58,13 @@ impl std::str::FromStr for ConnectionsStart {
 pub struct SspArgs {
     pub file: PathBuf,
     pub parameter_sets: Vec<String>,
+    pub grid: GivenGrid,
+}
+
+/// The time grid as far as it is given: by `--start`, `--step` and `--stop`, or by an .ssd's
+/// DefaultExperiment (the step from the OSP FixedStepAlgorithm's baseStepSize).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct GivenGrid {
     pub start: Option<f64>,
     pub step: Option<f64>,
     pub stop: Option<f64>,
@@ -227,6 +134,19 @@ fn parse_time(opt: &str, text: &str) -> Result<f64> {
     Ok(v)
 }
 
+/// The options that may be given once, as given.
+#[derive(Default)]
+struct GivenOnce {
+    grid: GivenGrid,
+    algorithm: Option<Algorithm>,
+    connections_start: Option<ConnectionsStart>,
+    out: Option<PathBuf>,
+    output_interval: Option<f64>,
+    initial_values: Option<PathBuf>,
+    ssp: Option<PathBuf>,
+    unpack_limit: Option<u64>,
+}
+
 /// Parse the arguments (without the program name) and check them: the time grid, and that no
 /// output file is an input FMU or the other output (the only look at the file system).
 pub fn parse<I, S>(args: I) -> Result<Command>
@@ -236,19 +156,10 @@ where
 {
     let args: Vec<String> = args.into_iter().map(Into::into).collect();
     let mut fmus = Vec::new();
-    let mut step = None;
-    let mut stop = None;
-    let mut start = None;
-    let mut algorithm = None;
-    let mut connections_start = None;
+    let mut once = GivenOnce::default();
     let mut sets = Vec::new();
-    let mut out = None;
     let mut quiet = false;
-    let mut output_interval = None;
-    let mut initial_values = None;
-    let mut ssp = None;
     let mut parameter_sets = Vec::new();
-    let mut unpack_limit = None;
 
     let mut i = 0;
     while i < args.len() {
@@ -303,20 +214,27 @@ where
                 }
                 let v = &v[0];
                 let slot_was_set = match opt {
-                    "--step" => step.replace(parse_time(opt, v)?).is_some(),
-                    "--stop" => stop.replace(parse_time(opt, v)?).is_some(),
-                    "--start" => start.replace(parse_time(opt, v)?).is_some(),
-                    "--algorithm" => algorithm.replace(v.parse::<Algorithm>()?).is_some(),
-                    "--connections-start" => connections_start
-                        .replace(v.parse::<ConnectionsStart>()?)
-                        .is_some(),
-                    "--output-interval" => output_interval.replace(parse_time(opt, v)?).is_some(),
-                    "--initial-values" => initial_values.replace(PathBuf::from(v)).is_some(),
-                    "--ssp" => ssp.replace(PathBuf::from(v)).is_some(),
-                    "--unpack-limit" => unpack_limit
+                    "--step" => once.grid.step.replace(parse_time(opt, v)?).is_some(),
+                    "--stop" => once.grid.stop.replace(parse_time(opt, v)?).is_some(),
+                    "--start" => once.grid.start.replace(parse_time(opt, v)?).is_some(),
+                    "--algorithm" => {
+                        let choice = choose(v, "algorithm", "gauss-seidel or jacobi", ALGORITHMS)?;
+                        once.algorithm.replace(choice).is_some()
+                    }
+                    "--connections-start" => {
+                        let choice = choose(v, opt, "initial or zero", CONNECTIONS_STARTS)?;
+                        once.connections_start.replace(choice).is_some()
+                    }
+                    "--output-interval" => {
+                        once.output_interval.replace(parse_time(opt, v)?).is_some()
+                    }
+                    "--initial-values" => once.initial_values.replace(PathBuf::from(v)).is_some(),
+                    "--ssp" => once.ssp.replace(PathBuf::from(v)).is_some(),
+                    "--unpack-limit" => once
+                        .unpack_limit
                         .replace(crate::limits::parse_size(opt, v)?)
                         .is_some(),
-                    _ => out.replace(PathBuf::from(v)).is_some(),
+                    _ => once.out.replace(PathBuf::from(v)).is_some(),
                 };
                 if slot_was_set {
                     bail!("{opt} given twice");
@@ -326,6 +244,16 @@ where
         }
     }
 
+    let GivenOnce {
+        grid,
+        algorithm,
+        connections_start,
+        out,
+        output_interval,
+        initial_values,
+        ssp,
+        unpack_limit,
+    } = once;
     let (ssp, step, stop, start) = match ssp {
         Some(file) => {
             if !fmus.is_empty() {
@@ -334,9 +262,7 @@ where
             let given = SspArgs {
                 file,
                 parameter_sets,
-                start,
-                step,
-                stop,
+                grid,
             };
             (Some(Box::new(given)), f64::NAN, f64::NAN, f64::NAN)
         }
@@ -347,9 +273,9 @@ where
             if fmus.is_empty() {
                 bail!("at least one --fmu (or --ssp) is required");
             }
-            let step = step.context("--step is required")?;
-            let stop = stop.context("--stop is required")?;
-            let start = start.unwrap_or(0.0);
+            let step = grid.step.context("--step is required")?;
+            let stop = grid.stop.context("--stop is required")?;
+            let start = grid.start.unwrap_or(0.0);
             (None, step, stop, start)
         }
     };

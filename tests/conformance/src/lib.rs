@@ -9,6 +9,9 @@ use std::path::PathBuf;
 use std::sync::{Arc, Mutex, OnceLock};
 
 pub mod phase;
+mod xml;
+
+pub use xml::{parse_xml, Element};
 
 pub use fmu_loader::{
     stray_log_messages, Callbacks, Fmi2Api, FmuState, Instance, InstantiateArgs, LogRecord,
@@ -65,82 +68,6 @@ pub fn api(model_identifier: &str) -> Arc<Fmi2Api> {
     assert_eq!(a.model_identifier(), model_identifier, "{}", path.display());
     cache.insert(model_identifier.to_string(), Arc::clone(&a));
     a
-}
-
-// ------------------------------------------------------------------------------------------------
-// A minimal XML tree (the model descriptions are small and machine-written).
-
-#[derive(Clone, Debug, Default)]
-pub struct Element {
-    pub name: String,
-    pub attrs: Vec<(String, String)>,
-    pub children: Vec<Element>,
-}
-
-impl Element {
-    pub fn attr(&self, name: &str) -> Option<&str> {
-        self.attrs
-            .iter()
-            .find(|(k, _)| k == name)
-            .map(|(_, v)| v.as_str())
-    }
-
-    pub fn child(&self, name: &str) -> Option<&Element> {
-        self.children.iter().find(|c| c.name == name)
-    }
-
-    pub fn children_named<'a>(&'a self, name: &'a str) -> impl Iterator<Item = &'a Element> + 'a {
-        self.children.iter().filter(move |c| c.name == name)
-    }
-}
-
-fn unescape(s: &str) -> String {
-    s.replace("&lt;", "<")
-        .replace("&gt;", ">")
-        .replace("&quot;", "\"")
-        .replace("&apos;", "'")
-        .replace("&amp;", "&")
-}
-
-/// Parses `xml` into its root element.
-pub fn parse_xml(xml: &str) -> Result<Element, String> {
-    use xmlparser::{ElementEnd, Token, Tokenizer};
-    let mut stack: Vec<Element> = vec![Element::default()];
-    for token in Tokenizer::from(xml) {
-        match token.map_err(|e| e.to_string())? {
-            Token::ElementStart { local, .. } => stack.push(Element {
-                name: local.to_string(),
-                ..Element::default()
-            }),
-            Token::Attribute { local, value, .. } => {
-                let top = stack.last_mut().ok_or("attribute outside an element")?;
-                top.attrs
-                    .push((local.to_string(), unescape(value.as_str())));
-            }
-            Token::ElementEnd { end, .. } => match end {
-                ElementEnd::Open => {}
-                ElementEnd::Empty | ElementEnd::Close(..) => {
-                    let done = stack.pop().ok_or("unbalanced XML")?;
-                    if let ElementEnd::Close(_, name) = end {
-                        if name.as_str() != done.name {
-                            return Err(format!("</{}> closes <{}>", name.as_str(), done.name));
-                        }
-                    }
-                    stack
-                        .last_mut()
-                        .ok_or("unbalanced XML")?
-                        .children
-                        .push(done);
-                }
-            },
-            _ => {}
-        }
-    }
-    let mut doc = stack.pop().ok_or("unbalanced XML")?;
-    if !stack.is_empty() || doc.children.len() != 1 {
-        return Err("the document must have exactly one root element".into());
-    }
-    Ok(doc.children.remove(0))
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -220,6 +147,52 @@ impl Var {
     pub fn settable_stepping(&self) -> bool {
         self.causality == "input"
             || (self.causality == "parameter" && self.variability == "tunable")
+    }
+}
+
+/// The values of one fmi2Set<Type> call (Booleans as raw fmi2Boolean integers, so that values
+/// other than 0 and 1 can be sent).
+#[derive(Clone, PartialEq)]
+pub enum SetValues {
+    Real(Vec<f64>),
+    Integer(Vec<i32>),
+    Boolean(Vec<i32>),
+}
+
+impl std::fmt::Debug for SetValues {
+    /// The values alone, as a list.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SetValues::Real(v) => v.fmt(f),
+            SetValues::Integer(v) | SetValues::Boolean(v) => v.fmt(f),
+        }
+    }
+}
+
+impl SetValues {
+    /// The FMI function that sets these values.
+    pub fn function(&self) -> &'static str {
+        match self {
+            SetValues::Real(_) => "fmi2SetReal",
+            SetValues::Integer(_) => "fmi2SetInteger",
+            SetValues::Boolean(_) => "fmi2SetBoolean",
+        }
+    }
+
+    /// The raw call with `vr` (None = NULL) and `n`; `null_values`: a NULL value array.
+    pub fn set_raw(
+        &self,
+        inst: &Instance,
+        vr: Option<&[u32]>,
+        n: usize,
+        null_values: bool,
+    ) -> Status {
+        let keep = !null_values;
+        match self {
+            SetValues::Real(v) => inst.set_real_raw(vr, n, keep.then_some(&v[..])),
+            SetValues::Integer(v) => inst.set_integer_raw(vr, n, keep.then_some(&v[..])),
+            SetValues::Boolean(v) => inst.set_boolean_raw(vr, n, keep.then_some(&v[..])),
+        }
     }
 }
 
@@ -467,11 +440,16 @@ pub fn api_and_vars(model_identifier: &str) -> (Arc<Fmi2Api>, Vars) {
     (api, vars)
 }
 
-/// The variables of `model_identifier` and an instance of it named `name` ([`instantiate`]),
-/// initialized ([`initialize`]).
-pub fn initialized_instance(model_identifier: &str, name: &str) -> (Vars, Instance) {
+/// The variables of `model_identifier` and an instance of it named `name` ([`instantiate`]).
+pub fn vars_and_instance(model_identifier: &str, name: &str) -> (Vars, Instance) {
     let (api, vars) = api_and_vars(model_identifier);
     let inst = instantiate(&api, name);
+    (vars, inst)
+}
+
+/// [`vars_and_instance`], initialized ([`initialize`]).
+pub fn initialized_instance(model_identifier: &str, name: &str) -> (Vars, Instance) {
+    let (vars, inst) = vars_and_instance(model_identifier, name);
     initialize(&inst);
     (vars, inst)
 }
