@@ -58,50 +58,50 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" tolerance="0.00000001" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="kp1" valueReference="0" description="Proportional gain of the roll (beta) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0" start="400"/>
-    <Float64 name="kd1" valueReference="1" description="Derivative gain of the roll (beta) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0" start="40"/>
-    <Float64 name="kp2" valueReference="2" description="Proportional gain of the pitch (xi) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0" start="400"/>
-    <Float64 name="kd2" valueReference="3" description="Derivative gain of the pitch (xi) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0" start="40"/>
-    <Float64 name="gamma1" valueReference="4" description="Adaptation gain of the roll loop (0 = no adaptation); a number in the law&apos;s SI units (rad, s, V)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" start="1000"/>
-    <Float64 name="gamma2" valueReference="5" description="Adaptation gain of the pitch loop (0 = no adaptation); a number in the law&apos;s SI units (rad, s, V)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" start="20"/>
-    <Float64 name="Q11" valueReference="6" description="Q of the Lyapunov equation A&apos;S + SA = -Q, entry (1,1) (both loops); Q is a weight in the law&apos;s SI units (rad, s)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" start="2000"/>
+    <Float64 name="kp1" valueReference="0" description="Proportional gain of the roll (beta) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="400" min="0"/>
+    <Float64 name="kd1" valueReference="1" description="Derivative gain of the roll (beta) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="40" min="0"/>
+    <Float64 name="kp2" valueReference="2" description="Proportional gain of the pitch (xi) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="400" min="0"/>
+    <Float64 name="kd2" valueReference="3" description="Derivative gain of the pitch (xi) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="40" min="0"/>
+    <Float64 name="gamma1" valueReference="4" description="Adaptation gain of the roll loop (0 = no adaptation); a number in the law&apos;s SI units (rad, s, V)" causality="parameter" variability="fixed" initial="exact" unit="1" start="1000" min="0"/>
+    <Float64 name="gamma2" valueReference="5" description="Adaptation gain of the pitch loop (0 = no adaptation); a number in the law&apos;s SI units (rad, s, V)" causality="parameter" variability="fixed" initial="exact" unit="1" start="20" min="0"/>
+    <Float64 name="Q11" valueReference="6" description="Q of the Lyapunov equation A&apos;S + SA = -Q, entry (1,1) (both loops); Q is a weight in the law&apos;s SI units (rad, s)" causality="parameter" variability="fixed" initial="exact" unit="1" start="2000" min="0"/>
     <Float64 name="Q12" valueReference="7" description="Q entry (1,2) = (2,1)" causality="parameter" variability="fixed" initial="exact" unit="1" start="10"/>
-    <Float64 name="Q22" valueReference="8" description="Q entry (2,2)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" start="398"/>
-    <Float64 name="v_max" valueReference="9" description="Voltage limit of both motors" causality="parameter" variability="fixed" initial="exact" unit="V" min="0" start="50"/>
-    <Float64 name="g1" valueReference="10" description="Gain g1 of v1 = F1 + g1 beta_ddot; 0 = computed from the nominal parameters (R_a/k_m n A22 at upright)" causality="parameter" variability="fixed" initial="exact" unit="V.s2/rad" min="0" start="0"/>
-    <Float64 name="g2" valueReference="11" description="Gain g2 of v2 = F2 + g2 xi_ddot; 0 = computed from the nominal parameters (R_a/k_m n A33 at upright)" causality="parameter" variability="fixed" initial="exact" unit="V.s2/rad" min="0" start="0"/>
-    <Int32 name="mf_sets_angle" valueReference="12" description="Number of Gaussian fuzzy sets on the angle input (beta for loop 1, xi for loop 2)" causality="parameter" variability="fixed" initial="exact" min="1" max="64" start="5"/>
-    <Int32 name="mf_sets_rate" valueReference="13" description="Number of Gaussian fuzzy sets on the rate input (beta_dot, xi_dot)" causality="parameter" variability="fixed" initial="exact" min="1" max="64" start="5"/>
-    <Float64 name="mf_span_angle" valueReference="14" description="Angle set centres are spread evenly on [-span, span]" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="0" start="0.3"/>
-    <Float64 name="mf_span_rate" valueReference="15" description="Rate set centres are spread evenly on [-span, span]" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0" start="3"/>
-    <Float64 name="mf_sigma_angle" valueReference="16" description="Width of the angle sets; 0 = the spacing of the centres" causality="parameter" variability="fixed" initial="exact" unit="rad" min="0" start="0"/>
-    <Float64 name="mf_sigma_rate" valueReference="17" description="Width of the rate sets; 0 = the spacing of the centres" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0" start="0"/>
+    <Float64 name="Q22" valueReference="8" description="Q entry (2,2)" causality="parameter" variability="fixed" initial="exact" unit="1" start="398" min="0"/>
+    <Float64 name="v_max" valueReference="9" description="Voltage limit of both motors" causality="parameter" variability="fixed" initial="exact" unit="V" start="50" min="0"/>
+    <Float64 name="g1" valueReference="10" description="Gain g1 of v1 = F1 + g1 beta_ddot; 0 = computed from the nominal parameters (R_a/k_m n A22 at upright)" causality="parameter" variability="fixed" initial="exact" unit="V.s2/rad" start="0" min="0"/>
+    <Float64 name="g2" valueReference="11" description="Gain g2 of v2 = F2 + g2 xi_ddot; 0 = computed from the nominal parameters (R_a/k_m n A33 at upright)" causality="parameter" variability="fixed" initial="exact" unit="V.s2/rad" start="0" min="0"/>
+    <Int32 name="mf_sets_angle" valueReference="12" description="Number of Gaussian fuzzy sets on the angle input (beta for loop 1, xi for loop 2)" causality="parameter" variability="fixed" initial="exact" start="5" min="1" max="64"/>
+    <Int32 name="mf_sets_rate" valueReference="13" description="Number of Gaussian fuzzy sets on the rate input (beta_dot, xi_dot)" causality="parameter" variability="fixed" initial="exact" start="5" min="1" max="64"/>
+    <Float64 name="mf_span_angle" valueReference="14" description="Angle set centres are spread evenly on [-span, span]" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.3" min="0"/>
+    <Float64 name="mf_span_rate" valueReference="15" description="Rate set centres are spread evenly on [-span, span]" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="3" min="0"/>
+    <Float64 name="mf_sigma_angle" valueReference="16" description="Width of the angle sets; 0 = the spacing of the centres" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0" min="0"/>
+    <Float64 name="mf_sigma_rate" valueReference="17" description="Width of the rate sets; 0 = the spacing of the centres" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="0" min="0"/>
     <Float64 name="mf_centre_angle" valueReference="18" description="Centre of the angle partition: set centres lie on [centre - span, centre + span]" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0"/>
     <Float64 name="mf_centre_rate" valueReference="19" description="Centre of the rate partition" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="0"/>
-    <Int32 name="fuzzy_inputs" valueReference="20" description="Integer switch, what the fuzzy systems read: 1 = each loop&apos;s angle and rate (beta, beta_dot) and (xi, xi_dot); 2 = its tracking error and error rate (e, e_dot), e = ref - angle (the mf_* angle/rate sets then partition e and e_dot)" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
+    <Int32 name="fuzzy_inputs" valueReference="20" description="Integer switch, what the fuzzy systems read: 1 = each loop&apos;s angle and rate (beta, beta_dot) and (xi, xi_dot); 2 = its tracking error and error rate (e, e_dot), e = ref - angle (the mf_* angle/rate sets then partition e and e_dot)" causality="parameter" variability="fixed" initial="exact" start="1" min="1" max="2"/>
     <Float64 name="f_hat_init" valueReference="21" description="Initial value of every fuzzy consequent (both loops)" causality="parameter" variability="fixed" initial="exact" unit="V" start="0"/>
-    <Float64 name="projection_bound" valueReference="22" description="Robust modification: keep every consequent within +-bound; 0 = off" causality="parameter" variability="fixed" initial="exact" unit="V" min="0" start="0"/>
+    <Float64 name="projection_bound" valueReference="22" description="Robust modification: keep every consequent within +-bound; 0 = off" causality="parameter" variability="fixed" initial="exact" unit="V" start="0" min="0"/>
     <Boolean name="freeze_when_saturated" valueReference="23" description="Robust modification: no adaptation while the loop&apos;s voltage saturates" causality="parameter" variability="fixed" initial="exact" start="false"/>
-    <Int32 name="model" valueReference="24" description="Integer switch, nominal model for g1, g2: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
-    <Float64 name="M" valueReference="25" description="Big wheel mass" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="15.02"/>
-    <Float64 name="m" valueReference="26" description="Mass of one of the 32 small wheels" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="0.1"/>
-    <Float64 name="m_s" valueReference="27" description="Seat plus rider mass" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="17.87"/>
-    <Float64 name="R" valueReference="28" description="Big wheel radius" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.25"/>
-    <Float64 name="r" valueReference="29" description="Small wheel radius" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.015"/>
-    <Float64 name="L" valueReference="30" description="Distance from the wheel centre to the seat&apos;s centre of mass" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.28"/>
-    <Float64 name="I_Bz" valueReference="31" description="Big wheel inertia about z (paper I_WBigz)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.15"/>
-    <Float64 name="I_Bx" valueReference="32" description="Big wheel inertia about x (paper I_WBigx)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.13"/>
-    <Float64 name="I_wx" valueReference="33" description="Small wheel inertia about x (paper I_Wsmallx, as printed)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="1.76"/>
-    <Float64 name="I_wz" valueReference="34" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="1.74"/>
-    <Float64 name="I_Sx" valueReference="35" description="Seat inertia about x" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.000125"/>
-    <Float64 name="I_Sz" valueReference="36" description="Seat inertia about z" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.000625"/>
-    <Float64 name="g" valueReference="37" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0" start="9.81"/>
-    <Float64 name="k_m" valueReference="38" description="Motor torque constant (both motors)" causality="parameter" variability="fixed" initial="exact" unit="N.m/A" min="0" start="0.26"/>
-    <Float64 name="k_b" valueReference="39" description="Motor back-EMF constant" causality="parameter" variability="fixed" initial="exact" unit="V.s/rad" min="0" start="0.01"/>
-    <Float64 name="B_m" valueReference="40" description="Motor viscous friction" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" min="0" start="0.001"/>
-    <Float64 name="J_m" valueReference="41" description="Motor rotor inertia" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.00002"/>
-    <Float64 name="R_a" valueReference="42" description="Motor armature resistance" causality="parameter" variability="fixed" initial="exact" unit="Ohm" min="0" start="1.6"/>
-    <Float64 name="n_gear" valueReference="43" description="Gear ratio n (the paper&apos;s r): wheel rate = -n x motor shaft speed" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" start="0.26"/>
+    <Int32 name="model" valueReference="24" description="Integer switch, nominal model for g1, g2: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact" start="1" min="1" max="2"/>
+    <Float64 name="M" valueReference="25" description="Big wheel mass" causality="parameter" variability="fixed" initial="exact" unit="kg" start="15.02" min="0"/>
+    <Float64 name="m" valueReference="26" description="Mass of one of the 32 small wheels" causality="parameter" variability="fixed" initial="exact" unit="kg" start="0.1" min="0"/>
+    <Float64 name="m_s" valueReference="27" description="Seat plus rider mass" causality="parameter" variability="fixed" initial="exact" unit="kg" start="17.87" min="0"/>
+    <Float64 name="R" valueReference="28" description="Big wheel radius" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.25" min="0"/>
+    <Float64 name="r" valueReference="29" description="Small wheel radius" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.015" min="0"/>
+    <Float64 name="L" valueReference="30" description="Distance from the wheel centre to the seat&apos;s centre of mass" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.28" min="0"/>
+    <Float64 name="I_Bz" valueReference="31" description="Big wheel inertia about z (paper I_WBigz)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.15" min="0"/>
+    <Float64 name="I_Bx" valueReference="32" description="Big wheel inertia about x (paper I_WBigx)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.13" min="0"/>
+    <Float64 name="I_wx" valueReference="33" description="Small wheel inertia about x (paper I_Wsmallx, as printed)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1.76" min="0"/>
+    <Float64 name="I_wz" valueReference="34" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1.74" min="0"/>
+    <Float64 name="I_Sx" valueReference="35" description="Seat inertia about x" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.000125" min="0"/>
+    <Float64 name="I_Sz" valueReference="36" description="Seat inertia about z" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.000625" min="0"/>
+    <Float64 name="g" valueReference="37" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" unit="m/s2" start="9.81" min="0"/>
+    <Float64 name="k_m" valueReference="38" description="Motor torque constant (both motors)" causality="parameter" variability="fixed" initial="exact" unit="N.m/A" start="0.26" min="0"/>
+    <Float64 name="k_b" valueReference="39" description="Motor back-EMF constant" causality="parameter" variability="fixed" initial="exact" unit="V.s/rad" start="0.01" min="0"/>
+    <Float64 name="B_m" valueReference="40" description="Motor viscous friction" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" start="0.001" min="0"/>
+    <Float64 name="J_m" valueReference="41" description="Motor rotor inertia" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.00002" min="0"/>
+    <Float64 name="R_a" valueReference="42" description="Motor armature resistance" causality="parameter" variability="fixed" initial="exact" unit="Ohm" start="1.6" min="0"/>
+    <Float64 name="n_gear" valueReference="43" description="Gear ratio n (the paper&apos;s r): wheel rate = -n x motor shaft speed" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.26" min="0"/>
     <Float64 name="theta" valueReference="44" description="Rotation angle of the big wheel" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
     <Float64 name="psi" valueReference="45" description="Rotation angle of the small wheels" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
     <Float64 name="beta" valueReference="46" description="Roll: left-right lean" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>

@@ -40,25 +40,25 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="5" tolerance="0.00000001" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="kp1" valueReference="0" description="Proportional gain of the roll (beta) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0" start="81"/>
-    <Float64 name="kd1" valueReference="1" description="Derivative gain of the roll (beta) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0" start="18"/>
-    <Float64 name="kp2" valueReference="2" description="Proportional gain of the pitch (xi) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" min="0" start="64"/>
-    <Float64 name="kd2" valueReference="3" description="Derivative gain of the pitch (xi) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0" start="16"/>
-    <Float64 name="torque_limit" valueReference="4" description="Clamp each output torque to +-torque_limit; 0 = no limit" causality="parameter" variability="fixed" initial="exact" unit="N.m" min="0" start="0"/>
-    <Int32 name="model" valueReference="5" description="Integer switch, internal model of the law: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
-    <Float64 name="M" valueReference="6" description="Big wheel mass" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="15.02"/>
-    <Float64 name="m" valueReference="7" description="Mass of one of the 32 small wheels" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="0.1"/>
-    <Float64 name="m_s" valueReference="8" description="Seat plus rider mass" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="17.87"/>
-    <Float64 name="R" valueReference="9" description="Big wheel radius" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.25"/>
-    <Float64 name="r" valueReference="10" description="Small wheel radius" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.015"/>
-    <Float64 name="L" valueReference="11" description="Distance from the wheel centre to the seat&apos;s centre of mass" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.28"/>
-    <Float64 name="I_Bz" valueReference="12" description="Big wheel inertia about z (paper I_WBigz)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.15"/>
-    <Float64 name="I_Bx" valueReference="13" description="Big wheel inertia about x (paper I_WBigx)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.13"/>
-    <Float64 name="I_wx" valueReference="14" description="Small wheel inertia about x (paper I_Wsmallx, as printed)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="1.76"/>
-    <Float64 name="I_wz" valueReference="15" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="1.74"/>
-    <Float64 name="I_Sx" valueReference="16" description="Seat inertia about x" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.000125"/>
-    <Float64 name="I_Sz" valueReference="17" description="Seat inertia about z" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.000625"/>
-    <Float64 name="g" valueReference="18" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0" start="9.81"/>
+    <Float64 name="kp1" valueReference="0" description="Proportional gain of the roll (beta) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="81" min="0"/>
+    <Float64 name="kd1" valueReference="1" description="Derivative gain of the roll (beta) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="18" min="0"/>
+    <Float64 name="kp2" valueReference="2" description="Proportional gain of the pitch (xi) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="64" min="0"/>
+    <Float64 name="kd2" valueReference="3" description="Derivative gain of the pitch (xi) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="16" min="0"/>
+    <Float64 name="torque_limit" valueReference="4" description="Clamp each output torque to +-torque_limit; 0 = no limit" causality="parameter" variability="fixed" initial="exact" unit="N.m" start="0" min="0"/>
+    <Int32 name="model" valueReference="5" description="Integer switch, internal model of the law: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact" start="1" min="1" max="2"/>
+    <Float64 name="M" valueReference="6" description="Big wheel mass" causality="parameter" variability="fixed" initial="exact" unit="kg" start="15.02" min="0"/>
+    <Float64 name="m" valueReference="7" description="Mass of one of the 32 small wheels" causality="parameter" variability="fixed" initial="exact" unit="kg" start="0.1" min="0"/>
+    <Float64 name="m_s" valueReference="8" description="Seat plus rider mass" causality="parameter" variability="fixed" initial="exact" unit="kg" start="17.87" min="0"/>
+    <Float64 name="R" valueReference="9" description="Big wheel radius" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.25" min="0"/>
+    <Float64 name="r" valueReference="10" description="Small wheel radius" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.015" min="0"/>
+    <Float64 name="L" valueReference="11" description="Distance from the wheel centre to the seat&apos;s centre of mass" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.28" min="0"/>
+    <Float64 name="I_Bz" valueReference="12" description="Big wheel inertia about z (paper I_WBigz)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.15" min="0"/>
+    <Float64 name="I_Bx" valueReference="13" description="Big wheel inertia about x (paper I_WBigx)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.13" min="0"/>
+    <Float64 name="I_wx" valueReference="14" description="Small wheel inertia about x (paper I_Wsmallx, as printed)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1.76" min="0"/>
+    <Float64 name="I_wz" valueReference="15" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1.74" min="0"/>
+    <Float64 name="I_Sx" valueReference="16" description="Seat inertia about x" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.000125" min="0"/>
+    <Float64 name="I_Sz" valueReference="17" description="Seat inertia about z" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.000625" min="0"/>
+    <Float64 name="g" valueReference="18" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" unit="m/s2" start="9.81" min="0"/>
     <Float64 name="theta" valueReference="19" description="Rotation angle of the big wheel" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
     <Float64 name="psi" valueReference="20" description="Rotation angle of the small wheels" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
     <Float64 name="beta" valueReference="21" description="Roll: left-right lean" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>

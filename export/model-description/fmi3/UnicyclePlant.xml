@@ -58,33 +58,33 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="0.3" tolerance="0.00000001" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="M" valueReference="0" description="Big wheel mass" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="15.02"/>
-    <Float64 name="m" valueReference="1" description="Mass of one of the 32 small wheels" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="0.1"/>
-    <Float64 name="m_s" valueReference="2" description="Seat plus rider mass" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="17.87"/>
-    <Float64 name="R" valueReference="3" description="Big wheel radius" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.25"/>
-    <Float64 name="r" valueReference="4" description="Small wheel radius" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.015"/>
-    <Float64 name="L" valueReference="5" description="Distance from the wheel centre to the seat&apos;s centre of mass" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.28"/>
-    <Float64 name="I_Bz" valueReference="6" description="Big wheel inertia about z (paper I_WBigz)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.15"/>
-    <Float64 name="I_Bx" valueReference="7" description="Big wheel inertia about x (paper I_WBigx)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.13"/>
-    <Float64 name="I_wx" valueReference="8" description="Small wheel inertia about x (paper I_Wsmallx, as printed)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="1.76"/>
-    <Float64 name="I_wz" valueReference="9" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="1.74"/>
-    <Float64 name="I_Sx" valueReference="10" description="Seat inertia about x" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.000125"/>
-    <Float64 name="I_Sz" valueReference="11" description="Seat inertia about z" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.000625"/>
-    <Float64 name="g" valueReference="12" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0" start="9.81"/>
-    <Float64 name="k_m" valueReference="13" description="Motor torque constant (both motors)" causality="parameter" variability="fixed" initial="exact" unit="N.m/A" min="0" start="0.26"/>
-    <Float64 name="k_b" valueReference="14" description="Motor back-EMF constant" causality="parameter" variability="fixed" initial="exact" unit="V.s/rad" min="0" start="0.01"/>
-    <Float64 name="B_m" valueReference="15" description="Motor viscous friction" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" min="0" start="0.001"/>
-    <Float64 name="J_m" valueReference="16" description="Motor rotor inertia" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0.00002"/>
-    <Float64 name="R_a" valueReference="17" description="Motor armature resistance" causality="parameter" variability="fixed" initial="exact" unit="Ohm" min="0" start="1.6"/>
-    <Float64 name="n_gear" valueReference="18" description="Gear ratio n (the paper&apos;s r): wheel rate = -n x motor shaft speed" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" start="0.26"/>
-    <Int32 name="actuation" valueReference="19" description="Integer switch: 1 = torque strategy (inputs T_theta, T_psi); 2 = voltage strategy (inputs v1, v2 drive the DC motors)" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
-    <Int32 name="model" valueReference="20" description="Integer switch: 1 = equations of motion as printed in the paper; 2 = physically consistent variant (motors act on relative angles)" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
+    <Float64 name="M" valueReference="0" description="Big wheel mass" causality="parameter" variability="fixed" initial="exact" unit="kg" start="15.02" min="0"/>
+    <Float64 name="m" valueReference="1" description="Mass of one of the 32 small wheels" causality="parameter" variability="fixed" initial="exact" unit="kg" start="0.1" min="0"/>
+    <Float64 name="m_s" valueReference="2" description="Seat plus rider mass" causality="parameter" variability="fixed" initial="exact" unit="kg" start="17.87" min="0"/>
+    <Float64 name="R" valueReference="3" description="Big wheel radius" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.25" min="0"/>
+    <Float64 name="r" valueReference="4" description="Small wheel radius" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.015" min="0"/>
+    <Float64 name="L" valueReference="5" description="Distance from the wheel centre to the seat&apos;s centre of mass" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.28" min="0"/>
+    <Float64 name="I_Bz" valueReference="6" description="Big wheel inertia about z (paper I_WBigz)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.15" min="0"/>
+    <Float64 name="I_Bx" valueReference="7" description="Big wheel inertia about x (paper I_WBigx)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.13" min="0"/>
+    <Float64 name="I_wx" valueReference="8" description="Small wheel inertia about x (paper I_Wsmallx, as printed)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1.76" min="0"/>
+    <Float64 name="I_wz" valueReference="9" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1.74" min="0"/>
+    <Float64 name="I_Sx" valueReference="10" description="Seat inertia about x" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.000125" min="0"/>
+    <Float64 name="I_Sz" valueReference="11" description="Seat inertia about z" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.000625" min="0"/>
+    <Float64 name="g" valueReference="12" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" unit="m/s2" start="9.81" min="0"/>
+    <Float64 name="k_m" valueReference="13" description="Motor torque constant (both motors)" causality="parameter" variability="fixed" initial="exact" unit="N.m/A" start="0.26" min="0"/>
+    <Float64 name="k_b" valueReference="14" description="Motor back-EMF constant" causality="parameter" variability="fixed" initial="exact" unit="V.s/rad" start="0.01" min="0"/>
+    <Float64 name="B_m" valueReference="15" description="Motor viscous friction" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" start="0.001" min="0"/>
+    <Float64 name="J_m" valueReference="16" description="Motor rotor inertia" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.00002" min="0"/>
+    <Float64 name="R_a" valueReference="17" description="Motor armature resistance" causality="parameter" variability="fixed" initial="exact" unit="Ohm" start="1.6" min="0"/>
+    <Float64 name="n_gear" valueReference="18" description="Gear ratio n (the paper&apos;s r): wheel rate = -n x motor shaft speed" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.26" min="0"/>
+    <Int32 name="actuation" valueReference="19" description="Integer switch: 1 = torque strategy (inputs T_theta, T_psi); 2 = voltage strategy (inputs v1, v2 drive the DC motors)" causality="parameter" variability="fixed" initial="exact" start="1" min="1" max="2"/>
+    <Int32 name="model" valueReference="20" description="Integer switch: 1 = equations of motion as printed in the paper; 2 = physically consistent variant (motors act on relative angles)" causality="parameter" variability="fixed" initial="exact" start="1" min="1" max="2"/>
     <Float64 name="d_amplitude" valueReference="21" description="Amplitude of the built-in disturbance voltage d_amplitude*sin(d_omega*t) on both motors (voltage strategy)" causality="parameter" variability="fixed" initial="exact" unit="V" start="0"/>
-    <Float64 name="d_omega" valueReference="22" description="Angular frequency of the built-in disturbance voltage" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0" start="0"/>
-    <Float64 name="fall_angle" valueReference="23" description="The robot has fallen when |beta| or |xi| exceeds this: fmi2DoStep returns fmi2Discard" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="0.000001" max="3.141592653589793" start="1.5707963267948966"/>
-    <Float64 name="rtol" valueReference="24" description="Relative tolerance of the Dormand-Prince 5(4) integrator" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.00000000000001" max="1" start="0.00000001"/>
-    <Float64 name="atol" valueReference="25" description="Absolute tolerance of the integrator (on angles in rad and rates in rad/s alike)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.0000000000000001" max="1" start="0.0000000001"/>
-    <Float64 name="h_max" valueReference="26" description="Largest internal integrator step; 0 = limited only by the communication step" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0"/>
+    <Float64 name="d_omega" valueReference="22" description="Angular frequency of the built-in disturbance voltage" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="0" min="0"/>
+    <Float64 name="fall_angle" valueReference="23" description="The robot has fallen when |beta| or |xi| exceeds this: fmi2DoStep returns fmi2Discard" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="1.5707963267948966" min="0.000001" max="3.141592653589793"/>
+    <Float64 name="rtol" valueReference="24" description="Relative tolerance of the Dormand-Prince 5(4) integrator" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.00000001" min="0.00000000000001" max="1"/>
+    <Float64 name="atol" valueReference="25" description="Absolute tolerance of the integrator (on angles in rad and rates in rad/s alike)" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.0000000001" min="0.0000000000000001" max="1"/>
+    <Float64 name="h_max" valueReference="26" description="Largest internal integrator step; 0 = limited only by the communication step" causality="parameter" variability="fixed" initial="exact" unit="s" start="0" min="0"/>
     <Float64 name="T_theta" valueReference="27" description="Torque on the big wheel (torque strategy)" causality="input" variability="continuous" unit="N.m" start="0"/>
     <Float64 name="T_psi" valueReference="28" description="Torque on the small wheels (torque strategy)" causality="input" variability="continuous" unit="N.m" start="0"/>
     <Float64 name="v1" valueReference="29" description="Voltage of motor 1, which drives the small wheels (roll actuator; voltage strategy)" causality="input" variability="continuous" unit="V" start="0"/>

@@ -129,9 +129,22 @@ fn model_variables<S>(w: &mut String, d: &Description<S>) {
 }
 
 fn scalar_variable<S>(w: &mut String, vr: usize, v: &Var<S>, defaults: &S) {
-    let _ = write!(
+    let _ = writeln!(w, "    <ScalarVariable{}>", common_attributes(vr, v));
+    let ty = v.value_type();
+    let _ = writeln!(
         w,
-        r#"    <ScalarVariable name="{}" valueReference="{vr}" description="{}" causality="{}" variability="{}""#,
+        "      <{}{}/>",
+        ty.fmi_name(),
+        value_attributes(v, defaults)
+    );
+    let _ = writeln!(w, "    </ScalarVariable>");
+}
+
+/// name, valueReference, description, causality, variability and initial: the attributes of an
+/// FMI 2.0 ScalarVariable and of an FMI 3.0 typed variable alike.
+pub(crate) fn common_attributes<S>(vr: usize, v: &Var<S>) -> String {
+    let mut a = format!(
+        r#" name="{}" valueReference="{vr}" description="{}" causality="{}" variability="{}""#,
         escape(v.name),
         escape(v.description),
         v.causality.fmi_name(),
@@ -140,9 +153,13 @@ fn scalar_variable<S>(w: &mut String, vr: usize, v: &Var<S>, defaults: &S) {
     // Inputs carry no `initial`; a parameter's (exact) is written anyway, so that every
     // combination stands explicit for readers and validators.
     if let Some(i) = v.initial.filter(|_| v.causality != Causality::Input) {
-        let _ = write!(w, r#" initial="{}""#, i.fmi_name());
+        let _ = write!(a, r#" initial="{}""#, i.fmi_name());
     }
-    let _ = writeln!(w, ">");
+    a
+}
+
+/// unit, displayUnit, start, min and max: on FMI 2.0's type element, on FMI 3.0's variable.
+pub(crate) fn value_attributes<S>(v: &Var<S>, defaults: &S) -> String {
     let mut attrs = String::new();
     if let Some(u) = v.unit {
         let _ = write!(attrs, r#" unit="{}""#, escape(u));
@@ -159,9 +176,7 @@ fn scalar_variable<S>(w: &mut String, vr: usize, v: &Var<S>, defaults: &S) {
             let _ = write!(attrs, r#" {name}="{b}""#);
         }
     }
-    let ty = v.value_type();
-    let _ = writeln!(w, "      <{}{attrs}/>", ty.fmi_name());
-    let _ = writeln!(w, "    </ScalarVariable>");
+    attrs
 }
 
 /// The value references of the InitialUnknowns (FMI 2.0 and 3.0 alike): outputs whose initial

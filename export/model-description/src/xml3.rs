@@ -9,7 +9,8 @@
 use std::fmt::Write;
 
 use crate::xml::{
-    default_experiment, escape, initial_unknowns, log_categories, unit_definitions, used_units,
+    common_attributes, default_experiment, escape, initial_unknowns, log_categories,
+    unit_definitions, used_units, value_attributes,
 };
 use crate::{metadata, Causality, Description, ValueType, Var};
 
@@ -69,35 +70,13 @@ fn model_variables<S>(w: &mut String, d: &Description<S>) {
 }
 
 fn variable<S>(w: &mut String, vr: usize, v: &Var<S>, defaults: &S) {
-    let ty = v.value_type();
-    let _ = write!(
+    let _ = writeln!(
         w,
-        r#"    <{} name="{}" valueReference="{vr}" description="{}" causality="{}" variability="{}""#,
-        element(ty),
-        escape(v.name),
-        escape(v.description),
-        v.causality.fmi_name(),
-        v.variability.fmi_name()
+        "    <{}{}{}/>",
+        element(v.value_type()),
+        common_attributes(vr, v),
+        value_attributes(v, defaults)
     );
-    if let Some(i) = v.initial.filter(|_| v.causality != Causality::Input) {
-        let _ = write!(w, r#" initial="{}""#, i.fmi_name());
-    }
-    if let Some(u) = v.unit {
-        let _ = write!(w, r#" unit="{}""#, escape(u));
-    }
-    if let Some(u) = v.display_unit {
-        let _ = write!(w, r#" displayUnit="{}""#, escape(u));
-    }
-    let (min, max) = v.check.bounds();
-    for (name, bound) in [("min", min), ("max", max)] {
-        if let Some(b) = bound {
-            let _ = write!(w, r#" {name}="{b}""#);
-        }
-    }
-    if v.has_start() {
-        let _ = write!(w, r#" start="{}""#, v.get(defaults));
-    }
-    let _ = writeln!(w, "/>");
 }
 
 /// The same Outputs and InitialUnknowns as FMI 2.0's (see `xml::model_structure` for why every
