@@ -4,7 +4,7 @@ export/model-description/src/ssp/experiments.rs) all read it.
 
     from experiments import EXPERIMENTS, MODELS, PLANT
     e = EXPERIMENTS["5-1"]
-    e.plant_values(model=1)   # {"actuation": 1, "model": 1, "beta": 0.392..., "xi": 0.392...}
+    e.plant_values(equations=1)   # {"actuation": 1, "equations": 1, "beta": 0.392..., "xi": 0.392...}
     e.gains                   # {"kp1": 81, ...}, in the file's order
 
 Import it with the repository root on sys.path (tests/conftest.py and scripts/experiment.py put
@@ -28,7 +28,7 @@ class DataError(ValueError):
 @dataclass(frozen=True)
 class Model:
     name: str  # "printed" or "consistent"
-    model: int  # the FMUs' `model` parameter: 1 as printed, 2 consistent
+    equations: int  # the FMUs' `equations` parameter: 1 as printed, 2 consistent
     text: str
 
 
@@ -50,19 +50,19 @@ class Experiment:
         """The initial lean in rad (math.radians: the bits of Rust's f64::to_radians)."""
         return math.radians(self.lean_deg)
 
-    def plant_values(self, model: int | None = None, lean: tuple[str, str] = ("beta", "xi")
+    def plant_values(self, equations: int | None = None, lean: tuple[str, str] = ("beta", "xi")
                      ) -> dict[str, int | float]:
-        """The plant's start values: set-up, the `model` switch when given, the lean on the
+        """The plant's start values: set-up, the `equations` switch when given, the lean on the
         variables `lean` (the state outputs beta, xi; or the parameters beta_0, xi_0)."""
         out = dict(self.plant)
-        if model is not None:
-            out["model"] = model
+        if equations is not None:
+            out["equations"] = equations
         out.update({v: self.lean for v in lean})
         return out
 
-    def controller_values(self, model: int | None = None) -> dict[str, int | float]:
-        """The gains, then the `model` switch when given."""
-        return dict(self.gains) | ({} if model is None else {"model": model})
+    def controller_values(self, equations: int | None = None) -> dict[str, int | float]:
+        """The gains, then the `equations` switch when given."""
+        return dict(self.gains) | ({} if equations is None else {"equations": equations})
 
 
 _KINDS = {str: "a string", int: "an integer", list: "a list", dict: "an object",
@@ -103,7 +103,7 @@ def load(path: Path = DATA) -> tuple[str, dict[str, Model], dict[str, Experiment
     for i, m in enumerate(r.get(d, "models", list, "the file")):
         where = f"models[{i}]"
         name = r.get(m, "name", str, where)
-        models[name] = Model(name, r.get(m, "model", int, where), r.get(m, "text", str, where))
+        models[name] = Model(name, r.get(m, "equations", int, where), r.get(m, "text", str, where))
     experiments = {}
     for i, e in enumerate(r.get(d, "experiments", list, "the file")):
         where = f"experiments[{i}]"
@@ -124,5 +124,5 @@ def load(path: Path = DATA) -> tuple[str, dict[str, Model], dict[str, Experiment
 
 
 PLANT, MODELS, EXPERIMENTS = load()
-#: The `model` parameter's values by name and back.
-MODEL_NAMES: dict[int, str] = {m.model: m.name for m in MODELS.values()}
+#: The model names by the value of the `equations` parameter.
+MODEL_NAMES: dict[int, str] = {m.equations: m.name for m in MODELS.values()}

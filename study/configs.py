@@ -21,7 +21,7 @@ EXTRA_OUTPUTS = {"AdaptiveFuzzy": ("v1_unsat", "v2_unsat")}
 class LoopConfig:
     name: str  # e.g. "fl-printed"
     controller: str  # model identifier of the controller FMU
-    model: int  # 1 printed, 2 consistent
+    equations: int  # the FMUs' `equations` parameter: 1 printed, 2 consistent
     stop: float  # default horizon [s]
     plant_sets: tuple[tuple[str, float], ...]
     controller_sets: tuple[tuple[str, float], ...]
@@ -38,24 +38,24 @@ class LoopConfig:
 
     @property
     def model_name(self) -> str:
-        return MODEL_NAMES[self.model]
+        return MODEL_NAMES[self.equations]
 
 
-def _loop(e: Experiment, model: int) -> LoopConfig:
-    """Experiment `e` on one plant model: both FMUs get `model`, the plant starts leaning in
+def _loop(e: Experiment, equations: int) -> LoopConfig:
+    """Experiment `e` on one plant model: both FMUs get `equations`, the plant starts leaning in
     roll and pitch."""
     return LoopConfig(
-        name=f"{e.short}-{MODEL_NAMES[model]}",
+        name=f"{e.short}-{MODEL_NAMES[equations]}",
         controller=e.controller,
-        model=model,
+        equations=equations,
         stop=e.stop,
-        plant_sets=tuple(e.plant_values(model).items()),
-        controller_sets=tuple(e.controller_values(model).items()),
+        plant_sets=tuple(e.plant_values(equations).items()),
+        controller_sets=tuple(e.controller_values(equations).items()),
         commands=e.commands,
         extra_outputs=EXTRA_OUTPUTS.get(e.controller, ()),
     )
 
 
 CONFIGS: dict[str, LoopConfig] = {
-    c.name: c for e in EXPERIMENTS.values() for c in (_loop(e, m.model) for m in MODELS.values())
+    c.name: c for e in EXPERIMENTS.values() for c in (_loop(e, m.equations) for m in MODELS.values())
 }

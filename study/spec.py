@@ -197,7 +197,7 @@ class StudySpec:
         for p in self.levels:
             if not (0 <= p < 100):
                 raise SpecError(f"--levels: {p}%: a level must be in [0, 100) %")
-        consistent = any(CONFIGS[c].model == 2 for c in self.configs)
+        consistent = any(CONFIGS[c].equations == 2 for c in self.configs)
         for level in sorted(set(self.levels)) or [None]:
             dists = self.dists(level)
             for n, d in dists.items():

@@ -31,7 +31,7 @@ def test_5_1_short_run_uses_the_requested_start(tmp_path):
     assert s["initial_deg"]["requested_beta"] == EXPERIMENTS["5-1"].lean_deg
     assert s["initial_deg"]["beta_t0"] == s["initial_deg"]["requested_beta"]
     assert s["start_values"]["FeedbackLinearization.kp1"] == EXPERIMENTS["5-1"].gains["kp1"]
-    assert s["model_parameter"] == {"FeedbackLinearization": 1, "UnicyclePlant": 1}
+    assert s["equations"] == {"FeedbackLinearization": 1, "UnicyclePlant": 1}
     assert s["end_time_s"] == 0.3 and s["completed"]
     assert set(s["figures"]) == {"roll.png", "pitch.png", "torques.png", "wheel_angles.png"}
 
@@ -42,7 +42,7 @@ def test_5_2_layout_and_limit_come_from_the_fmu(tmp_path):
             "AdaptiveFuzzy.mf_sigma_rate=0.7")
     print("5-2 0.2 s layouts:", s["membership_layouts"], "v_max", s["v_max_V"])
     assert s["v_max_V"] == 40.0  # the user's --set wins over the preset 50
-    assert s["model_parameter"] == {"AdaptiveFuzzy": 2, "UnicyclePlant": 2}
+    assert s["equations"] == {"AdaptiveFuzzy": 2, "UnicyclePlant": 2}
     angle, rate = s["membership_layouts"]["angle"], s["membership_layouts"]["rate"]
     assert angle["n"] == 3
     # Width 0 = the spacing of the centres, 2 span / (n - 1), as the parameter declares.

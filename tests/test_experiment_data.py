@@ -70,7 +70,7 @@ def test_the_check_finds_a_copy(tmp_path):
 
 def test_the_data_as_loaded():
     assert PLANT == "UnicyclePlant"
-    assert [m.model for m in MODELS.values()] == [1, 2]
+    assert [m.equations for m in MODELS.values()] == [1, 2]
     assert list(EXPERIMENTS) == ["5-1", "5-2"]
     for e in EXPERIMENTS.values():
         assert e.step == 1e-3
@@ -78,8 +78,8 @@ def test_the_data_as_loaded():
         # The description states the lean the numbers give.
         assert f"initial lean {e.lean_deg:g} deg" in e.description, e.description
         values = e.plant_values(2)
-        assert values["model"] == 2 and values["beta"] == values["xi"] == e.lean
-        assert list(e.controller_values(1))[-1] == "model"
+        assert values["equations"] == 2 and values["beta"] == values["xi"] == e.lean
+        assert list(e.controller_values(1))[-1] == "equations"
     assert EXPERIMENTS["5-2"].plant["d_omega"] == math.pi
     assert {e.stop for e in EXPERIMENTS.values()} == {5.0, 10.0}
 
@@ -88,7 +88,7 @@ def test_the_data_as_loaded():
     (lambda d: d.pop("step"), "the file has no 'step'"),
     (lambda d: d["experiments"][0].pop("gains"), "experiments[0] has no 'gains'"),
     (lambda d: d["experiments"][1]["plant"].update(d_omega="pi"), "experiments[1].plant.d_omega = 'pi' is not a number"),
-    (lambda d: d["models"][0].update(model="1"), "models[0].model = '1' is not an integer"),
+    (lambda d: d["models"][0].update(equations="1"), "models[0].equations = '1' is not an integer"),
 ])
 def test_a_damaged_file_is_refused_by_key(tmp_path, damage, message):
     d = json.loads(DATA.read_text())

@@ -100,13 +100,13 @@ def test_a_fall_inside_one_long_step_is_found(instance, model):
     only at communication points, it returned fmi2OK with the robot carried through the fall, or
     failed with 'more than 100000 steps')."""
     short = instance("UnicyclePlant")
-    short.initialize(beta=0.3, model=model)
+    short.initialize(beta=0.3, equations=model)
     status, t_fall = fall_time(short, H)
     assert status == DISCARD
     x_fall = short.get_reals(STATE_NAMES)
     for h in (1.0, 2.0, 5.0, 1e6):
         p = instance("UnicyclePlant")
-        p.initialize(beta=0.3, model=model)
+        p.initialize(beta=0.3, equations=model)
         status = p.do_step(0.0, h)
         t = p.last_successful_time()
         x = p.get_reals(STATE_NAMES)

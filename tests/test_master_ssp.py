@@ -42,8 +42,8 @@ def test_ssp_run_equals_the_command_line_run(name, tmp_path):
     a, b = tmp_path / "ssp.csv", tmp_path / "fmu.csv"
     res = master("--ssp", str(ssp), "--quiet", "--out", str(a))
     assert res.returncode == 0, res.stderr
-    sets = [f"{PLANT}.{k}={v!r}" for k, v in e.plant_values(model.model, lean=("beta_0", "xi_0")).items()]
-    sets += [f"{e.controller}.{k}={v!r}" for k, v in e.controller_values(model.model).items()]
+    sets = [f"{PLANT}.{k}={v!r}" for k, v in e.plant_values(model.equations, lean=("beta_0", "xi_0")).items()]
+    sets += [f"{e.controller}.{k}={v!r}" for k, v in e.controller_values(model.equations).items()]
     res = master("--fmu", str(FMU_DIR / f"{PLANT}.fmu"), "--fmu", str(FMU_DIR / f"{e.controller}.fmu"),
                  "--algorithm", "jacobi", "--step", repr(e.step), "--stop", repr(e.stop), "--quiet",
                  "--out", str(b), "--set", *sets)

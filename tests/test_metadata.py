@@ -36,7 +36,7 @@ def test_metadata(model_id):
     assert md.author and md.copyright and md.license == "MIT OR Apache-2.0"
     assert md.generationDateAndTime == "2026-12-16T00:00:00Z"
     variables = {v.name: v for v in md.modelVariables}
-    for name in ("actuation", "model", "fuzzy_inputs"):
+    for name in ("actuation", "equations", "fuzzy_inputs"):
         if name in variables:
             v = variables[name]
             assert v.type == "Integer", f"{name}: libcosim ignores Enumeration variables"

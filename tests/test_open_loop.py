@@ -19,7 +19,7 @@ CASES = {
 
 def fmpy_run(instance, actuation, model, inputs, params):
     p = instance("UnicyclePlant")
-    p.initialize(actuation=actuation, model=model, **params, **inputs, **TILTED)
+    p.initialize(actuation=actuation, equations=model, **params, **inputs, **TILTED)
     rows = [[0.0] + p.get_reals(STATE_NAMES)]
     t = 0.0
     for _ in range(round(T_END / H)):
@@ -35,7 +35,7 @@ def test_fmpy_equals_rust(instance, rust_open_loop, strategy, model):
     actuation, inputs, cli, params = CASES[strategy]
     ours = fmpy_run(instance, actuation, model, inputs, params)
     rust = rust_open_loop(
-        actuation=actuation, model=model, t_end=T_END, h=H,
+        actuation=actuation, equations=model, t_end=T_END, h=H,
         beta0=TILTED["beta"], xi0=TILTED["xi"], theta_dot0=TILTED["theta_dot"],
         d_amplitude=params.get("d_amplitude", 0.0), d_omega=params.get("d_omega", 0.0), **cli,
     )

@@ -48,9 +48,9 @@ LOOP_SECONDS, H = 1.0, 1e-3
 _E51, _E52 = EXPERIMENTS["5-1"], EXPERIMENTS["5-2"]
 LOOPS = {
     "FeedbackLinearization": ({"beta": _E51.lean, "xi": _E51.lean}, {}, ("T_theta", "T_psi")),
-    "AdaptiveFuzzy": ({"beta": _E52.lean, "xi": _E52.lean, "actuation": _E52.plant["actuation"], "model": 1,
+    "AdaptiveFuzzy": ({"beta": _E52.lean, "xi": _E52.lean, "actuation": _E52.plant["actuation"], "equations": 1,
                        "d_amplitude": float(_E52.plant["d_amplitude"]), "d_omega": _E52.plant["d_omega"]},
-                      {"model": 1}, _E52.commands),
+                      {"equations": 1}, _E52.commands),
 }
 
 

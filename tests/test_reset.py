@@ -41,7 +41,7 @@ def same(a, b):
 
 def test_plant_reset_restores_start_values(instance):
     p = instance("UnicyclePlant")
-    p.initialize(model=2, actuation=2, M=14.0, rtol=1e-6, beta=0.2, xi=-0.1, psi_dot=1.0, v1=4.0, v2=-3.0, d_amplitude=2.0, d_omega=3.0)
+    p.initialize(equations=2, actuation=2, M=14.0, rtol=1e-6, beta=0.2, xi=-0.1, psi_dot=1.0, v1=4.0, v2=-3.0, d_amplitude=2.0, d_omega=3.0)
     t = 0.0
     for _ in range(30):
         p.step_ok(t, H)
@@ -54,7 +54,7 @@ def test_plant_reset_restores_start_values(instance):
     got = fresh_run(p)
     assert all(same(a, b) for a, b in zip(got, expected))
     # The fresh run starts upright at rest with the start values of the XML.
-    for name in ("M", "rtol", "model", "actuation", "v1", "beta", "xi"):
+    for name in ("M", "rtol", "equations", "actuation", "v1", "beta", "xi"):
         assert got[0][name] == p.unpacked.start(name), name
     assert p.last_successful_time() == pytest.approx(50 * H, abs=1e-15)
 
@@ -77,7 +77,7 @@ def test_plant_reset_after_a_fall(instance):
 
 def test_controller_reset_restores_start_values(instance):
     c = instance("FeedbackLinearization")
-    c.initialize(model=2, kp1=100.0, beta=0.3, xi=0.2, beta_dot=1.0)
+    c.initialize(equations=2, kp1=100.0, beta=0.3, xi=0.2, beta_dot=1.0)
     c.step_ok(0.0, H)
     changed = all_values(c)
     assert changed["T_theta"] != 0.0 or changed["T_psi"] != 0.0

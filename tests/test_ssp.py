@@ -114,8 +114,8 @@ def test_ssp_file_matches_the_fmus_inside(name, tmp_path):
     assert float(de.get("stopTime")) == SYSTEMS[name]
     # The experiment's numbers (to the bit), and nothing else in the sets.
     p = parameters(name)
-    want = {f"Plant.{k}": v for k, v in e.plant_values(model.model, lean=("beta_0", "xi_0")).items()}
-    want |= {f"Controller.{k}": v for k, v in e.controller_values(model.model).items()}
+    want = {f"Plant.{k}": v for k, v in e.plant_values(model.equations, lean=("beta_0", "xi_0")).items()}
+    want |= {f"Controller.{k}": v for k, v in e.controller_values(model.equations).items()}
     assert set(p) == set(want), set(p) ^ set(want)
     for k, v in want.items():
         assert (int(p[k]) if isinstance(v, int) else float(p[k])) == v, (k, p[k], v)

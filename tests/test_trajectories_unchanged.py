@@ -32,9 +32,9 @@ def experiments():
     as experiments/paper.json defines them."""
     for model in MODELS.values():
         for e in EXPERIMENTS.values():
-            sets = {f"{PLANT}.{k}": repr(v) for k, v in e.plant_values(model.model).items()}
-            sets |= {f"{e.controller}.{k}": repr(v) for k, v in e.controller_values(model.model).items()}
-            yield f"{e.name}-model{model.model}", e.controller, e.stop, sets
+            sets = {f"{PLANT}.{k}": repr(v) for k, v in e.plant_values(model.equations).items()}
+            sets |= {f"{e.controller}.{k}": repr(v) for k, v in e.controller_values(model.equations).items()}
+            yield f"{e.name}-model{model.equations}", e.controller, e.stop, sets
 
 
 def run(controller, stop, sets, out: Path):

@@ -55,7 +55,7 @@ def consistent_energy(x, p):
 @pytest.mark.parametrize("model", [1, 2])
 def test_unpowered_motors_only_dissipate(instance, model):
     p = instance("UnicyclePlant")
-    p.initialize(actuation=2, model=model, v1=0.0, v2=0.0, **START)
+    p.initialize(actuation=2, equations=model, v1=0.0, v2=0.0, **START)
     par = dict(zip(PARAMS, p.get(*PARAMS)))
     n, k_b, R_a = par["n_gear"], par["k_b"], par["R_a"]
     c = par["k_m"] * k_b / R_a + par["B_m"]

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AdaptiveFuzzy" guid="{addece8f-cae1-712f-4725-658daba62156}" description="Indirect adaptive fuzzy controller of the single-wheel robot (voltage strategy, Fateh and Keighobadi section 4)" author="The unicycle-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 the unicycle-fmu authors" license="MIT OR Apache-2.0" generationTool="unicycle-fmu model-description" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AdaptiveFuzzy" guid="{272d53ac-4bae-564e-47e2-c91eb5d9b0c9}" description="Indirect adaptive fuzzy controller of the single-wheel robot (voltage strategy, Fateh and Keighobadi section 4)" author="The unicycle-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 the unicycle-fmu authors" license="MIT OR Apache-2.0" generationTool="unicycle-fmu model-description" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AdaptiveFuzzy" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -99,12 +99,12 @@
       <Real unit="V" start="50" min="0"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="g1" valueReference="10" description="Gain g1 of v1 = F1 + g1 beta_ddot; 0 = computed from the nominal parameters (R_a/k_m n A22 at upright)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="V.s2/rad" start="0" min="0"/>
+    <ScalarVariable name="g1" valueReference="10" description="Gain g1 of v1 = F1 + g1 beta_ddot, used when g_from_nominal is false (start: the nominal value for the default parameters)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V.s2/rad" start="3.4486000000000008" min="0"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="g2" valueReference="11" description="Gain g2 of v2 = F2 + g2 xi_ddot; 0 = computed from the nominal parameters (R_a/k_m n A33 at upright)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="V.s2/rad" start="0" min="0"/>
+    <ScalarVariable name="g2" valueReference="11" description="Gain g2 of v2 = F2 + g2 xi_ddot, used when g_from_nominal is false (start: the nominal value for the default parameters)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V.s2/rad" start="2.2418128000000004" min="0"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="mf_sets_angle" valueReference="12" description="Number of Gaussian fuzzy sets on the angle input (beta for loop 1, xi for loop 2)" causality="parameter" variability="fixed" initial="exact">
@@ -123,12 +123,12 @@
       <Real unit="rad/s" start="3" min="0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="mf_sigma_angle" valueReference="16" description="Width of the angle sets; 0 = the spacing of the centres" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0" min="0"/>
+    <ScalarVariable name="mf_sigma_angle" valueReference="16" description="Width of the angle sets, used when mf_sigma_from_spacing is false (start: the spacing of the default centres)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.15" min="0"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="mf_sigma_rate" valueReference="17" description="Width of the rate sets; 0 = the spacing of the centres" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0" min="0"/>
+    <ScalarVariable name="mf_sigma_rate" valueReference="17" description="Width of the rate sets, used when mf_sigma_from_spacing is false (start: the spacing of the default centres)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="1.5" min="0"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="mf_centre_angle" valueReference="18" description="Centre of the angle partition: set centres lie on [centre - span, centre + span]" causality="parameter" variability="fixed" initial="exact">
@@ -147,15 +147,15 @@
       <Real unit="V" start="0"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="projection_bound" valueReference="22" description="Robust modification: keep every consequent within +-bound; 0 = off" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="V" start="0" min="0"/>
+    <ScalarVariable name="projection_bound" valueReference="22" description="Robust modification: keep every consequent within +-projection_bound when use_projection is true" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" start="100" min="0"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="freeze_when_saturated" valueReference="23" description="Robust modification: no adaptation while the loop&apos;s voltage saturates" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="model" valueReference="24" description="Integer switch, nominal model for g1, g2: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="equations" valueReference="24" description="Integer switch, nominal model for g1, g2: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 26 -->
@@ -195,7 +195,7 @@
       <Real unit="kg.m2" start="1.76" min="0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="I_wz" valueReference="34" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="I_wz" valueReference="34" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by equations = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="1.74" min="0"/>
     </ScalarVariable>
     <!-- index 36 -->
@@ -305,6 +305,18 @@
     <!-- index 62 -->
     <ScalarVariable name="saturated2" valueReference="61" description="Whether v2 is limited to +-v_max" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="g_from_nominal" valueReference="62" description="Whether g1, g2 are computed from the nominal parameters (R_a/k_m n A22 and A33 at upright, of the equations chosen); false = the parameters g1, g2" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="mf_sigma_from_spacing" valueReference="63" description="Whether the widths of the sets are the spacing of their centres; false = the parameters mf_sigma_angle, mf_sigma_rate" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="use_projection" valueReference="64" description="Robust modification on or off: whether every consequent is kept within +-projection_bound" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FeedbackLinearization" guid="{f2160cd0-b6c6-0f3b-ab27-678f1a33f99e}" description="Feedback-linearization controller of the single-wheel robot (torque strategy, Fateh and Keighobadi section 3)" author="The unicycle-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 the unicycle-fmu authors" license="MIT OR Apache-2.0" generationTool="unicycle-fmu model-description" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FeedbackLinearization" guid="{79d7bed9-4ae4-5e9c-7300-1c78f4e07395}" description="Feedback-linearization controller of the single-wheel robot (torque strategy, Fateh and Keighobadi section 3)" author="The unicycle-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 the unicycle-fmu authors" license="MIT OR Apache-2.0" generationTool="unicycle-fmu model-description" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FeedbackLinearization" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s">
@@ -57,11 +57,11 @@
       <Real unit="1/s" start="16" min="0"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="torque_limit" valueReference="4" description="Clamp each output torque to +-torque_limit; 0 = no limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="0" min="0"/>
+    <ScalarVariable name="torque_limit" valueReference="4" description="Each output torque is clamped to +-torque_limit when use_torque_limit is true" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="100" min="0"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="model" valueReference="5" description="Integer switch, internal model of the law: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="equations" valueReference="5" description="Integer switch, internal model of the law: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 7 -->
@@ -101,7 +101,7 @@
       <Real unit="kg.m2" start="1.76" min="0"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="I_wz" valueReference="15" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="I_wz" valueReference="15" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by equations = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="1.74" min="0"/>
     </ScalarVariable>
     <!-- index 17 -->
@@ -163,6 +163,10 @@
     <!-- index 31 -->
     <ScalarVariable name="T_psi" valueReference="30" description="Torque on the small wheels" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="use_torque_limit" valueReference="31" description="Whether torque_limit clamps each output torque; false = no limit" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="UnicyclePlant" guid="{aad5fe29-95bf-fab9-6887-fa2d4442a190}" description="Electrical single-wheel robot (Fateh and Keighobadi): 4-DOF omni-wheel unicycle with two DC motors, torque or voltage strategy" author="The unicycle-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 the unicycle-fmu authors" license="MIT OR Apache-2.0" generationTool="unicycle-fmu model-description" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="UnicyclePlant" guid="{914012f9-616f-d882-9c14-cbbe253f99bf}" description="Electrical single-wheel robot (Fateh and Keighobadi): 4-DOF omni-wheel unicycle with two DC motors, torque or voltage strategy" author="The unicycle-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 the unicycle-fmu authors" license="MIT OR Apache-2.0" generationTool="unicycle-fmu model-description" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="UnicyclePlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -95,7 +95,7 @@
       <Real unit="kg.m2" start="1.76" min="0"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="I_wz" valueReference="9" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="I_wz" valueReference="9" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by equations = 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="1.74" min="0"/>
     </ScalarVariable>
     <!-- index 11 -->
@@ -139,7 +139,7 @@
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="model" valueReference="20" description="Integer switch: 1 = equations of motion as printed in the paper; 2 = physically consistent variant (motors act on relative angles)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="equations" valueReference="20" description="Integer switch: 1 = equations of motion as printed in the paper; 2 = physically consistent variant (motors act on relative angles)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <!-- index 22 -->
@@ -163,8 +163,8 @@
       <Real unit="1" start="0.0000000001" min="0.0000000000000001" max="1"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="h_max" valueReference="26" description="Largest internal integrator step; 0 = limited only by the communication step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0" min="0"/>
+    <ScalarVariable name="h_max" valueReference="26" description="Largest internal integrator step when use_h_max is true" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.001" min="0"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="T_theta" valueReference="27" description="Torque on the big wheel (torque strategy)" causality="input" variability="continuous">
@@ -191,35 +191,35 @@
       <Real unit="V" start="0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="theta" valueReference="33" description="Rotation angle of the big wheel; the run starts from this start value unless parameter theta_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx">
+    <ScalarVariable name="theta" valueReference="33" description="Rotation angle of the big wheel; the run starts from the value set last of this start value and parameter theta_0" causality="output" variability="continuous" initial="approx">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="psi" valueReference="34" description="Rotation angle of the small wheels; the run starts from this start value unless parameter psi_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx">
+    <ScalarVariable name="psi" valueReference="34" description="Rotation angle of the small wheels; the run starts from the value set last of this start value and parameter psi_0" causality="output" variability="continuous" initial="approx">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="beta" valueReference="35" description="Roll: left-right lean; the run starts from this start value unless parameter beta_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx">
+    <ScalarVariable name="beta" valueReference="35" description="Roll: left-right lean; the run starts from the value set last of this start value and parameter beta_0" causality="output" variability="continuous" initial="approx">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="xi" valueReference="36" description="Pitch: forward-back lean; the run starts from this start value unless parameter xi_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx">
+    <ScalarVariable name="xi" valueReference="36" description="Pitch: forward-back lean; the run starts from the value set last of this start value and parameter xi_0" causality="output" variability="continuous" initial="approx">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="theta_dot" valueReference="37" description="Rate of theta; the run starts from this start value unless parameter theta_dot_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx">
+    <ScalarVariable name="theta_dot" valueReference="37" description="Rate of theta; the run starts from the value set last of this start value and parameter theta_dot_0" causality="output" variability="continuous" initial="approx">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="psi_dot" valueReference="38" description="Rate of psi; the run starts from this start value unless parameter psi_dot_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx">
+    <ScalarVariable name="psi_dot" valueReference="38" description="Rate of psi; the run starts from the value set last of this start value and parameter psi_dot_0" causality="output" variability="continuous" initial="approx">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="beta_dot" valueReference="39" description="Roll rate; the run starts from this start value unless parameter beta_dot_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx">
+    <ScalarVariable name="beta_dot" valueReference="39" description="Roll rate; the run starts from the value set last of this start value and parameter beta_dot_0" causality="output" variability="continuous" initial="approx">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="xi_dot" valueReference="40" description="Pitch rate; the run starts from this start value unless parameter xi_dot_0 is nonzero (then that wins)" causality="output" variability="continuous" initial="approx">
+    <ScalarVariable name="xi_dot" valueReference="40" description="Pitch rate; the run starts from the value set last of this start value and parameter xi_dot_0" causality="output" variability="continuous" initial="approx">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
     <!-- index 42 -->
@@ -251,36 +251,40 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="theta_0" valueReference="48" description="Initial value of theta (Rotation angle of the big wheel); when nonzero it wins over the start value of output theta, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="theta_0" valueReference="48" description="Initial value of theta (Rotation angle of the big wheel); of this parameter and the start value of output theta the one set last wins (any value, 0 included)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="psi_0" valueReference="49" description="Initial value of psi (Rotation angle of the small wheels); when nonzero it wins over the start value of output psi, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="psi_0" valueReference="49" description="Initial value of psi (Rotation angle of the small wheels); of this parameter and the start value of output psi the one set last wins (any value, 0 included)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="beta_0" valueReference="50" description="Initial value of beta (Roll: left-right lean); when nonzero it wins over the start value of output beta, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beta_0" valueReference="50" description="Initial value of beta (Roll: left-right lean); of this parameter and the start value of output beta the one set last wins (any value, 0 included)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="xi_0" valueReference="51" description="Initial value of xi (Pitch: forward-back lean); when nonzero it wins over the start value of output xi, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="xi_0" valueReference="51" description="Initial value of xi (Pitch: forward-back lean); of this parameter and the start value of output xi the one set last wins (any value, 0 included)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="theta_dot_0" valueReference="52" description="Initial value of theta_dot (Rate of theta); when nonzero it wins over the start value of output theta_dot, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="theta_dot_0" valueReference="52" description="Initial value of theta_dot (Rate of theta); of this parameter and the start value of output theta_dot the one set last wins (any value, 0 included)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="psi_dot_0" valueReference="53" description="Initial value of psi_dot (Rate of psi); when nonzero it wins over the start value of output psi_dot, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="psi_dot_0" valueReference="53" description="Initial value of psi_dot (Rate of psi); of this parameter and the start value of output psi_dot the one set last wins (any value, 0 included)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="beta_dot_0" valueReference="54" description="Initial value of beta_dot (Roll rate); when nonzero it wins over the start value of output beta_dot, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beta_dot_0" valueReference="54" description="Initial value of beta_dot (Roll rate); of this parameter and the start value of output beta_dot the one set last wins (any value, 0 included)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="xi_dot_0" valueReference="55" description="Initial value of xi_dot (Pitch rate); when nonzero it wins over the start value of output xi_dot, 0 leaves that start value in force" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="xi_dot_0" valueReference="55" description="Initial value of xi_dot (Pitch rate); of this parameter and the start value of output xi_dot the one set last wins (any value, 0 included)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="use_h_max" valueReference="56" description="Whether h_max bounds the integrator&apos;s internal steps; false = only the communication step does" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

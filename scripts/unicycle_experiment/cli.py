@@ -11,7 +11,8 @@
      data). Figures: membership functions (from the controller's mf_* parameters), deviations,
      F1_hat and F2_hat, motor voltages (saturated and unsaturated).
 
---model consistent sets model=2 on every FMU that declares a `model` parameter. Extra --set
+--model consistent sets equations=2 on every FMU that declares an `equations` parameter (the
+consistent model's equations; --model names the model, `equations` is the FMUs' switch). Extra --set
 values are passed to the master after the presets (the last one wins). Results go to DIR
 (default out/<experiment>-<model>/ in the repository): result.csv, initial-values.csv (the
 FMUs' parameters after initialization, which the analysis uses), master.log, PNG figures,
@@ -46,7 +47,7 @@ def parse_args(argv):
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--experiment", default="5-1", choices=list(EXPERIMENTS))
     p.add_argument("--model", default="printed", choices=["printed", "consistent"],
-                   help="consistent: set model=2 on every FMU that has a `model` parameter")
+                   help="consistent: set equations=2 on every FMU that has an `equations` parameter")
     p.add_argument("--out", type=Path, help="output directory [out/<experiment>-<model>/]")
     p.add_argument("--master", type=Path, default=DEFAULT_MASTER,
                    help=f"cosim-master binary [{DEFAULT_MASTER.relative_to(REPO)}]")
@@ -82,13 +83,13 @@ def read_fmus(exp: Experiment, fmu_dir: Path) -> dict[str, Fmu]:
 
 
 def start_values(exp: Experiment, fmus: dict[str, Fmu], args) -> list[str]:
-    """Presets, the model switch, then the user's --set (passed through unparsed)."""
+    """Presets, the `equations` switch, then the user's --set (passed through unparsed)."""
     sets = list(exp.sets)
     if args.model == "consistent":
-        switched = [name for name, f in fmus.items() if f.has("model", "parameter")]
+        switched = [name for name, f in fmus.items() if f.has("equations", "parameter")]
         if not switched:
-            raise SystemExit("error: --model consistent, but no FMU declares a `model` parameter")
-        sets += [f"{name}.model=2" for name in switched]
+            raise SystemExit("error: --model consistent, but no FMU declares an `equations` parameter")
+        sets += [f"{name}.equations=2" for name in switched]
     return sets + args.sets
 
 
@@ -106,13 +107,13 @@ def obtain_result(args, exp: Experiment, fmus: dict[str, Fmu], out: Path):
                       start_values(exp, fmus, args), out, args.algorithm)
 
 
-def model_values(res: Result, fmus: dict[str, Fmu]) -> dict[str, int]:
-    return {name: int(res.value(f"{name}.model")) for name in fmus
-            if res.value(f"{name}.model") is not None}
+def equations_values(res: Result, fmus: dict[str, Fmu]) -> dict[str, int]:
+    return {name: int(res.value(f"{name}.equations")) for name in fmus
+            if res.value(f"{name}.equations") is not None}
 
 
 def print_header(exp: Experiment, args, res: Result, models: dict[str, int]):
-    switches = ", ".join(f"{k}.model={v}" for k, v in models.items()) or "no model parameter"
+    switches = ", ".join(f"{k}.equations={v}" for k, v in models.items()) or "no equations parameter"
     print(f"\nExperiment {exp.name}, model {args.model} ({switches})")
     if res.discard_time is not None:
         print(f"  the run stopped: fmi2Discard, last successful time {fmt(res.discard_time, 's')} "
@@ -126,7 +127,7 @@ def summary(exp, args, res: Result, models, command, metrics) -> dict:
     return {
         "experiment": exp.name,
         "model": args.model,
-        "model_parameter": models,
+        "equations": models,
         "algorithm": args.algorithm,
         "step_s": exp.step,
         "stop_s": exp.stop,
@@ -158,7 +159,7 @@ def main(argv=None) -> int:
     if len(res.t) == 0:
         print("error: the result has no rows", file=sys.stderr)
         return 1
-    models = model_values(res, fmus)
+    models = equations_values(res, fmus)
     print_header(exp, args, res, models)
     if exp.name == "5-1":
         metrics = analysis_5_1.analyse(res, out)

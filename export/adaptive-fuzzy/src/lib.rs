@@ -31,18 +31,24 @@ pub struct Config {
     pub q12: f64,
     pub q22: f64,
     pub v_max: f64,
+    /// Whether g1, g2 are computed from the nominal parameters (otherwise the given ones).
+    pub g_from_nominal: bool,
     pub g1: f64,
     pub g2: f64,
     pub mf_sets_angle: i32,
     pub mf_sets_rate: i32,
     pub mf_span_angle: f64,
     pub mf_span_rate: f64,
+    /// Whether the widths are the spacing of the centres (otherwise the given ones).
+    pub mf_sigma_from_spacing: bool,
     pub mf_sigma_angle: f64,
     pub mf_sigma_rate: f64,
     pub mf_centre_angle: f64,
     pub mf_centre_rate: f64,
     pub fuzzy_inputs: i32,
     pub f_hat_init: f64,
+    /// Whether the projection keeps the consequents within +-projection_bound.
+    pub use_projection: bool,
     pub projection_bound: f64,
     pub freeze_when_saturated: bool,
 }
@@ -50,6 +56,12 @@ pub struct Config {
 impl Default for Config {
     fn default() -> Self {
         let layout = LoopConfig::default_layout();
+        // The values the switches compute for the defaults: turning a switch off alone changes
+        // nothing.
+        let g = nominal_gains(
+            &Robot::new(Variant::from_number(1), RobotParams::default()),
+            &MotorParams::default(),
+        );
         Self {
             kp1: 400.0,
             kd1: 40.0,
@@ -61,19 +73,22 @@ impl Default for Config {
             q12: PAPER_Q[0][1],
             q22: PAPER_Q[1][1],
             v_max: PAPER_V_MAX,
-            g1: 0.0,
-            g2: 0.0,
+            g_from_nominal: true,
+            g1: g[0],
+            g2: g[1],
             mf_sets_angle: layout.sets[0] as i32,
             mf_sets_rate: layout.sets[1] as i32,
             mf_span_angle: layout.span[0],
             mf_span_rate: layout.span[1],
-            mf_sigma_angle: 0.0,
-            mf_sigma_rate: 0.0,
+            mf_sigma_from_spacing: true,
+            mf_sigma_angle: layout.sigma[0],
+            mf_sigma_rate: layout.sigma[1],
             mf_centre_angle: 0.0,
             mf_centre_rate: 0.0,
             fuzzy_inputs: 1,
             f_hat_init: 0.0,
-            projection_bound: 0.0,
+            use_projection: false,
+            projection_bound: 2.0 * PAPER_V_MAX,
             freeze_when_saturated: false,
         }
     }
@@ -94,7 +109,7 @@ pub struct Outputs {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AfFmu {
     pub cfg: Config,
-    pub model: i32,
+    pub equations: i32,
     pub robot: RobotParams,
     pub motors: MotorParams,
     pub x: Coordinates,
@@ -108,7 +123,7 @@ impl Default for AfFmu {
     fn default() -> Self {
         Self {
             cfg: Config::default(),
-            model: 1,
+            equations: 1,
             robot: RobotParams::default(),
             motors: MotorParams::default(),
             x: Coordinates::default(),
@@ -120,24 +135,16 @@ impl Default for AfFmu {
 }
 
 impl AfFmu {
-    /// The gains g1, g2 in use: set by hand, or from the nominal model at upright.
+    /// The gains g1, g2 in use: from the nominal model at upright, or set by hand.
     pub fn gains(&self) -> [f64; 2] {
-        let nominal = nominal_gains(
-            &Robot::new(Variant::from_number(self.model), self.robot),
-            &self.motors,
-        );
-        [
-            if self.cfg.g1 > 0.0 {
-                self.cfg.g1
-            } else {
-                nominal[0]
-            },
-            if self.cfg.g2 > 0.0 {
-                self.cfg.g2
-            } else {
-                nominal[1]
-            },
-        ]
+        if self.cfg.g_from_nominal {
+            nominal_gains(
+                &Robot::new(Variant::from_number(self.equations), self.robot),
+                &self.motors,
+            )
+        } else {
+            [self.cfg.g1, self.cfg.g2]
+        }
     }
 
     fn build(&self) -> Result<AdaptiveFuzzy, String> {
@@ -146,10 +153,8 @@ impl AfFmu {
             [c.mf_sets_angle as usize, c.mf_sets_rate as usize],
             [c.mf_span_angle, c.mf_span_rate],
         );
-        for (j, sigma) in [c.mf_sigma_angle, c.mf_sigma_rate].into_iter().enumerate() {
-            if sigma > 0.0 {
-                layout.sigma[j] = sigma;
-            }
+        if !c.mf_sigma_from_spacing {
+            layout.sigma = [c.mf_sigma_angle, c.mf_sigma_rate];
         }
         layout.offset = [c.mf_centre_angle, c.mf_centre_rate];
         let inputs = if c.fuzzy_inputs == 2 {
@@ -168,7 +173,7 @@ impl AfFmu {
             inputs,
             layout,
             f_hat_init: c.f_hat_init,
-            projection_bound: (c.projection_bound > 0.0).then_some(c.projection_bound),
+            projection_bound: c.use_projection.then_some(c.projection_bound),
             freeze_when_saturated: c.freeze_when_saturated,
         };
         AdaptiveFuzzy::new(

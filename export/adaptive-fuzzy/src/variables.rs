@@ -1,7 +1,7 @@
 //! The AdaptiveFuzzy FMU's variables, declared once.
 
 use model_description::{field, named_fields, Check, Var};
-use robot_variables::{controller_inputs, model_switch, motor_parameters, robot_parameters};
+use robot_variables::{controller_inputs, equations_switch, motor_parameters, robot_parameters};
 
 use crate::AfFmu;
 
@@ -20,14 +20,14 @@ pub fn variables() -> Vec<Var<S>> {
         Var::parameter("Q12", "1", "Q entry (1,2) = (2,1)", field!(S: cfg.q12)),
         Var::parameter("Q22", "1", "Q entry (2,2)", field!(S: cfg.q22)).check(Check::POSITIVE),
         Var::parameter("v_max", "V", "Voltage limit of both motors", field!(S: cfg.v_max)).check(Check::POSITIVE),
-        Var::parameter("g1", "V.s2/rad", "Gain g1 of v1 = F1 + g1 beta_ddot; 0 = computed from the nominal parameters (R_a/k_m n A22 at upright)", field!(S: cfg.g1)).check(Check::NON_NEGATIVE),
-        Var::parameter("g2", "V.s2/rad", "Gain g2 of v2 = F2 + g2 xi_ddot; 0 = computed from the nominal parameters (R_a/k_m n A33 at upright)", field!(S: cfg.g2)).check(Check::NON_NEGATIVE),
+        Var::parameter("g1", "V.s2/rad", "Gain g1 of v1 = F1 + g1 beta_ddot, used when g_from_nominal is false (start: the nominal value for the default parameters)", field!(S: cfg.g1)).check(Check::POSITIVE),
+        Var::parameter("g2", "V.s2/rad", "Gain g2 of v2 = F2 + g2 xi_ddot, used when g_from_nominal is false (start: the nominal value for the default parameters)", field!(S: cfg.g2)).check(Check::POSITIVE),
         Var::parameter("mf_sets_angle", "", "Number of Gaussian fuzzy sets on the angle input (beta for loop 1, xi for loop 2)", field!(S: cfg.mf_sets_angle)).check(Check::int_range(1, 64)),
         Var::parameter("mf_sets_rate", "", "Number of Gaussian fuzzy sets on the rate input (beta_dot, xi_dot)", field!(S: cfg.mf_sets_rate)).check(Check::int_range(1, 64)),
         Var::parameter("mf_span_angle", "rad", "Angle set centres are spread evenly on [-span, span]", field!(S: cfg.mf_span_angle)).check(Check::NON_NEGATIVE).display_unit("deg"),
         Var::parameter("mf_span_rate", "rad/s", "Rate set centres are spread evenly on [-span, span]", field!(S: cfg.mf_span_rate)).check(Check::NON_NEGATIVE),
-        Var::parameter("mf_sigma_angle", "rad", "Width of the angle sets; 0 = the spacing of the centres", field!(S: cfg.mf_sigma_angle)).check(Check::NON_NEGATIVE),
-        Var::parameter("mf_sigma_rate", "rad/s", "Width of the rate sets; 0 = the spacing of the centres", field!(S: cfg.mf_sigma_rate)).check(Check::NON_NEGATIVE),
+        Var::parameter("mf_sigma_angle", "rad", "Width of the angle sets, used when mf_sigma_from_spacing is false (start: the spacing of the default centres)", field!(S: cfg.mf_sigma_angle)).check(Check::POSITIVE),
+        Var::parameter("mf_sigma_rate", "rad/s", "Width of the rate sets, used when mf_sigma_from_spacing is false (start: the spacing of the default centres)", field!(S: cfg.mf_sigma_rate)).check(Check::POSITIVE),
         Var::parameter(
             "mf_centre_angle",
             "rad",
@@ -49,9 +49,9 @@ pub fn variables() -> Vec<Var<S>> {
         )
         .check(Check::int_range(1, 2)),
         Var::parameter("f_hat_init", "V", "Initial value of every fuzzy consequent (both loops)", field!(S: cfg.f_hat_init)),
-        Var::parameter("projection_bound", "V", "Robust modification: keep every consequent within +-bound; 0 = off", field!(S: cfg.projection_bound)).check(Check::NON_NEGATIVE),
+        Var::parameter("projection_bound", "V", "Robust modification: keep every consequent within +-projection_bound when use_projection is true", field!(S: cfg.projection_bound)).check(Check::POSITIVE),
         Var::parameter("freeze_when_saturated", "", "Robust modification: no adaptation while the loop's voltage saturates", field!(S: cfg.freeze_when_saturated)),
-        model_switch(field!(S: model), "Integer switch, nominal model for g1, g2: 1 = equations as printed in the paper; 2 = physically consistent variant"),
+        equations_switch(field!(S: equations), "Integer switch, nominal model for g1, g2: 1 = equations as printed in the paper; 2 = physically consistent variant"),
     ];
     v.extend(robot_parameters::<S>());
     v.extend(motor_parameters::<S>());
@@ -66,5 +66,11 @@ pub fn variables() -> Vec<Var<S>> {
         saturated1: "", "Whether v1 is limited to +-v_max";
         saturated2: "", "Whether v2 is limited to +-v_max";
     }));
+    // Last, so that the value references of the variables above stay as they were.
+    v.extend([
+        Var::parameter("g_from_nominal", "", "Whether g1, g2 are computed from the nominal parameters (R_a/k_m n A22 and A33 at upright, of the equations chosen); false = the parameters g1, g2", field!(S: cfg.g_from_nominal)),
+        Var::parameter("mf_sigma_from_spacing", "", "Whether the widths of the sets are the spacing of their centres; false = the parameters mf_sigma_angle, mf_sigma_rate", field!(S: cfg.mf_sigma_from_spacing)),
+        Var::parameter("use_projection", "", "Robust modification on or off: whether every consequent is kept within +-projection_bound", field!(S: cfg.use_projection)),
+    ]);
     v
 }

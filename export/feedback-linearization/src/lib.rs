@@ -6,7 +6,9 @@
 use fmi_export::{CoSimulation, Logger, StepOutcome};
 use model_description::{field, Check, Description, Var};
 use robot_variables::blame::{blame, explain};
-use robot_variables::{controller_inputs, model_switch, robot_parameters, Coordinates, References};
+use robot_variables::{
+    controller_inputs, equations_switch, robot_parameters, Coordinates, References,
+};
 use serde::{Deserialize, Serialize};
 use unicycle_model::control::feedback_linearization::{torque, FlGains};
 use unicycle_model::params::RobotParams;
@@ -15,9 +17,10 @@ use unicycle_model::robot::{Equations, EquationsCache, Robot, Variant};
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FlFmu {
     pub robot: RobotParams,
-    pub model: i32,
+    pub equations: i32,
     pub gains: Gains,
-    /// 0 = no limit.
+    /// Whether `torque_limit` clamps the torques.
+    pub use_torque_limit: bool,
     pub torque_limit: f64,
     pub x: Coordinates,
     pub refs: References,
@@ -25,7 +28,7 @@ pub struct FlFmu {
     pub T_psi: f64,
     /// A cache, not state: the equations' parameter-only coefficients.
     #[serde(skip)]
-    pub equations: EquationsCache,
+    pub cache: EquationsCache,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -41,19 +44,20 @@ impl Default for FlFmu {
         let g = FlGains::default();
         Self {
             robot: RobotParams::default(),
-            model: 1,
+            equations: 1,
             gains: Gains {
                 kp1: g.kp[0],
                 kd1: g.kd[0],
                 kp2: g.kp[1],
                 kd2: g.kd[1],
             },
-            torque_limit: 0.0,
+            use_torque_limit: false,
+            torque_limit: 100.0,
             x: Coordinates::default(),
             refs: References::default(),
             T_theta: 0.0,
             T_psi: 0.0,
-            equations: EquationsCache::default(),
+            cache: EquationsCache::default(),
         }
     }
 }
@@ -72,8 +76,8 @@ fn variables() -> Vec<Var<S>> {
         Var::parameter("kd1", "1/s", "Derivative gain of the roll (beta) loop", field!(S: gains.kd1)).check(Check::POSITIVE),
         Var::parameter("kp2", "1/s2", "Proportional gain of the pitch (xi) loop", field!(S: gains.kp2)).check(Check::POSITIVE),
         Var::parameter("kd2", "1/s", "Derivative gain of the pitch (xi) loop", field!(S: gains.kd2)).check(Check::POSITIVE),
-        Var::parameter("torque_limit", "N.m", "Clamp each output torque to +-torque_limit; 0 = no limit", field!(S: torque_limit)).check(Check::NON_NEGATIVE),
-        model_switch(field!(S: model), "Integer switch, internal model of the law: 1 = equations as printed in the paper; 2 = physically consistent variant"),
+        Var::parameter("torque_limit", "N.m", "Each output torque is clamped to +-torque_limit when use_torque_limit is true", field!(S: torque_limit)).check(Check::POSITIVE),
+        equations_switch(field!(S: equations), "Integer switch, internal model of the law: 1 = equations as printed in the paper; 2 = physically consistent variant"),
     ];
     v.extend(robot_parameters::<S>());
     v.extend(controller_inputs::<S>());
@@ -90,13 +94,20 @@ fn variables() -> Vec<Var<S>> {
             "Torque on the small wheels",
             field!(S: T_psi),
         ),
+        // Last, so that the value references of the variables above stay as they were.
+        Var::parameter(
+            "use_torque_limit",
+            "",
+            "Whether torque_limit clamps each output torque; false = no limit",
+            field!(S: use_torque_limit),
+        ),
     ]);
     v
 }
 
 impl FlFmu {
     fn robot(&self) -> Robot {
-        Robot::new(Variant::from_number(self.model), self.robot)
+        Robot::new(Variant::from_number(self.equations), self.robot)
     }
 
     /// The torques for the current inputs, with `equations` those of [`FlFmu::robot`].
@@ -106,7 +117,7 @@ impl FlFmu {
             kp: [g.kp1, g.kp2],
             kd: [g.kd1, g.kd2],
         };
-        let limit = (self.torque_limit > 0.0).then_some(self.torque_limit);
+        let limit = self.use_torque_limit.then_some(self.torque_limit);
         let t = torque(
             equations,
             &self.x.to_state(),
@@ -120,8 +131,8 @@ impl FlFmu {
 
     fn law(&mut self) -> Result<(), String> {
         // Parameter-only coefficients once per parameter set, not per step.
-        self.equations.refresh(&self.robot());
-        let t = self.torques(self.equations.current()).map_err(|e| {
+        self.cache.refresh(&self.robot());
+        let t = self.torques(self.cache.current()).map_err(|e| {
             let culprit = blame(&variables(), self, &Self::default(), |p| {
                 p.torques(&p.robot().equations()).is_ok()
             });

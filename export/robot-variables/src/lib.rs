@@ -46,21 +46,41 @@ part_trait!(
 
 /// The two ways a master gives the plant its initial state: the `*_0` parameters (for tools
 /// that set only parameters, such as libcosim's SSP loader) and the start values of the state
-/// outputs (initial="approx"). Per coordinate a nonzero parameter wins; a parameter left at 0
-/// leaves the output's start value in force. Every set of either writes the resolved value into
-/// the state, so the state outputs read it at once (also in initialization mode).
+/// outputs (initial="approx"). Per coordinate the route set last wins, so any value, 0 included,
+/// can be asked for by either route; both default to 0. A `*_0` parameter always reads back the
+/// value it was given. Every set of either writes the resolved value into the state, so the
+/// state outputs read it at once (also in initialization mode).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct InitialState {
     pub parameters: Coordinates,
     pub starts: Coordinates,
+    /// Per coordinate: whether its `*_0` parameter was set after the output's start value.
+    pub parameter_last: Routes,
+}
+
+/// One flag per coordinate, under the coordinates' names.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Routes {
+    pub theta: bool,
+    pub psi: bool,
+    pub beta: bool,
+    pub xi: bool,
+    pub theta_dot: bool,
+    pub psi_dot: bool,
+    pub beta_dot: bool,
+    pub xi_dot: bool,
 }
 
 impl InitialState {
     /// The state the run starts from.
     pub fn resolve(&self) -> Coordinates {
-        let p = self.parameters.to_state();
-        let s = self.starts.to_state();
-        Coordinates::from_state(&p.zip_map(&s, |p, s| if p != 0.0 { p } else { s }))
+        let (p, s, last) = (self.parameters, self.starts, self.parameter_last);
+        macro_rules! pick {
+            ($($f:ident),*) => {
+                Coordinates { $($f: if last.$f { p.$f } else { s.$f }),* }
+            };
+        }
+        pick!(theta, psi, beta, xi, theta_dot, psi_dot, beta_dot, xi_dot)
     }
 }
 
@@ -177,7 +197,7 @@ pub fn robot_parameters<S: HasRobot>() -> Vec<Var<S>> {
         param!(robot, robot_mut; "I_Bz", I_Bz, "kg.m2", Check::NON_NEGATIVE, "Big wheel inertia about z (paper I_WBigz)"),
         param!(robot, robot_mut; "I_Bx", I_Bx, "kg.m2", Check::NON_NEGATIVE, "Big wheel inertia about x (paper I_WBigx)"),
         param!(robot, robot_mut; "I_wx", I_wx, "kg.m2", Check::NON_NEGATIVE, "Small wheel inertia about x (paper I_Wsmallx, as printed)"),
-        param!(robot, robot_mut; "I_wz", I_wz, "kg.m2", Check::NON_NEGATIVE, "Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)"),
+        param!(robot, robot_mut; "I_wz", I_wz, "kg.m2", Check::NON_NEGATIVE, "Small wheel inertia about z (paper I_Wsmallz, as printed; unused by equations = 2)"),
         param!(robot, robot_mut; "I_Sx", I_Sx, "kg.m2", Check::NON_NEGATIVE, "Seat inertia about x"),
         param!(robot, robot_mut; "I_Sz", I_Sz, "kg.m2", Check::NON_NEGATIVE, "Seat inertia about z"),
         param!(robot, robot_mut; "g", g, "m/s2", Check::NON_NEGATIVE, "Gravitational acceleration"),
@@ -197,9 +217,10 @@ pub fn motor_parameters<S: HasMotors>() -> Vec<Var<S>> {
     ]
 }
 
-/// The integer switch between the printed equations and the consistent variant.
-pub fn model_switch<S>(access: Access<S>, what: &'static str) -> Var<S> {
-    Var::parameter("model", "", what, access).check(Check::int_range(1, 2))
+/// The integer switch between the printed equations and the consistent variant. Not named
+/// `model`: OMSimulator's SSP import takes that name for its own root and drops the binding.
+pub fn equations_switch<S>(access: Access<S>, what: &'static str) -> Var<S> {
+    Var::parameter("equations", "", what, access).check(Check::int_range(1, 2))
 }
 
 /// Calls `$m!(name, field, unit, display unit, description)` for every coordinate, in the paper's
@@ -250,21 +271,24 @@ pub fn coordinates<S: HasCoordinates>(
     each_coordinate!(c)
 }
 
-/// Accessors that read with `$get` and write the value into `InitialState::$part`, then the
-/// resolved initial value into the coordinates, so the state outputs show it at once:
-/// `initial_access!(|s: &S| s.coordinates().beta, starts.beta)`.
+/// Accessors that read with `$get`, write the value into `InitialState::$part`, record whether
+/// the parameter route (`$from_parameter`) was the last one set, then write the resolved initial
+/// value into the coordinates, so the state outputs show it at once:
+/// `initial_access!(|s: &S| s.coordinates().beta, starts.beta, false)`.
 macro_rules! initial_access {
-    ($get:expr, $part:ident . $f:ident) => {
+    ($get:expr, $part:ident . $f:ident, $from_parameter:expr) => {
         Access::of($get, |s: &mut S, v: f64| {
-            s.initial_state_mut().$part.$f = v;
-            s.coordinates_mut().$f = s.initial_state().resolve().$f;
+            let initial = s.initial_state_mut();
+            initial.$part.$f = v;
+            initial.parameter_last.$f = $from_parameter;
+            s.coordinates_mut().$f = v;
         })
     };
 }
 
-/// The plant's state outputs. initial="approx": the start value is where the run starts unless the
-/// parameter `*_0` of the coordinate is nonzero (see [`InitialState`]); the model computes the
-/// actual initial value in initialization.
+/// The plant's state outputs. initial="approx": the run starts from the start value unless the
+/// parameter `*_0` of the coordinate was set after it (see [`InitialState`]); the model computes
+/// the actual initial value in initialization.
 pub fn state_outputs<S: HasCoordinates + HasInitialState>() -> Vec<Var<S>> {
     macro_rules! c {
         ($name:literal, $f:ident, $unit:literal, $display:literal, $desc:literal) => {
@@ -273,11 +297,11 @@ pub fn state_outputs<S: HasCoordinates + HasInitialState>() -> Vec<Var<S>> {
                 $unit,
                 concat!(
                     $desc,
-                    "; the run starts from this start value unless parameter ",
+                    "; the run starts from the value set last of this start value and parameter ",
                     $name,
-                    "_0 is nonzero (then that wins)"
+                    "_0"
                 ),
-                initial_access!(|s: &S| s.coordinates().$f, starts.$f),
+                initial_access!(|s: &S| s.coordinates().$f, starts.$f, false),
             )
             .display_unit($display)
         };
@@ -297,11 +321,11 @@ pub fn initial_state_parameters<S: HasCoordinates + HasInitialState>() -> Vec<Va
                     $name,
                     " (",
                     $desc,
-                    "); when nonzero it wins over the start value of output ",
+                    "); of this parameter and the start value of output ",
                     $name,
-                    ", 0 leaves that start value in force"
+                    " the one set last wins (any value, 0 included)"
                 ),
-                initial_access!(|s: &S| s.initial_state().parameters.$f, parameters.$f),
+                initial_access!(|s: &S| s.initial_state().parameters.$f, parameters.$f, true),
             )
             .display_unit($display)
         };

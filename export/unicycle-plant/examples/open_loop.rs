@@ -4,7 +4,7 @@
 //!
 //! ```text
 //! cargo run --release -p unicycle-plant --example open_loop -- \
-//!     --actuation 1|2 --model 1|2 --t-end 0.3 --h 0.001 \
+//!     --actuation 1|2 --equations 1|2 --t-end 0.3 --h 0.001 \
 //!     --beta0 0.05 --xi0 -0.04 --theta-dot0 0.5 --u1 2 --u2 -1 --d-amplitude 0 --d-omega 0
 //! ```
 //!
@@ -20,7 +20,7 @@
 use fmi_export::{CoSimulation, Logger, StepOutcome};
 use unicycle_plant::PlantFmu;
 
-const USAGE: &str = "usage: open_loop [--actuation 1|2] [--model 1|2] [--t-end S] [--h S] \
+const USAGE: &str = "usage: open_loop [--actuation 1|2] [--equations 1|2] [--t-end S] [--h S] \
 [--theta0 X] [--psi0 X] [--beta0 X] [--xi0 X] [--theta-dot0 X] [--psi-dot0 X] [--beta-dot0 X] \
 [--xi-dot0 X] [--u1 X] [--u2 X] [--d1 X] [--d2 X] [--d-amplitude X] [--d-omega X] [--rtol X] \
 [--atol X] [--h-max X] [--fall-angle X]";
@@ -57,7 +57,7 @@ fn parse() -> Result<Options, String> {
         };
         match flag.as_str() {
             "--actuation" => p.actuation = int()?,
-            "--model" => p.model = int()?,
+            "--equations" => p.equations = int()?,
             "--t-end" => t_end = real()?,
             "--h" => h = real()?,
             "--theta0" => p.x.theta = real()?,
@@ -76,13 +76,18 @@ fn parse() -> Result<Options, String> {
             "--d-omega" => p.d_omega = real()?,
             "--rtol" => p.integrator.config.rtol = real()?,
             "--atol" => p.integrator.config.atol = real()?,
-            "--h-max" => p.h_max = real()?,
+            "--h-max" => {
+                p.use_h_max = true;
+                p.h_max = real()?;
+            }
             "--fall-angle" => p.fall_angle = real()?,
             _ => return Err(format!("unknown option {flag}\n{USAGE}")),
         }
     }
-    if !(1..=2).contains(&p.actuation) || !(1..=2).contains(&p.model) {
-        return Err(format!("--actuation and --model must be 1 or 2\n{USAGE}"));
+    if !(1..=2).contains(&p.actuation) || !(1..=2).contains(&p.equations) {
+        return Err(format!(
+            "--actuation and --equations must be 1 or 2\n{USAGE}"
+        ));
     }
     if !(h.is_finite() && h > 0.0 && t_end.is_finite() && t_end >= 0.0) {
         return Err("--h must be > 0 and --t-end >= 0".into());
@@ -134,8 +139,8 @@ fn run() -> Result<(), String> {
     let log = Logger::silent();
     let steps = (t_end / h).round() as u64;
     eprintln!(
-        "open_loop: actuation {}, model {}, u = ({u1}, {u2}), {steps} steps of {h} s",
-        plant.actuation, plant.model
+        "open_loop: actuation {}, equations {}, u = ({u1}, {u2}), {steps} steps of {h} s",
+        plant.actuation, plant.equations
     );
     // fmi2SetupExperiment(start 0) .. fmi2ExitInitializationMode.
     let mut t = 0.0_f64;

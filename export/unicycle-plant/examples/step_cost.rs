@@ -20,7 +20,7 @@ fn main() {
     };
     let mut p = PlantFmu {
         actuation: if strategy == "voltage" { 2 } else { 1 },
-        model: if model == "consistent" { 2 } else { 1 },
+        equations: if model == "consistent" { 2 } else { 1 },
         ..Default::default()
     };
     p.x.beta = 0.1;

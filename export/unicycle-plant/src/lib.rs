@@ -70,10 +70,12 @@ pub struct PlantFmu {
     pub robot: RobotParams,
     pub motors: MotorParams,
     pub actuation: i32,
-    pub model: i32,
+    pub equations: i32,
     pub d_amplitude: f64,
     pub d_omega: f64,
     pub fall_angle: f64,
+    /// Whether `h_max` bounds the integrator's steps (otherwise only the communication step does).
+    pub use_h_max: bool,
     pub h_max: f64,
     pub integrator: Dopri5,
     pub inputs: Inputs,
@@ -88,7 +90,7 @@ pub struct PlantFmu {
     pub fsal: Option<Fsal>,
     /// A cache, not state: the equations' parameter-only coefficients.
     #[serde(skip)]
-    pub equations: EquationsCache,
+    pub cache: EquationsCache,
 }
 
 impl Default for PlantFmu {
@@ -97,11 +99,12 @@ impl Default for PlantFmu {
             robot: RobotParams::default(),
             motors: MotorParams::default(),
             actuation: 1,
-            model: 1,
+            equations: 1,
             d_amplitude: 0.0,
             d_omega: 0.0,
             fall_angle: std::f64::consts::FRAC_PI_2,
-            h_max: 0.0,
+            use_h_max: false,
+            h_max: 1e-3,
             integrator: Dopri5::default(),
             inputs: Inputs::default(),
             x: Coordinates::default(),
@@ -109,7 +112,7 @@ impl Default for PlantFmu {
             out: Outputs::default(),
             work: Work::default(),
             fsal: None,
-            equations: EquationsCache::default(),
+            cache: EquationsCache::default(),
         }
     }
 }
@@ -117,7 +120,7 @@ impl Default for PlantFmu {
 impl PlantFmu {
     pub fn plant(&self) -> Plant {
         Plant {
-            robot: Robot::new(Variant::from_number(self.model), self.robot),
+            robot: Robot::new(Variant::from_number(self.equations), self.robot),
             motors: self.motors,
         }
     }
@@ -210,7 +213,7 @@ impl PlantFmu {
             _ => return None,
         };
         Some(format!(
-            "h_max = {} s is too small for the step from t = {} s to {} s: {why}; h_max must be at least {} s, or 0 for no limit",
+            "h_max = {} s is too small for the step from t = {} s to {} s: {why}; h_max must be at least {} s, or use_h_max = false for no limit",
             Num(h_max),
             Num(time),
             Num(t1),
@@ -265,14 +268,14 @@ impl CoSimulation for PlantFmu {
     }
 
     fn initialize(&mut self, start_time: f64, log: &Logger) -> Result<(), String> {
-        if self.model == 2 && self.robot.r >= self.robot.R {
+        if self.equations == 2 && self.robot.r >= self.robot.R {
             return Err(format!(
-                "model 2 needs r < R (the roller centre lies inside the wheel), got r = {} m, R = {} m",
+                "equations = 2 needs r < R (the roller centre lies inside the wheel), got r = {} m, R = {} m",
                 Num(self.robot.r),
                 Num(self.robot.R)
             ));
         }
-        self.integrator.config.h_max = (self.h_max > 0.0).then_some(self.h_max);
+        self.integrator.config.h_max = self.use_h_max.then_some(self.h_max);
         self.integrator.reset();
         self.work = Work::default();
         self.fsal = None;
@@ -281,8 +284,8 @@ impl CoSimulation for PlantFmu {
             .map_err(|e| format!("the initial state cannot be evaluated: {e}"))?;
         self.set_outputs(&r);
         log.event(&format!(
-            "initial state {:?}, actuation {}, model {}",
-            self.x, self.actuation, self.model
+            "initial state {:?}, actuation {}, equations {}",
+            self.x, self.actuation, self.equations
         ));
         Ok(())
     }
@@ -290,8 +293,8 @@ impl CoSimulation for PlantFmu {
     fn do_step(&mut self, time: f64, step: f64, log: &Logger) -> Result<StepOutcome, String> {
         let plant = self.plant();
         // Parameter-only coefficients once per parameter set, not per right-hand side.
-        self.equations.refresh(&plant.robot);
-        let equations = self.equations.current();
+        self.cache.refresh(&plant.robot);
+        let equations = self.cache.current();
         let mut x = self.x.to_state();
         if self.fall_margin(&x) > 0.0 {
             return Ok(StepOutcome::Discarded {

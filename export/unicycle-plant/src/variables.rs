@@ -3,7 +3,7 @@
 
 use model_description::{field, named_fields, Check, Var};
 use robot_variables::{
-    initial_state_parameters, model_switch, motor_parameters, robot_parameters, state_outputs,
+    equations_switch, initial_state_parameters, motor_parameters, robot_parameters, state_outputs,
 };
 
 use crate::PlantFmu;
@@ -16,13 +16,13 @@ pub fn variables() -> Vec<Var<PlantFmu>> {
     vars.extend(vec![
         // Configuration.
         Var::parameter("actuation", "", "Integer switch: 1 = torque strategy (inputs T_theta, T_psi); 2 = voltage strategy (inputs v1, v2 drive the DC motors)", field!(S: actuation)).check(Check::int_range(1, 2)),
-        model_switch(field!(S: model), "Integer switch: 1 = equations of motion as printed in the paper; 2 = physically consistent variant (motors act on relative angles)"),
+        equations_switch(field!(S: equations), "Integer switch: 1 = equations of motion as printed in the paper; 2 = physically consistent variant (motors act on relative angles)"),
         Var::parameter("d_amplitude", "V", "Amplitude of the built-in disturbance voltage d_amplitude*sin(d_omega*t) on both motors (voltage strategy)", field!(S: d_amplitude)),
         Var::parameter("d_omega", "rad/s", "Angular frequency of the built-in disturbance voltage", field!(S: d_omega)).check(Check::NON_NEGATIVE),
         Var::parameter("fall_angle", "rad", "The robot has fallen when |beta| or |xi| exceeds this: fmi2DoStep returns fmi2Discard", field!(S: fall_angle)).check(Check::range(1e-6, std::f64::consts::PI)).display_unit("deg"),
         Var::parameter("rtol", "1", "Relative tolerance of the Dormand-Prince 5(4) integrator", field!(S: integrator.config.rtol)).check(Check::range(1e-14, 1.0)),
         Var::parameter("atol", "1", "Absolute tolerance of the integrator (on angles in rad and rates in rad/s alike)", field!(S: integrator.config.atol)).check(Check::range(1e-16, 1.0)),
-        Var::parameter("h_max", "s", "Largest internal integrator step; 0 = limited only by the communication step", field!(S: h_max)).check(Check::NON_NEGATIVE),
+        Var::parameter("h_max", "s", "Largest internal integrator step when use_h_max is true", field!(S: h_max)).check(Check::POSITIVE),
     ]);
     vars.extend(named_fields!(Var::input, S: inputs {
         T_theta: "N.m", "Torque on the big wheel (torque strategy)";
@@ -48,5 +48,6 @@ pub fn variables() -> Vec<Var<PlantFmu>> {
     }));
     // Last, so that the value references of the variables above stay as they were.
     vars.extend(initial_state_parameters::<S>());
+    vars.push(Var::parameter("use_h_max", "", "Whether h_max bounds the integrator's internal steps; false = only the communication step does", field!(S: use_h_max)));
     vars
 }

@@ -5,9 +5,9 @@
 use fmi_export::{CoSimulation, Logger, StepOutcome};
 use unicycle_plant::PlantFmu;
 
-fn tilted(model: i32) -> PlantFmu {
+fn tilted(equations: i32) -> PlantFmu {
     let mut p = PlantFmu {
-        model,
+        equations,
         ..Default::default()
     };
     p.x.beta = 0.3;
@@ -16,9 +16,9 @@ fn tilted(model: i32) -> PlantFmu {
 }
 
 /// Steps of size h from 0 until a step is discarded: (reached, reason, plant after).
-fn fall_with_steps(model: i32, h: f64) -> (f64, String, PlantFmu) {
+fn fall_with_steps(equations: i32, h: f64) -> (f64, String, PlantFmu) {
     let log = Logger::silent();
-    let mut p = tilted(model);
+    let mut p = tilted(equations);
     for k in 0..100_000u32 {
         let t = f64::from(k) * h;
         match p.do_step(t, h, &log).unwrap() {
@@ -31,16 +31,19 @@ fn fall_with_steps(model: i32, h: f64) -> (f64, String, PlantFmu) {
 
 #[test]
 fn one_long_step_and_many_short_ones_find_the_same_fall() {
-    for model in [1, 2] {
-        let (t_short, reason, p) = fall_with_steps(model, 1e-3);
-        println!("model {model}, h = 1 ms: {reason}");
+    for equations in [1, 2] {
+        let (t_short, reason, p) = fall_with_steps(equations, 1e-3);
+        println!("equations {equations}, h = 1 ms: {reason}");
         for h in [1.0, 2.0, 5.0, 1e6] {
-            let (t_long, reason_long, q) = fall_with_steps(model, h);
+            let (t_long, reason_long, q) = fall_with_steps(equations, h);
             println!(
-                "model {model}, h = {h}: reached {t_long} (1 ms: {t_short}, difference {:.3e} s); {reason_long}",
+                "equations {equations}, h = {h}: reached {t_long} (1 ms: {t_short}, difference {:.3e} s); {reason_long}",
                 t_long - t_short
             );
-            assert!((t_long - t_short).abs() < 1e-9, "model {model}, h = {h}");
+            assert!(
+                (t_long - t_short).abs() < 1e-9,
+                "equations {equations}, h = {h}"
+            );
             // The outputs are the state at the crossing: one angle at fall_angle (to the
             // accuracy of the located time), the other inside.
             let edge = q.x.beta.abs().max(q.x.xi.abs());
@@ -52,7 +55,10 @@ fn one_long_step_and_many_short_ones_find_the_same_fall() {
             assert!((q.x.beta - p.x.beta).abs() < 1e-6 && (q.x.xi - p.x.xi).abs() < 1e-6);
             assert!(reason_long.contains("fell at t = ") && reason_long.contains("fall_angle"));
         }
-        assert!(0.1 < t_short && t_short < 1.0, "model {model}: {t_short}");
+        assert!(
+            0.1 < t_short && t_short < 1.0,
+            "equations {equations}: {t_short}"
+        );
     }
 }
 

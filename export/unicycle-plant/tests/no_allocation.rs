@@ -38,10 +38,10 @@ static GLOBAL: Counting = Counting;
 fn a_communication_step_allocates_nothing() {
     let log = Logger::silent();
     for actuation in [1, 2] {
-        for model in [1, 2] {
+        for equations in [1, 2] {
             let mut p = PlantFmu {
                 actuation,
-                model,
+                equations,
                 d_amplitude: 1.0,
                 d_omega: 3.0,
                 ..Default::default()
@@ -58,7 +58,7 @@ fn a_communication_step_allocates_nothing() {
                 t += 1e-3;
             }
             let allocated = allocations() - before;
-            assert_eq!(allocated, 0, "actuation {actuation}, model {model}");
+            assert_eq!(allocated, 0, "actuation {actuation}, equations {equations}");
             assert!(p.x.theta.abs() > 0.0, "the robot moved");
         }
     }

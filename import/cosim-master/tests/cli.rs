@@ -138,7 +138,7 @@ fn contract() -> Vec<FmuInfo> {
     ctrl.push(var("T_theta", 10, Real, Output));
     ctrl.push(var("T_psi", 11, Real, Output));
     ctrl.push(var("kp1", 12, Real, Parameter));
-    ctrl.push(var("model", 13, Integer, Parameter));
+    ctrl.push(var("equations", 13, Integer, Parameter));
     let mut plant: Vec<VarInfo> = STATES
         .iter()
         .enumerate()
@@ -199,7 +199,7 @@ fn set_resolution_uses_declared_types() {
     let sets = [
         SetRequest::parse("UnicyclePlant.actuation=2").unwrap(),
         SetRequest::parse("UnicyclePlant.beta=0.1").unwrap(),
-        SetRequest::parse("FeedbackLinearization.model=2").unwrap(),
+        SetRequest::parse("FeedbackLinearization.equations=2").unwrap(),
     ];
     let r = resolve_sets(&fmus, &sets).unwrap();
     assert_eq!(r[0].value, Value::Integer(2));

@@ -263,14 +263,14 @@ fn resealed(mut bytes: Vec<u8>) -> Vec<u8> {
 }
 
 /// The serialized state of an initialized instance after one step, with `name` set to `marker`
-/// before initialization (after `model`, if given), and that buffer with the marker replaced by
+/// before initialization (after `equations`, if given), and that buffer with the marker replaced by
 /// `forged` and the checksum recomputed.
-fn forge(id: &str, model: Option<i32>, name: &str, marker: f64, forged: f64) -> Vec<u8> {
+fn forge(id: &str, equations: Option<i32>, name: &str, marker: f64, forged: f64) -> Vec<u8> {
     let (api, vars) = api_and_vars(id);
     let inst = instantiate(&api, "forger");
-    if let Some(m) = model {
-        let s = inst.set_integer(&[vars.vr("model")], &[m]);
-        expect(&inst, s, Status::Ok, "model");
+    if let Some(m) = equations {
+        let s = inst.set_integer(&[vars.vr("equations")], &[m]);
+        expect(&inst, s, Status::Ok, "equations");
     }
     let s = inst.set_real(&[vars.vr(name)], &[marker]);
     expect(&inst, s, Status::Ok, name);
@@ -336,7 +336,7 @@ fn forged_state_buffers_with_inadmissible_values_are_refused_naming_the_variable
         &inst,
         s,
         &["fmi2DeSerializeFMUstate", "r < R"],
-        "plant: model 2, r = 0.5",
+        "plant: equations 2, r = 0.5",
     );
 }
 
@@ -375,9 +375,9 @@ fn a_read_that_cannot_be_computed_yet_leaves_the_instance_in_initialization_mode
     let inst = instantiate(&api, "early reader");
     expect(
         &inst,
-        inst.set_integer(&[vars.vr("model")], &[2]),
+        inst.set_integer(&[vars.vr("equations")], &[2]),
         Status::Ok,
-        "model = 2",
+        "equations = 2",
     );
     expect(
         &inst,

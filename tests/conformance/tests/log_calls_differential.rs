@@ -270,8 +270,8 @@ impl Twins<'_> {
         let real = |names: &[&str]| names.iter().map(|n| vars.vr(n)).collect::<Vec<_>>();
         let (ty, vrs, values): (Type, Vec<u32>, Vec<f64>) = match self.id {
             "UnicyclePlant" if self.rng.chance(0.5) => {
-                let what = "poison: model 2";
-                let vr = [vars.vr("model")];
+                let what = "poison: equations 2";
+                let vr = [vars.vr("equations")];
                 self.both(what, Some("fmi2SetInteger"), |inst| {
                     (inst.set_integer(&vr, &[2]), ())
                 });

@@ -211,14 +211,14 @@ fn reset_works_after_an_illegal_call() {
 /// Drives an instance into the Error state through a failed computation (not a refused call).
 fn provoke_computation_error(id: &str, inst: &Instance, vars: &Vars) -> &'static str {
     match id {
-        // Model 2 needs r < R: initialization fails.
+        // equations = 2 needs r < R: initialization fails.
         "UnicyclePlant" => {
-            let (model, r) = (vars.vr("model"), vars.vr("r"));
+            let (equations, r) = (vars.vr("equations"), vars.vr("r"));
             expect(
                 inst,
-                inst.set_integer(&[model], &[2]),
+                inst.set_integer(&[equations], &[2]),
                 Status::Ok,
-                "model = 2",
+                "equations = 2",
             );
             expect(inst, inst.set_real(&[r], &[0.3]), Status::Ok, "r = 0.3 > R");
             enter_initialization(inst);
@@ -226,7 +226,7 @@ fn provoke_computation_error(id: &str, inst: &Instance, vars: &Vars) -> &'static
                 inst,
                 inst.exit_initialization_mode(),
                 Status::Error,
-                "exit with r > R (model 2)",
+                "exit with r > R (equations 2)",
             );
             "r < R"
         }

@@ -50,7 +50,7 @@ impl<'de: 'static> Deserialize<'de> for Ordered {
 #[derive(Debug, Deserialize)]
 struct ModelDef {
     name: &'static str,
-    model: i32,
+    equations: i32,
     text: &'static str,
 }
 
@@ -106,7 +106,7 @@ fn typed(
         .collect()
 }
 
-/// One experiment on one model (`model` 1 as printed, 2 consistent).
+/// One experiment on one model (its `equations`: 1 as printed, 2 consistent).
 fn system(
     d: &Data,
     e: &ExperimentDef,
@@ -114,12 +114,12 @@ fn system(
     interface: &dyn Fn(&str) -> Result<Interface, String>,
 ) -> Result<System, String> {
     let (plant, controller) = (interface(d.plant)?, interface(e.controller)?);
-    let mut plant_set = vec![("model", Value::Integer(m.model))];
+    let mut plant_set = vec![("equations", Value::Integer(m.equations))];
     plant_set.extend(typed(&plant, &format!("{}.plant", e.name), &e.plant)?);
     let lean = Value::Real(e.initial_lean_deg.to_radians());
     plant_set.extend([("beta_0", lean), ("xi_0", lean)]);
     let mut controller_set = typed(&controller, &format!("{}.gains", e.name), &e.gains)?;
-    controller_set.push(("model", Value::Integer(m.model)));
+    controller_set.push(("equations", Value::Integer(m.equations)));
     Ok(System {
         name: format!("{}-{}", e.name, m.name).leak(),
         description: format!("{}, model {}. {TIMING}", e.description, m.text),

@@ -130,7 +130,7 @@ impl Snapshot {
     fn compute_fails(&self, fmu: &str, vars: &Vars) -> Option<bool> {
         match fmu {
             "UnicyclePlant" => Some(
-                self.known.get(&vars.vr("model")) == Some(&Val::Integer(2))
+                self.known.get(&vars.vr("equations")) == Some(&Val::Integer(2))
                     && self.real(vars, "r") >= self.real(vars, "R"),
             ),
             "AdaptiveFuzzy" => {

@@ -14,7 +14,7 @@ impl Fuzzer<'_> {
                     check,
                     Type::Integer,
                     Arrays::Normal,
-                    vec![vars.vr("model")],
+                    vec![vars.vr("equations")],
                     Some(vec![Val::Integer(2)]),
                 ) && self.set(
                     check,
