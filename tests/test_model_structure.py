@@ -92,8 +92,9 @@ def test_initial_unknowns_follow_the_knowns_in_initialization(instance, model_id
 
 
 def test_initial_state_parameters_and_start_values(instance):
-    """theta_0 .. xi_dot_0 set the plant's initial state; a nonzero parameter wins over the state
-    output's start value, a zero one leaves the start value in force."""
+    """theta_0 .. xi_dot_0 set the plant's initial state; per coordinate the one set last of the
+    parameter and the state output's start value wins, 0 included (tests/test_parameter_switches.py
+    checks the order both ways)."""
     names = ("theta", "psi", "beta", "xi", "theta_dot", "psi_dot", "beta_dot", "xi_dot")
     only_parameters = instance("UnicyclePlant")
     only_parameters.initialize(**{f"{n}_0": 0.01 * (i + 1) for i, n in enumerate(names)})
@@ -103,8 +104,8 @@ def test_initial_state_parameters_and_start_values(instance):
     only_starts.initialize(beta=0.2, xi=-0.1)
     assert only_starts.get("beta", "xi", "beta_0", "xi_0") == [0.2, -0.1, 0.0, 0.0]
     both = instance("UnicyclePlant")
-    both.initialize(beta=0.2, beta_0=0.3, xi=-0.1, xi_0=0.0)
-    assert both.get("beta", "xi") == [0.3, -0.1]
+    both.initialize(beta=0.2, beta_0=0.3, xi=-0.1, xi_0=0.0)  # in this order, in one call
+    assert both.get("beta", "xi") == [0.3, 0.0]
     # The same run, whichever way it was given.
     a, b = instance("UnicyclePlant"), instance("UnicyclePlant")
     lean = EXPERIMENTS["5-1"].lean

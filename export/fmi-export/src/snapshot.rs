@@ -19,8 +19,10 @@ use crate::machine::{Core, Phase, StateBox};
 use crate::CoSimulation;
 
 const FILE_MAGIC: &[u8; 8] = b"UCFMUSTA";
-/// 2: the plant's state carries its integrator's last stage.
-const FORMAT_VERSION: u32 = 2;
+/// 2: the plant's state carries its integrator's last stage. 3: the plant's initial state records
+/// which route was set last per coordinate; the switches use_h_max, use_torque_limit,
+/// g_from_nominal, mf_sigma_from_spacing and use_projection.
+const FORMAT_VERSION: u32 = 3;
 
 fn fnv1a64(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {

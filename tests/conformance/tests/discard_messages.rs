@@ -6,11 +6,13 @@
 
 use conformance::*;
 
-/// The plant with `h_max`, set up at `start` and initialized, after one fmi2DoStep(start, h):
+/// The plant with `use_h_max` and `h_max`, set up at `start` and initialized, after one fmi2DoStep(start, h):
 /// its status and the messages logged by the step.
 fn step_with(h_max: f64, start: f64, h: f64) -> (Status, Vec<LogRecord>) {
     let (api, vars) = api_and_vars("UnicyclePlant");
     let inst = instantiate(&api, "h_max");
+    let s = inst.set_boolean(&[vars.vr("use_h_max")], &[true]);
+    expect(&inst, s, Status::Ok, "use_h_max");
     let s = inst.set_real(&[vars.vr("h_max"), vars.vr("beta")], &[h_max, 0.05]);
     expect(&inst, s, Status::Ok, "h_max, beta");
     initialize_over(&inst, start, None);
@@ -61,7 +63,11 @@ fn a_too_small_h_max_is_named_with_its_value_and_what_would_work() {
             .map(|r| r.message.clone())
             .unwrap_or_else(|| panic!("{what}: no discard message: {log:?}"));
         println!("{what}: {message}");
-        for want in [format!("h_max = {h_max:e} s"), words.to_string()] {
+        for want in [
+            format!("h_max = {h_max:e} s"),
+            words.to_string(),
+            "or use_h_max = false for no limit".to_string(),
+        ] {
             assert!(
                 message.contains(&want),
                 "{what}: {want:?} not in {message:?}"
