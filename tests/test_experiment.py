@@ -39,18 +39,25 @@ def test_5_1_short_run_uses_the_requested_start(tmp_path):
 def test_5_2_layout_and_limit_come_from_the_fmu(tmp_path):
     s = run(tmp_path, "--experiment", "5-2", "--stop", "0.2", "--model", "consistent",
             "--set", "AdaptiveFuzzy.v_max=40", "AdaptiveFuzzy.mf_sets_angle=3",
-            "AdaptiveFuzzy.mf_sigma_rate=0.7")
+            "AdaptiveFuzzy.mf_sigma_from_spacing=false", "AdaptiveFuzzy.mf_sigma_rate=0.7")
     print("5-2 0.2 s layouts:", s["membership_layouts"], "v_max", s["v_max_V"])
     assert s["v_max_V"] == 40.0  # the user's --set wins over the preset 50
     assert s["equations"] == {"AdaptiveFuzzy": 2, "UnicyclePlant": 2}
     angle, rate = s["membership_layouts"]["angle"], s["membership_layouts"]["rate"]
     assert angle["n"] == 3
-    # Width 0 = the spacing of the centres, 2 span / (n - 1), as the parameter declares.
-    assert math.isclose(angle["sigma"], 2 * angle["span"] / 2, rel_tol=1e-15)
-    assert rate["sigma"] == 0.7
+    # The switch off: the widths are the parameters, mf_sigma_angle at its start value.
+    assert angle["sigma"] == 0.15 and rate["sigma"] == 0.7
     assert "membership_functions.png" in s["figures"]
     for m in ["motor1", "motor2"]:
         assert s["max_abs_voltage_V"][m] <= 40.0
+
+
+def test_5_2_widths_are_the_spacing_of_the_centres_by_default(tmp_path):
+    s = run(tmp_path, "--experiment", "5-2", "--stop", "0.05", "--set", "AdaptiveFuzzy.mf_sets_angle=3")
+    angle, rate = s["membership_layouts"]["angle"], s["membership_layouts"]["rate"]
+    # mf_sigma_from_spacing: 2 span / (n - 1), as the switch declares.
+    assert math.isclose(angle["sigma"], 2 * angle["span"] / 2, rel_tol=1e-15)
+    assert math.isclose(rate["sigma"], 2 * rate["span"] / 4, rel_tol=1e-15)
 
 
 def test_csv_mode_reproduces_the_analysis(tmp_path):

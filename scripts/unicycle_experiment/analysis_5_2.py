@@ -15,23 +15,25 @@ from .plotting import finish_axes, fmt, plt, savefig
 
 CTRL = "AdaptiveFuzzy"
 # The controller's partition parameters, per fuzzy input: mf_sets_<input>, mf_span_<input>,
-# mf_sigma_<input>, mf_centre_<input> (declared in export/adaptive-fuzzy).
+# mf_sigma_<input>, mf_centre_<input>, and the switch mf_sigma_from_spacing (declared in
+# export/adaptive-fuzzy).
 MF_INPUTS = ("angle", "rate")
 
 
 def membership_layouts(res: Result, ctrl: Fmu) -> dict[str, dict]:
     """{input: {n, span, sigma, centre, unit}} from the controller's values after
-    initialization. A declared width of 0 means "the spacing of the centres" (the parameter's
-    documented meaning); where there is no spacing (one set, or span 0) the width is not
-    defined by the parameters and the input is left out of the figure."""
+    initialization. With mf_sigma_from_spacing (the default) the width is the spacing of the
+    centres; where there is no spacing (one set, or span 0) the width is not defined by the
+    parameters and the input is left out of the figure."""
     layouts = {}
+    from_spacing = res.value(f"{CTRL}.mf_sigma_from_spacing") != 0  # a Boolean, read as 1 or 0
     for key in MF_INPUTS:
         n, span, sigma, centre = (res.value(f"{CTRL}.mf_{k}_{key}")
                                   for k in ("sets", "span", "sigma", "centre"))
         if n is None or span is None:
             continue
         n = int(round(n))
-        if not sigma or sigma <= 0:
+        if from_spacing or sigma is None:
             if n < 2 or span <= 0:
                 print(f"  note: {key} partition: {n} set(s) on ±{span:g} with the default "
                       "width; no spacing to draw it with, left out of the figure")
