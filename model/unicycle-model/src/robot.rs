@@ -25,7 +25,7 @@ pub enum Variant {
 }
 
 impl Variant {
-    /// The variant of the FMUs' `model` parameter: 2 = consistent, anything else (1) = printed.
+    /// The variant of the FMUs' `equations` parameter: 2 = consistent, anything else (1) = printed.
     pub fn from_number(model: i32) -> Self {
         if model == 2 {
             Self::Consistent
