@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="AdaptiveFuzzy" instantiationToken="{addece8f-cae1-712f-4725-658daba62156}" description="Indirect adaptive fuzzy controller of the single-wheel robot (voltage strategy, Fateh and Keighobadi section 4)" author="The unicycle-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 the unicycle-fmu authors" license="MIT OR Apache-2.0" generationTool="unicycle-fmu model-description" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="AdaptiveFuzzy" instantiationToken="{272d53ac-4bae-564e-47e2-c91eb5d9b0c9}" description="Indirect adaptive fuzzy controller of the single-wheel robot (voltage strategy, Fateh and Keighobadi section 4)" author="The unicycle-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 the unicycle-fmu authors" license="MIT OR Apache-2.0" generationTool="unicycle-fmu model-description" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="AdaptiveFuzzy" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -68,21 +68,21 @@
     <Float64 name="Q12" valueReference="7" description="Q entry (1,2) = (2,1)" causality="parameter" variability="fixed" initial="exact" unit="1" start="10"/>
     <Float64 name="Q22" valueReference="8" description="Q entry (2,2)" causality="parameter" variability="fixed" initial="exact" unit="1" start="398" min="0"/>
     <Float64 name="v_max" valueReference="9" description="Voltage limit of both motors" causality="parameter" variability="fixed" initial="exact" unit="V" start="50" min="0"/>
-    <Float64 name="g1" valueReference="10" description="Gain g1 of v1 = F1 + g1 beta_ddot; 0 = computed from the nominal parameters (R_a/k_m n A22 at upright)" causality="parameter" variability="fixed" initial="exact" unit="V.s2/rad" start="0" min="0"/>
-    <Float64 name="g2" valueReference="11" description="Gain g2 of v2 = F2 + g2 xi_ddot; 0 = computed from the nominal parameters (R_a/k_m n A33 at upright)" causality="parameter" variability="fixed" initial="exact" unit="V.s2/rad" start="0" min="0"/>
+    <Float64 name="g1" valueReference="10" description="Gain g1 of v1 = F1 + g1 beta_ddot, used when g_from_nominal is false (start: the nominal value for the default parameters)" causality="parameter" variability="fixed" initial="exact" unit="V.s2/rad" start="3.4486000000000008" min="0"/>
+    <Float64 name="g2" valueReference="11" description="Gain g2 of v2 = F2 + g2 xi_ddot, used when g_from_nominal is false (start: the nominal value for the default parameters)" causality="parameter" variability="fixed" initial="exact" unit="V.s2/rad" start="2.2418128000000004" min="0"/>
     <Int32 name="mf_sets_angle" valueReference="12" description="Number of Gaussian fuzzy sets on the angle input (beta for loop 1, xi for loop 2)" causality="parameter" variability="fixed" initial="exact" start="5" min="1" max="64"/>
     <Int32 name="mf_sets_rate" valueReference="13" description="Number of Gaussian fuzzy sets on the rate input (beta_dot, xi_dot)" causality="parameter" variability="fixed" initial="exact" start="5" min="1" max="64"/>
     <Float64 name="mf_span_angle" valueReference="14" description="Angle set centres are spread evenly on [-span, span]" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.3" min="0"/>
     <Float64 name="mf_span_rate" valueReference="15" description="Rate set centres are spread evenly on [-span, span]" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="3" min="0"/>
-    <Float64 name="mf_sigma_angle" valueReference="16" description="Width of the angle sets; 0 = the spacing of the centres" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0" min="0"/>
-    <Float64 name="mf_sigma_rate" valueReference="17" description="Width of the rate sets; 0 = the spacing of the centres" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="0" min="0"/>
+    <Float64 name="mf_sigma_angle" valueReference="16" description="Width of the angle sets, used when mf_sigma_from_spacing is false (start: the spacing of the default centres)" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0.15" min="0"/>
+    <Float64 name="mf_sigma_rate" valueReference="17" description="Width of the rate sets, used when mf_sigma_from_spacing is false (start: the spacing of the default centres)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="1.5" min="0"/>
     <Float64 name="mf_centre_angle" valueReference="18" description="Centre of the angle partition: set centres lie on [centre - span, centre + span]" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0"/>
     <Float64 name="mf_centre_rate" valueReference="19" description="Centre of the rate partition" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="0"/>
     <Int32 name="fuzzy_inputs" valueReference="20" description="Integer switch, what the fuzzy systems read: 1 = each loop&apos;s angle and rate (beta, beta_dot) and (xi, xi_dot); 2 = its tracking error and error rate (e, e_dot), e = ref - angle (the mf_* angle/rate sets then partition e and e_dot)" causality="parameter" variability="fixed" initial="exact" start="1" min="1" max="2"/>
     <Float64 name="f_hat_init" valueReference="21" description="Initial value of every fuzzy consequent (both loops)" causality="parameter" variability="fixed" initial="exact" unit="V" start="0"/>
-    <Float64 name="projection_bound" valueReference="22" description="Robust modification: keep every consequent within +-bound; 0 = off" causality="parameter" variability="fixed" initial="exact" unit="V" start="0" min="0"/>
+    <Float64 name="projection_bound" valueReference="22" description="Robust modification: keep every consequent within +-projection_bound when use_projection is true" causality="parameter" variability="fixed" initial="exact" unit="V" start="100" min="0"/>
     <Boolean name="freeze_when_saturated" valueReference="23" description="Robust modification: no adaptation while the loop&apos;s voltage saturates" causality="parameter" variability="fixed" initial="exact" start="false"/>
-    <Int32 name="model" valueReference="24" description="Integer switch, nominal model for g1, g2: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact" start="1" min="1" max="2"/>
+    <Int32 name="equations" valueReference="24" description="Integer switch, nominal model for g1, g2: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact" start="1" min="1" max="2"/>
     <Float64 name="M" valueReference="25" description="Big wheel mass" causality="parameter" variability="fixed" initial="exact" unit="kg" start="15.02" min="0"/>
     <Float64 name="m" valueReference="26" description="Mass of one of the 32 small wheels" causality="parameter" variability="fixed" initial="exact" unit="kg" start="0.1" min="0"/>
     <Float64 name="m_s" valueReference="27" description="Seat plus rider mass" causality="parameter" variability="fixed" initial="exact" unit="kg" start="17.87" min="0"/>
@@ -92,7 +92,7 @@
     <Float64 name="I_Bz" valueReference="31" description="Big wheel inertia about z (paper I_WBigz)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.15" min="0"/>
     <Float64 name="I_Bx" valueReference="32" description="Big wheel inertia about x (paper I_WBigx)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.13" min="0"/>
     <Float64 name="I_wx" valueReference="33" description="Small wheel inertia about x (paper I_Wsmallx, as printed)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1.76" min="0"/>
-    <Float64 name="I_wz" valueReference="34" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1.74" min="0"/>
+    <Float64 name="I_wz" valueReference="34" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by equations = 2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1.74" min="0"/>
     <Float64 name="I_Sx" valueReference="35" description="Seat inertia about x" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.000125" min="0"/>
     <Float64 name="I_Sz" valueReference="36" description="Seat inertia about z" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.000625" min="0"/>
     <Float64 name="g" valueReference="37" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" unit="m/s2" start="9.81" min="0"/>
@@ -120,7 +120,10 @@
     <Float64 name="v2_unsat" valueReference="59" description="Voltage of motor 2 before the limiter" causality="output" variability="continuous" initial="calculated" unit="V"/>
     <Boolean name="saturated1" valueReference="60" description="Whether v1 is limited to +-v_max" causality="output" variability="discrete" initial="calculated"/>
     <Boolean name="saturated2" valueReference="61" description="Whether v2 is limited to +-v_max" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="time" valueReference="62" description="Simulation time" causality="independent" variability="continuous"/>
+    <Boolean name="g_from_nominal" valueReference="62" description="Whether g1, g2 are computed from the nominal parameters (R_a/k_m n A22 and A33 at upright, of the equations chosen); false = the parameters g1, g2" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="mf_sigma_from_spacing" valueReference="63" description="Whether the widths of the sets are the spacing of their centres; false = the parameters mf_sigma_angle, mf_sigma_rate" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="use_projection" valueReference="64" description="Robust modification on or off: whether every consequent is kept within +-projection_bound" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="time" valueReference="65" description="Simulation time" causality="independent" variability="continuous"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="54" dependencies=""/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FeedbackLinearization" instantiationToken="{f2160cd0-b6c6-0f3b-ab27-678f1a33f99e}" description="Feedback-linearization controller of the single-wheel robot (torque strategy, Fateh and Keighobadi section 3)" author="The unicycle-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 the unicycle-fmu authors" license="MIT OR Apache-2.0" generationTool="unicycle-fmu model-description" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FeedbackLinearization" instantiationToken="{79d7bed9-4ae4-5e9c-7300-1c78f4e07395}" description="Feedback-linearization controller of the single-wheel robot (torque strategy, Fateh and Keighobadi section 3)" author="The unicycle-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 the unicycle-fmu authors" license="MIT OR Apache-2.0" generationTool="unicycle-fmu model-description" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FeedbackLinearization" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="1/s">
@@ -44,8 +44,8 @@
     <Float64 name="kd1" valueReference="1" description="Derivative gain of the roll (beta) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="18" min="0"/>
     <Float64 name="kp2" valueReference="2" description="Proportional gain of the pitch (xi) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s2" start="64" min="0"/>
     <Float64 name="kd2" valueReference="3" description="Derivative gain of the pitch (xi) loop" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="16" min="0"/>
-    <Float64 name="torque_limit" valueReference="4" description="Clamp each output torque to +-torque_limit; 0 = no limit" causality="parameter" variability="fixed" initial="exact" unit="N.m" start="0" min="0"/>
-    <Int32 name="model" valueReference="5" description="Integer switch, internal model of the law: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact" start="1" min="1" max="2"/>
+    <Float64 name="torque_limit" valueReference="4" description="Each output torque is clamped to +-torque_limit when use_torque_limit is true" causality="parameter" variability="fixed" initial="exact" unit="N.m" start="100" min="0"/>
+    <Int32 name="equations" valueReference="5" description="Integer switch, internal model of the law: 1 = equations as printed in the paper; 2 = physically consistent variant" causality="parameter" variability="fixed" initial="exact" start="1" min="1" max="2"/>
     <Float64 name="M" valueReference="6" description="Big wheel mass" causality="parameter" variability="fixed" initial="exact" unit="kg" start="15.02" min="0"/>
     <Float64 name="m" valueReference="7" description="Mass of one of the 32 small wheels" causality="parameter" variability="fixed" initial="exact" unit="kg" start="0.1" min="0"/>
     <Float64 name="m_s" valueReference="8" description="Seat plus rider mass" causality="parameter" variability="fixed" initial="exact" unit="kg" start="17.87" min="0"/>
@@ -55,7 +55,7 @@
     <Float64 name="I_Bz" valueReference="12" description="Big wheel inertia about z (paper I_WBigz)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.15" min="0"/>
     <Float64 name="I_Bx" valueReference="13" description="Big wheel inertia about x (paper I_WBigx)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.13" min="0"/>
     <Float64 name="I_wx" valueReference="14" description="Small wheel inertia about x (paper I_Wsmallx, as printed)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1.76" min="0"/>
-    <Float64 name="I_wz" valueReference="15" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by model 2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1.74" min="0"/>
+    <Float64 name="I_wz" valueReference="15" description="Small wheel inertia about z (paper I_Wsmallz, as printed; unused by equations = 2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1.74" min="0"/>
     <Float64 name="I_Sx" valueReference="16" description="Seat inertia about x" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.000125" min="0"/>
     <Float64 name="I_Sz" valueReference="17" description="Seat inertia about z" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.000625" min="0"/>
     <Float64 name="g" valueReference="18" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" unit="m/s2" start="9.81" min="0"/>
@@ -71,7 +71,8 @@
     <Float64 name="xi_ref" valueReference="28" description="Pitch reference (held constant between steps)" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0"/>
     <Float64 name="T_theta" valueReference="29" description="Torque on the big wheel" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="T_psi" valueReference="30" description="Torque on the small wheels" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="time" valueReference="31" description="Simulation time" causality="independent" variability="continuous"/>
+    <Boolean name="use_torque_limit" valueReference="31" description="Whether torque_limit clamps each output torque; false = no limit" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="time" valueReference="32" description="Simulation time" causality="independent" variability="continuous"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="29" dependencies=""/>
