@@ -37,20 +37,28 @@ fn header<S>(w: &mut String, d: &Description<S>, guid: &str) {
     let _ = writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     let _ = writeln!(
         w,
-        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{guid}" description="{}" author="{}" version="{}" copyright="{}" license="{}" generationTool="unicycle-fmu model-description" generationDateAndTime="{}" variableNamingConvention="flat" numberOfEventIndicators="0">"#,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{guid}"{} numberOfEventIndicators="0">"#,
         escape(info.model_name),
-        escape(info.description),
-        escape(metadata::AUTHOR),
-        escape(info.version),
-        escape(metadata::COPYRIGHT),
-        escape(metadata::LICENSE),
-        metadata::GENERATION_DATE_AND_TIME,
+        about(info),
     );
     let _ = writeln!(
         w,
         r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
         info.model_identifier
     );
+}
+
+/// description .. variableNamingConvention of the root element, FMI 2.0 and 3.0 alike.
+pub(crate) fn about(info: &crate::ModelInfo) -> String {
+    format!(
+        r#" description="{}" author="{}" version="{}" copyright="{}" license="{}" generationTool="unicycle-fmu model-description" generationDateAndTime="{}" variableNamingConvention="flat""#,
+        escape(info.description),
+        escape(metadata::AUTHOR),
+        escape(info.version),
+        escape(metadata::COPYRIGHT),
+        escape(metadata::LICENSE),
+        metadata::GENERATION_DATE_AND_TIME,
+    )
 }
 
 /// The units of `variables`, sorted, each once.

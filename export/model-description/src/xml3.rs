@@ -9,10 +9,10 @@
 use std::fmt::Write;
 
 use crate::xml::{
-    common_attributes, default_experiment, escape, initial_unknowns, log_categories,
+    about, common_attributes, default_experiment, escape, initial_unknowns, log_categories,
     unit_definitions, used_units, value_attributes,
 };
-use crate::{metadata, Causality, Description, ValueType, Var};
+use crate::{Causality, Description, ValueType, Var};
 
 pub(crate) fn render<S>(d: &Description<S>) -> String {
     let mut x = String::new();
@@ -31,15 +31,10 @@ fn header<S>(w: &mut String, d: &Description<S>) {
     let _ = writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     let _ = writeln!(
         w,
-        r#"<fmiModelDescription fmiVersion="3.0" modelName="{}" instantiationToken="{}" description="{}" author="{}" version="{}" copyright="{}" license="{}" generationTool="unicycle-fmu model-description" generationDateAndTime="{}" variableNamingConvention="flat">"#,
+        r#"<fmiModelDescription fmiVersion="3.0" modelName="{}" instantiationToken="{}"{}>"#,
         escape(info.model_name),
         d.guid,
-        escape(info.description),
-        escape(metadata::AUTHOR),
-        escape(info.version),
-        escape(metadata::COPYRIGHT),
-        escape(metadata::LICENSE),
-        metadata::GENERATION_DATE_AND_TIME,
+        about(info),
     );
     let _ = writeln!(
         w,
