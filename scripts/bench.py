@@ -232,8 +232,10 @@ def instructions(cmd: list[str]) -> int:
 
 
 def per_step(cmd_long, cmd_short, steps) -> tuple[float, float, float]:
-    """(total, net of the FMU calls, the FMUs' fmi2DoStep) per step; the short run first, so
-    that both find the FMU binaries in the master's cache."""
+    """(total, net of the FMU calls, the FMUs' fmi2DoStep) per step. The short run once unmeasured
+    first, so that both measured runs find the FMU binaries in the master's cache (a measured
+    first run that fills it costs more than the long run: a negative figure)."""
+    subprocess.run(cmd_short, capture_output=True, check=False)
     (b, cb), (a, ca) = instructions(cmd_short), instructions(cmd_long)
     def delta(only=None):
         cost = lambda calls: sum(v for (name, _), v in calls.items() if only in (None, name))
