@@ -21,13 +21,30 @@ pub(crate) fn escape(s: &str) -> String {
 }
 
 pub(crate) fn render<S>(d: &Description<S>, guid: &str) -> String {
+    let parts = Parts {
+        header: &|w, d| header(w, d, guid),
+        variables: &model_variables,
+        structure: &model_structure,
+    };
+    document(d, parts)
+}
+
+/// What a version writes its own way; the rest of the document is the same in FMI 2.0 and 3.0.
+pub(crate) struct Parts<'a, S> {
+    pub header: &'a dyn Fn(&mut String, &Description<S>),
+    pub variables: &'a dyn Fn(&mut String, &Description<S>),
+    pub structure: &'a dyn Fn(&mut String, &[Var<S>]),
+}
+
+/// The sections in the order both schemas fix.
+pub(crate) fn document<S>(d: &Description<S>, parts: Parts<S>) -> String {
     let mut x = String::new();
-    header(&mut x, d, guid);
+    (parts.header)(&mut x, d);
     unit_definitions(&mut x, &used_units(&d.variables));
     log_categories(&mut x, d.info.log_categories);
     default_experiment(&mut x, d);
-    model_variables(&mut x, d);
-    model_structure(&mut x, &d.variables);
+    (parts.variables)(&mut x, d);
+    (parts.structure)(&mut x, &d.variables);
     x.push_str("</fmiModelDescription>\n");
     x
 }

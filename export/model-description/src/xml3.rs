@@ -9,21 +9,17 @@
 use std::fmt::Write;
 
 use crate::xml::{
-    about, common_attributes, default_experiment, escape, initial_unknowns, log_categories,
-    unit_definitions, used_units, value_attributes,
+    about, common_attributes, document, escape, initial_unknowns, value_attributes, Parts,
 };
 use crate::{Causality, Description, ValueType, Var};
 
 pub(crate) fn render<S>(d: &Description<S>) -> String {
-    let mut x = String::new();
-    header(&mut x, d);
-    unit_definitions(&mut x, &used_units(&d.variables));
-    log_categories(&mut x, d.info.log_categories);
-    default_experiment(&mut x, d);
-    model_variables(&mut x, d);
-    model_structure(&mut x, &d.variables);
-    x.push_str("</fmiModelDescription>\n");
-    x
+    let parts = Parts {
+        header: &header,
+        variables: &model_variables,
+        structure: &model_structure,
+    };
+    document(d, parts)
 }
 
 fn header<S>(w: &mut String, d: &Description<S>) {
