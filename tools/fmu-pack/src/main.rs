@@ -74,27 +74,31 @@ fn build_all(ws: &Workspace, host: Built) -> Result<Vec<Built>, String> {
     Ok(built)
 }
 
+/// The library built for `folder`'s platform, if it was built.
+fn library_of(built: &[Built], folder: &str, c: &workspace::FmuCrate) -> Option<PathBuf> {
+    let b = built.iter().find(|b| b.platform.folder == folder)?;
+    Some(cargo_build::library(
+        b.result.as_ref().ok()?,
+        &b.platform,
+        c,
+    ))
+}
+
 fn binaries(
     ws: &Workspace,
     built: &[Built],
     c: &workspace::FmuCrate,
     id: &str,
 ) -> Result<Vec<Binary>, String> {
-    let library = |folder: &str| {
-        let b = built.iter().find(|b| b.platform.folder == folder)?;
-        Some(cargo_build::library(
-            b.result.as_ref().ok()?,
-            &b.platform,
-            c,
-        ))
-    };
+    let arm64 = library_of(built, "aarch64-darwin", c);
     let mut out = Vec::new();
     for b in built {
-        let Some(file) = library(b.platform.folder) else {
+        let Ok(dir) = &b.result else {
             continue;
         };
-        let file = match (b.platform.folder, library("aarch64-darwin")) {
-            ("darwin64", Some(arm64)) => universal_dylib(ws, id, &file, &arm64)?,
+        let file = cargo_build::library(dir, &b.platform, c);
+        let file = match (b.platform.folder, &arm64) {
+            ("darwin64", Some(arm64)) => universal_dylib(ws, id, &file, arm64)?,
             _ => file,
         };
         out.push(Binary {
@@ -126,13 +130,9 @@ fn universal_dylib(
 
 /// The aarch64 library again under binaries/linux64, for FMI 2.0 importers on aarch64 Linux.
 fn aarch64_linux_fmi2(built: &[Built], c: &workspace::FmuCrate, id: &str) -> Option<Vec<Binary>> {
-    let b = built
-        .iter()
-        .find(|b| b.platform.folder == "aarch64-linux")?;
-    let dir = b.result.as_ref().ok()?;
     Some(vec![Binary {
         entry: format!("binaries/linux64/{id}.so"),
-        file: cargo_build::library(dir, &b.platform, c),
+        file: library_of(built, "aarch64-linux", c)?,
     }])
 }
 
