@@ -18,14 +18,7 @@ pub fn write_fmu(
     icon_file: &Path,
     binaries: &[Binary],
 ) -> Result<(), String> {
-    let icon = std::fs::read(icon_file)
-        .map_err(|e| format!("the FMU's icon {}: {e}", icon_file.display()))?;
-    if !icon.starts_with(b"\x89PNG\r\n\x1a\n") {
-        return Err(format!(
-            "the FMU's icon {}: not a PNG file",
-            icon_file.display()
-        ));
-    }
+    let icon = read_icon(icon_file)?;
     let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let text = zip::write::SimpleFileOptions::default()
@@ -44,4 +37,40 @@ pub fn write_fmu(
     }
     zip.finish().map_err(|e| e.to_string())?;
     Ok(())
+}
+
+/// The FMU's icon: the bytes of a PNG file, or why not, naming the file.
+fn read_icon(path: &Path) -> Result<Vec<u8>, String> {
+    let icon =
+        std::fs::read(path).map_err(|e| format!("the FMU's icon {}: {e}", path.display()))?;
+    if !icon.starts_with(b"\x89PNG\r\n\x1a\n") {
+        return Err(format!("the FMU's icon {}: not a PNG file", path.display()));
+    }
+    Ok(icon)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_icon_that_is_missing_or_not_a_png_is_refused_by_name() {
+        let dir = std::env::temp_dir().join(format!("fmu-pack-icon-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let (png, jpeg, none) = (dir.join("a.png"), dir.join("b.png"), dir.join("c.png"));
+        std::fs::write(&png, b"\x89PNG\r\n\x1a\nrest").unwrap();
+        std::fs::write(&jpeg, b"\xff\xd8\xff\xe0JFIF").unwrap();
+        assert_eq!(read_icon(&png).unwrap(), b"\x89PNG\r\n\x1a\nrest");
+        let e = read_icon(&jpeg).unwrap_err();
+        assert_eq!(
+            e,
+            format!("the FMU's icon {}: not a PNG file", jpeg.display())
+        );
+        let e = read_icon(&none).unwrap_err();
+        assert!(
+            e.starts_with(&format!("the FMU's icon {}: ", none.display())),
+            "{e}"
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }
