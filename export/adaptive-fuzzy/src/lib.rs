@@ -6,7 +6,7 @@
 
 mod variables;
 
-use fmi_export::{CoSimulation, Logger, StepOutcome};
+use fmi_export::{CoSimulation, Logger, ModelExchange, StepOutcome};
 use model_description::{Description, Num};
 use robot_variables::blame::{blame, explain};
 use robot_variables::{Coordinates, References};
@@ -291,6 +291,10 @@ impl CoSimulation for AfFmu {
         Ok(StepOutcome::Completed)
     }
 }
+
+/// Co-simulation only for now (the description declares no Model Exchange): the adaptation runs
+/// inside fmi2DoStep.
+impl ModelExchange for AfFmu {}
 
 fmi_export::export_fmi2!(AfFmu);
 

@@ -3,14 +3,14 @@
 //! control law applied to the inputs set before that call.
 #![allow(non_snake_case)]
 
-use fmi_export::{CoSimulation, Logger, StepOutcome};
-use model_description::{field, Check, Description, Var};
+use fmi_export::{CoSimulation, Logger, ModelExchange, StepOutcome};
+use model_description::{field, Check, Description, Known, Var};
 use robot_variables::blame::{blame, explain};
 use robot_variables::{
     controller_inputs, equations_switch, robot_parameters, Coordinates, References,
 };
 use serde::{Deserialize, Serialize};
-use unicycle_model::control::feedback_linearization::{torque, FlGains};
+use unicycle_model::control::feedback_linearization::{torque, torque_tangent, FlGains};
 use unicycle_model::params::RobotParams;
 use unicycle_model::robot::{Equations, EquationsCache, Robot, Variant};
 
@@ -70,6 +70,20 @@ robot_variables::impl_parts!(FlFmu {
 
 type S = FlFmu;
 
+/// The inputs the torques depend on: the references and every coordinate of the model's
+/// equations (not psi, which no term contains).
+const LAW_INPUTS: &[Known] = &[
+    Known::Named("theta"),
+    Known::Named("beta"),
+    Known::Named("xi"),
+    Known::Named("theta_dot"),
+    Known::Named("psi_dot"),
+    Known::Named("beta_dot"),
+    Known::Named("xi_dot"),
+    Known::Named("beta_ref"),
+    Known::Named("xi_ref"),
+];
+
 fn variables() -> Vec<Var<S>> {
     let mut v = vec![
         Var::parameter("kp1", "1/s2", "Proportional gain of the roll (beta) loop", field!(S: gains.kp1)).check(Check::POSITIVE),
@@ -87,13 +101,17 @@ fn variables() -> Vec<Var<S>> {
             "N.m",
             "Torque on the big wheel",
             field!(S: T_theta),
-        ),
+        )
+        .depends_on(LAW_INPUTS)
+        .initially_depends_on(&[Known::Parameters]),
         Var::output(
             "T_psi",
             "N.m",
             "Torque on the small wheels",
             field!(S: T_psi),
-        ),
+        )
+        .depends_on(LAW_INPUTS)
+        .initially_depends_on(&[Known::Parameters]),
         // Last, so that the value references of the variables above stay as they were.
         Var::parameter(
             "use_torque_limit",
@@ -111,13 +129,18 @@ impl FlFmu {
     }
 
     /// The torques for the current inputs, with `equations` those of [`FlFmu::robot`].
-    fn torques(&self, equations: &Equations) -> Result<[f64; 2], String> {
+    /// The law's gains and torque limit.
+    fn law_settings(&self) -> (FlGains, Option<f64>) {
         let g = &self.gains;
         let gains = FlGains {
             kp: [g.kp1, g.kp2],
             kd: [g.kd1, g.kd2],
         };
-        let limit = self.use_torque_limit.then_some(self.torque_limit);
+        (gains, self.use_torque_limit.then_some(self.torque_limit))
+    }
+
+    fn torques(&self, equations: &Equations) -> Result<[f64; 2], String> {
+        let (gains, limit) = self.law_settings();
         let t = torque(
             equations,
             &self.x.to_state(),
@@ -151,6 +174,12 @@ impl CoSimulation for FlFmu {
     fn description() -> Description<Self> {
         let id = "FeedbackLinearization";
         fmi_export::project_description(id, DESCRIPTION, 5.0, DOCUMENTATION, variables())
+            .with_model_exchange(0)
+    }
+
+    /// The law at the inputs as they are (after an input was set between steps).
+    fn evaluate(&mut self, _time: f64) -> Result<(), String> {
+        self.law()
     }
 
     fn initialize(&mut self, _start_time: f64, _log: &Logger) -> Result<(), String> {
@@ -160,6 +189,28 @@ impl CoSimulation for FlFmu {
     fn do_step(&mut self, _time: f64, _step: f64, _log: &Logger) -> Result<StepOutcome, String> {
         self.law()?;
         Ok(StepOutcome::Completed)
+    }
+}
+
+/// Model Exchange: an algebraic block, no states; its outputs follow its inputs at once.
+impl ModelExchange for FlFmu {
+    fn tangent(&self, _time: f64, seed: &Self) -> Result<Self, String> {
+        let (gains, limit) = self.law_settings();
+        let (_, dt) = torque_tangent(
+            &self.robot().equations(),
+            &self.x.to_state(),
+            [self.refs.beta_ref, self.refs.xi_ref],
+            &gains,
+            limit,
+            &seed.x.to_state(),
+            [seed.refs.beta_ref, seed.refs.xi_ref],
+        )
+        .map_err(|e| format!("feedback linearization failed: {e}"))?;
+        Ok(Self {
+            T_theta: dt[0],
+            T_psi: dt[1],
+            ..seed.clone()
+        })
     }
 }
 

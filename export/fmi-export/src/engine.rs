@@ -7,7 +7,7 @@ use std::collections::HashMap;
 
 use crate::logger::Logger;
 pub use crate::machine::Phase;
-use crate::machine::{Core, StateBox};
+use crate::machine::{Core, Interface, StateBox};
 use crate::tables::{Tabled, Tables};
 use crate::{CoSimulation, StepOutcome};
 use model_description::{Description, Num, Value, ValueType};
@@ -22,7 +22,9 @@ pub struct Instance<M: CoSimulation> {
     /// looked up here, never dereferenced, so a freed or foreign one is refused safely. Freed
     /// with the instance (fmi2FreeInstance frees all memory of the instance).
     pub(crate) states: HashMap<usize, Box<StateBox<M>>>,
-    tables: Tables<M>,
+    pub(crate) tables: Tables<M>,
+    /// fmi2Instantiate's fmuType: which state machine this instance follows.
+    pub(crate) interface: Interface,
 }
 
 pub(crate) type Result<T> = std::result::Result<T, String>;
@@ -43,24 +45,34 @@ fn type_name(t: ValueType) -> &'static str {
     }
 }
 
-/// Whether the master may set `var` in state `phase` (FMI 2.0 section 4.2.4, table of which
-/// variables fmi2Set* may change in which state).
+/// Whether the master may set `var` in state `phase` (FMI 2.0 sections 3.2.3 and 4.2.4, the
+/// tables of which variables fmi2Set* may change in which state): in ContinuousTimeMode only
+/// continuous inputs.
 fn settable<M>(var: &model_description::Var<M>, phase: Phase) -> bool {
     match phase {
         Instantiated => var.settable_before_initialization(),
         InitializationMode => var.settable_in_initialization(),
+        ContinuousTimeMode => {
+            var.causality == model_description::Causality::Input
+                && var.variability == model_description::Variability::Continuous
+        }
         _ => var.settable_while_stepping(),
     }
 }
 
 impl<M: CoSimulation> Instance<M> {
-    pub(crate) fn new(description: &'static Description<M>, log: Logger) -> Self {
+    pub(crate) fn new(
+        description: &'static Description<M>,
+        log: Logger,
+        interface: Interface,
+    ) -> Self {
         Self {
             description,
             log,
             core: Core::fresh(&description.defaults),
             states: HashMap::new(),
             tables: Tables::of(description, settable),
+            interface,
         }
     }
 
@@ -117,7 +129,10 @@ impl<M: CoSimulation> Instance<M> {
             return Err(format!("initialization failed: {e}"));
         }
         self.core.outputs_current = true;
-        self.core.phase = StepComplete;
+        self.core.phase = match self.interface {
+            Interface::CoSimulation => StepComplete,
+            Interface::ModelExchange => EventMode,
+        };
         Ok(())
     }
 
@@ -137,6 +152,29 @@ impl<M: CoSimulation> Instance<M> {
         Ok(())
     }
 
+    /// Makes the values that depend on what was set since they were computed current: in
+    /// initialization mode on a copy ([`Instance::update_initial_outputs`]), while stepping or
+    /// integrating by [`CoSimulation::evaluate`] at the FMU's time. After a discarded step, in
+    /// Terminated and in Error nothing can be set, and the values stay as they are.
+    #[cold]
+    #[inline(never)]
+    pub(crate) fn bring_up_to_date(&mut self, function: &str) -> Result<()> {
+        match self.core.phase {
+            InitializationMode => self.update_initial_outputs(function),
+            StepComplete | EventMode | ContinuousTimeMode => {
+                self.core.model.evaluate(self.core.time).map_err(|e| {
+                    format!(
+                        "{function}: the values at t = {} cannot be computed: {e}",
+                        Num(self.core.time)
+                    )
+                })?;
+                self.core.outputs_current = true;
+                Ok(())
+            }
+            _ => Ok(()),
+        }
+    }
+
     pub(crate) fn terminate(&mut self) {
         self.core.phase = Terminated;
     }
@@ -147,7 +185,7 @@ impl<M: CoSimulation> Instance<M> {
         self.core = Core::fresh(&self.description.defaults);
     }
 
-    fn variable(&self, vr: u32) -> Result<&'static model_description::Var<M>> {
+    pub(crate) fn variable(&self, vr: u32) -> Result<&'static model_description::Var<M>> {
         self.description.variable(vr).ok_or_else(|| {
             format!(
                 "unknown value reference {vr} (this FMU has {} variables, 0..{})",
@@ -168,9 +206,8 @@ impl<M: CoSimulation> Instance<M> {
         out: &mut [C],
         convert: impl Fn(T) -> C,
     ) -> std::result::Result<(), GetRefused> {
-        if self.core.phase == InitializationMode && !self.core.outputs_current && !vrs.is_empty() {
-            self.update_initial_outputs(function)
-                .map_err(GetRefused::Said)?;
+        if !self.core.outputs_current && !vrs.is_empty() {
+            self.bring_up_to_date(function).map_err(GetRefused::Said)?;
         }
         T::tables(&self.tables)
             .0
@@ -208,7 +245,7 @@ impl<M: CoSimulation> Instance<M> {
         T::tables(&self.tables)
             .1
             .apply(phase, &mut self.core.model, vrs, values, convert)?;
-        if phase == InitializationMode {
+        if !vrs.is_empty() {
             self.core.outputs_current = false;
         }
         Ok(())
@@ -245,9 +282,11 @@ impl<M: CoSimulation> Instance<M> {
             Ok(StepOutcome::Completed) => {
                 self.core.time = t + h;
                 self.core.last_successful_time = self.core.time;
+                self.core.outputs_current = true;
                 Ok(true)
             }
             Ok(StepOutcome::Discarded { reached, reason }) => {
+                self.core.outputs_current = true;
                 self.core.phase = StepFailed;
                 self.core.terminated = true;
                 self.core.time = reached;

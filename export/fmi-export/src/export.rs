@@ -1,12 +1,12 @@
-//! `export_fmi2!(ModelType)`: every fmi2 common and co-simulation function under its plain name,
+//! `export_fmi2!(ModelType)`: every fmi2 function of both interfaces under its plain name,
 //! each a one-line forward to [`crate::shims`]; plus two symbols that return the library's own
 //! modelDescription.xml and documentation page, `unicycle_fmu_model_description` and
 //! `unicycle_fmu_documentation`. `fmu-loader` loads only libraries that export the first (the mark
 //! of this project's runtime) and gives the conformance tests the XML the library reports about
 //! itself. The packer does not read them: it runs the crate's `*-describe` program.
 
-/// Exports the FMI 2.0 co-simulation API of `$model` (a type implementing
-/// [`crate::CoSimulation`]).
+/// Exports the FMI 2.0 API, Model Exchange and co-simulation, of `$model` (a type implementing
+/// [`crate::ModelExchange`] and so [`crate::CoSimulation`]).
 /// Use it once, at the root of a cdylib crate.
 #[macro_export]
 macro_rules! export_fmi2 {
@@ -120,18 +120,41 @@ macro_rules! export_fmi2 {
                     => get_real_status;
                 fmi2GetBooleanStatus(c: fmi2Component, kind: c_int, v: *mut fmi2Boolean)
                     => get_boolean_status;
+                fmi2GetDirectionalDerivative(
+                    c: fmi2Component,
+                    unknowns: *const fmi2ValueReference,
+                    n_unknowns: usize,
+                    knowns: *const fmi2ValueReference,
+                    n_knowns: usize,
+                    dv_known: *const fmi2Real,
+                    dv_unknown: *mut fmi2Real
+                ) => get_directional_derivative;
+                // Model Exchange.
+                fmi2EnterEventMode(c: fmi2Component) => enter_event_mode;
+                fmi2NewDiscreteStates(c: fmi2Component, info: *mut fmi2EventInfo)
+                    => new_discrete_states;
+                fmi2EnterContinuousTimeMode(c: fmi2Component) => enter_continuous_time_mode;
+                fmi2CompletedIntegratorStep(
+                    c: fmi2Component,
+                    no_set_prior: fmi2Boolean,
+                    enter_event_mode: *mut fmi2Boolean,
+                    terminate_simulation: *mut fmi2Boolean
+                ) => completed_integrator_step;
+                fmi2SetTime(c: fmi2Component, t: fmi2Real) => set_time;
+                fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize)
+                    => set_continuous_states;
+                fmi2GetDerivatives(c: fmi2Component, dx: *mut fmi2Real, nx: usize)
+                    => get_derivatives;
+                fmi2GetEventIndicators(c: fmi2Component, z: *mut fmi2Real, ni: usize)
+                    => get_event_indicators;
+                fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize)
+                    => get_continuous_states;
+                fmi2GetNominalsOfContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize)
+                    => get_nominals_of_continuous_states;
             }
             // The functions of capabilities the model description declares absent: refused,
             // with the capability flag that says so.
             $crate::__fmi2_unsupported! {
-                fmi2GetDirectionalDerivative(
-                    _u: *const fmi2ValueReference,
-                    _nu: usize,
-                    _z: *const fmi2ValueReference,
-                    _nz: usize,
-                    _dv: *const fmi2Real,
-                    _dz: *mut fmi2Real
-                ): "providesDirectionalDerivative is false";
                 fmi2SetRealInputDerivatives(
                     _vr: *const fmi2ValueReference,
                     _n: usize,

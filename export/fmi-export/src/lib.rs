@@ -14,12 +14,14 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod abi;
+mod continuous;
 mod engine;
 mod export;
 #[doc(hidden)]
 pub mod legal;
 mod logger;
 mod machine;
+mod me_shims;
 mod registry;
 pub mod shims;
 mod snapshot;
@@ -29,6 +31,7 @@ mod value_shims;
 
 pub use engine::Phase;
 pub use logger::{Category, Logger};
+pub use machine::Interface;
 pub use model_description::{documentation_html, Description, ModelInfo, Num};
 
 use serde::{de::DeserializeOwned, Serialize};
@@ -70,6 +73,29 @@ pub fn project_description<M: Default>(
     let info = project_info(identifier, description, stop_time, documentation);
     Description::new(info, variables, M::default())
         .unwrap_or_else(|e| panic!("{identifier}: invalid declaration: {e}"))
+}
+
+/// The Model Exchange face of a model and its directional derivatives, over the same declarations
+/// (the continuous states and their derivatives are declared variables: the runtime reads and
+/// writes them through their accessors). Plain safe Rust, no FMI types.
+pub trait ModelExchange: CoSimulation {
+    /// The event indicators at `time` (as many as the description declares); a sign change is
+    /// an event.
+    fn event_indicators(&self, _time: f64, _z: &mut [f64]) {}
+
+    /// At an event or after an integrator step: `Some(why)` when the simulation must stop here
+    /// (terminateSimulation), `None` to go on.
+    fn must_stop(&self, _time: f64) -> Option<String> {
+        None
+    }
+
+    /// The directional derivative at `time`: `seed` is a copy of the model whose states and
+    /// inputs hold the seed vector (every other one of them 0); the answer is a copy whose
+    /// derivatives and outputs hold their derivatives along it (a state output: its own seed).
+    /// Exact: differentiated, not finite differences.
+    fn tangent(&self, _time: f64, _seed: &Self) -> Result<Self, String> {
+        Err("this model has no directional derivatives".into())
+    }
 }
 
 /// The log categories every FMU of the project declares (name, description).
@@ -118,6 +144,14 @@ pub trait CoSimulation: Clone + Send + Sync + Serialize + DeserializeOwned + 'st
     /// fmi2SetupExperiment with toleranceDefined: the master's relative tolerance (finite, > 0).
     /// Models without an error-controlled integrator ignore it.
     fn set_tolerance(&mut self, _tolerance: f64) {}
+
+    /// Recompute the values that depend directly on inputs or, in Model Exchange, on the states
+    /// and the time (outputs, derivatives) from the values as they are now, at `time`: after a set
+    /// between two steps, or fmi2SetTime or fmi2SetContinuousStates, before the next read. Right
+    /// after fmi2DoStep they are current already and this is not called. `Err` refuses the read.
+    fn evaluate(&mut self, _time: f64) -> Result<(), String> {
+        Ok(())
+    }
 
     /// A deserialized state's relations that no single variable's check sees (counters,
     /// caches); `initialized`: its phase lies after initialization mode. `Err` names the field,

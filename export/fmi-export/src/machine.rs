@@ -7,7 +7,11 @@ use serde::{Deserialize, Serialize};
 /// `Phase` and `Phase::ALL` from one list of the states.
 macro_rules! phases {
     ($($(#[$doc:meta])* $name:ident,)*) => {
-        /// The states of the FMI 2.0 co-simulation state machine (spec 2.0.4, section 4.2.4).
+        /// The states of the FMI 2.0 state machines of co-simulation (spec 2.0.4, section 4.2.4)
+        /// and Model Exchange (section 3.2.3): the first four phases and `Terminated` and
+        /// `Error` are shared; a co-simulation instance steps in `StepComplete` (and stops in
+        /// `StepFailed`), a Model Exchange instance alternates `EventMode` and
+        /// `ContinuousTimeMode`. New phases go last: their number is part of a serialized state.
         #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
         pub enum Phase {
             $($(#[$doc])* $name,)*
@@ -31,6 +35,28 @@ phases! {
     Terminated,
     /// After a computation returned fmi2Error: only reset, free, restore a state, or read.
     Error,
+    /// Model Exchange: after initialization and at events (fmi2EnterEventMode).
+    EventMode,
+    /// Model Exchange: while the importer integrates the states.
+    ContinuousTimeMode,
+}
+
+/// The interface an instance was instantiated for (fmi2Instantiate's fmuType).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interface {
+    ModelExchange,
+    CoSimulation,
+}
+
+impl Interface {
+    /// Whether an instance of this interface can be in `phase`.
+    pub(crate) fn reaches(self, phase: Phase) -> bool {
+        match phase {
+            Phase::StepComplete | Phase::StepFailed => self == Interface::CoSimulation,
+            Phase::EventMode | Phase::ContinuousTimeMode => self == Interface::ModelExchange,
+            _ => true,
+        }
+    }
 }
 
 /// What an FMU state captures: everything that determines future outputs.

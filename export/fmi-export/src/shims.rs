@@ -15,9 +15,11 @@ use crate::abi::*;
 use crate::engine::{Instance, Phase, Result};
 use crate::legal::{self, Function};
 use crate::logger::{Category, Logger};
+use crate::machine::Interface;
 use crate::registry;
 use crate::CoSimulation;
 
+pub use crate::me_shims::*;
 pub use crate::step_shims::*;
 pub use crate::value_shims::*;
 
@@ -72,6 +74,9 @@ pub(crate) fn guarded<M: CoSimulation>(
                 Category::Calls,
                 &format!("{}({})", function.name, args(inst)),
             );
+        }
+        if !function.belongs_to(inst.interface) {
+            return Err(function.wrong_interface(inst.interface));
         }
         if !function.allows(inst.core.phase) {
             return Err(function.refusal(inst.core.phase));
@@ -201,12 +206,21 @@ pub unsafe fn instantiate<M: CoSimulation>(
         if name.is_none() {
             return fail("fmi2Instantiate: instanceName is NULL".into());
         }
-        if fmu_type != fmi2CoSimulation {
-            return fail(format!(
-                "fmi2Instantiate: {} supports co-simulation only (fmuType = {fmu_type}, expected fmi2CoSimulation = 1)",
-                d.info.model_identifier
-            ));
-        }
+        let interface = match fmu_type {
+            t if t == fmi2ModelExchange && d.model_exchange => Interface::ModelExchange,
+            t if t == fmi2ModelExchange => {
+                return fail(format!(
+                    "fmi2Instantiate: {} supports co-simulation only (fmuType = fmi2ModelExchange = 0; its modelDescription.xml has no ModelExchange element)",
+                    d.info.model_identifier
+                ))
+            }
+            t if t == fmi2CoSimulation => Interface::CoSimulation,
+            _ => {
+                return fail(format!(
+                    "fmi2Instantiate: fmuType = {fmu_type} is neither fmi2ModelExchange = 0 nor fmi2CoSimulation = 1"
+                ))
+            }
+        };
         // SAFETY: NULL or a NUL-terminated string (FMI 2.0).
         match unsafe { text(guid) } {
             Some(g) if g == d.guid => {}
@@ -220,10 +234,10 @@ pub unsafe fn instantiate<M: CoSimulation>(
         }
         // fmuResourceLocation is not read: these FMUs ship no resources.
         log.event(&format!(
-            "instantiated {} (GUID {})",
+            "instantiated {} for {interface:?} (GUID {})",
             d.info.model_identifier, d.guid
         ));
-        let c = Box::into_raw(Box::new(Instance::new(d, log)));
+        let c = Box::into_raw(Box::new(Instance::new(d, log, interface)));
         registry::insert(c as usize);
         c as fmi2Component
     }));

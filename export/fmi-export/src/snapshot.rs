@@ -21,8 +21,9 @@ use crate::CoSimulation;
 const FILE_MAGIC: &[u8; 8] = b"UCFMUSTA";
 /// 2: the plant's state carries its integrator's last stage. 3: the plant's initial state records
 /// which route was set last per coordinate; the switches use_h_max, use_torque_limit,
-/// g_from_nominal, mf_sigma_from_spacing and use_projection.
-const FORMAT_VERSION: u32 = 3;
+/// g_from_nominal, mf_sigma_from_spacing and use_projection. 4: the Model Exchange phases; the
+/// models hold their derivatives.
+const FORMAT_VERSION: u32 = 4;
 
 fn fnv1a64(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
@@ -118,6 +119,12 @@ impl<M: CoSimulation> Instance<M> {
             var.validate(var.get(&core.model))?;
         }
         relations(core)?;
+        if !self.interface.reaches(core.phase) {
+            return Err(format!(
+                "phase {:?} belongs to the other interface: this instance was instantiated for {:?}",
+                core.phase, self.interface
+            ));
+        }
         let initialized = !matches!(core.phase, Phase::Instantiated | Phase::InitializationMode);
         core.model.check_restored(initialized)?;
         if core.phase == Phase::StepComplete {

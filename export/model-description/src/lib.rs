@@ -16,6 +16,7 @@ mod kinds;
 pub mod metadata;
 mod number;
 pub mod ssp;
+mod structure;
 mod units;
 mod variable;
 mod xml;
@@ -29,6 +30,7 @@ pub use guid::guid_of;
 pub use html::documentation_html;
 pub use kinds::{Causality, Initial, Value, ValueType, Variability};
 pub use number::Num;
+pub use structure::{Known, Structure, Unknown};
 pub use units::{unit_definition, UnitDefinition};
 pub use variable::Var;
 
@@ -84,6 +86,12 @@ pub struct Description<S> {
     /// The state every instance starts from (and returns to on fmi2Reset); start values come from it.
     pub defaults: S,
     pub guid: String,
+    /// The ModelStructure, resolved from the declarations.
+    pub structure: Structure,
+    /// Whether the FMU offers Model Exchange and directional derivatives besides co-simulation.
+    pub model_exchange: bool,
+    /// How many event indicators the model computes (Model Exchange).
+    pub event_indicators: usize,
 }
 
 impl<S> Description<S> {
@@ -100,14 +108,27 @@ impl<S> Description<S> {
                 }
             }
         }
+        let structure = structure::resolve_structure(&variables)?;
         let mut d = Self {
             info,
             variables,
             defaults,
             guid: String::new(),
+            structure,
+            model_exchange: false,
+            event_indicators: 0,
         };
         d.guid = guid_of(&xml::render(&d, guid::PLACEHOLDER));
         Ok(d)
+    }
+
+    /// The same description offering Model Exchange and directional derivatives, with
+    /// `event_indicators` event indicators (its GUID recomputed).
+    pub fn with_model_exchange(mut self, event_indicators: usize) -> Self {
+        self.model_exchange = true;
+        self.event_indicators = event_indicators;
+        self.guid = guid_of(&xml::render(&self, guid::PLACEHOLDER));
+        self
     }
 
     /// The variable with value reference `vr`.

@@ -1,5 +1,6 @@
 //! The declaration of one FMU variable.
 
+use crate::structure::Known;
 use crate::{Access, Causality, Check, Initial, Value, ValueType, Variability};
 
 pub struct Var<S> {
@@ -12,6 +13,13 @@ pub struct Var<S> {
     pub display_unit: Option<&'static str>,
     pub check: Check,
     pub access: Access<S>,
+    /// For a derivative: the name of its continuous state (FMI `derivative=`).
+    pub derivative_of: Option<&'static str>,
+    /// What the value depends on while the model runs (states and inputs); `None` = everything.
+    pub depends: Option<Vec<Known>>,
+    /// The parameters its initial value depends on besides those of its run-time dependencies
+    /// (for a state: what sets its initial value).
+    pub initial_depends: Option<Vec<Known>>,
 }
 
 /// `pub fn $name(name, unit, description, access) -> Var` with the given causality, initial and
@@ -59,6 +67,9 @@ impl<S> Var<S> {
             display_unit: None,
             check,
             access,
+            derivative_of: None,
+            depends: None,
+            initial_depends: None,
         }
     }
 
@@ -78,6 +89,35 @@ impl<S> Var<S> {
     constructor! {
         /// An output computed by the model.
         output, Causality::Output, Some(Initial::Calculated), None
+    }
+
+    /// The derivative of the continuous state `state` (a local computed from the state and the
+    /// inputs; FMI initial="calculated").
+    pub fn derivative(
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+        access: Access<S>,
+        state: &'static str,
+    ) -> Self {
+        let mut v = Self::new(name, unit, description, access);
+        v.initial = Some(Initial::Calculated);
+        v.derivative_of = Some(state);
+        v
+    }
+
+    /// What the value depends on while the model runs: states and inputs (the ModelStructure's
+    /// `dependencies`); `&[]` for none.
+    pub fn depends_on(mut self, knowns: &[Known]) -> Self {
+        self.depends = Some(knowns.to_vec());
+        self
+    }
+
+    /// The parameters its initial value depends on besides its run-time dependencies' (the
+    /// InitialUnknowns' `dependencies`).
+    pub fn initially_depends_on(mut self, knowns: &[Known]) -> Self {
+        self.initial_depends = Some(knowns.to_vec());
+        self
     }
 
     pub fn check(mut self, check: Check) -> Self {

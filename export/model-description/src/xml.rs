@@ -3,7 +3,7 @@
 use std::fmt::Write;
 
 use crate::units::{unit_definition, BASE_NAMES};
-use crate::{metadata, Causality, Description, Initial, Var};
+use crate::{metadata, Causality, Description, Unknown, Var};
 
 pub(crate) fn escape(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
@@ -33,7 +33,7 @@ pub(crate) fn render<S>(d: &Description<S>, guid: &str) -> String {
 pub(crate) struct Parts<'a, S> {
     pub header: &'a dyn Fn(&mut String, &Description<S>),
     pub variables: &'a dyn Fn(&mut String, &Description<S>),
-    pub structure: &'a dyn Fn(&mut String, &[Var<S>]),
+    pub structure: &'a dyn Fn(&mut String, &Description<S>),
 }
 
 /// The sections in the order both schemas fix.
@@ -44,7 +44,7 @@ pub(crate) fn document<S>(d: &Description<S>, parts: Parts<S>) -> String {
     log_categories(&mut x, d.info.log_categories);
     default_experiment(&mut x, d);
     (parts.variables)(&mut x, d);
-    (parts.structure)(&mut x, &d.variables);
+    (parts.structure)(&mut x, d);
     x.push_str("</fmiModelDescription>\n");
     x
 }
@@ -54,13 +54,23 @@ fn header<S>(w: &mut String, d: &Description<S>, guid: &str) {
     let _ = writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     let _ = writeln!(
         w,
-        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{guid}"{} numberOfEventIndicators="0">"#,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{guid}"{} numberOfEventIndicators="{}">"#,
         escape(info.model_name),
         about(info),
+        d.event_indicators,
     );
+    // One binary, one model identifier, both interfaces (as modelica/Reference-FMUs do).
+    let me = d.model_exchange;
+    if me {
+        let _ = writeln!(
+            w,
+            r#"  <ModelExchange modelIdentifier="{}" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>"#,
+            info.model_identifier
+        );
+    }
     let _ = writeln!(
         w,
-        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
+        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="{me}"/>"#,
         info.model_identifier
     );
 }
@@ -148,19 +158,24 @@ fn model_variables<S>(w: &mut String, d: &Description<S>) {
     let _ = writeln!(w, "  <ModelVariables>");
     for (vr, v) in d.variables.iter().enumerate() {
         let _ = writeln!(w, "    <!-- index {} -->", vr + 1);
-        scalar_variable(w, vr, v, &d.defaults);
+        // FMI 2.0 refers to a state by its 1-based index.
+        let state = v
+            .derivative_of
+            .and_then(|s| d.value_reference(s))
+            .map(|s| s + 1);
+        scalar_variable(w, vr, v, &d.defaults, state);
     }
     let _ = writeln!(w, "  </ModelVariables>");
 }
 
-fn scalar_variable<S>(w: &mut String, vr: usize, v: &Var<S>, defaults: &S) {
+fn scalar_variable<S>(w: &mut String, vr: usize, v: &Var<S>, defaults: &S, state: Option<u32>) {
     let _ = writeln!(w, "    <ScalarVariable{}>", common_attributes(vr, v));
     let ty = v.value_type();
     let _ = writeln!(
         w,
         "      <{}{}/>",
         ty.fmi_name(),
-        value_attributes(v, defaults)
+        value_attributes(v, defaults, state)
     );
     let _ = writeln!(w, "    </ScalarVariable>");
 }
@@ -183,9 +198,13 @@ pub(crate) fn common_attributes<S>(vr: usize, v: &Var<S>) -> String {
     a
 }
 
-/// unit, displayUnit, start, min and max: on FMI 2.0's type element, on FMI 3.0's variable.
-pub(crate) fn value_attributes<S>(v: &Var<S>, defaults: &S) -> String {
+/// derivative, unit, displayUnit, start, min and max: on FMI 2.0's type element, on FMI 3.0's
+/// variable; `state` is how the version refers to the state a derivative belongs to.
+pub(crate) fn value_attributes<S>(v: &Var<S>, defaults: &S, state: Option<u32>) -> String {
     let mut attrs = String::new();
+    if let Some(s) = state {
+        let _ = write!(attrs, r#" derivative="{s}""#);
+    }
     if let Some(u) = v.unit {
         let _ = write!(attrs, r#" unit="{}""#, escape(u));
     }
@@ -204,49 +223,48 @@ pub(crate) fn value_attributes<S>(v: &Var<S>, defaults: &S) -> String {
     attrs
 }
 
-/// The value references of the InitialUnknowns (FMI 2.0 and 3.0 alike): outputs whose initial
-/// value is approx or calculated, and calculated parameters.
-pub(crate) fn initial_unknowns<S>(variables: &[Var<S>]) -> impl Iterator<Item = usize> + '_ {
-    variables.iter().enumerate().filter_map(|(vr, v)| {
-        ((v.causality == Causality::Output
-            && matches!(v.initial, Some(Initial::Calculated | Initial::Approx)))
-            || v.causality == Causality::CalculatedParameter)
-            .then_some(vr)
-    })
+/// `dependencies` and `dependenciesKind` of an unknown (every dependency of this project's
+/// models is "dependent": none is a constant factor); nothing for "depends on every known".
+/// `index` turns a value reference into the version's reference (FMI 2.0: its 1-based index).
+pub(crate) fn dependency_attributes(u: &Unknown, index: impl Fn(usize) -> usize) -> String {
+    let Some(deps) = &u.dependencies else {
+        return String::new();
+    };
+    let list: Vec<String> = deps.iter().map(|&d| index(d).to_string()).collect();
+    let kinds = vec!["dependent"; deps.len()].join(" ");
+    format!(
+        r#" dependencies="{}" dependenciesKind="{kinds}""#,
+        list.join(" ")
+    )
 }
 
-/// Outputs and InitialUnknowns (1-based indices into ModelVariables).
-///
-/// FMI 2.0.4 defines an output's `dependencies` "at Communication Points (CoSimulation)": what the
-/// output is a function of there, an empty list meaning it depends on none of the knowns (an
-/// absent attribute would mean all of them). Every output of this project's FMUs is computed in
-/// fmi2DoStep (and fmi2ExitInitializationMode) only; setting an input between two steps does not
-/// change it until the next step. So no output has a direct dependency: `dependencies=""` (a
-/// master may read and set in any order; tests/test_model_structure.py checks it on the FMUs).
-/// During initialization the calculated outputs do follow every known (inputs, parameters and
-/// exact start values: the runtime recomputes them on a read after a set), which an
-/// InitialUnknown without `dependencies` states.
-fn model_structure<S>(w: &mut String, variables: &[Var<S>]) {
-    let indexed = || variables.iter().enumerate().map(|(i, v)| (i + 1, v));
-    let outputs: Vec<usize> = indexed()
-        .filter(|(_, v)| v.causality == Causality::Output)
-        .map(|(i, _)| i)
-        .collect();
-    let initial_unknowns: Vec<usize> = initial_unknowns(variables).map(|vr| vr + 1).collect();
+/// Outputs, Derivatives and InitialUnknowns (1-based indices into ModelVariables), as the
+/// declarations give them (`structure.rs`). An output's dependencies hold in both interfaces: in
+/// co-simulation at a communication point an input set after the step changes the outputs that
+/// depend on it at the next read (the runtime recomputes them), and the states a value depends on
+/// are the ones the step ended with.
+fn model_structure<S>(w: &mut String, d: &Description<S>) {
+    let s = &d.structure;
+    let index = |vr: usize| vr + 1;
     let _ = writeln!(w, "  <ModelStructure>");
-    if !outputs.is_empty() {
-        let _ = writeln!(w, "    <Outputs>");
-        for i in &outputs {
-            let _ = writeln!(w, r#"      <Unknown index="{i}" dependencies=""/>"#);
+    for (element, unknowns) in [
+        ("Outputs", &s.outputs),
+        ("Derivatives", &s.derivatives),
+        ("InitialUnknowns", &s.initial_unknowns),
+    ] {
+        if unknowns.is_empty() {
+            continue;
         }
-        let _ = writeln!(w, "    </Outputs>");
-    }
-    if !initial_unknowns.is_empty() {
-        let _ = writeln!(w, "    <InitialUnknowns>");
-        for i in &initial_unknowns {
-            let _ = writeln!(w, r#"      <Unknown index="{i}"/>"#);
+        let _ = writeln!(w, "    <{element}>");
+        for u in unknowns {
+            let _ = writeln!(
+                w,
+                r#"      <Unknown index="{}"{}/>"#,
+                index(u.vr),
+                dependency_attributes(u, index)
+            );
         }
-        let _ = writeln!(w, "    </InitialUnknowns>");
+        let _ = writeln!(w, "    </{element}>");
     }
     let _ = writeln!(w, "  </ModelStructure>");
 }

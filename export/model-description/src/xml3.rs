@@ -9,9 +9,9 @@
 use std::fmt::Write;
 
 use crate::xml::{
-    about, common_attributes, document, escape, initial_unknowns, value_attributes, Parts,
+    about, common_attributes, dependency_attributes, document, escape, value_attributes, Parts,
 };
-use crate::{Causality, Description, ValueType, Var};
+use crate::{Description, ValueType, Var};
 
 pub(crate) fn render<S>(d: &Description<S>) -> String {
     let parts = Parts {
@@ -50,7 +50,8 @@ fn element(ty: ValueType) -> &'static str {
 fn model_variables<S>(w: &mut String, d: &Description<S>) {
     let _ = writeln!(w, "  <ModelVariables>");
     for (vr, v) in d.variables.iter().enumerate() {
-        variable(w, vr, v, &d.defaults);
+        let state = v.derivative_of.and_then(|s| d.value_reference(s));
+        variable(w, vr, v, &d.defaults, state);
     }
     let _ = writeln!(
         w,
@@ -60,27 +61,34 @@ fn model_variables<S>(w: &mut String, d: &Description<S>) {
     let _ = writeln!(w, "  </ModelVariables>");
 }
 
-fn variable<S>(w: &mut String, vr: usize, v: &Var<S>, defaults: &S) {
+fn variable<S>(w: &mut String, vr: usize, v: &Var<S>, defaults: &S, state: Option<u32>) {
     let _ = writeln!(
         w,
         "    <{}{}{}/>",
         element(v.value_type()),
         common_attributes(vr, v),
-        value_attributes(v, defaults)
+        value_attributes(v, defaults, state)
     );
 }
 
-/// The same Outputs and InitialUnknowns as FMI 2.0's (see `xml::model_structure` for why every
-/// output has `dependencies=""`), by value reference.
-fn model_structure<S>(w: &mut String, variables: &[Var<S>]) {
+/// The same Outputs, derivatives and InitialUnknowns as FMI 2.0's (`xml::model_structure`), by
+/// value reference.
+fn model_structure<S>(w: &mut String, d: &Description<S>) {
+    let s = &d.structure;
     let _ = writeln!(w, "  <ModelStructure>");
-    for (vr, v) in variables.iter().enumerate() {
-        if v.causality == Causality::Output {
-            let _ = writeln!(w, r#"    <Output valueReference="{vr}" dependencies=""/>"#);
+    for (element, unknowns) in [
+        ("Output", &s.outputs),
+        ("ContinuousStateDerivative", &s.derivatives),
+        ("InitialUnknown", &s.initial_unknowns),
+    ] {
+        for u in unknowns {
+            let _ = writeln!(
+                w,
+                r#"    <{element} valueReference="{}"{}/>"#,
+                u.vr,
+                dependency_attributes(u, |vr| vr)
+            );
         }
-    }
-    for vr in initial_unknowns(variables) {
-        let _ = writeln!(w, r#"    <InitialUnknown valueReference="{vr}"/>"#);
     }
     let _ = writeln!(w, "  </ModelStructure>");
 }

@@ -6,7 +6,7 @@
 
 pub mod blame;
 
-use model_description::{Access, Check, Var};
+use model_description::{Access, Check, Known, Var};
 use serde::{Deserialize, Serialize};
 pub use unicycle_model::params::{MotorParams, RobotParams};
 use unicycle_model::plant::State;
@@ -304,6 +304,7 @@ pub fn state_outputs<S: HasCoordinates + HasInitialState>() -> Vec<Var<S>> {
                 initial_access!(|s: &S| s.coordinates().$f, starts.$f, false),
             )
             .display_unit($display)
+            .initially_depends_on(&[Known::Named(concat!($name, "_0"))])
         };
     }
     each_coordinate!(c)

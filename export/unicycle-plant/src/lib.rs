@@ -6,7 +6,7 @@
 
 mod variables;
 
-use fmi_export::{Category, CoSimulation, Logger, StepOutcome};
+use fmi_export::{Category, CoSimulation, Logger, ModelExchange, StepOutcome};
 use model_description::{Description, Num};
 use nalgebra::Vector2;
 use robot_variables::blame::{blame, explain};
@@ -15,7 +15,7 @@ use serde::{Deserialize, Serialize};
 use unicycle_model::coordinates::{BETA, XI};
 use unicycle_model::integrator::{Dopri5, Failure, Finish, IntegratorError, Stats};
 use unicycle_model::params::{MotorParams, RobotParams};
-use unicycle_model::plant::{Actuation, Plant, Response, State};
+use unicycle_model::plant::{Actuation, ActuationTangent, Plant, Response, State};
 use unicycle_model::robot::{DynamicsError, EquationsCache, Robot, Variant};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -83,6 +83,8 @@ pub struct PlantFmu {
     /// The initial state as the master gave it (parameters `*_0`, start values of the outputs).
     pub initial: InitialState,
     pub out: Outputs,
+    /// The derivatives of the state at the last evaluation (`der(theta)` ..): (q̇, q̈).
+    pub der: Coordinates,
     #[serde(default)]
     pub work: Work,
     /// Saves the next step's first evaluation. Part of the FMU state: a restored state without
@@ -110,6 +112,7 @@ impl Default for PlantFmu {
             x: Coordinates::default(),
             initial: InitialState::default(),
             out: Outputs::default(),
+            der: Coordinates::default(),
             work: Work::default(),
             fsal: None,
             cache: EquationsCache::default(),
@@ -144,7 +147,9 @@ impl PlantFmu {
         }
     }
 
+    /// The outputs and derivatives of the response `r` at the current state.
     fn set_outputs(&mut self, r: &Response) {
+        self.der = Coordinates::from_state(&Plant::derivative_from(&self.x.to_state(), r));
         self.out = Outputs {
             T_theta_applied: r.wheel_torque[0],
             T_psi_applied: r.wheel_torque[1],
@@ -263,7 +268,9 @@ impl CoSimulation for PlantFmu {
     fn description() -> Description<Self> {
         // From upright with zero inputs the printed-model robot falls at 0.325 s: stop before.
         let variables = variables::variables();
+        // Two event indicators: the fall in roll and in pitch.
         fmi_export::project_description("UnicyclePlant", DESCRIPTION, 0.3, DOCUMENTATION, variables)
+            .with_model_exchange(2)
     }
 
     fn initialize(&mut self, start_time: f64, log: &Logger) -> Result<(), String> {
@@ -385,6 +392,22 @@ impl CoSimulation for PlantFmu {
         }
     }
 
+    /// The response at the state and inputs as they are: outputs and derivatives (after an input
+    /// was set between steps; in Model Exchange after fmi2SetTime or fmi2SetContinuousStates).
+    fn evaluate(&mut self, time: f64) -> Result<(), String> {
+        let plant = self.plant();
+        self.cache.refresh(&plant.robot);
+        let r = plant
+            .respond_with(
+                self.cache.current(),
+                &self.x.to_state(),
+                &self.actuation_at(time),
+            )
+            .map_err(|e| e.to_string())?;
+        self.set_outputs(&r);
+        Ok(())
+    }
+
     /// The master's tolerance sets rtol = tolerance and atol = tolerance / 100 (the ratio of the
     /// defaults 1e-8 and 1e-10), within the parameters' ranges; rtol or atol set after
     /// fmi2SetupExperiment override it.
@@ -441,6 +464,57 @@ impl CoSimulation for PlantFmu {
             }
         }
         Ok(())
+    }
+}
+
+/// Model Exchange: the importer integrates the eight states; the fall is an event.
+impl ModelExchange for PlantFmu {
+    /// fall_angle - |beta| and fall_angle - |xi|: positive while the robot is up.
+    fn event_indicators(&self, _time: f64, z: &mut [f64]) {
+        z[0] = self.fall_angle - self.x.beta.abs();
+        z[1] = self.fall_angle - self.x.xi.abs();
+    }
+
+    fn must_stop(&self, time: f64) -> Option<String> {
+        let x = self.x.to_state();
+        (self.fall_margin(&x) >= 0.0).then(|| self.fall_message(&x, time))
+    }
+
+    fn tangent(&self, time: f64, seed: &Self) -> Result<Self, String> {
+        let plant = self.plant();
+        let equations = plant.robot.equations();
+        let u = &seed.inputs;
+        let du = ActuationTangent {
+            torque: Vector2::new(u.T_theta, u.T_psi),
+            v: Vector2::new(u.v1, u.v2),
+            d: Vector2::new(u.d1, u.d2),
+        };
+        let dx = seed.x.to_state();
+        let (_, dr) = plant
+            .respond_tangent(
+                &equations,
+                &self.x.to_state(),
+                &self.actuation_at(time),
+                &dx,
+                &du,
+            )
+            .map_err(|e| e.to_string())?;
+        let mut t = seed.clone();
+        t.set_outputs_tangent(&dx, &dr);
+        Ok(t)
+    }
+}
+
+impl PlantFmu {
+    /// The outputs and derivatives of a tangent: `dx` the state's, `dr` the response's.
+    fn set_outputs_tangent(&mut self, dx: &State, dr: &Response) {
+        self.der = Coordinates::from_state(&Plant::derivative_from(dx, dr));
+        self.out = Outputs {
+            T_theta_applied: dr.wheel_torque[0],
+            T_psi_applied: dr.wheel_torque[1],
+            i1: dr.current[0],
+            i2: dr.current[1],
+        };
     }
 }
 
