@@ -11,6 +11,7 @@
 use nalgebra::{Matrix4, Vector4};
 
 use crate::coordinates::{MassBias, BETA, PSI, THETA, XI};
+use crate::dual::{F64Ops, Scalar};
 use crate::params::RobotParams;
 use crate::trig::RollPitch as Trig;
 
@@ -54,6 +55,20 @@ impl Derived {
     /// dispatches to this one.
     #[inline]
     pub fn mass_matrix_and_bias(&self, q: &Vector4<f64>, qd: &Vector4<f64>) -> MassBias {
+        self.mass_matrix_and_bias_of(q, qd)
+    }
+
+    /// [`Derived::mass_matrix_and_bias`] over any [`Scalar`]: over dual numbers the ε parts are
+    /// the directional derivatives, the value parts bit for bit the f64 results.
+    #[inline]
+    pub fn mass_matrix_and_bias_of<S: Scalar>(
+        &self,
+        q: &Vector4<S>,
+        qd: &Vector4<S>,
+    ) -> (Matrix4<S>, Vector4<S>)
+    where
+        f64: F64Ops<S>,
+    {
         let t = Trig::new(q);
         (
             mass_matrix_trig(&self.p, self, &t),
@@ -144,7 +159,10 @@ pub fn energy(p: &RobotParams, q: &Vector4<f64>, qd: &Vector4<f64>) -> (f64, f64
     (kinetic, potential)
 }
 
-fn mass_matrix_trig(p: &RobotParams, d: &Derived, t: &Trig) -> Matrix4<f64> {
+fn mass_matrix_trig<S: Scalar>(p: &RobotParams, d: &Derived, t: &Trig<S>) -> Matrix4<S>
+where
+    f64: F64Ops<S>,
+{
     let (r, L) = (p.r, p.L);
     let Trig { sb, cb, sx, cx } = *t;
     let m_b = d.m_b;
@@ -163,28 +181,31 @@ fn mass_matrix_trig(p: &RobotParams, d: &Derived, t: &Trig) -> Matrix4<f64> {
         + m_b * arm * arm;
     let m_xx = d.m_xx;
 
-    let mut m = Matrix4::zeros();
-    m[(THETA, THETA)] = m_tt;
+    let mut m = Matrix4::from_element(S::constant(0.0));
+    m[(THETA, THETA)] = S::constant(m_tt);
     m[(THETA, XI)] = m_tx;
     m[(XI, THETA)] = m_tx;
-    m[(PSI, PSI)] = m_pp;
+    m[(PSI, PSI)] = S::constant(m_pp);
     m[(PSI, BETA)] = m_pb;
     m[(BETA, PSI)] = m_pb;
     m[(PSI, XI)] = m_px;
     m[(XI, PSI)] = m_px;
     m[(BETA, BETA)] = m_bb;
-    m[(XI, XI)] = m_xx;
+    m[(XI, XI)] = S::constant(m_xx);
     m
 }
 
-fn bias_trig(p: &RobotParams, d: &Derived, t: &Trig, qd: &Vector4<f64>) -> Vector4<f64> {
+fn bias_trig<S: Scalar>(p: &RobotParams, d: &Derived, t: &Trig<S>, qd: &Vector4<S>) -> Vector4<S>
+where
+    f64: F64Ops<S>,
+{
     let (r, L, g) = (p.r, p.L, p.g);
     let Trig { sb, cb, sx, cx } = *t;
     let (bd, xd) = (qd[BETA], qd[XI]);
     let h_xi = d.m_w_rho + d.m_b * (d.rho + L * cx);
     let k_xi = d.body_inertia_diff * cx + d.m_b_L * (d.rho + L * cx);
 
-    let mut h = Vector4::zeros();
+    let mut h = Vector4::from_element(S::constant(0.0));
     h[THETA] = d.neg_m_b_RL * sx * xd * xd;
     h[PSI] =
         -r * (h_xi * sb * bd * bd + d.two_m_b_L * sx * cb * bd * xd + d.m_b_L * cx * sb * xd * xd);

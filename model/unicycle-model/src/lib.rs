@@ -6,6 +6,7 @@
 pub mod consistent;
 pub mod control;
 pub mod coordinates;
+pub mod dual;
 pub mod integrator;
 pub mod linear;
 pub mod params;

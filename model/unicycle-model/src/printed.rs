@@ -17,28 +17,30 @@
 use nalgebra::{Matrix4, Vector4};
 
 use crate::coordinates::{MassBias, BETA, PSI, THETA, XI};
+use crate::dual::{F64Ops, Scalar};
 use crate::params::RobotParams;
 use crate::trig::RollPitch;
 
 /// Sines, cosines and the paper's abbreviations P and N at one configuration.
+/// Over f64 or, for derivatives, dual numbers ([`Scalar`]).
 #[derive(Clone, Copy)]
-struct Trig {
-    st: f64,
-    ct: f64,
-    sb: f64,
-    cb: f64,
-    sx: f64,
-    cx: f64,
+struct Trig<S> {
+    st: S,
+    ct: S,
+    sb: S,
+    cb: S,
+    sx: S,
+    cx: S,
     /// P = sθ cθ + cθ².
-    P: f64,
+    P: S,
     /// N = sθ cθ − cθ².
-    N: f64,
+    N: S,
 }
 
-impl Trig {
+impl<S: Scalar> Trig<S> {
     #[inline]
-    fn new(q: &Vector4<f64>) -> Self {
-        let (st, ct) = crate::trig::sin_cos(q[THETA]);
+    fn new(q: &Vector4<S>) -> Self {
+        let (st, ct) = Scalar::sin_cos(q[THETA]);
         let RollPitch { sb, cb, sx, cx } = RollPitch::new(q);
         let stct = st * ct;
         let ct2 = ct * ct;
@@ -57,7 +59,7 @@ impl Trig {
     /// [sθ, cθ, sβ, cβ, sξ, cξ, P, N], for one-line unpacking where the terms read as printed
     /// (always inlined: the array is never built).
     #[inline(always)]
-    fn parts(&self) -> [f64; 8] {
+    fn parts(&self) -> [S; 8] {
         [
             self.st, self.ct, self.sb, self.cb, self.sx, self.cx, self.P, self.N,
         ]
@@ -201,6 +203,20 @@ impl Coeffs {
     /// dispatches to this one.
     #[inline]
     pub fn mass_matrix_and_bias(&self, q: &Vector4<f64>, qd: &Vector4<f64>) -> MassBias {
+        self.mass_matrix_and_bias_of(q, qd)
+    }
+
+    /// [`Coeffs::mass_matrix_and_bias`] over any [`Scalar`]: over dual numbers the ε parts are
+    /// the directional derivatives, the value parts bit for bit the f64 results.
+    #[inline]
+    pub fn mass_matrix_and_bias_of<S: Scalar>(
+        &self,
+        q: &Vector4<S>,
+        qd: &Vector4<S>,
+    ) -> (Matrix4<S>, Vector4<S>)
+    where
+        f64: F64Ops<S>,
+    {
         let t = Trig::new(q);
         (mass_matrix_trig(self, &t), bias_trig(self, &t, qd))
     }
@@ -226,7 +242,10 @@ pub fn mass_matrix_and_bias(p: &RobotParams, q: &Vector4<f64>, qd: &Vector4<f64>
 }
 
 #[inline(always)]
-fn mass_matrix_trig(c: &Coeffs, t: &Trig) -> Matrix4<f64> {
+fn mass_matrix_trig<S: Scalar>(c: &Coeffs, t: &Trig<S>) -> Matrix4<S>
+where
+    f64: F64Ops<S>,
+{
     let RobotParams {
         I_Bz, I_Sx, I_Sz, ..
     } = c.p;
@@ -260,20 +279,20 @@ fn mass_matrix_trig(c: &Coeffs, t: &Trig) -> Matrix4<f64> {
         + c.c585_mR2 * P * sb
         - c.c117_mR2 * P * cb2 * sb;
     let a22 = (c.a22_sb2 + mR2 * (66.26 * ct * ct + 4.26 * st * ct)) * sb2 + c.a22_const;
-    let a23 = 0.0;
+    let a23 = S::constant(0.0);
     let a24 = c.neg_c213_Iwz + c.m213_Rr * cb;
 
     let a31 = c.ms_Lr * cx + c.ms_LR * cx * cb + c.ms_LL * cb + I_Sx * cb;
-    let a32 = 0.0;
-    let a33 = c.a33;
+    let a32 = S::constant(0.0);
+    let a33 = S::constant(c.a33);
     let a34 = -c.ms_Lr * sx * sb;
 
     let a41 = (c.c117_mRr * cb + c.c585_Iwx) * sb;
     let a42 = c.m213_Rr * cb - c.c213_Iwz;
     let a43 = -c.ms_Lr * sx * sb;
-    let a44 = c.a44;
+    let a44 = S::constant(c.a44);
 
-    let mut a = Matrix4::zeros();
+    let mut a = Matrix4::from_element(S::constant(0.0));
     // Paper rows/columns (θ, β, ξ, ψ) → canonical indices.
     const IDX: [usize; 4] = [THETA, BETA, XI, PSI];
     let printed = [
@@ -291,7 +310,10 @@ fn mass_matrix_trig(c: &Coeffs, t: &Trig) -> Matrix4<f64> {
 }
 
 #[inline(always)]
-fn bias_trig(c: &Coeffs, t: &Trig, qd: &Vector4<f64>) -> Vector4<f64> {
+fn bias_trig<S: Scalar>(c: &Coeffs, t: &Trig<S>, qd: &Vector4<S>) -> Vector4<S>
+where
+    f64: F64Ops<S>,
+{
     let RobotParams { R, r, L, I_Sx, .. } = c.p;
     let mR2 = c.mR2;
     let [st, ct, sb, cb, sx, cx, P, N] = t.parts();
@@ -303,10 +325,13 @@ fn bias_trig(c: &Coeffs, t: &Trig, qd: &Vector4<f64>) -> Vector4<f64> {
     let ct2 = ct * ct;
     let sb2 = sb * sb;
     let stct = st * ct;
+    // 2 R of the printed 2 R cβ, the same product; written as a call because inside this
+    // function `f64 * _` resolves to the bound's `f64 * S`.
+    let two_R = <f64 as std::ops::Mul>::mul(2.0, R);
 
     let h1 = c.two_ms_L * (L * cx * sb2 - (R * cb + r) * cb) * td * xd * sx
         - c.ms_L * (r + R * cb) * xd * xd * sx
-        + (c.h1_bt_cb * cb - c.h1_bt_const - c.two_ms_L * (r + 2.0 * R * cb + L * cx * cb) * cx)
+        + (c.h1_bt_cb * cb - c.h1_bt_const - c.two_ms_L * (r + two_R * cb + L * cx * cb) * cx)
             * bd
             * td
             * sb
@@ -328,7 +353,7 @@ fn bias_trig(c: &Coeffs, t: &Trig, qd: &Vector4<f64>) -> Vector4<f64> {
 
     let h2 = (c.c117_mRr - c.c2342_mRr * cb2 - c.c585_Iwx * cb) * td * pd
         + ((c.c062_mRr + c.c6626_mR2 * cb) * P
-            + c.ms_L * (2.0 * R * cb + r) * cx
+            + c.ms_L * (two_R * cb + r) * cx
             + c.ms_LL * cx * cx * cb
             - c.c234_mR2 * (ct2 - stct) * cb2
             + c.h2_tt_const
@@ -353,7 +378,7 @@ fn bias_trig(c: &Coeffs, t: &Trig, qd: &Vector4<f64>) -> Vector4<f64> {
     let h4 = -c.m213_Rr * bd * bd * sb - c.ms_Lr * xd * xd * cx * sb - c.ms_Lr * bd * xd * sx * cb
         + (c.c2342_mRr * cb2 - c.c117_mRr + c.c585_Iwx * cb) * bd * td;
 
-    let mut h = Vector4::zeros();
+    let mut h = Vector4::from_element(S::constant(0.0));
     h[THETA] = h1;
     h[BETA] = h2;
     h[XI] = h3;

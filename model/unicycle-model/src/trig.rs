@@ -4,20 +4,22 @@
 use nalgebra::Vector4;
 
 use crate::coordinates::{BETA, XI};
+use crate::dual::Scalar;
 
+/// Over f64 or, for derivatives, dual numbers ([`Scalar`]).
 #[derive(Clone, Copy)]
-pub(crate) struct RollPitch {
-    pub sb: f64,
-    pub cb: f64,
-    pub sx: f64,
-    pub cx: f64,
+pub(crate) struct RollPitch<S = f64> {
+    pub sb: S,
+    pub cb: S,
+    pub sx: S,
+    pub cx: S,
 }
 
-impl RollPitch {
+impl<S: Scalar> RollPitch<S> {
     #[inline(always)]
-    pub fn new(q: &Vector4<f64>) -> Self {
-        let (sb, cb) = sin_cos(q[BETA]);
-        let (sx, cx) = sin_cos(q[XI]);
+    pub fn new(q: &Vector4<S>) -> Self {
+        let (sb, cb) = Scalar::sin_cos(q[BETA]);
+        let (sx, cx) = Scalar::sin_cos(q[XI]);
         Self { sb, cb, sx, cx }
     }
 }
