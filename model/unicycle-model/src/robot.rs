@@ -8,6 +8,7 @@
 use nalgebra::{Matrix2x4, Matrix4, Matrix4x2, Vector2, Vector4};
 use serde::{Deserialize, Serialize};
 
+use crate::dual::Dual;
 use crate::linear::{solve4, Lu4};
 use crate::params::RobotParams;
 use crate::{consistent, printed};
@@ -128,6 +129,28 @@ impl Equations {
         }
     }
 
+    /// M(q), h(q, q̇) (bit for bit [`Equations::mass_matrix_and_bias`]) and their directional
+    /// derivatives along (dq, dq̇): (value, tangent), from one evaluation over dual numbers.
+    #[inline]
+    pub fn mass_matrix_and_bias_tangent(
+        &self,
+        q: &Vector4<f64>,
+        qd: &Vector4<f64>,
+        dq: &Vector4<f64>,
+        dqd: &Vector4<f64>,
+    ) -> (MassBias, MassBias) {
+        let qs = Vector4::from_fn(|i, _| Dual::new(q[i], dq[i]));
+        let qds = Vector4::from_fn(|i, _| Dual::new(qd[i], dqd[i]));
+        let (m, h) = match self {
+            Self::Printed(c) => c.mass_matrix_and_bias_of(&qs, &qds),
+            Self::Consistent(d) => d.mass_matrix_and_bias_of(&qs, &qds),
+        };
+        (
+            (m.map(|v| v.re), h.map(|v| v.re)),
+            (m.map(|v| v.eps), h.map(|v| v.eps)),
+        )
+    }
+
     /// q̈ for given wheel torques (T_θ, T_ψ); `Err` when M(q) is singular or the result is not
     /// finite. For one evaluation: `robot.equations().accelerations(q, qd, torque)`.
     #[inline]
@@ -245,6 +268,26 @@ pub fn solve_accelerations(
     if let Ok(qdd) = solve4(a, rhs) {
         if all_finite(qdd.as_slice()) {
             return Ok(qdd);
+        }
+    }
+    Err(why_unsolvable(a, rhs))
+}
+
+/// [`solve_accelerations`] of `a q̈ = rhs` (the same result and errors, bit for bit) and the
+/// tangent of q̈ for the tangents `da`, `drhs` of `a` and `rhs`: differentiating `a q̈ = rhs`
+/// gives `a dq̈ = drhs − da q̈`, one more solve on the same factors.
+#[inline]
+pub fn solve_accelerations_tangent(
+    a: &Matrix4<f64>,
+    rhs: &Vector4<f64>,
+    da: &Matrix4<f64>,
+    drhs: &Vector4<f64>,
+) -> Result<(Vector4<f64>, Vector4<f64>), DynamicsError> {
+    // Lu4::factor then solve is solve4 bit for bit (tests/linear_lu.rs); the factors are kept.
+    if let Ok(lu) = Lu4::factor(a) {
+        let qdd = lu.solve(rhs);
+        if all_finite(qdd.as_slice()) {
+            return Ok((qdd, lu.solve(&(drhs - da * qdd))));
         }
     }
     Err(why_unsolvable(a, rhs))
