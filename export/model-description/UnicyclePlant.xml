@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="UnicyclePlant" guid="{914012f9-616f-d882-9c14-cbbe253f99bf}" description="Electrical single-wheel robot (Fateh and Keighobadi): 4-DOF omni-wheel unicycle with two DC motors, torque or voltage strategy" author="The unicycle-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 the unicycle-fmu authors" license="MIT OR Apache-2.0" generationTool="unicycle-fmu model-description" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="UnicyclePlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="UnicyclePlant" guid="{3192fa48-43ee-0bb2-e813-3dfca88eccf7}" description="Electrical single-wheel robot (Fateh and Keighobadi): 4-DOF omni-wheel unicycle with two DC motors, torque or voltage strategy" author="The unicycle-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 the unicycle-fmu authors" license="MIT OR Apache-2.0" generationTool="unicycle-fmu model-description" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="2">
+  <ModelExchange modelIdentifier="UnicyclePlant" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="UnicyclePlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -45,6 +46,9 @@
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -286,6 +290,38 @@
     <ScalarVariable name="use_h_max" valueReference="56" description="Whether h_max bounds the integrator&apos;s internal steps; false = only the communication step does" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="der(theta)" valueReference="57" description="Derivative of theta (= theta_dot)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="34" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="der(psi)" valueReference="58" description="Derivative of psi (= psi_dot)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="35" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="der(beta)" valueReference="59" description="Derivative of beta (= beta_dot)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="36" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="der(xi)" valueReference="60" description="Derivative of xi (= xi_dot)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="37" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="der(theta_dot)" valueReference="61" description="Angular acceleration of the big wheel" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="38" unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="der(psi_dot)" valueReference="62" description="Angular acceleration of the small wheels" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="39" unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="der(beta_dot)" valueReference="63" description="Roll acceleration" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="40" unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="der(xi_dot)" valueReference="64" description="Pitch acceleration" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="41" unit="rad/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -297,30 +333,48 @@
       <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
+      <Unknown index="42" dependencies="28 30 31 32 33 34 36 37 38 39 40 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="29 30 31 32 33 34 36 37 38 39 40 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="30 32 39 40" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="31 33 38 41" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="58" dependencies="38" dependenciesKind="dependent"/>
+      <Unknown index="59" dependencies="39" dependenciesKind="dependent"/>
+      <Unknown index="60" dependencies="40" dependenciesKind="dependent"/>
+      <Unknown index="61" dependencies="41" dependenciesKind="dependent"/>
+      <Unknown index="62" dependencies="28 29 30 31 32 33 34 36 37 38 39 40 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="28 29 30 31 32 33 34 36 37 38 39 40 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="28 29 30 31 32 33 34 36 37 38 39 40 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="28 29 30 31 32 33 34 36 37 38 39 40 41" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    </Derivatives>
     <InitialUnknowns>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
+      <Unknown index="34" dependencies="49" dependenciesKind="dependent"/>
+      <Unknown index="35" dependencies="50" dependenciesKind="dependent"/>
+      <Unknown index="36" dependencies="51" dependenciesKind="dependent"/>
+      <Unknown index="37" dependencies="52" dependenciesKind="dependent"/>
+      <Unknown index="38" dependencies="53" dependenciesKind="dependent"/>
+      <Unknown index="39" dependencies="54" dependenciesKind="dependent"/>
+      <Unknown index="40" dependencies="55" dependenciesKind="dependent"/>
+      <Unknown index="41" dependencies="56" dependenciesKind="dependent"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 30 31 32 33 49 50 51 52 53 54 55 56 57" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 29 30 31 32 33 49 50 51 52 53 54 55 56 57" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 30 32 49 50 51 52 53 54 55 56 57" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 31 33 49 50 51 52 53 54 55 56 57" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="58" dependencies="53" dependenciesKind="dependent"/>
+      <Unknown index="59" dependencies="54" dependenciesKind="dependent"/>
+      <Unknown index="60" dependencies="55" dependenciesKind="dependent"/>
+      <Unknown index="61" dependencies="56" dependenciesKind="dependent"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 49 50 51 52 53 54 55 56 57" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 49 50 51 52 53 54 55 56 57" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 49 50 51 52 53 54 55 56 57" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 49 50 51 52 53 54 55 56 57" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

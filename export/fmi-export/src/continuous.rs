@@ -6,7 +6,7 @@
 
 use model_description::{Num, Value};
 
-use crate::engine::{same_time, Instance, Result};
+use crate::engine::{Instance, Result};
 use crate::machine::{Interface, Phase};
 use crate::ModelExchange;
 
@@ -25,7 +25,8 @@ impl<M: ModelExchange> Instance<M> {
         Ok(())
     }
 
-    /// fmi2SetTime: finite, not before startTime, not after stopTime.
+    /// fmi2SetTime: finite, not before startTime. Beyond stopTime is allowed: an integrator with
+    /// error control (CVode) evaluates the right-hand side past the last output point.
     pub(crate) fn set_time(&mut self, t: f64) -> Result<()> {
         let start = self.core.start_time;
         if !t.is_finite() || t < start {
@@ -34,15 +35,6 @@ impl<M: ModelExchange> Instance<M> {
                 Num(t),
                 Num(start)
             ));
-        }
-        if let Some(stop) = self.core.stop_time {
-            if t > stop && !same_time(t, stop) {
-                return Err(format!(
-                    "fmi2SetTime: time = {} is after stopTime = {}: the FMU is not evaluated beyond it",
-                    Num(t),
-                    Num(stop)
-                ));
-            }
         }
         if t != self.core.time {
             self.core.time = t;

@@ -176,7 +176,8 @@ fn relations<M>(core: &Core<M>) -> Result<()> {
                 Num(start)
             ));
         }
-        if t > stop && !same_time(t, stop) {
+        let integrating = matches!(core.phase, Phase::EventMode | Phase::ContinuousTimeMode);
+        if t > stop && !same_time(t, stop) && !integrating {
             return Err(format!(
                 "time = {} is after stopTime = {}: no step ends beyond stopTime",
                 Num(t),

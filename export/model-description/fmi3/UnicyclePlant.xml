@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="UnicyclePlant" instantiationToken="{914012f9-616f-d882-9c14-cbbe253f99bf}" description="Electrical single-wheel robot (Fateh and Keighobadi): 4-DOF omni-wheel unicycle with two DC motors, torque or voltage strategy" author="The unicycle-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 the unicycle-fmu authors" license="MIT OR Apache-2.0" generationTool="unicycle-fmu model-description" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="UnicyclePlant" instantiationToken="{3192fa48-43ee-0bb2-e813-3dfca88eccf7}" description="Electrical single-wheel robot (Fateh and Keighobadi): 4-DOF omni-wheel unicycle with two DC motors, torque or voltage strategy" author="The unicycle-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 the unicycle-fmu authors" license="MIT OR Apache-2.0" generationTool="unicycle-fmu model-description" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="UnicyclePlant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -45,6 +45,9 @@
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -115,7 +118,15 @@
     <Float64 name="beta_dot_0" valueReference="54" description="Initial value of beta_dot (Roll rate); of this parameter and the start value of output beta_dot the one set last wins (any value, 0 included)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="deg/s" start="0"/>
     <Float64 name="xi_dot_0" valueReference="55" description="Initial value of xi_dot (Pitch rate); of this parameter and the start value of output xi_dot the one set last wins (any value, 0 included)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="deg/s" start="0"/>
     <Boolean name="use_h_max" valueReference="56" description="Whether h_max bounds the integrator&apos;s internal steps; false = only the communication step does" causality="parameter" variability="fixed" initial="exact" start="false"/>
-    <Float64 name="time" valueReference="57" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="der(theta)" valueReference="57" description="Derivative of theta (= theta_dot)" causality="local" variability="continuous" initial="calculated" derivative="33" unit="rad/s"/>
+    <Float64 name="der(psi)" valueReference="58" description="Derivative of psi (= psi_dot)" causality="local" variability="continuous" initial="calculated" derivative="34" unit="rad/s"/>
+    <Float64 name="der(beta)" valueReference="59" description="Derivative of beta (= beta_dot)" causality="local" variability="continuous" initial="calculated" derivative="35" unit="rad/s"/>
+    <Float64 name="der(xi)" valueReference="60" description="Derivative of xi (= xi_dot)" causality="local" variability="continuous" initial="calculated" derivative="36" unit="rad/s"/>
+    <Float64 name="der(theta_dot)" valueReference="61" description="Angular acceleration of the big wheel" causality="local" variability="continuous" initial="calculated" derivative="37" unit="rad/s2"/>
+    <Float64 name="der(psi_dot)" valueReference="62" description="Angular acceleration of the small wheels" causality="local" variability="continuous" initial="calculated" derivative="38" unit="rad/s2"/>
+    <Float64 name="der(beta_dot)" valueReference="63" description="Roll acceleration" causality="local" variability="continuous" initial="calculated" derivative="39" unit="rad/s2"/>
+    <Float64 name="der(xi_dot)" valueReference="64" description="Pitch acceleration" causality="local" variability="continuous" initial="calculated" derivative="40" unit="rad/s2"/>
+    <Float64 name="time" valueReference="65" description="Simulation time" causality="independent" variability="continuous"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="33" dependencies=""/>
@@ -126,27 +137,43 @@
     <Output valueReference="38" dependencies=""/>
     <Output valueReference="39" dependencies=""/>
     <Output valueReference="40" dependencies=""/>
-    <Output valueReference="41" dependencies=""/>
-    <Output valueReference="42" dependencies=""/>
-    <Output valueReference="43" dependencies=""/>
-    <Output valueReference="44" dependencies=""/>
+    <Output valueReference="41" dependencies="27 29 30 31 32 33 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="42" dependencies="28 29 30 31 32 33 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="43" dependencies="29 31 38 39" dependenciesKind="dependent dependent dependent dependent"/>
+    <Output valueReference="44" dependencies="30 32 37 40" dependenciesKind="dependent dependent dependent dependent"/>
     <Output valueReference="45" dependencies=""/>
     <Output valueReference="46" dependencies=""/>
     <Output valueReference="47" dependencies=""/>
-    <InitialUnknown valueReference="33"/>
-    <InitialUnknown valueReference="34"/>
-    <InitialUnknown valueReference="35"/>
-    <InitialUnknown valueReference="36"/>
-    <InitialUnknown valueReference="37"/>
-    <InitialUnknown valueReference="38"/>
-    <InitialUnknown valueReference="39"/>
-    <InitialUnknown valueReference="40"/>
-    <InitialUnknown valueReference="41"/>
-    <InitialUnknown valueReference="42"/>
-    <InitialUnknown valueReference="43"/>
-    <InitialUnknown valueReference="44"/>
-    <InitialUnknown valueReference="45"/>
-    <InitialUnknown valueReference="46"/>
-    <InitialUnknown valueReference="47"/>
+    <ContinuousStateDerivative valueReference="57" dependencies="37" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="58" dependencies="38" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="59" dependencies="39" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="60" dependencies="40" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="61" dependencies="27 28 29 30 31 32 33 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="62" dependencies="27 28 29 30 31 32 33 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="63" dependencies="27 28 29 30 31 32 33 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="64" dependencies="27 28 29 30 31 32 33 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="33" dependencies="48" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="34" dependencies="49" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="35" dependencies="50" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="36" dependencies="51" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="37" dependencies="52" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="38" dependencies="53" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="39" dependencies="54" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="40" dependencies="55" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="41" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 29 30 31 32 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="42" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 28 29 30 31 32 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="43" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 29 31 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="44" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 30 32 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="45" dependencies=""/>
+    <InitialUnknown valueReference="46" dependencies=""/>
+    <InitialUnknown valueReference="47" dependencies=""/>
+    <InitialUnknown valueReference="57" dependencies="52" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="58" dependencies="53" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="59" dependencies="54" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="60" dependencies="55" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="61" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="62" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="63" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="64" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 48 49 50 51 52 53 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -230,6 +230,9 @@ pub(crate) fn dependency_attributes(u: &Unknown, index: impl Fn(usize) -> usize)
     let Some(deps) = &u.dependencies else {
         return String::new();
     };
+    if deps.is_empty() {
+        return r#" dependencies="""#.into();
+    }
     let list: Vec<String> = deps.iter().map(|&d| index(d).to_string()).collect();
     let kinds = vec!["dependent"; deps.len()].join(" ");
     format!(
