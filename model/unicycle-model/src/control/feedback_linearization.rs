@@ -157,6 +157,7 @@ pub fn torque_tangent(
 }
 
 /// The inputs' checks of [`torque`], in its order.
+#[inline(always)]
 fn check_inputs(
     x: &State,
     reference: &[f64; 2],
@@ -194,7 +195,7 @@ struct Law {
 }
 
 impl Law {
-    #[inline]
+    #[inline(always)]
     fn at(
         m: &Matrix4<f64>,
         h: &Vector4<f64>,
