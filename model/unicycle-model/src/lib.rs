@@ -1,6 +1,8 @@
 //! The single-wheel robot of Fateh and Keighobadi: its equations of motion (as printed in the
 //! paper, and a physically consistent variant), its two DC motors, an embedded Runge-Kutta
-//! integrator and the paper's two control laws. Plain safe Rust: no FMI types here.
+//! integrator and the paper's two control laws, with exact directional derivatives of the
+//! response and of the feedback-linearization law (dual numbers, [`dual`]). Plain safe Rust: no
+//! FMI types here.
 #![forbid(unsafe_code)]
 
 pub mod consistent;

@@ -135,8 +135,10 @@ fn directions(act: &Actuation) -> Vec<(String, State, ActuationTangent)> {
             Actuation::Voltage { .. } => {
                 du.v = e;
                 out.push((format!("v[{k}]"), State::zeros(), du));
-                let mut du = ActuationTangent::default();
-                du.d = e;
+                let du = ActuationTangent {
+                    d: e,
+                    ..Default::default()
+                };
                 out.push((format!("d[{k}]"), State::zeros(), du));
             }
         }
