@@ -19,6 +19,7 @@ from pathlib import Path
 import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import (
+    FMU2Model,
     FMU2Slave,
     fmi2CallbackAllocateMemoryTYPE,
     fmi2CallbackFreeMemoryTYPE,
@@ -120,16 +121,20 @@ def _callbacks_for(env: int) -> fmi2CallbackFunctions:
 
 
 class Instance:
-    """One FMU2Slave instance with access to variables by name and its own log."""
+    """One FMU2Slave (or, with model_exchange=True, FMU2Model) instance with access to variables
+    by name and its own log."""
 
-    def __init__(self, unpacked: "Unpacked", name: str, logging_on: bool = False):
+    def __init__(self, unpacked: "Unpacked", name: str, logging_on: bool = False,
+                 model_exchange: bool = False):
         md = unpacked.model_description
         self.unpacked = unpacked
         self.name = name
-        self.fmu = FMU2Slave(
+        kind, interface = (FMU2Model, md.modelExchange) if model_exchange else (FMU2Slave, md.coSimulation)
+        assert interface is not None, f"{md.modelName} declares no {'ModelExchange' if model_exchange else 'CoSimulation'}"
+        self.fmu = kind(
             guid=md.guid,
             unzipDirectory=str(unpacked.directory),
-            modelIdentifier=md.coSimulation.modelIdentifier,
+            modelIdentifier=interface.modelIdentifier,
             instanceName=name,
         )
         _NEXT_ENV[0] += 1
@@ -189,6 +194,45 @@ class Instance:
         self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
 
+    # Model Exchange -----------------------------------------------------------------------------
+    def me_initialize(self, start_time: float = 0.0, **values) -> None:
+        """Initialization of a Model Exchange instance, up to continuous-time mode."""
+        if values:
+            self.set(**values)
+        self.fmu.setupExperiment(startTime=start_time)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        info = self.fmu.newDiscreteStates()
+        assert not info[1], "terminateSimulation at the start"
+        self.fmu.enterContinuousTimeMode()
+
+    @property
+    def nx(self) -> int:
+        return len(self.unpacked.model_description.derivatives)
+
+    def states(self) -> list[float]:
+        x = (ctypes.c_double * self.nx)()
+        assert self.fmu.getContinuousStates(x, self.nx) == OK
+        return list(x)
+
+    def set_states(self, x) -> None:
+        assert self.fmu.setContinuousStates((ctypes.c_double * self.nx)(*x), self.nx) == OK
+
+    def derivatives(self) -> list[float]:
+        dx = (ctypes.c_double * self.nx)()
+        assert self.fmu.getDerivatives(dx, self.nx) == OK, self.log_text()
+        return list(dx)
+
+    def event_indicators(self) -> list[float]:
+        n = self.unpacked.model_description.numberOfEventIndicators
+        z = (ctypes.c_double * n)()
+        assert self.fmu.getEventIndicators(z, n) == OK
+        return list(z)
+
+    def directional_derivative(self, unknowns, knowns, seed) -> list[float]:
+        """fmi2GetDirectionalDerivative by names."""
+        return list(self.fmu.getDirectionalDerivative(self.vr(*unknowns), self.vr(*knowns), list(seed)))
+
     def do_step(self, t: float, h: float) -> int:
         """fmi2DoStep through the function fmpy loaded, returning the raw status (fmpy's
         FMU2Slave.doStep raises FMICallException for any status above fmi2Warning)."""
@@ -241,13 +285,15 @@ def fmus(tmp_path_factory) -> dict[str, Unpacked]:
 
 @pytest.fixture
 def instance(fmus):
-    """Factory: instance("UnicyclePlant") -> a fresh, instantiated Instance, freed after the test."""
+    """Factory: instance("UnicyclePlant") -> a fresh, instantiated Instance, freed after the test
+    (instance(..., model_exchange=True) for Model Exchange)."""
     made: list[Instance] = []
     counter = [0]
 
-    def make(model_id: str, logging_on: bool = False) -> Instance:
+    def make(model_id: str, logging_on: bool = False, model_exchange: bool = False) -> Instance:
         counter[0] += 1
-        inst = Instance(fmus[model_id], f"{model_id}_{counter[0]}", logging_on=logging_on)
+        inst = Instance(fmus[model_id], f"{model_id}_{counter[0]}", logging_on=logging_on,
+                        model_exchange=model_exchange)
         made.append(inst)
         return inst
 
