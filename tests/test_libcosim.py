@@ -95,6 +95,7 @@ def test_libcosim_loads_all_three_fmus(descriptions, capfd):
         "input": CosimVariableCausality.INPUT,
         "parameter": CosimVariableCausality.PARAMETER,
         "output": CosimVariableCausality.OUTPUT,
+        "local": CosimVariableCausality.LOCAL,
     }
     kinds = {"Real": CosimVariableType.REAL, "Integer": CosimVariableType.INTEGER, "Boolean": CosimVariableType.BOOLEAN}
     for model_id, (index, _) in slaves.items():

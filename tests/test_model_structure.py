@@ -4,9 +4,10 @@ against what each FMU does:
 - Outputs: an output declared with no dependencies does not change when inputs are set between
   two steps (and one declared to depend on an input changes on such a set); the outputs do
   change over the following fmi2DoStep, so the check has teeth.
-- InitialUnknowns: declared without `dependencies` (all knowns): in initialization mode they
-  follow the inputs and parameters set, which a master may rely on when it propagates initial
-  values (libcosim does).
+- InitialUnknowns: each declares its dependencies; in initialization mode one known changed at
+  a time moves only the InitialUnknowns that list it.
+- Model Exchange: each state and each input changed alone moves only the derivatives and outputs
+  that list it, and every listed dependency moves its unknown in some configuration.
 """
 
 from __future__ import annotations
@@ -60,35 +61,125 @@ def test_outputs_change_on_a_set_only_where_declared(instance, model_id):
             assert changed, f"{model_id}.{name} is declared to depend on {declared} but a set of them did not change it"
         else:
             assert not changed, f"{model_id}.{name} is declared with no dependency but changed on a set: {before[name]} -> {after[name]}"
-    # The inputs do act over the next step.
+    # The inputs do act over the next step on the outputs that did not follow them at once.
     fmu.step_ok(H, H)
     stepped = outputs_of(fmu)
-    moved = [n for n in stepped if stepped[n] != after[n]]
-    assert moved, f"{model_id}: no output changed over the step after the inputs were set"
+    later = [u.variable.name for u in md.outputs if u.dependencies is not None and not u.dependencies]
+    moved = [n for n in later if stepped[n] != after[n]]
+    assert moved or not later, f"{model_id}: no output changed over the step after the inputs were set"
+
+
+def declared(unknown) -> set[str] | None:
+    """The names an unknown is declared to depend on (None: every known)."""
+    return None if unknown.dependencies is None else {d.name for d in unknown.dependencies}
+
+
+def perturbed(var, value):
+    """A different admissible value of a known."""
+    if var.type == "Boolean":
+        return not value
+    if var.type == "Integer":
+        return {1: 2, 2: 1}.get(value, value + 1)
+    return value * 1.05 if value != 0 else 0.01
 
 
 @pytest.mark.parametrize("model_id", REQUIRED_FMUS)
-def test_initial_unknowns_follow_the_knowns_in_initialization(instance, model_id):
-    fmu = instance(model_id)
-    md = fmu.unpacked.model_description
-    assert md.initialUnknowns
-    for unknown in md.initialUnknowns:
-        assert unknown.dependencies is None, f"{unknown.variable.name}: declared as depending on all knowns"
-    fmu.set(**start_values(fmu))
-    fmu.fmu.setupExperiment(startTime=0.0)
-    fmu.fmu.enterInitializationMode()
-    names = [u.variable.name for u in md.initialUnknowns]
-    before = dict(zip(names, fmu.get(*names)))
+def test_initial_unknowns_change_only_with_what_they_declare(instance, model_id):
+    """In initialization mode each known (input or parameter) is changed alone: every
+    InitialUnknown that moves lists it among its dependencies. The declarations are not "all
+    knowns" any more, so a master can order the initialization without an algebraic loop."""
+    md = instance(model_id).unpacked.model_description
+    knowns = [v for v in md.modelVariables
+              if v.causality == "input" or (v.causality == "parameter" and v.initial == "exact")]
+    unknowns = md.initialUnknowns
+    assert all(u.dependencies is not None for u in unknowns), "every InitialUnknown declares its dependencies"
+    configs = [{"actuation": 1}, {"actuation": 2}] if model_id == "UnicyclePlant" else [{}]
+    moved = 0
+    for config in configs:
+        fmu = instance(model_id)
+        fmu.set(**(start_values(fmu) | config))
+        fmu.fmu.setupExperiment(startTime=0.0)
+        fmu.fmu.enterInitializationMode()
+        names = [u.variable.name for u in unknowns]
+        base = dict(zip(names, fmu.get(*names)))
+        for k in knowns:
+            (old,) = fmu.get(k.name)
+            new = perturbed(k, PERTURBED.get(k.name, old))
+            try:
+                fmu.set(**{k.name: new})
+                after = dict(zip(names, fmu.get(*names)))
+            except Exception:  # noqa: BLE001 - a value this configuration refuses: nothing to learn
+                fmu.set(**{k.name: old})
+                continue
+            for u in unknowns:
+                name = u.variable.name
+                if after[name] != base[name]:
+                    moved += 1
+                    deps = declared(u)
+                    assert deps is None or k.name in deps, (
+                        f"{model_id} ({config}): InitialUnknown {name} changed when {k.name} was set "
+                        f"({base[name]} -> {after[name]}) but declares only {sorted(deps)}")
+            fmu.set(**{k.name: old})
+            assert dict(zip(names, fmu.get(*names))) == base, f"{k.name} set back: values differ"
+        fmu.fmu.exitInitializationMode()
+    assert moved, f"{model_id}: no InitialUnknown moved at all (the check has no teeth)"
+
+
+ME_CONFIGS = {
+    "UnicyclePlant": [{"equations": e, "actuation": a, "d_amplitude": 1.0, "d_omega": 3.0}
+                      for e in (1, 2) for a in (1, 2)],
+    "FeedbackLinearization": [{"equations": 1}, {"equations": 2}],
+}
+
+
+@pytest.mark.parametrize("model_id", sorted(ME_CONFIGS))
+def test_run_time_dependencies_hold_in_model_exchange(instance, model_id):
+    """Each state (fmi2SetContinuousStates) and each input (fmi2SetReal in continuous-time mode)
+    is changed alone: a derivative or output that moves declares it, and every declared
+    dependency moves its unknown in at least one configuration (both models and strategies)."""
+    md = instance(model_id).unpacked.model_description
+    states = [u.variable.derivative.name for u in md.derivatives]
     inputs = [v.name for v in md.modelVariables if v.causality == "input"]
-    fmu.set(**{n: PERTURBED[n] for n in inputs})
-    after = dict(zip(names, fmu.get(*names)))
-    changed = [n for n in names if after[n] != before[n]]
-    assert changed, f"{model_id}: no InitialUnknown follows the inputs in initialization"
-    # The laws' demands and the plant's currents (voltage strategy) answer at once.
-    expected = {"UnicyclePlant": {"i1", "i2"}, "FeedbackLinearization": {"T_theta", "T_psi"},
-                "AdaptiveFuzzy": {"v1_unsat", "v2_unsat"}}[model_id]
-    assert set(changed) >= expected, f"{model_id}: {changed}"
-    fmu.fmu.exitInitializationMode()
+    unknowns = [u for u in list(md.derivatives) + list(md.outputs) if u.variable.type == "Real"]
+    names = [u.variable.name for u in unknowns]
+    seen: set[tuple[str, str]] = set()
+    for config in ME_CONFIGS[model_id]:
+        fmu = instance(model_id, model_exchange=True)
+        lean = {"beta_0": 0.1, "xi_0": 0.05, "theta_dot_0": 0.3, "psi_dot_0": -0.2,
+                "beta_dot_0": 0.1, "xi_dot_0": -0.1} if states else {}
+        fmu.me_initialize(**config, **lean, **{n: PERTURBED[n] for n in inputs})
+        fmu.fmu.setTime(0.05)
+        base = dict(zip(names, fmu.get(*names)))
+
+        def check(known: str) -> None:
+            after = dict(zip(names, fmu.get(*names)))
+            for u in unknowns:
+                name = u.variable.name
+                # A state's output is the state itself (dependencies="").
+                if after[name] != base[name] and name != known:
+                    seen.add((name, known))
+                    deps = declared(u)
+                    assert deps is None or known in deps, (
+                        f"{model_id} ({config}): {name} changed with {known} "
+                        f"({base[name]} -> {after[name]}) but declares only {sorted(deps)}")
+
+        for i, state in enumerate(states):
+            x = fmu.states()
+            x2 = list(x)
+            x2[i] += 1e-3
+            fmu.set_states(x2)
+            check(state)
+            fmu.set_states(x)
+        for name in inputs:
+            (old,) = fmu.get(name)
+            fmu.set(**{name: old + 0.25})
+            check(name)
+            fmu.set(**{name: old})
+        assert dict(zip(names, fmu.get(*names))) == base
+    for u in unknowns:
+        for d in declared(u) or ():
+            assert (u.variable.name, d) in seen, (
+                f"{model_id}: {u.variable.name} declares {d} but no change of {d} moved it")
 
 
 def test_initial_state_parameters_and_start_values(instance):
