@@ -5,7 +5,7 @@ use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
 
-use crate::functions::{Fns, FMI2_CS_FUNCTIONS};
+use crate::functions::{Fns, FMI2_FUNCTIONS};
 use crate::library::Library;
 
 /// A loaded FMU library with every fmi2 function resolved.
@@ -17,14 +17,14 @@ pub struct Fmi2Api {
 }
 
 impl Fmi2Api {
-    /// Opens the library at `path` and resolves every function of [`FMI2_CS_FUNCTIONS`]. Refuses
+    /// Opens the library at `path` and resolves every function of [`FMI2_FUNCTIONS`]. Refuses
     /// a library that is not built with this project's runtime (see the module documentation).
     pub fn load(path: &Path) -> Result<Arc<Self>, String> {
         let lib = Library::open(path)?;
         let xml = lib
             .call_text_function("unicycle_fmu_model_description")
             .map_err(|e| format!("{}: not an FMU of this project ({e})", path.display()))?;
-        let missing: Vec<&str> = FMI2_CS_FUNCTIONS
+        let missing: Vec<&str> = FMI2_FUNCTIONS
             .iter()
             .copied()
             .filter(|n| !lib.has_symbol(n))

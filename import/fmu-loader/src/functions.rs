@@ -1,10 +1,10 @@
-//! The FMI 2.0 common and co-simulation functions, written once: their names (in the order of the
+//! Every FMI 2.0 function (common, Model Exchange and co-simulation), written once: their names (in the order of the
 //! standard's header fmi2Functions.h), their C signatures (fmi2FunctionTypes.h) and the field of
 //! [`Fns`] each resolves into all come from the one list below.
 
 use std::ffi::{c_char, c_int, c_void};
 
-use fmi_export::abi::{fmi2CallbackFunctions, fmi2Component, fmi2FMUstate};
+use fmi_export::abi::{fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2FMUstate};
 
 use crate::library::Library;
 
@@ -13,11 +13,11 @@ type Vr = *const u32;
 
 macro_rules! fmi2_functions {
     ($($field:ident = $name:ident ( $($arg:ty),* ) $(-> $ret:ty)?;)*) => {
-        /// The names of the FMI 2.0 common and co-simulation functions, in the order of the
-        /// standard's header fmi2Functions.h.
-        pub const FMI2_CS_FUNCTIONS: &[&str] = &[$(stringify!($name)),*];
+        /// The names of every FMI 2.0 function (common, Model Exchange, co-simulation), in the
+        /// order of the standard's header fmi2Functions.h.
+        pub const FMI2_FUNCTIONS: &[&str] = &[$(stringify!($name)),*];
 
-        /// Every function of [`FMI2_CS_FUNCTIONS`], resolved.
+        /// Every function of [`FMI2_FUNCTIONS`], resolved.
         pub(crate) struct Fns {
             $(pub $field: unsafe extern "C" fn($($arg),*) $(-> $ret)?,)*
         }
@@ -75,6 +75,18 @@ fmi2_functions! {
         fmi2DeSerializeFMUstate(C, *const c_char, usize, *mut fmi2FMUstate) -> c_int;
     get_directional_derivative =
         fmi2GetDirectionalDerivative(C, Vr, usize, Vr, usize, *const f64, *mut f64) -> c_int;
+    enter_event_mode = fmi2EnterEventMode(C) -> c_int;
+    new_discrete_states = fmi2NewDiscreteStates(C, *mut fmi2EventInfo) -> c_int;
+    enter_continuous_time_mode = fmi2EnterContinuousTimeMode(C) -> c_int;
+    completed_integrator_step =
+        fmi2CompletedIntegratorStep(C, c_int, *mut c_int, *mut c_int) -> c_int;
+    set_time = fmi2SetTime(C, f64) -> c_int;
+    set_continuous_states = fmi2SetContinuousStates(C, *const f64, usize) -> c_int;
+    get_derivatives = fmi2GetDerivatives(C, *mut f64, usize) -> c_int;
+    get_event_indicators = fmi2GetEventIndicators(C, *mut f64, usize) -> c_int;
+    get_continuous_states = fmi2GetContinuousStates(C, *mut f64, usize) -> c_int;
+    get_nominals_of_continuous_states =
+        fmi2GetNominalsOfContinuousStates(C, *mut f64, usize) -> c_int;
     set_real_input_derivatives =
         fmi2SetRealInputDerivatives(C, Vr, usize, *const c_int, *const f64) -> c_int;
     get_real_output_derivatives =

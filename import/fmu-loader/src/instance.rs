@@ -40,8 +40,8 @@ impl FmuState {
 
 /// One FMU instance (or the NULL instance), freed with fmi2FreeInstance when dropped.
 pub struct Instance {
-    api: Arc<Fmi2Api>,
-    c: fmi2Component,
+    pub(crate) api: Arc<Fmi2Api>,
+    pub(crate) c: fmi2Component,
     sink: Option<Arc<LogSink>>,
     _callbacks: Option<Box<fmi2CallbackFunctions>>,
     /// Whether dropping this handle calls fmi2FreeInstance (false for forged handles).
@@ -386,7 +386,7 @@ impl Instance {
         )
     }
 
-    // -- unsupported features --------------------------------------------------------------
+    // -- directional derivatives and the unsupported features ------------------------------
 
     pub fn get_directional_derivative(
         &self,

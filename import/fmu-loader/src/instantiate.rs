@@ -102,6 +102,24 @@ impl Fmi2Api {
         })
     }
 
+    /// The usual call for Model Exchange (fmuType 0): the right GUID and a recording logger.
+    pub fn instantiate_model_exchange(
+        self: &Arc<Self>,
+        name: &str,
+        sink: &Arc<LogSink>,
+    ) -> Option<Instance> {
+        let guid = self.guid();
+        self.instantiate(InstantiateArgs {
+            instance_name: Some(name),
+            fmu_type: 0,
+            guid: Some(&guid),
+            resource_location: Some("file:///tmp/unused/resources"),
+            callbacks: Callbacks::Recording(Arc::clone(sink)),
+            visible: false,
+            logging_on: false,
+        })
+    }
+
     /// A handle whose component pointer is NULL, to check that every function refuses it.
     pub fn null_instance(self: &Arc<Self>) -> Instance {
         self.forged_instance(0)

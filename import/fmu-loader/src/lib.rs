@@ -4,7 +4,7 @@
 //! `*-describe` program instead).
 //!
 //! [`Library`] is the plain dlopen handle. [`Fmi2Api`] resolves every fmi2 function of the
-//! standard's common and co-simulation lists (written once, in [`functions`]) and wraps them in
+//! standard, common, Model Exchange and co-simulation (written once, in [`functions`]) and wraps them in
 //! typed methods, so that test code drives an FMU through its real C ABI without writing `unsafe`
 //! itself: all pointer juggling, the logger callback and the FMU-state handles live here.
 //!
@@ -29,16 +29,19 @@
 mod api;
 mod args;
 mod functions;
+#[macro_use]
 mod instance;
 mod instantiate;
 mod library;
 mod log_sink;
+mod me;
 mod status;
 
 pub use api::Fmi2Api;
-pub use functions::FMI2_CS_FUNCTIONS;
+pub use functions::FMI2_FUNCTIONS;
 pub use instance::{FmuState, Instance};
 pub use instantiate::{Callbacks, InstantiateArgs};
 pub use library::Library;
 pub use log_sink::{stray_log_messages, LogRecord, LogSink};
+pub use me::{EventInfo, StepEnd};
 pub use status::Status;

@@ -14,8 +14,8 @@ mod xml;
 pub use xml::{parse_xml, Element};
 
 pub use fmu_loader::{
-    stray_log_messages, Callbacks, Fmi2Api, FmuState, Instance, InstantiateArgs, LogRecord,
-    LogSink, Status, FMI2_CS_FUNCTIONS,
+    stray_log_messages, Callbacks, EventInfo, Fmi2Api, FmuState, Instance, InstantiateArgs,
+    LogRecord, LogSink, Status, StepEnd, FMI2_FUNCTIONS,
 };
 
 /// (modelIdentifier, library base name) of every FMU of the project.

@@ -1,12 +1,13 @@
-//! Every fmi2 function is exported, the unsupported ones answer fmi2Error with a message, and the
-//! capability flags of every modelDescription.xml say so.
+//! Every fmi2 function of both interfaces is exported by every FMU, the unsupported ones answer
+//! fmi2Error with a message, fmi2GetDirectionalDerivative works where the XML says so, and the
+//! capability flags of every modelDescription.xml say what the library does.
 #![forbid(unsafe_code)]
 
 use conformance::*;
 
-/// The FMI 2.0 standard's common and co-simulation functions (fmi2Functions.h), written out here
-/// independently of the loader's list.
-const STANDARD: [&str; 34] = [
+/// Every function of the FMI 2.0 standard's fmi2Functions.h (common, Model Exchange,
+/// co-simulation), written out here independently of the loader's list.
+const STANDARD: [&str; 44] = [
     "fmi2GetTypesPlatform",
     "fmi2GetVersion",
     "fmi2SetDebugLogging",
@@ -32,6 +33,16 @@ const STANDARD: [&str; 34] = [
     "fmi2SerializeFMUstate",
     "fmi2DeSerializeFMUstate",
     "fmi2GetDirectionalDerivative",
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
     "fmi2SetRealInputDerivatives",
     "fmi2GetRealOutputDerivatives",
     "fmi2DoStep",
@@ -44,8 +55,8 @@ const STANDARD: [&str; 34] = [
 ];
 
 #[test]
-fn every_common_and_cosimulation_function_is_exported() {
-    let mut loader_list: Vec<&str> = FMI2_CS_FUNCTIONS.to_vec();
+fn every_function_of_both_interfaces_is_exported() {
+    let mut loader_list: Vec<&str> = FMI2_FUNCTIONS.to_vec();
     let mut standard = STANDARD.to_vec();
     loader_list.sort_unstable();
     standard.sort_unstable();
@@ -59,12 +70,9 @@ fn every_common_and_cosimulation_function_is_exported() {
             .iter()
             .filter(|n| !api.library().has_symbol(n))
             .collect();
+        // One binary for both interfaces: even the co-simulation-only FMU exports the Model
+        // Exchange functions (they refuse its instances, see me_lifecycle.rs).
         assert!(missing.is_empty(), "{id} does not export {missing:?}");
-        // Model-exchange functions are not part of a CS-only FMU.
-        assert!(
-            !api.library().has_symbol("fmi2GetDerivatives"),
-            "{id} exports a Model Exchange function"
-        );
         assert_eq!(api.get_types_platform().as_deref(), Some("default"), "{id}");
         assert_eq!(api.get_version().as_deref(), Some("2.0"), "{id}");
     }
@@ -86,7 +94,7 @@ fn unsupported_functions_answer_error_with_a_message() {
         let inst = instantiate(&api, "unsupported");
         initialize(&inst);
         let sink = inst.log().unwrap().clone();
-        let calls: [Call<'_>; 4] = [
+        let calls: [Call<'_>; 3] = [
             (
                 "fmi2SetRealInputDerivatives",
                 Box::new(|| inst.set_real_input_derivatives(&[input], &[1], &[0.5])),
@@ -94,10 +102,6 @@ fn unsupported_functions_answer_error_with_a_message() {
             (
                 "fmi2GetRealOutputDerivatives",
                 Box::new(|| inst.get_real_output_derivatives(&[out], &[1], &mut [0.0])),
-            ),
-            (
-                "fmi2GetDirectionalDerivative",
-                Box::new(|| inst.get_directional_derivative(&[out], &[input], &[1.0], &mut [0.0])),
             ),
             ("fmi2CancelStep", Box::new(|| inst.cancel_step())),
         ];
@@ -119,28 +123,92 @@ fn unsupported_functions_answer_error_with_a_message() {
     }
 }
 
-fn check_flags(origin: &str, xml: &str) {
+/// Whether the FMU has a Model Exchange face (and with it directional derivatives): the plant and
+/// the feedback linearization do, the adaptive fuzzy controller is co-simulation only.
+fn has_model_exchange(id: &str) -> bool {
+    id != "AdaptiveFuzzy"
+}
+
+fn check_flags(id: &str, origin: &str, xml: &str) {
     let root = parse_xml(xml).unwrap_or_else(|e| panic!("{origin}: {e}"));
     assert_eq!(root.attr("fmiVersion"), Some("2.0"), "{origin}");
-    assert!(
-        root.child("ModelExchange").is_none(),
-        "{origin}: co-simulation only"
-    );
+    let dd = if has_model_exchange(id) {
+        "true"
+    } else {
+        "false"
+    };
+    let common = [
+        ("modelIdentifier", id),
+        ("needsExecutionTool", "false"),
+        ("canBeInstantiatedOnlyOncePerProcess", "false"),
+        ("canGetAndSetFMUstate", "true"),
+        ("canSerializeFMUstate", "true"),
+        ("providesDirectionalDerivative", dd),
+    ];
+    match root.child("ModelExchange") {
+        Some(me) => {
+            assert!(has_model_exchange(id), "{origin}: a ModelExchange element");
+            for (flag, want) in common
+                .into_iter()
+                .chain([("completedIntegratorStepNotNeeded", "false")])
+            {
+                assert_eq!(me.attr(flag), Some(want), "{origin}: ModelExchange/@{flag}");
+            }
+        }
+        None => assert!(
+            !has_model_exchange(id),
+            "{origin}: no ModelExchange element"
+        ),
+    }
     let cs = root
         .child("CoSimulation")
         .unwrap_or_else(|| panic!("{origin}: no CoSimulation"));
-    for (flag, want) in [
+    for (flag, want) in common.into_iter().chain([
         ("canInterpolateInputs", "false"),
         ("maxOutputDerivativeOrder", "0"),
-        ("providesDirectionalDerivative", "false"),
         ("canRunAsynchronuously", "false"),
-        ("canGetAndSetFMUstate", "true"),
-        ("canSerializeFMUstate", "true"),
-        ("canBeInstantiatedOnlyOncePerProcess", "false"),
         ("canHandleVariableCommunicationStepSize", "true"),
-        ("needsExecutionTool", "false"),
-    ] {
+    ]) {
         assert_eq!(cs.attr(flag), Some(want), "{origin}: CoSimulation/@{flag}");
+    }
+}
+
+/// fmi2GetDirectionalDerivative of the first Real output along its first input, in a
+/// co-simulation instance at a communication point: answered where the XML provides it, refused
+/// by name elsewhere; either way the instance steps on.
+#[test]
+fn directional_derivative_answers_where_the_xml_provides_it() {
+    for (id, _) in FMUS {
+        let (api, vars) = api_and_vars(id);
+        let out = vars.real_outputs()[0];
+        let input = vars
+            .list
+            .iter()
+            .find(|v| v.causality == "input")
+            .expect("an input")
+            .vr;
+        let inst = instantiate(&api, "dd");
+        initialize(&inst);
+        let sink = inst.log().unwrap().clone();
+        let mut dv = [f64::NAN];
+        let s = inst.get_directional_derivative(&[out], &[input], &[1.0], &mut dv);
+        if has_model_exchange(id) {
+            assert_eq!(s, Status::Ok, "{id}: {:?}", sink.records());
+            assert!(dv[0].is_finite(), "{id}: {dv:?}");
+            assert_log_clean(&inst);
+        } else {
+            assert_eq!(s, Status::Error, "{id}");
+            let log = sink.records();
+            assert!(
+                log.iter().any(|r| r.category == "logStatusError"
+                    && r.message.contains("fmi2GetDirectionalDerivative")
+                    && r.message.contains("no directional derivatives")),
+                "{id}: {log:?}"
+            );
+            sink.clear();
+        }
+        assert_eq!(inst.do_step(0.0, 1e-3, true), Status::Ok, "{id}");
+        assert_log_clean(&inst);
     }
 }
 
@@ -152,9 +220,10 @@ fn capability_flags_match_the_implementation() {
             .join(format!("{id}.xml"));
         let xml = std::fs::read_to_string(&committed)
             .unwrap_or_else(|e| panic!("{}: {e}", committed.display()));
-        check_flags(&committed.display().to_string(), &xml);
+        check_flags(id, &committed.display().to_string(), &xml);
         let api = api(id);
         check_flags(
+            id,
             &format!("{id} (the library's own XML)"),
             api.model_description(),
         );

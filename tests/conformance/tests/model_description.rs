@@ -174,8 +174,21 @@ fn check(origin: &str, xml: &str) -> Vec<String> {
             }
         }
     }
-    if md.model_exchange.is_some() {
-        problems.push("a ModelExchange element, but the binaries are co-simulation only".into());
+    // The plant and the feedback linearization have a Model Exchange face in the same binary;
+    // the adaptive fuzzy controller is co-simulation only.
+    let me_expected = !origin.contains("AdaptiveFuzzy");
+    match (&md.model_exchange, me_expected) {
+        (Some(_), false) => problems.push("a ModelExchange element (co-simulation only)".into()),
+        (None, true) => problems.push("no ModelExchange element".into()),
+        _ => {}
+    }
+    if let Some(me) = root.child("ModelExchange") {
+        let cs_id = root
+            .child("CoSimulation")
+            .and_then(|c| c.attr("modelIdentifier"));
+        if me.attr("modelIdentifier") != cs_id {
+            problems.push("ModelExchange and CoSimulation name different binaries".into());
+        }
     }
 
     // Element order of the schema (optional elements may be missing).
@@ -310,8 +323,12 @@ fn check(origin: &str, xml: &str) -> Vec<String> {
         }
     }
 
-    // ModelStructure: Outputs are exactly the outputs, in order; InitialUnknowns exactly the
-    // outputs with initial calculated/approx (and calculated parameters), in order.
+    // ModelStructure (FMI 2.0.4, section 2.2.8): Outputs are exactly the outputs, in order;
+    // Derivatives exactly the Real variables with a derivative attribute, in order (their targets
+    // are the continuous states); InitialUnknowns exactly the outputs with initial
+    // calculated/approx, the calculated parameters and the state derivatives (a state whose own
+    // initial is calculated/approx too), in order. The knowns an unknown may depend on are the
+    // inputs and the continuous states.
     let position = |pred: &dyn Fn(&ScalarVariable) -> bool| -> Vec<u32> {
         vars.iter()
             .enumerate()
@@ -327,12 +344,37 @@ fn check(origin: &str, xml: &str) -> Vec<String> {
                 .and_then(|r| r.1)
         })
     };
+    // The index of each Real variable's derivative attribute (1-based), from the plain tree:
+    // which variables are state derivatives and of which states.
+    let derivative_of: Vec<Option<u32>> = root
+        .child("ModelVariables")
+        .map(|mv| {
+            mv.children_named("ScalarVariable")
+                .map(|sv| {
+                    sv.child("Real")
+                        .and_then(|r| r.attr("derivative"))
+                        .and_then(|d| d.parse().ok())
+                })
+                .collect()
+        })
+        .unwrap_or_default();
+    let derivatives: Vec<u32> = (1..)
+        .zip(&derivative_of)
+        .filter(|(_, d)| d.is_some())
+        .map(|(i, _)| i)
+        .collect();
+    let states: HashSet<u32> = derivative_of.iter().flatten().copied().collect();
     let initial_unknowns = position(&|v| {
-        (v.causality == Causality::Output
-            && matches!(
-                effective_initial(v),
-                Some(Initial::Calculated | Initial::Approx)
-            ))
+        let index = vars
+            .iter()
+            .position(|w| std::ptr::eq(w, v))
+            .map_or(0, |i| i as u32 + 1);
+        derivatives.contains(&index)
+            || (v.causality == Causality::Output
+                && matches!(
+                    effective_initial(v),
+                    Some(Initial::Calculated | Initial::Approx)
+                ))
             || v.causality == Causality::CalculatedParameter
     });
     let ms = &md.model_structure;
@@ -353,31 +395,41 @@ fn check(origin: &str, xml: &str) -> Vec<String> {
             "ModelStructure/InitialUnknowns lists {listed:?}, expected {initial_unknowns:?}"
         ));
     }
-    if !ms.derivatives.unknowns.is_empty() {
-        problems.push(
-            "Derivatives listed in a co-simulation-only FMU without continuous states exposed"
-                .into(),
-        );
+    let listed: Vec<u32> = ms.derivatives.unknowns.iter().map(|u| u.index).collect();
+    if listed != derivatives {
+        problems.push(format!(
+            "ModelStructure/Derivatives lists {listed:?}, the state derivatives are at {derivatives:?}"
+        ));
     }
-    let inputs: HashSet<u32> = position(&|v| v.causality == Causality::Input)
+    if !derivatives.is_empty() && md.model_exchange.is_none() {
+        problems.push("state derivatives in an FMU without a ModelExchange element".into());
+    }
+    let knowns: HashSet<u32> = position(&|v| v.causality == Causality::Input)
         .into_iter()
+        .chain(states.iter().copied())
         .collect();
-    for u in &ms.outputs.unknowns {
+    for (list, u) in ms
+        .outputs
+        .unknowns
+        .iter()
+        .map(|u| ("Outputs", u))
+        .chain(ms.derivatives.unknowns.iter().map(|u| ("Derivatives", u)))
+    {
         if u.dependencies.windows(2).any(|w| w[0] >= w[1]) {
             problems.push(format!(
-                "Outputs index {}: dependencies not strictly ascending",
+                "{list} index {}: dependencies not strictly ascending",
                 u.index
             ));
         }
-        if let Some(d) = u.dependencies.iter().find(|d| !inputs.contains(d)) {
+        if let Some(d) = u.dependencies.iter().find(|d| !knowns.contains(d)) {
             problems.push(format!(
-                "Outputs index {}: depends on index {d}, which is not an input",
+                "{list} index {}: depends on index {d}, which is neither an input nor a continuous state",
                 u.index
             ));
         }
         if !u.dependencies_kind.is_empty() && u.dependencies_kind.len() != u.dependencies.len() {
             problems.push(format!(
-                "Outputs index {}: dependenciesKind and dependencies differ in length",
+                "{list} index {}: dependenciesKind and dependencies differ in length",
                 u.index
             ));
         }
@@ -532,7 +584,11 @@ fn the_checker_catches_broken_descriptions() {
         ),
         (
             "missing output in ModelStructure",
-            good.replacen(r#"<Unknown index="31" dependencies=""/>"#, "", 1),
+            good.replacen(
+                r#"<Unknown index="31" dependencies="20 22"#,
+                r#"<Unknown index="30" dependencies="20 22"#,
+                1,
+            ),
         ),
         (
             "no description",
