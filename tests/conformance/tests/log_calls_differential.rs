@@ -387,7 +387,7 @@ fn get_and_set_answer_the_same_with_and_without_log_calls() {
         );
         if seeds.len() > 1 {
             // Only the plant discards steps (it falls); the controllers never do.
-            let missing: Vec<_> = Phase::ALL
+            let missing: Vec<_> = conformance::phase::CO_SIMULATION
                 .iter()
                 .filter(|&&p| {
                     !seen.contains(&p) && (p != Phase::StepFailed || id == "UnicyclePlant")
