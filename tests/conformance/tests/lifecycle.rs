@@ -92,15 +92,21 @@ fn instantiate_refuses_bad_arguments_with_a_message() {
                 |a, _| InstantiateArgs { guid: None, ..a },
                 "GUID",
             ),
+            // Model Exchange is refused by AdaptiveFuzzy alone (me_lifecycle.rs); a wrong GUID
+            // by every FMU in either interface.
             (
-                "Model Exchange",
-                |a, _| InstantiateArgs { fmu_type: 0, ..a },
-                "co-simulation only",
+                "Model Exchange, wrong GUID",
+                |a, g| InstantiateArgs {
+                    fmu_type: 0,
+                    guid: Some(g),
+                    ..a
+                },
+                "GUID",
             ),
             (
                 "fmuType 7",
                 |a, _| InstantiateArgs { fmu_type: 7, ..a },
-                "co-simulation only",
+                "fmuType = 7",
             ),
             (
                 "NULL instanceName",

@@ -231,6 +231,11 @@ impl Fuzzer<'_> {
             }
             StepFailed => self.terminate(check),
             Terminated | Error => self.reset(check),
+            // The fuzzer drives co-simulation instances only; the Model Exchange states are
+            // checked by me_lifecycle.rs.
+            EventMode | ContinuousTimeMode => {
+                unreachable!("a co-simulation instance in {:?}", self.model.now.phase)
+            }
         }
     }
 
