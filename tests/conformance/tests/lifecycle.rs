@@ -101,7 +101,11 @@ fn instantiate_refuses_bad_arguments_with_a_message() {
                     guid: Some(g),
                     ..a
                 },
-                "GUID",
+                if id == "AdaptiveFuzzy" {
+                    "co-simulation only"
+                } else {
+                    "GUID"
+                },
             ),
             (
                 "fmuType 7",
