@@ -1,0 +1,1 @@
+"""The linearization command, scripts/linearize.py (package beside it: cli, analysis, fmu)."""
