@@ -220,7 +220,7 @@ def run(argv) -> int:
     args = parse_args(argv)
     plant = Plant(args.fmu)
 
-    params, states, input_values = {}, {}, {}
+    params, states, input_values, given = {}, {}, {}, {}
     for option, items, wanted, store in (("--set", args.sets, ("parameter",), params),
                                          ("--state", args.states, ("state",), states),
                                          ("--input", args.input_values, ("input",), input_values)):
@@ -230,7 +230,7 @@ def run(argv) -> int:
             parsed = parse_value(option, plant.variables[name], value)
             if name in store:
                 raise UsageError(f"{option} {text}: {name} given twice ({store[name]!r} and {parsed!r})")
-            store[name] = parsed
+            store[name], given[name] = parsed, value
     chosen = None
     if args.inputs is not None:
         chosen = split_names("--inputs", args.inputs)
@@ -255,27 +255,34 @@ def run(argv) -> int:
         if not args.json.parent.is_dir():
             raise UsageError(f"--json {args.json}: no directory {args.json.parent}")
 
-    session = Session(plant, params)
-    try:
+    point = "the operating point (" + (", ".join(
+        f"{k}={given[k]}" for k in {**states, **input_values}) or "start values") + ")"
+    session = Session(plant, params, given)
+
+    def compute():
         for name in ("equations", "actuation"):
             if name in plant.variables and name not in params:
                 params[name] = session.get_integer(name)
         strategy_inputs = STRATEGY_INPUTS.get(params.get("actuation"), tuple(plant.inputs))
         inputs = chosen if chosen is not None else [n for n in strategy_inputs if n in plant.inputs]
         apply_point(session, states, input_values)
+        evaluate(session, point)
         trim_result = trim(session, unknowns, targets) if unknowns else None
-        x = session.states()
-        xdot = evaluate(session, "the operating point (" + (", ".join(
-            [f"{k}={v!r}" for k, v in {**states, **input_values}.items()]) or "start values") + ")")
+        x, xdot = session.states(), evaluate(session, point)
         u_all = dict(zip(plant.inputs, session.reals(plant.inputs)))
         mats = linearize(session, inputs)
-        eig = eigen_table(mats["A"], plant.states)
         hint = []
         if np.linalg.norm(xdot) > EQUILIBRIUM_TOL:
             hint = trim_hint(session, inputs, xdot) if trim_result is None else [
                 f"  the trim made {', '.join(targets)} zero, not the rest of der(x)."]
+        return inputs, trim_result, x, xdot, u_all, mats, hint
+
+    try:
+        # Any refusal not caught closer is one of the point's values (or the trim's).
+        inputs, trim_result, x, xdot, u_all, mats, hint = session.call(point, compute)
     finally:
         session.close()
+    eig = eigen_table(mats["A"], plant.states)
 
     print(report(plant, params, x, u_all, xdot, inputs, mats, eig, trim_result, hint))
     if args.json is not None:

@@ -86,14 +86,17 @@ class Plant:
         if kind == "parameter" and name.endswith("_0") and name[:-2] in self.states:
             extra = f" (the initial value of the state {name[:-2]})"
         advice = f"; give it with {where[kind]}" if kind in where and where[kind] != option else ""
-        raise UsageError(f"{option} {shown}: {name} is a {kind}{extra}, not a "
-                         f"{' or '.join(wanted)}{advice}")
+        wanted_text = " or ".join(wanted)
+        article = "an" if wanted_text[0] in "aeiou" else "a"
+        raise UsageError(f"{option} {shown}: {name} is a {kind}{extra}, not {article} {wanted_text}{advice}")
 
 
 class Session:
     """One Model Exchange instance in continuous-time mode; its log collected for refusals."""
 
-    def __init__(self, plant: Plant, parameters: dict):
+    def __init__(self, plant: Plant, parameters: dict, given: dict | None = None):
+        """`given`: the text of each parameter's value as the user wrote it, for messages."""
+        given = given or {}
         self.plant = plant
         self.messages: list[str] = []
         self._dir = tempfile.TemporaryDirectory(prefix="linearize-")
@@ -111,8 +114,9 @@ class Session:
                              modelIdentifier=plant.md.modelExchange.modelIdentifier, instanceName="linearize")
         self.fmu.instantiate(callbacks=cb)
         for name, value in parameters.items():
-            self.call(f"--set {name}={value}", self.set, name, value)
-        self.call("the parameters (" + (", ".join(f"{k}={v}" for k, v in parameters.items()) or "start values")
+            self.call(f"--set {name}={given.get(name, value)}", self.set, name, value)
+        self.call("the parameters (" + (", ".join(f"{k}={given.get(k, v)}" for k, v in parameters.items())
+                                        or "start values")
                   + ") at initialization", self._initialize)
         self.nx = len(plant.states)
 
