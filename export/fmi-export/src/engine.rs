@@ -25,6 +25,9 @@ pub struct Instance<M: CoSimulation> {
     pub(crate) tables: Tables<M>,
     /// fmi2Instantiate's fmuType: which state machine this instance follows.
     pub(crate) interface: Interface,
+    /// By value reference: whether the model computes the value from others (an output that is
+    /// not a state, a derivative), so that a read of it after a set needs an evaluation first.
+    computed: Vec<bool>,
 }
 
 pub(crate) type Result<T> = std::result::Result<T, String>;
@@ -60,6 +63,18 @@ fn settable<M>(var: &model_description::Var<M>, phase: Phase) -> bool {
     }
 }
 
+/// [`Instance::computed`] of a description.
+fn computed_values<M>(description: &Description<M>) -> Vec<bool> {
+    let states = &description.structure.states;
+    (0..description.variables.len())
+        .map(|vr| {
+            let v = &description.variables[vr];
+            (v.causality == model_description::Causality::Output && !states.contains(&vr))
+                || v.derivative_of.is_some()
+        })
+        .collect()
+}
+
 impl<M: CoSimulation> Instance<M> {
     pub(crate) fn new(
         description: &'static Description<M>,
@@ -73,6 +88,7 @@ impl<M: CoSimulation> Instance<M> {
             states: HashMap::new(),
             tables: Tables::of(description, settable),
             interface,
+            computed: computed_values(description),
         }
     }
 
@@ -152,6 +168,14 @@ impl<M: CoSimulation> Instance<M> {
         Ok(())
     }
 
+    /// Whether a read of `vrs` includes a value the model computes (unknown references are
+    /// refused by the read itself).
+    #[cold]
+    fn reads_computed(&self, vrs: &[u32]) -> bool {
+        vrs.iter()
+            .any(|&vr| self.computed.get(vr as usize).copied().unwrap_or(false))
+    }
+
     /// Makes the values that depend on what was set since they were computed current: in
     /// initialization mode on a copy ([`Instance::update_initial_outputs`]), while stepping or
     /// integrating by [`CoSimulation::evaluate`] at the FMU's time. After a discarded step, in
@@ -206,7 +230,7 @@ impl<M: CoSimulation> Instance<M> {
         out: &mut [C],
         convert: impl Fn(T) -> C,
     ) -> std::result::Result<(), GetRefused> {
-        if !self.core.outputs_current && !vrs.is_empty() {
+        if !self.core.outputs_current && self.reads_computed(vrs) {
             self.bring_up_to_date(function).map_err(GetRefused::Said)?;
         }
         T::tables(&self.tables)

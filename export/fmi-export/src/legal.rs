@@ -104,8 +104,16 @@ const SETTABLE: &[Phase] = &[
 const SETTABLE_DISCRETE: &[Phase] = &[Instantiated, InitializationMode, StepComplete, EventMode];
 /// fmi2Get*Status: about the last fmi2DoStep.
 const STATUS: &[Phase] = &[StepComplete, StepFailed, Terminated];
-/// Where the importer may read states, derivatives and event indicators.
-const CONTINUOUS: &[Phase] = &[EventMode, ContinuousTimeMode, Terminated];
+/// Where the importer may read derivatives (and, after an error, for debugging, as the values).
+const CONTINUOUS: &[Phase] = &[EventMode, ContinuousTimeMode, Terminated, Error];
+/// The states and event indicators exist from initialization mode on.
+const STATES: &[Phase] = &[
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+];
 
 pub const fmi2SetDebugLogging: Function = Function::new("fmi2SetDebugLogging", ANY);
 pub const fmi2FreeInstance: Function = Function::new("fmi2FreeInstance", ANY);
@@ -142,6 +150,7 @@ pub const fmi2GetDirectionalDerivative: Function = Function::new(
         StepComplete,
         StepFailed,
         Terminated,
+        Error,
     ],
 );
 // Model Exchange.
@@ -155,28 +164,18 @@ pub const fmi2CompletedIntegratorStep: Function =
 pub const fmi2SetTime: Function = Function::me("fmi2SetTime", &[EventMode, ContinuousTimeMode]);
 pub const fmi2SetContinuousStates: Function =
     Function::me("fmi2SetContinuousStates", &[ContinuousTimeMode]);
-pub const fmi2GetEventIndicators: Function = Function::me(
-    "fmi2GetEventIndicators",
-    &[
-        InitializationMode,
-        EventMode,
-        ContinuousTimeMode,
-        Terminated,
-    ],
-);
-pub const fmi2GetContinuousStates: Function = Function::me(
-    "fmi2GetContinuousStates",
-    &[
-        InitializationMode,
-        EventMode,
-        ContinuousTimeMode,
-        Terminated,
-    ],
-);
+pub const fmi2GetEventIndicators: Function = Function::me("fmi2GetEventIndicators", STATES);
+pub const fmi2GetContinuousStates: Function = Function::me("fmi2GetContinuousStates", STATES);
 pub const fmi2GetDerivatives: Function = Function::me("fmi2GetDerivatives", CONTINUOUS);
 pub const fmi2GetNominalsOfContinuousStates: Function = Function::me(
     "fmi2GetNominalsOfContinuousStates",
-    &[Instantiated, EventMode, ContinuousTimeMode, Terminated],
+    &[
+        Instantiated,
+        EventMode,
+        ContinuousTimeMode,
+        Terminated,
+        Error,
+    ],
 );
 // Co-simulation. The unsupported ones answer fmi2Error in every state, saying why.
 pub const fmi2SetRealInputDerivatives: Function = Function::cs("fmi2SetRealInputDerivatives", ANY);
@@ -210,7 +209,7 @@ mod tests {
         assert!(!fmi2GetReal.allows(Instantiated) && fmi2GetReal.allows(Error));
         assert_eq!(
             fmi2Terminate.refusal(Instantiated),
-            "fmi2Terminate is not allowed in state Instantiated (allowed in: [StepComplete, StepFailed])"
+            "fmi2Terminate is not allowed in state Instantiated (allowed in: [StepComplete, StepFailed, EventMode, ContinuousTimeMode])"
         );
     }
 }

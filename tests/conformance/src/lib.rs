@@ -95,6 +95,8 @@ pub struct Var {
     pub start: Option<String>,
     pub min: Option<f64>,
     pub max: Option<f64>,
+    /// For a derivative: the 1-based index of its state (the `derivative` attribute).
+    pub derivative: Option<usize>,
 }
 
 impl Var {
@@ -233,6 +235,7 @@ impl Vars {
                 start: elem.attr("start").map(str::to_string),
                 min: num("min"),
                 max: num("max"),
+                derivative: elem.attr("derivative").map(|d| d.parse().expect("index")),
             });
         }
         Self { list }
@@ -252,6 +255,16 @@ impl Vars {
 
     pub fn vr(&self, name: &str) -> u32 {
         self.get(name).vr
+    }
+
+    /// Whether the FMU computes the value of `vr` from others (FMI 2.0: a derivative, or an
+    /// output that is not a continuous state), so that a read of it after a set computes first.
+    pub fn computed(&self, vr: u32) -> bool {
+        let Some(v) = self.by_vr(vr) else {
+            return false;
+        };
+        let is_state = self.list.iter().any(|w| w.derivative == Some(v.index));
+        v.derivative.is_some() || (v.causality == "output" && !is_state)
     }
 
     pub fn by_vr(&self, vr: u32) -> Option<&Var> {

@@ -186,6 +186,10 @@ impl Fuzzer<'_> {
                 .now
                 .known
                 .retain(|vr, _| vars.by_vr(*vr).is_some_and(|v| !v.is_output()));
+            if matches!(got, Status::Ok | Status::Discard) {
+                // A step leaves its outputs computed.
+                self.model.now.outputs_current = true;
+            }
             match got {
                 Status::Ok => self.model.now.time = Some(t + h),
                 Status::Discard => {

@@ -61,15 +61,26 @@ impl Fuzzer<'_> {
         let all_valid = vrs
             .iter()
             .all(|vr| vars.by_vr(*vr).is_some_and(|v| v.ty == ty));
-        // In InitializationMode a getter with nvr > 0 (and non-NULL arrays) first initializes.
-        let initializes = phase == InitializationMode
-            && n > 0
+        // A getter with nvr > 0 (and non-NULL arrays) that reads a computed value after a set
+        // first computes: in InitializationMode by initializing (a copy), while stepping by
+        // evaluating the model at the inputs set.
+        let reads_computed = vrs.iter().any(|&vr| vars.computed(vr));
+        let computes = n > 0
             && arrays == Arrays::Normal
-            && !self.model.now.outputs_current;
-        let fails = if initializes {
-            self.compute_fails()
-        } else {
-            Some(false)
+            && !self.model.now.outputs_current
+            && reads_computed
+            && matches!(phase, InitializationMode | StepComplete);
+        let initializes = computes && phase == InitializationMode;
+        let fails = match (computes, phase) {
+            (false, _) => Some(false),
+            (true, InitializationMode) => self.compute_fails(),
+            // Only the feedback law's poisoned inputs are known to fail an evaluation; the
+            // plant's response to the fuzzer's extreme inputs may or may not be finite.
+            (true, _) => match self.fmu {
+                "FeedbackLinearization" => self.compute_fails(),
+                "AdaptiveFuzzy" => Some(false),
+                _ => None,
+            },
         };
         let legal =
             READABLE.contains(&phase) && (n == 0 || (arrays == Arrays::Normal && all_valid));
@@ -104,14 +115,16 @@ impl Fuzzer<'_> {
                 (got, values, "fmi2GetBoolean")
             }
         };
-        let desc =
-            format!("{vrs:?} n = {n} {arrays:?}, initializes: {initializes}, fails: {fails:?}");
+        let desc = format!("{vrs:?} n = {n} {arrays:?}, computes: {computes}, fails: {fails:?}");
         let want = if legal {
             Self::computing(fails, &[Status::Ok])
         } else {
             &[Status::Error]
         };
         let ok = self.judge(check, name, &desc, got, want);
+        if ok && computes && phase == StepComplete && got == Status::Ok {
+            self.model.now.outputs_current = true;
+        }
         if ok && initializes && READABLE.contains(&phase) {
             // Initialization ran before the value references were checked; a read that cannot
             // be computed leaves the instance in initialization mode, outputs still pending.
@@ -210,7 +223,9 @@ impl Fuzzer<'_> {
                     self.model.now.known.insert(*vr, v);
                 }
             }
-            if phase == InitializationMode {
+            // A set makes the computed values stale in every state (they are recomputed at the
+            // next read of one of them).
+            if n > 0 {
                 self.model.now.outputs_current = false;
             }
         }
