@@ -1,10 +1,16 @@
 //! FMU `AdaptiveFuzzy`: the paper's decentralized indirect adaptive fuzzy controller (section 4)
-//! with the voltage strategy. The outputs after fmi2ExitInitializationMode and after each
-//! fmi2DoStep(t, h) are the control law applied to the inputs set before that call; during the
-//! step the consequents f̂ integrate the adaptation law with those inputs held.
+//! with the voltage strategy. Its outputs are the control law at the inputs and consequents f̂
+//! as they are: in co-simulation fmi2DoStep(t, h) integrates the adaptation law over the step
+//! with the inputs set before the call held, and the outputs after it are the law at those
+//! inputs and the consequents at t + h (a read after a set evaluates the law at the inputs set);
+//! in Model Exchange the consequents are the FMU's continuous states and the adaptation law their
+//! derivative, and a saturation of either voltage is an event.
 #![allow(non_snake_case)]
 
+mod states;
 mod variables;
+
+pub use states::{Consequents, RULES};
 
 use fmi_export::{CoSimulation, Logger, ModelExchange, StepOutcome};
 use model_description::{Description, Num};
@@ -12,7 +18,7 @@ use robot_variables::blame::{blame, explain};
 use robot_variables::{Coordinates, References};
 use serde::{Deserialize, Serialize};
 use unicycle_model::control::adaptive_fuzzy::{
-    nominal_gains, AdaptiveFuzzy, FuzzyInputs, LoopConfig, PAPER_Q, PAPER_V_MAX,
+    nominal_gains, AdaptiveFuzzy, AfSeed, FuzzyInputs, LoopConfig, PAPER_Q, PAPER_V_MAX,
 };
 use unicycle_model::control::fuzzy::FuzzyLayout;
 use unicycle_model::params::{MotorParams, RobotParams};
@@ -115,8 +121,13 @@ pub struct AfFmu {
     pub x: Coordinates,
     pub refs: References,
     pub out: Outputs,
-    /// Built at initialization; holds the adaptive parameter vectors f̂1, f̂2.
+    /// Built at initialization; holds the adaptive parameter vectors f̂1, f̂2 (its first
+    /// [`RULES`] per loop are overwritten from `f_hat` before every use: those are the truth).
     pub controller: Option<AdaptiveFuzzy>,
+    /// The consequents as declared variables (Model Exchange's continuous states).
+    pub f_hat: Consequents,
+    /// Their rates, the adaptation law, at the last evaluation.
+    pub f_hat_rate: Consequents,
 }
 
 impl Default for AfFmu {
@@ -130,6 +141,8 @@ impl Default for AfFmu {
             refs: References::default(),
             out: Outputs::default(),
             controller: None,
+            f_hat: Consequents::default(),
+            f_hat_rate: Consequents::default(),
         }
     }
 }
@@ -216,6 +229,63 @@ impl AfFmu {
         })
     }
 
+    /// The consequents of the controller into the declared variables (the first [`RULES`]).
+    fn publish_f_hat(&mut self) {
+        if let Some(c) = &self.controller {
+            for (out, l) in [&mut self.f_hat.f1, &mut self.f_hat.f2].into_iter().zip(&c.loops) {
+                let f = l.f_hat();
+                let n = f.len().min(RULES);
+                out[..n].copy_from_slice(&f[..n]);
+                out[n..].fill(0.0);
+            }
+        }
+    }
+
+    /// The declared variables into the controller (they are the truth: Model Exchange sets
+    /// them, a restored state carries them).
+    fn adopt_f_hat(&mut self) -> Result<(), String> {
+        let Some(c) = self.controller.as_mut() else {
+            return Err("the controller is not initialized".into());
+        };
+        for (from, l) in [&self.f_hat.f1, &self.f_hat.f2].into_iter().zip(&mut c.loops) {
+            let n = l.rules();
+            if n <= RULES {
+                l.set_f_hat(&from[..n]).map_err(|e| e.to_string())?;
+            } else {
+                let mut all = l.f_hat().to_vec();
+                all[..RULES].copy_from_slice(from);
+                l.set_f_hat(&all).map_err(|e| e.to_string())?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The adaptation law's rates at the inputs and consequents as they are.
+    fn update_rates(&mut self) -> Result<(), String> {
+        let (s, s_dot, s_ref) = self.signals();
+        let c = self
+            .controller
+            .as_mut()
+            .ok_or("the controller is not initialized")?;
+        let n = [c.loops[0].rules().min(RULES), c.loops[1].rules().min(RULES)];
+        if c.loops.iter().any(|l| l.rules() > RULES) {
+            // Co-simulation with a larger layout: the declared rates show its first rules.
+            let (mut r1, mut r2) = (vec![0.0; c.loops[0].rules()], vec![0.0; c.loops[1].rules()]);
+            c.adaptation_rates(s, s_dot, s_ref, [&mut r1, &mut r2])
+                .map_err(|e| format!("adaptation failed: {e}"))?;
+            self.f_hat_rate = Consequents::default();
+            self.f_hat_rate.f1[..n[0]].copy_from_slice(&r1[..n[0]]);
+            self.f_hat_rate.f2[..n[1]].copy_from_slice(&r2[..n[1]]);
+            return Ok(());
+        }
+        let rates = &mut self.f_hat_rate;
+        let (r1, r2) = (&mut rates.f1, &mut rates.f2);
+        r1[n[0]..].fill(0.0);
+        r2[n[1]..].fill(0.0);
+        c.adaptation_rates(s, s_dot, s_ref, [&mut r1[..n[0]], &mut r2[..n[1]]])
+            .map_err(|e| format!("adaptation failed: {e}"))
+    }
+
     fn update_outputs(&mut self) -> Result<(), String> {
         match self.law() {
             Ok(out) => {
@@ -248,6 +318,7 @@ const DESCRIPTION: &str = "Indirect adaptive fuzzy controller of the single-whee
 impl CoSimulation for AfFmu {
     fn description() -> Description<Self> {
         let variables = variables::variables();
+        // Two event indicators: the saturation of each voltage.
         fmi_export::project_description(
             "AdaptiveFuzzy",
             DESCRIPTION,
@@ -255,6 +326,7 @@ impl CoSimulation for AfFmu {
             DOCUMENTATION,
             variables,
         )
+        .with_model_exchange(2)
     }
 
     fn initialize(&mut self, _start_time: f64, log: &Logger) -> Result<(), String> {
@@ -262,7 +334,9 @@ impl CoSimulation for AfFmu {
             self.build()
                 .map_err(|e| self.explained(&e, |p| p.build().is_ok()))?,
         );
+        self.publish_f_hat();
         self.update_outputs()?;
+        self.update_rates()?;
         let g = self.gains();
         log.event(&format!(
             "g1 = {} V.s2/rad, g2 = {} V.s2/rad",
@@ -273,7 +347,7 @@ impl CoSimulation for AfFmu {
     }
 
     fn do_step(&mut self, _time: f64, step: f64, _log: &Logger) -> Result<StepOutcome, String> {
-        self.update_outputs()?;
+        self.adopt_f_hat()?;
         let (s, s_dot, s_ref) = self.signals();
         let c = self
             .controller
@@ -288,13 +362,80 @@ impl CoSimulation for AfFmu {
             };
             return Err(self.explained(&format!("adaptation failed: {e}"), adapts));
         }
+        // The outputs at the step's end: the law at the inputs held and the consequents reached.
+        self.publish_f_hat();
+        self.update_outputs()?;
+        self.update_rates()?;
         Ok(StepOutcome::Completed)
+    }
+
+    /// The law and the rates at the inputs and consequents as they are (after a set between
+    /// steps; in Model Exchange after fmi2SetContinuousStates).
+    fn evaluate(&mut self, _time: f64) -> Result<(), String> {
+        self.adopt_f_hat()?;
+        self.update_outputs()?;
+        self.update_rates()
     }
 }
 
-/// Co-simulation only for now (the description declares no Model Exchange): the adaptation runs
-/// inside fmi2DoStep.
-impl ModelExchange for AfFmu {}
+/// Model Exchange: the consequents are the continuous states, the adaptation law their
+/// derivative; each voltage's saturation is an event (v_max - |v_unsat|).
+impl ModelExchange for AfFmu {
+    fn check_model_exchange(&self) -> Result<(), String> {
+        let c = &self.cfg;
+        let rules = (c.mf_sets_angle as usize) * (c.mf_sets_rate as usize);
+        if rules > RULES {
+            return Err(format!(
+                "the consequents are the {RULES} declared continuous states per loop: mf_sets_angle x mf_sets_rate = {} x {} = {rules} rules is more (co-simulation takes any layout)",
+                c.mf_sets_angle, c.mf_sets_rate
+            ));
+        }
+        Ok(())
+    }
+
+    fn event_indicators(&self, _time: f64, z: &mut [f64]) {
+        z[0] = self.cfg.v_max - self.out.v1_unsat.abs();
+        z[1] = self.cfg.v_max - self.out.v2_unsat.abs();
+    }
+
+    fn tangent(&self, _time: f64, seed: &Self) -> Result<Self, String> {
+        let mut me = self.clone();
+        me.adopt_f_hat()?;
+        let (s, s_dot, s_ref) = me.signals();
+        let c = me.controller.as_mut().ok_or("the controller is not initialized")?;
+        let n = [c.loops[0].rules().min(RULES), c.loops[1].rules().min(RULES)];
+        let d = AfSeed {
+            s: [seed.x.beta, seed.x.xi],
+            s_dot: [seed.x.beta_dot, seed.x.xi_dot],
+            s_ref: [seed.refs.beta_ref, seed.refs.xi_ref],
+            f_hat: [&seed.f_hat.f1[..n[0]], &seed.f_hat.f2[..n[1]]],
+        };
+        let (_, dout) = c
+            .output_tangent(s, s_dot, s_ref, &d)
+            .map_err(|e| format!("adaptive fuzzy law failed: {e}"))?;
+        let mut t = seed.clone();
+        t.out = Outputs {
+            v1: dout.v_sat[0],
+            v2: dout.v_sat[1],
+            F1_hat: dout.f_hat[0],
+            F2_hat: dout.f_hat[1],
+            v1_unsat: dout.v_unsat[0],
+            v2_unsat: dout.v_unsat[1],
+            ..self.out
+        };
+        t.f_hat_rate = Consequents::default();
+        let rates = &mut t.f_hat_rate;
+        c.adaptation_rates_tangent(
+            s,
+            s_dot,
+            s_ref,
+            &d,
+            [&mut rates.f1[..n[0]], &mut rates.f2[..n[1]]],
+        )
+        .map_err(|e| format!("adaptation failed: {e}"))?;
+        Ok(t)
+    }
+}
 
 fmi_export::export_fmi2!(AfFmu);
 

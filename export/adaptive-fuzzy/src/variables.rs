@@ -3,7 +3,7 @@
 use model_description::{field, named_fields, Causality, Check, Known, Var};
 use robot_variables::{controller_inputs, equations_switch, motor_parameters, robot_parameters};
 
-use crate::AfFmu;
+use crate::{states, AfFmu};
 
 type S = AfFmu;
 
@@ -72,12 +72,15 @@ pub fn variables() -> Vec<Var<S>> {
         Var::parameter("mf_sigma_from_spacing", "", "Whether the widths of the sets are the spacing of their centres; false = the parameters mf_sigma_angle, mf_sigma_rate", field!(S: cfg.mf_sigma_from_spacing)),
         Var::parameter("use_projection", "", "Robust modification on or off: whether every consequent is kept within +-projection_bound", field!(S: cfg.use_projection)),
     ]);
-    // The outputs are the law at the inputs of the last step (or of initialization, where they
-    // follow every input and parameter set): an input set between two steps reaches them at the
-    // next step, so at a communication point they depend on no input.
+    // Last, so that the value references of the variables above stay as they were: the
+    // consequents (Model Exchange's continuous states) and their rates.
+    v.extend(states::variables());
+    // Each loop's outputs are its law at its signals and consequents, at once in both interfaces
+    // (co-simulation: a read after a set evaluates the law at the inputs set).
     for var in v.iter_mut().filter(|var| var.causality == Causality::Output) {
-        var.depends = Some(vec![]);
-        var.initial_depends = Some(vec![Known::Inputs, Known::Parameters]);
+        let loop_index = usize::from(var.name.contains('2'));
+        var.depends = Some(states::loop_dependencies(loop_index));
+        var.initial_depends = Some(vec![Known::Parameters]);
     }
     v
 }

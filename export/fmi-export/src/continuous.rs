@@ -25,6 +25,19 @@ impl<M: ModelExchange> Instance<M> {
         Ok(())
     }
 
+    /// fmi2ExitInitializationMode of either interface; a Model Exchange instance also passes the
+    /// model's own check of what its declared states can hold (else it goes to Error).
+    pub(crate) fn exit_initialization(&mut self) -> Result<()> {
+        self.exit_initialization_mode()?;
+        if self.interface == Interface::ModelExchange {
+            if let Err(e) = self.core.model.check_model_exchange() {
+                self.core.phase = Phase::Error;
+                return Err(format!("initialization failed: in Model Exchange {e}"));
+            }
+        }
+        Ok(())
+    }
+
     /// fmi2SetTime: finite, not before startTime. Beyond stopTime is allowed: an integrator with
     /// error control (CVode) evaluates the right-hand side past the last output point.
     pub(crate) fn set_time(&mut self, t: f64) -> Result<()> {
@@ -103,10 +116,13 @@ impl<M: ModelExchange> Instance<M> {
         Ok(())
     }
 
-    /// fmi2GetEventIndicators.
-    pub(crate) fn event_indicators(&self, out: &mut [f64]) -> Result<()> {
+    /// fmi2GetEventIndicators, at the values set last (an indicator may be a computed value).
+    pub(crate) fn event_indicators(&mut self, out: &mut [f64]) -> Result<()> {
         let n = self.description.event_indicators;
         self.check_count("fmi2GetEventIndicators", "ni", out.len(), n)?;
+        if !self.core.outputs_current && n > 0 {
+            self.bring_up_to_date("fmi2GetEventIndicators")?;
+        }
         self.core.model.event_indicators(self.core.time, out);
         Ok(())
     }

@@ -79,8 +79,15 @@ pub fn project_description<M: Default>(
 /// (the continuous states and their derivatives are declared variables: the runtime reads and
 /// writes them through their accessors). Plain safe Rust, no FMI types.
 pub trait ModelExchange: CoSimulation {
-    /// The event indicators at `time` (as many as the description declares); a sign change is
-    /// an event.
+    /// Called in fmi2ExitInitializationMode of a Model Exchange instance, after `initialize`:
+    /// what co-simulation takes but the declared continuous states cannot hold. `Err` names the
+    /// parameter, its value and the rule.
+    fn check_model_exchange(&self) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// The event indicators at `time` (as many as the description declares), after
+    /// [`CoSimulation::evaluate`] at the values set; a sign change is an event.
     fn event_indicators(&self, _time: f64, _z: &mut [f64]) {}
 
     /// At an event or after an integrator step: `Some(why)` when the simulation must stop here

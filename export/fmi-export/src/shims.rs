@@ -344,12 +344,12 @@ pub unsafe fn enter_initialization_mode<M: CoSimulation>(c: fmi2Component) -> fm
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn exit_initialization_mode<M: CoSimulation>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn exit_initialization_mode<M: crate::ModelExchange>(c: fmi2Component) -> fmi2Status {
     guarded::<M>(
         c,
         &legal::fmi2ExitInitializationMode,
         |_| String::new(),
-        |inst| inst.exit_initialization_mode().map(|_| fmi2OK),
+        |inst| inst.exit_initialization().map(|_| fmi2OK),
     )
 }
 

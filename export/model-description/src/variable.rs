@@ -91,6 +91,19 @@ impl<S> Var<S> {
         output, Causality::Output, Some(Initial::Calculated), None
     }
 
+    /// A continuous state that is not an output: a local whose initial value the model computes
+    /// (FMI initial="calculated"); a [`Var::derivative`] names it.
+    pub fn state(
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+        access: Access<S>,
+    ) -> Self {
+        let mut v = Self::new(name, unit, description, access);
+        v.initial = Some(Initial::Calculated);
+        v
+    }
+
     /// The derivative of the continuous state `state` (a local computed from the state and the
     /// inputs; FMI initial="calculated").
     pub fn derivative(
