@@ -263,6 +263,60 @@ impl FuzzySystem {
         Ok(())
     }
 
+    /// [`basis`](Self::basis) into `out` (bit for bit) and its directional derivative along
+    /// `dx` into `d_out`. By hand rather than over dual numbers (the basis needs `exp`, a division
+    /// and the choice of the nearest centre, none of which [`crate::dual::Scalar`] has, and the
+    /// plain path stays untouched): with w_i = μ_i / Σ_k μ_k and ∂μ_i/∂x = −μ_i (x − c_i)/σ²,
+    ///
+    /// ```text
+    /// ∂w_i/∂x = w_i (c_i − c̄) / σ²,   c̄ = Σ_k w_k c_k,
+    /// dξ^l    = w'_{0,i0} dx_0 · w_{1,i1} + w_{0,i0} · w'_{1,i1} dx_1,
+    /// ```
+    ///
+    /// written with the centres rather than z = (x − c)/σ, so no difference of large numbers
+    /// appears far from the centres (there w is one-hot, c̄ is the nearest centre and the tangent
+    /// is exactly 0). Beyond the clamp at ±1e300 the tangent is 0. No allocation.
+    pub fn basis_tangent(
+        &self,
+        x: [f64; 2],
+        dx: [f64; 2],
+        out: &mut [f64],
+        d_out: &mut [f64],
+    ) -> Result<(), FuzzyError> {
+        self.basis(x, out)?;
+        if d_out.len() != out.len() {
+            return Err(FuzzyError::WrongLength(WrongLength {
+                what: "the basis tangent slice",
+                expected: out.len(),
+                got: d_out.len(),
+            }));
+        }
+        // Per input: the normalized memberships (as `basis` computes them) and their tangents.
+        let mut w = [[0.0; MAX_SETS]; 2];
+        let mut dw = [[0.0; MAX_SETS]; 2];
+        for j in 0..2 {
+            let n = self.layout.sets[j];
+            let centres = &self.centres[j];
+            let xj = x[j].clamp(-1e300, 1e300);
+            let norm = InputNorm::new(xj, centres, self.layout.sigma[j]);
+            for (wi, &c) in w[j][..n].iter_mut().zip(centres) {
+                *wi = norm.weight(c);
+            }
+            let dxj = if xj == x[j] { dx[j] } else { 0.0 };
+            let mean: f64 = w[j][..n].iter().zip(centres).map(|(a, c)| a * c).sum();
+            let k = dxj * norm.inv_sigma * norm.inv_sigma;
+            for i in 0..n {
+                dw[j][i] = w[j][i] * (centres[i] - mean) * k;
+            }
+        }
+        let n1 = self.layout.sets[1];
+        for (l, d) in d_out.iter_mut().enumerate() {
+            let (i0, i1) = (l / n1, l % n1);
+            *d = dw[0][i0] * w[1][i1] + w[0][i0] * dw[1][i1];
+        }
+        Ok(())
+    }
+
     /// `θᵀ ξ(x)` for consequent centres `theta` (one per rule), using `scratch` for the basis.
     pub fn evaluate(
         &self,
