@@ -727,9 +727,9 @@ impl AdaptiveFuzzy {
         seed: &AfSeed,
         d_rates: [&mut [f64]; 2],
     ) -> Result<(), AfError> {
-        for i in 0..2 {
-            self.loops[i].expect_rules("the seed's f_hat", seed.f_hat[i].len())?;
-            self.loops[i].expect_rules("d_rates", d_rates[i].len())?;
+        for ((l, f), d) in self.loops.iter().zip(seed.f_hat).zip(&d_rates) {
+            l.expect_rules("the seed's f_hat", f.len())?;
+            l.expect_rules("d_rates", d.len())?;
         }
         let v_max = self.v_max;
         for (i, d) in d_rates.into_iter().enumerate() {
