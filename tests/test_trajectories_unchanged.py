@@ -1,11 +1,19 @@
-"""The plant's speed-ups (parameter-only coefficients computed once per parameter set, the last
-stage reused across steps, its own sine and cosine) must not change results: experiments 5-1 and
-5-2 on both models, run through the Rust master at 1 ms, stay within 1e-12 rad of the
-trajectories recorded before any of those changes (commit 7d926a1,
-tests/data/trajectories-7d926a1.npz).
+"""Speed-ups and restructurings must not change results: experiments 5-1 and 5-2 on both models,
+run through the Rust master at 1 ms, stay within 1e-12 rad of the recorded trajectories
+(tests/data/trajectories.npz).
 
-Record again (only when a change of results is intended and explained):
-    .venv/bin/python tests/test_trajectories_unchanged.py --record
+What was recorded when:
+- 5-1 (feedback linearization): at commit 7d926a1, before the plant's speed-ups (parameter-only
+  coefficients computed once per parameter set, the last stage reused across steps, its own sine
+  and cosine); unchanged since.
+- 5-2 (adaptive fuzzy): again when the controller's outputs after fmi2DoStep became the law at
+  the consequents the step reached (before: at the consequents the step started from), so that
+  one ModelStructure holds for co-simulation and Model Exchange. That moved 5-2 by at most
+  1.3e-3 rad in psi and 3.0e-4 rad in xi over its 10 s, and brought the 1 ms loop slightly nearer the continuous one
+  (tests/test_model_exchange_loop.py: 3.73e-3 against 3.76e-3 rad, printed model).
+
+Record again (only when a change of results is intended and explained above), one experiment or all:
+    .venv/bin/python tests/test_trajectories_unchanged.py --record [5-2]
 """
 
 import csv
@@ -22,7 +30,7 @@ from conftest import FMU_DIR, REPO_ROOT  # noqa: E402
 from experiments import EXPERIMENTS, MODELS, PLANT  # noqa: E402
 
 MASTER = REPO_ROOT / "target" / "release" / "cosim-master"
-REFERENCE = Path(__file__).parent / "data" / "trajectories-7d926a1.npz"
+REFERENCE = Path(__file__).parent / "data" / "trajectories.npz"
 ANGLES = ("theta", "psi", "beta", "xi")
 STEP = next(iter(EXPERIMENTS.values())).step
 
@@ -62,12 +70,18 @@ def test_trajectory_unchanged(name, tmp_path):
     now = run(exp[1], exp[2], exp[3], tmp_path / "run.csv")
     assert now.shape == ref.shape
     d = np.max(np.abs(now - ref), axis=1)
-    print(f"{name}: max |now - 7d926a1| theta {d[0]:.3g}, psi {d[1]:.3g}, beta {d[2]:.3g}, xi {d[3]:.3g} rad")
+    print(f"{name}: max |now - recorded| theta {d[0]:.3g}, psi {d[1]:.3g}, beta {d[2]:.3g}, xi {d[3]:.3g} rad")
     assert np.all(np.isfinite(now))
     assert np.all(d <= 1e-12), d
 
 
 if __name__ == "__main__" and "--record" in sys.argv:
+    only = sys.argv[sys.argv.index("--record") + 1:]
     with tempfile.TemporaryDirectory() as tmp:
-        np.savez_compressed(REFERENCE, **trajectories(Path(tmp)))
-    print(f"wrote {REFERENCE}")
+        now = trajectories(Path(tmp))
+    kept = dict(np.load(REFERENCE)) if only else {}
+    fresh = {k: v for k, v in now.items() if not only or any(k.startswith(o + "-") for o in only)}
+    if only and not fresh:
+        sys.exit(f"--record {' '.join(only)}: no experiment of that name ({', '.join(now)})")
+    np.savez_compressed(REFERENCE, **(kept | fresh))
+    print(f"wrote {REFERENCE}: {', '.join(fresh)} recorded now")

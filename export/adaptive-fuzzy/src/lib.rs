@@ -232,7 +232,10 @@ impl AfFmu {
     /// The consequents of the controller into the declared variables (the first [`RULES`]).
     fn publish_f_hat(&mut self) {
         if let Some(c) = &self.controller {
-            for (out, l) in [&mut self.f_hat.f1, &mut self.f_hat.f2].into_iter().zip(&c.loops) {
+            for (out, l) in [&mut self.f_hat.f1, &mut self.f_hat.f2]
+                .into_iter()
+                .zip(&c.loops)
+            {
                 let f = l.f_hat();
                 let n = f.len().min(RULES);
                 out[..n].copy_from_slice(&f[..n]);
@@ -247,7 +250,10 @@ impl AfFmu {
         let Some(c) = self.controller.as_mut() else {
             return Err("the controller is not initialized".into());
         };
-        for (from, l) in [&self.f_hat.f1, &self.f_hat.f2].into_iter().zip(&mut c.loops) {
+        for (from, l) in [&self.f_hat.f1, &self.f_hat.f2]
+            .into_iter()
+            .zip(&mut c.loops)
+        {
             let n = l.rules();
             if n <= RULES {
                 l.set_f_hat(&from[..n]).map_err(|e| e.to_string())?;
@@ -402,7 +408,10 @@ impl ModelExchange for AfFmu {
         let mut me = self.clone();
         me.adopt_f_hat()?;
         let (s, s_dot, s_ref) = me.signals();
-        let c = me.controller.as_mut().ok_or("the controller is not initialized")?;
+        let c = me
+            .controller
+            .as_mut()
+            .ok_or("the controller is not initialized")?;
         let n = [c.loops[0].rules().min(RULES), c.loops[1].rules().min(RULES)];
         let d = AfSeed {
             s: [seed.x.beta, seed.x.xi],

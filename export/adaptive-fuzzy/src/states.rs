@@ -22,10 +22,114 @@ pub struct Consequents {
     pub f2: [f64; RULES],
 }
 
-const F1: [&str; RULES] = ["f1_hat[1]", "f1_hat[2]", "f1_hat[3]", "f1_hat[4]", "f1_hat[5]", "f1_hat[6]", "f1_hat[7]", "f1_hat[8]", "f1_hat[9]", "f1_hat[10]", "f1_hat[11]", "f1_hat[12]", "f1_hat[13]", "f1_hat[14]", "f1_hat[15]", "f1_hat[16]", "f1_hat[17]", "f1_hat[18]", "f1_hat[19]", "f1_hat[20]", "f1_hat[21]", "f1_hat[22]", "f1_hat[23]", "f1_hat[24]", "f1_hat[25]"];
-const F2: [&str; RULES] = ["f2_hat[1]", "f2_hat[2]", "f2_hat[3]", "f2_hat[4]", "f2_hat[5]", "f2_hat[6]", "f2_hat[7]", "f2_hat[8]", "f2_hat[9]", "f2_hat[10]", "f2_hat[11]", "f2_hat[12]", "f2_hat[13]", "f2_hat[14]", "f2_hat[15]", "f2_hat[16]", "f2_hat[17]", "f2_hat[18]", "f2_hat[19]", "f2_hat[20]", "f2_hat[21]", "f2_hat[22]", "f2_hat[23]", "f2_hat[24]", "f2_hat[25]"];
-const DER_F1: [&str; RULES] = ["der(f1_hat[1])", "der(f1_hat[2])", "der(f1_hat[3])", "der(f1_hat[4])", "der(f1_hat[5])", "der(f1_hat[6])", "der(f1_hat[7])", "der(f1_hat[8])", "der(f1_hat[9])", "der(f1_hat[10])", "der(f1_hat[11])", "der(f1_hat[12])", "der(f1_hat[13])", "der(f1_hat[14])", "der(f1_hat[15])", "der(f1_hat[16])", "der(f1_hat[17])", "der(f1_hat[18])", "der(f1_hat[19])", "der(f1_hat[20])", "der(f1_hat[21])", "der(f1_hat[22])", "der(f1_hat[23])", "der(f1_hat[24])", "der(f1_hat[25])"];
-const DER_F2: [&str; RULES] = ["der(f2_hat[1])", "der(f2_hat[2])", "der(f2_hat[3])", "der(f2_hat[4])", "der(f2_hat[5])", "der(f2_hat[6])", "der(f2_hat[7])", "der(f2_hat[8])", "der(f2_hat[9])", "der(f2_hat[10])", "der(f2_hat[11])", "der(f2_hat[12])", "der(f2_hat[13])", "der(f2_hat[14])", "der(f2_hat[15])", "der(f2_hat[16])", "der(f2_hat[17])", "der(f2_hat[18])", "der(f2_hat[19])", "der(f2_hat[20])", "der(f2_hat[21])", "der(f2_hat[22])", "der(f2_hat[23])", "der(f2_hat[24])", "der(f2_hat[25])"];
+const F1: [&str; RULES] = [
+    "f1_hat[1]",
+    "f1_hat[2]",
+    "f1_hat[3]",
+    "f1_hat[4]",
+    "f1_hat[5]",
+    "f1_hat[6]",
+    "f1_hat[7]",
+    "f1_hat[8]",
+    "f1_hat[9]",
+    "f1_hat[10]",
+    "f1_hat[11]",
+    "f1_hat[12]",
+    "f1_hat[13]",
+    "f1_hat[14]",
+    "f1_hat[15]",
+    "f1_hat[16]",
+    "f1_hat[17]",
+    "f1_hat[18]",
+    "f1_hat[19]",
+    "f1_hat[20]",
+    "f1_hat[21]",
+    "f1_hat[22]",
+    "f1_hat[23]",
+    "f1_hat[24]",
+    "f1_hat[25]",
+];
+const F2: [&str; RULES] = [
+    "f2_hat[1]",
+    "f2_hat[2]",
+    "f2_hat[3]",
+    "f2_hat[4]",
+    "f2_hat[5]",
+    "f2_hat[6]",
+    "f2_hat[7]",
+    "f2_hat[8]",
+    "f2_hat[9]",
+    "f2_hat[10]",
+    "f2_hat[11]",
+    "f2_hat[12]",
+    "f2_hat[13]",
+    "f2_hat[14]",
+    "f2_hat[15]",
+    "f2_hat[16]",
+    "f2_hat[17]",
+    "f2_hat[18]",
+    "f2_hat[19]",
+    "f2_hat[20]",
+    "f2_hat[21]",
+    "f2_hat[22]",
+    "f2_hat[23]",
+    "f2_hat[24]",
+    "f2_hat[25]",
+];
+const DER_F1: [&str; RULES] = [
+    "der(f1_hat[1])",
+    "der(f1_hat[2])",
+    "der(f1_hat[3])",
+    "der(f1_hat[4])",
+    "der(f1_hat[5])",
+    "der(f1_hat[6])",
+    "der(f1_hat[7])",
+    "der(f1_hat[8])",
+    "der(f1_hat[9])",
+    "der(f1_hat[10])",
+    "der(f1_hat[11])",
+    "der(f1_hat[12])",
+    "der(f1_hat[13])",
+    "der(f1_hat[14])",
+    "der(f1_hat[15])",
+    "der(f1_hat[16])",
+    "der(f1_hat[17])",
+    "der(f1_hat[18])",
+    "der(f1_hat[19])",
+    "der(f1_hat[20])",
+    "der(f1_hat[21])",
+    "der(f1_hat[22])",
+    "der(f1_hat[23])",
+    "der(f1_hat[24])",
+    "der(f1_hat[25])",
+];
+const DER_F2: [&str; RULES] = [
+    "der(f2_hat[1])",
+    "der(f2_hat[2])",
+    "der(f2_hat[3])",
+    "der(f2_hat[4])",
+    "der(f2_hat[5])",
+    "der(f2_hat[6])",
+    "der(f2_hat[7])",
+    "der(f2_hat[8])",
+    "der(f2_hat[9])",
+    "der(f2_hat[10])",
+    "der(f2_hat[11])",
+    "der(f2_hat[12])",
+    "der(f2_hat[13])",
+    "der(f2_hat[14])",
+    "der(f2_hat[15])",
+    "der(f2_hat[16])",
+    "der(f2_hat[17])",
+    "der(f2_hat[18])",
+    "der(f2_hat[19])",
+    "der(f2_hat[20])",
+    "der(f2_hat[21])",
+    "der(f2_hat[22])",
+    "der(f2_hat[23])",
+    "der(f2_hat[24])",
+    "der(f2_hat[25])",
+];
 
 /// `$make(name, access)` for each rule of `$part.$loop`, rule by rule.
 macro_rules! per_rule {
@@ -42,31 +146,59 @@ macro_rules! per_rule {
 
 /// The signals a loop's law and adaptation read (its angle, rate and reference).
 fn loop_signals(angle: &'static str, rate: &'static str, reference: &'static str) -> Vec<Known> {
-    vec![Known::Named(angle), Known::Named(rate), Known::Named(reference)]
+    vec![
+        Known::Named(angle),
+        Known::Named(rate),
+        Known::Named(reference),
+    ]
 }
 
 /// The 2 × [`RULES`] consequents and their derivatives; `loop_deps(i)` is what loop i's values
 /// depend on besides its own consequents.
 pub fn variables() -> Vec<Var<S>> {
     let state = |name, access| {
-        Var::state(name, "V", "Consequent of one fuzzy rule (its centre's output), adapted by the law", access)
-            .initially_depends_on(&[Known::Named("f_hat_init")])
+        Var::state(
+            name,
+            "V",
+            "Consequent of one fuzzy rule (its centre's output), adapted by the law",
+            access,
+        )
+        .initially_depends_on(&[Known::Named("f_hat_init")])
     };
     let mut v = per_rule!(F1, f_hat.f1, state);
     v.extend(per_rule!(F2, f_hat.f2, state));
     let derivative = |states: &'static [&'static str; RULES], loop_deps: Vec<Known>| {
         move |name: &'static str, access| {
-            let i = DER_F1.iter().chain(&DER_F2).position(|n| *n == name).expect("a rate") % RULES;
+            let i = DER_F1
+                .iter()
+                .chain(&DER_F2)
+                .position(|n| *n == name)
+                .expect("a rate")
+                % RULES;
             let mut deps = loop_deps.clone();
             // Through the projection and the saturation gate only.
             deps.extend(states.iter().map(|s| Known::Named(s)));
-            Var::derivative(name, "V/s", "Adaptation law: the rate of the consequent", access, states[i])
-                .depends_on(&deps)
-                .initially_depends_on(&[Known::Parameters])
+            Var::derivative(
+                name,
+                "V/s",
+                "Adaptation law: the rate of the consequent",
+                access,
+                states[i],
+            )
+            .depends_on(&deps)
+            .initially_depends_on(&[Known::Parameters])
         }
     };
-    v.extend(per_rule!(DER_F1, f_hat_rate.f1, derivative(&F1, loop_signals("beta", "beta_dot", "beta_ref"))));
-    v.extend(per_rule!(DER_F2, f_hat_rate.f2, derivative(&F2, loop_signals("xi", "xi_dot", "xi_ref"))));
+    v.extend(per_rule!(
+        DER_F1,
+        f_hat_rate.f1,
+        derivative(&F1, loop_signals("beta", "beta_dot", "beta_ref"))
+    ));
+    v.extend(per_rule!(
+        DER_F2,
+        f_hat_rate.f2,
+        derivative(&F2, loop_signals("xi", "xi_dot", "xi_ref"))
+    ));
     v
 }
 
