@@ -9,7 +9,7 @@ use std::sync::OnceLock;
 
 use fmi_export::abi::fmi2Status::{self, *};
 use fmi_export::abi::*;
-use fmi_export::{shims, CoSimulation, Description, Logger, ModelInfo, StepOutcome};
+use fmi_export::{shims, CoSimulation, Description, Logger, ModelExchange, ModelInfo, StepOutcome};
 use fmu_loader::{LogRecord, LogSink};
 use model_description::{Access, Var};
 use serde::{Deserialize, Serialize};
@@ -39,6 +39,9 @@ fn get_y(p: &Probe) -> f64 {
     }
     p.y
 }
+
+/// Co-simulation only (its description declares no Model Exchange).
+impl ModelExchange for Probe {}
 
 impl CoSimulation for Probe {
     fn description() -> Description<Self> {
