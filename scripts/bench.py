@@ -3,7 +3,9 @@
 five ways, and the 5-1 closed loop (FeedbackLinearization + plant, 5 s at 1 ms) through the Rust
 master, fmpy and libcosim. Prints, from one run: seconds per step and the ratio to the model
 called directly, callgrind instruction counts per step (where valgrind exists), and runs per
-second of the full closed loop. Not part of the test command: the numbers depend on the machine.
+second of the full closed loop; and the cost of Model Exchange against the model's right-hand side
+(callgrind: fmi2GetDerivatives and one fmi2GetDirectionalDerivative column against
+`Plant::derivative`). Not part of the test command: the numbers depend on the machine.
 
     scripts/bench.sh            (builds what it needs, then runs this with the project venv)
 """
@@ -28,6 +30,9 @@ from experiments import EXPERIMENTS, PLANT  # noqa: E402
 FMU_DIR = REPO / "target" / "fmu"
 MASTER = REPO / "target" / "release" / "cosim-master"
 STEPS_EXAMPLE = REPO / "target" / "release" / "examples" / "fmu_steps"
+ME_EXAMPLE = REPO / "target" / "release" / "examples" / "me_calls"
+RHS_EXAMPLE = REPO / "target" / "release" / "examples" / "eval_cost"
+PLANT_LIBRARY = REPO / "target" / "release" / "libunicycle_plant.so"
 H = 1e-3
 PLANT_SETS = {"actuation": 1, "beta": 0.1, "xi": 0.1, "T_theta": -45.0, "T_psi": 3.0}
 E51 = EXPERIMENTS["5-1"]
@@ -245,12 +250,38 @@ def per_step(cmd_long, cmd_short, steps) -> tuple[float, float, float]:
     return (a - b) / steps, (a - b) / steps - every, do_step
 
 
+def model_exchange_costs(n: int = 1000) -> None:
+    """Instructions of one fmi2GetDerivatives and one directional-derivative column (the eight
+    derivatives along one state) of the plant, each after an fmi2SetContinuousStates, against one
+    right-hand side of the model crate (Plant::derivative), per model and strategy: the inclusive
+    cost of the FMU function, from runs of N and 2N calls."""
+    def per_call(cmd, function=None):
+        (t1, c1), (t2, c2) = instructions(cmd + [str(n)]), instructions(cmd + [str(2 * n)])
+        if function is None:
+            return (t2 - t1) / n
+        cost = lambda calls: sum(v for (name, _), v in calls.items() if name == function)
+        return (cost(c2) - cost(c1)) / n
+
+    print("\nModel Exchange, instructions per call (callgrind; runs of N and 2N calls)")
+    for model, equations in (("printed", 1), ("consistent", 2)):
+        for strategy, actuation in (("torque", 1), ("voltage", 2)):
+            rhs = per_call([str(RHS_EXAMPLE), "derivative" if actuation == 1 else "voltage", model])
+            me = [str(ME_EXAMPLE), str(PLANT_LIBRARY)]
+            der = per_call(me + ["derivatives", str(equations), str(actuation)], "fmi2GetDerivatives")
+            col = per_call(me + ["column", str(equations), str(actuation)], "fmi2GetDirectionalDerivative")
+            sets = per_call(me + ["derivatives", str(equations), str(actuation)], "fmi2SetContinuousStates")
+            print(f"  {model:10s} {strategy:7s} right-hand side {rhs:6,.0f}; fmi2GetDerivatives {der:6,.0f} "
+                  f"({der / rhs:4.2f}x); one directional-derivative column {col:6,.0f} ({col / rhs:4.2f}x); "
+                  f"fmi2SetContinuousStates {sets:5,.0f}")
+
+
 def main() -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--no-criterion", action="store_true", help="skip cargo bench (slow to build)")
     p.add_argument("--runs", type=int, default=5, help="closed-loop runs per master [5]")
     args = p.parse_args()
-    for f in (MASTER, STEPS_EXAMPLE, fmu(PLANT), fmu("FeedbackLinearization")):
+    for f in (MASTER, STEPS_EXAMPLE, ME_EXAMPLE, RHS_EXAMPLE, PLANT_LIBRARY, fmu(PLANT),
+              fmu("FeedbackLinearization")):
         if not f.exists():
             print(f"error: {f} missing (scripts/bench.sh builds it)", file=sys.stderr)
             return 1
@@ -287,6 +318,7 @@ def main() -> int:
                 print(f"  master closed loop, {label:42s} {total:10,.0f}  (master's own, net of "
                       f"every FMU call: {own:,.0f}; both FMUs' fmi2DoStep {do_step:,.0f}, "
                       f"loop / fmi2DoStep = {total / do_step:.3f})")
+            model_exchange_costs()
 
         print(f"\nFull 5 s closed loop of experiment 5-1 (5000 steps), runs per second")
         loops = [("Rust master, CSV row every step", wall(master_args(out, 5.0), args.runs)),

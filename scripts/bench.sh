@@ -14,4 +14,6 @@ for a in "$@"; do
 done
 cargo run --release -p fmu-pack
 cargo build --release -p cosim-master --bins --examples
+cargo build --release -p fmu-loader --example me_calls
+cargo build --release -p unicycle-model --example eval_cost
 .venv/bin/python scripts/bench.py "$@"

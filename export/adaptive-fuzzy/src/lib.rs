@@ -404,7 +404,7 @@ impl ModelExchange for AfFmu {
         z[1] = self.cfg.v_max - self.out.v2_unsat.abs();
     }
 
-    fn tangent(&self, _time: f64, seed: &Self) -> Result<Self, String> {
+    fn tangent(&self, _time: f64, seed: &mut Self) -> Result<(), String> {
         let mut me = self.clone();
         me.adopt_f_hat()?;
         let (s, s_dot, s_ref) = me.signals();
@@ -422,8 +422,7 @@ impl ModelExchange for AfFmu {
         let (_, dout) = c
             .output_tangent(s, s_dot, s_ref, &d)
             .map_err(|e| format!("adaptive fuzzy law failed: {e}"))?;
-        let mut t = seed.clone();
-        t.out = Outputs {
+        seed.out = Outputs {
             v1: dout.v_sat[0],
             v2: dout.v_sat[1],
             F1_hat: dout.f_hat[0],
@@ -432,8 +431,8 @@ impl ModelExchange for AfFmu {
             v2_unsat: dout.v_unsat[1],
             ..self.out
         };
-        t.f_hat_rate = Consequents::default();
-        let rates = &mut t.f_hat_rate;
+        seed.f_hat_rate = Consequents::default();
+        let rates = &mut seed.f_hat_rate;
         c.adaptation_rates_tangent(
             s,
             s_dot,
@@ -442,7 +441,7 @@ impl ModelExchange for AfFmu {
             [&mut rates.f1[..n[0]], &mut rates.f2[..n[1]]],
         )
         .map_err(|e| format!("adaptation failed: {e}"))?;
-        Ok(t)
+        Ok(())
     }
 }
 

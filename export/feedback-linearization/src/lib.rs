@@ -194,10 +194,19 @@ impl CoSimulation for FlFmu {
 
 /// Model Exchange: an algebraic block, no states; its outputs follow its inputs at once.
 impl ModelExchange for FlFmu {
-    fn tangent(&self, _time: f64, seed: &Self) -> Result<Self, String> {
+    fn tangent(&self, _time: f64, seed: &mut Self) -> Result<(), String> {
         let (gains, limit) = self.law_settings();
+        let robot = self.robot();
+        let built;
+        let equations = match self.cache.current_for(&robot) {
+            Some(e) => e,
+            None => {
+                built = robot.equations();
+                &built
+            }
+        };
         let (_, dt) = torque_tangent(
-            &self.robot().equations(),
+            equations,
             &self.x.to_state(),
             [self.refs.beta_ref, self.refs.xi_ref],
             &gains,
@@ -206,11 +215,9 @@ impl ModelExchange for FlFmu {
             [seed.refs.beta_ref, seed.refs.xi_ref],
         )
         .map_err(|e| format!("feedback linearization failed: {e}"))?;
-        Ok(Self {
-            T_theta: dt[0],
-            T_psi: dt[1],
-            ..seed.clone()
-        })
+        seed.T_theta = dt[0];
+        seed.T_psi = dt[1];
+        Ok(())
     }
 }
 

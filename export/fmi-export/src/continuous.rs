@@ -153,7 +153,7 @@ impl<M: ModelExchange> Instance<M> {
     /// fmi2GetDirectionalDerivative: the derivatives of the unknowns `unknowns` (derivatives and
     /// outputs) along the seed `seed` of the knowns `knowns` (in Model Exchange the states and
     /// the inputs; in co-simulation the inputs, at the communication point), from the model's
-    /// exact [`ModelExchange::tangent`].
+    /// exact [`ModelExchange::tangent`] on the instance's scratch copy of the model.
     pub(crate) fn directional_derivative(
         &mut self,
         unknowns: &[u32],
@@ -161,87 +161,139 @@ impl<M: ModelExchange> Instance<M> {
         seed: &[f64],
         out: &mut [f64],
     ) -> Result<()> {
-        const F: &str = "fmi2GetDirectionalDerivative";
-        let structure = &self.description.structure;
-        let name = |vr: u32| {
-            self.description
-                .variable(vr)
-                .map_or("an unknown value reference", |v| v.name)
-        };
+        let roles = &self.roles;
+        let role = |vr: u32| roles.get(vr as usize).copied().unwrap_or(Role::Other);
         for (i, &vr) in knowns.iter().enumerate() {
-            let state = structure.states.contains(&(vr as usize));
-            let input = structure.inputs.contains(&(vr as usize));
-            let ok = input || (state && self.interface == Interface::ModelExchange);
-            if !ok {
-                let what = match self.interface {
-                    Interface::ModelExchange => "a continuous state or an input",
-                    Interface::CoSimulation => "an input (the knowns of co-simulation)",
-                };
-                return Err(format!(
-                    "{F}: vKnown_ref[{i}] = {vr} ({}) is not {what}",
-                    name(vr)
-                ));
-            }
-            if !seed[i].is_finite() {
-                return Err(format!(
-                    "{F}: dvKnown[{i}] (seed of {}) = {} is not finite",
-                    name(vr),
-                    Num(seed[i])
-                ));
+            let ok = match role(vr) {
+                Role::Input => true,
+                Role::State | Role::StateOutput => self.interface == Interface::ModelExchange,
+                _ => false,
+            };
+            if !ok || !seed[i].is_finite() {
+                return Err(self.refuse_directional(unknowns, knowns, seed));
             }
         }
-        let real = |vr: u32| {
-            self.description
-                .variable(vr)
-                .is_some_and(|v| v.value_type() == model_description::ValueType::Real)
-        };
-        if let Some((i, &vr)) = knowns.iter().enumerate().find(|(_, &vr)| !real(vr)) {
-            return Err(format!(
-                "{F}: vKnown_ref[{i}] = {vr} ({}) is not a Real",
-                name(vr)
-            ));
-        }
-        for (i, &vr) in unknowns.iter().enumerate() {
-            if !structure.is_unknown(vr as usize) || !real(vr) {
-                return Err(format!(
-                    "{F}: vUnknown_ref[{i}] = {vr} ({}) is neither a Real derivative nor a Real output",
-                    name(vr)
-                ));
-            }
-        }
-        if !self.core.outputs_current {
-            self.bring_up_to_date(F)?;
+        if unknowns
+            .iter()
+            .any(|&vr| !matches!(role(vr), Role::Unknown | Role::StateOutput))
+        {
+            return Err(self.refuse_directional(unknowns, knowns, seed));
         }
         let variables = &self.description.variables;
-        let mut direction = self.core.model.clone();
+        let structure = &self.description.structure;
+        // The scratch copy: made once, then only its states and inputs are rewritten (the
+        // tangent reads nothing else of it).
+        let mut direction = self
+            .scratch
+            .take()
+            .unwrap_or_else(|| Box::new(self.core.model.clone()));
         for &vr in structure.states.iter().chain(&structure.inputs) {
             variables[vr].write_validated(&mut direction, Value::Real(0.0));
         }
         for (&vr, &dv) in knowns.iter().zip(seed) {
             let var = &variables[vr as usize];
-            let sum = match var.get(&direction) {
-                Value::Real(v) => v + dv,
-                _ => dv,
-            };
-            var.write_validated(&mut direction, Value::Real(sum));
+            if let Value::Real(v) = var.get(&direction) {
+                var.write_validated(&mut direction, Value::Real(v + dv));
+            }
         }
-        let tangent = self
-            .core
-            .model
-            .tangent(self.core.time, &direction)
-            .map_err(|e| format!("{F} at t = {}: {e}", Num(self.core.time)))?;
+        let result = self.core.model.tangent(self.core.time, &mut direction);
         for (o, &vr) in out.iter_mut().zip(unknowns) {
-            *o = match variables[vr as usize].get(&tangent) {
-                Value::Real(v) => v,
-                _ => 0.0,
-            };
+            if let Value::Real(v) = variables[vr as usize].get(&direction) {
+                *o = v;
+            }
         }
+        self.scratch = Some(direction);
+        result.map_err(|e| {
+            format!(
+                "fmi2GetDirectionalDerivative at t = {}: {e}",
+                Num(self.core.time)
+            )
+        })?;
         if let Some(i) = out.iter().position(|v| !v.is_finite()) {
             return Err(format!(
-                "{F}: the derivative of {} is not finite",
-                name(unknowns[i])
+                "fmi2GetDirectionalDerivative: the derivative of {} is not finite",
+                variables[unknowns[i] as usize].name
             ));
         }
         Ok(())
     }
+
+    /// Why fmi2GetDirectionalDerivative refused its arguments: the first bad reference or seed,
+    /// by name.
+    #[cold]
+    #[inline(never)]
+    fn refuse_directional(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> String {
+        const F: &str = "fmi2GetDirectionalDerivative";
+        let name = |vr: u32| {
+            self.description
+                .variable(vr)
+                .map_or("an unknown value reference", |v| v.name)
+        };
+        let role = |vr: u32| self.roles.get(vr as usize).copied().unwrap_or(Role::Other);
+        for (i, &vr) in knowns.iter().enumerate() {
+            let what = match (role(vr), self.interface) {
+                (Role::Input, _) | (Role::State | Role::StateOutput, Interface::ModelExchange) => {
+                    None
+                }
+                (_, Interface::ModelExchange) => Some("a Real continuous state or input"),
+                (_, Interface::CoSimulation) => Some("a Real input (the knowns of co-simulation)"),
+            };
+            if let Some(what) = what {
+                return format!("{F}: vKnown_ref[{i}] = {vr} ({}) is not {what}", name(vr));
+            }
+            if !seed[i].is_finite() {
+                return format!(
+                    "{F}: dvKnown[{i}] (seed of {}) = {} is not finite",
+                    name(vr),
+                    Num(seed[i])
+                );
+            }
+        }
+        for (i, &vr) in unknowns.iter().enumerate() {
+            if !matches!(role(vr), Role::Unknown | Role::StateOutput) {
+                return format!(
+                    "{F}: vUnknown_ref[{i}] = {vr} ({}) is neither a Real derivative nor a Real output",
+                    name(vr)
+                );
+            }
+        }
+        format!("{F}: refused")
+    }
+}
+
+/// What a value reference is to fmi2GetDirectionalDerivative.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Role {
+    /// A Real continuous state (a known in Model Exchange).
+    State,
+    /// A Real continuous state that is an output: a known, and an unknown with ∂x/∂x = I.
+    StateOutput,
+    /// A Real input (a known in both interfaces).
+    Input,
+    /// A Real derivative or output (an unknown).
+    Unknown,
+    Other,
+}
+
+/// [`Role`] by value reference, from the description's structure.
+pub(crate) fn roles<M>(description: &model_description::Description<M>) -> Vec<Role> {
+    let s = &description.structure;
+    (0..description.variables.len())
+        .map(|vr| {
+            let real = description.variables[vr].value_type() == model_description::ValueType::Real;
+            if !real {
+                Role::Other
+            } else if s.states.contains(&vr) && s.is_unknown(vr) {
+                Role::StateOutput
+            } else if s.states.contains(&vr) {
+                Role::State
+            } else if s.inputs.contains(&vr) {
+                Role::Input
+            } else if s.is_unknown(vr) {
+                Role::Unknown
+            } else {
+                Role::Other
+            }
+        })
+        .collect()
 }

@@ -25,6 +25,11 @@ pub struct Instance<M: CoSimulation> {
     pub(crate) tables: Tables<M>,
     /// fmi2Instantiate's fmuType: which state machine this instance follows.
     pub(crate) interface: Interface,
+    /// By value reference: what it is to fmi2GetDirectionalDerivative.
+    pub(crate) roles: Vec<crate::continuous::Role>,
+    /// fmi2GetDirectionalDerivative's copy of the model that carries the seed (made at the first
+    /// call; not part of the FMU state).
+    pub(crate) scratch: Option<Box<M>>,
     /// By value reference: whether the model computes the value from others (an output that is
     /// not a state, a derivative), so that a read of it after a set needs an evaluation first.
     computed: Vec<bool>,
@@ -88,6 +93,8 @@ impl<M: CoSimulation> Instance<M> {
             states: HashMap::new(),
             tables: Tables::of(description, settable),
             interface,
+            roles: crate::continuous::roles(description),
+            scratch: None,
             computed: computed_values(description),
         }
     }

@@ -96,11 +96,11 @@ pub trait ModelExchange: CoSimulation {
         None
     }
 
-    /// The directional derivative at `time`: `seed` is a copy of the model whose states and
-    /// inputs hold the seed vector (every other one of them 0); the answer is a copy whose
-    /// derivatives and outputs hold their derivatives along it (a state output: its own seed).
-    /// Exact: differentiated, not finite differences.
-    fn tangent(&self, _time: f64, _seed: &Self) -> Result<Self, String> {
+    /// The directional derivative at `time`, in place: `seed` is a copy of the model whose states
+    /// and inputs hold the seed vector (every other one of them 0); the model overwrites its
+    /// derivatives and outputs with their derivatives along it (a state output keeps its seed:
+    /// ∂x/∂x = I). Exact: differentiated, not finite differences.
+    fn tangent(&self, _time: f64, _seed: &mut Self) -> Result<(), String> {
         Err("this model has no directional derivatives".into())
     }
 }

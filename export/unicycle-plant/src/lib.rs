@@ -480,9 +480,17 @@ impl ModelExchange for PlantFmu {
         (self.fall_margin(&x) >= 0.0).then(|| self.fall_message(&x, time))
     }
 
-    fn tangent(&self, time: f64, seed: &Self) -> Result<Self, String> {
+    fn tangent(&self, time: f64, seed: &mut Self) -> Result<(), String> {
         let plant = self.plant();
-        let equations = plant.robot.equations();
+        // The cached coefficients (they are this robot's after any evaluation), else built now.
+        let built;
+        let equations = match self.cache.current_for(&plant.robot) {
+            Some(e) => e,
+            None => {
+                built = plant.robot.equations();
+                &built
+            }
+        };
         let u = &seed.inputs;
         let du = ActuationTangent {
             torque: Vector2::new(u.T_theta, u.T_psi),
@@ -492,16 +500,15 @@ impl ModelExchange for PlantFmu {
         let dx = seed.x.to_state();
         let (_, dr) = plant
             .respond_tangent(
-                &equations,
+                equations,
                 &self.x.to_state(),
                 &self.actuation_at(time),
                 &dx,
                 &du,
             )
             .map_err(|e| e.to_string())?;
-        let mut t = seed.clone();
-        t.set_outputs_tangent(&dx, &dr);
-        Ok(t)
+        seed.set_outputs_tangent(&dx, &dr);
+        Ok(())
     }
 }
 

@@ -234,6 +234,12 @@ impl EquationsCache {
     pub fn current(&self) -> &Equations {
         &self.equations
     }
+
+    /// The cached equations if they are `robot`'s (bit for bit), without rebuilding: for a
+    /// caller that cannot refresh the cache (it holds it shared).
+    pub fn current_for(&self, robot: &Robot) -> Option<&Equations> {
+        (self.key == Key::of(robot)).then_some(&self.equations)
+    }
 }
 
 pub use crate::linear::SINGULAR_PIVOT;
