@@ -195,10 +195,10 @@ fn check(seed: u64, robust: bool, setup: impl Fn(&mut Case) -> Option<()>) -> f6
     let mut rng = Lcg(seed);
     let mut worst = 0.0f64;
     let mut checked = 0;
-    for layout in LAYOUTS {
+    for layout in LAYOUTS.map(|l| l()) {
         for inputs in INPUTS {
             for _ in 0..60 {
-                let mut c = case(&mut rng, layout(), inputs, robust);
+                let mut c = case(&mut rng, layout, inputs, robust);
                 if setup(&mut c).is_none() {
                     continue;
                 }
