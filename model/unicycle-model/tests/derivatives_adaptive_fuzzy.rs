@@ -137,9 +137,9 @@ fn directions(rng: &mut Lcg, c: &Case) -> Vec<Dir> {
 /// `output` and `adaptation_rates` at c.p + t·d (f̂ through `set_f_hat`), f̂ restored after.
 fn eval(c: &mut Case, d: &Dir, t: f64) -> (AfOutput, [Vec<f64>; 2]) {
     let f0 = [0, 1].map(|i| c.af.loops[i].f_hat().to_vec());
-    for i in 0..2 {
-        let f: Vec<f64> = f0[i].iter().zip(&d.f[i]).map(|(a, b)| a + t * b).collect();
-        c.af.loops[i].set_f_hat(&f).unwrap();
+    for ((l, f0), df) in c.af.loops.iter_mut().zip(&f0).zip(&d.f) {
+        let f: Vec<f64> = f0.iter().zip(df).map(|(a, b)| a + t * b).collect();
+        l.set_f_hat(&f).unwrap();
     }
     let q: Point = std::array::from_fn(|k| std::array::from_fn(|i| c.p[k][i] + t * d.p[k][i]));
     let out = c.af.output(q[0], q[1], q[2]).unwrap();

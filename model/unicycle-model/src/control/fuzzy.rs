@@ -231,21 +231,8 @@ impl FuzzySystem {
     /// The normalized fuzzy basis functions ξ^l(x), l = 0..rules, into `out`. No allocation.
     /// The result is nonnegative, finite and sums to 1 (up to rounding) for every finite input.
     pub fn basis(&self, x: [f64; 2], out: &mut [f64]) -> Result<(), FuzzyError> {
-        let n0 = self.layout.sets[0];
-        let n1 = self.layout.sets[1];
-        if out.len() != n0 * n1 {
-            return Err(FuzzyError::WrongLength(WrongLength {
-                what: "the basis slice",
-                expected: n0 * n1,
-                got: out.len(),
-            }));
-        }
-        if !(x[0].is_finite() && x[1].is_finite()) {
-            return Err(FuzzyError::NonFiniteInput);
-        }
-        // Far beyond every centre the nearest (outermost) set takes all the weight anyway;
-        // clamping keeps 2x − c − c_near finite near f64::MAX.
-        let x = [x[0].clamp(-1e300, 1e300), x[1].clamp(-1e300, 1e300)];
+        let (n0, n1) = (self.layout.sets[0], self.layout.sets[1]);
+        let x = self.clamped_input(x, out.len())?;
         let w0 = InputNorm::new(x[0], &self.centres[0], self.layout.sigma[0]);
         let w1 = InputNorm::new(x[1], &self.centres[1], self.layout.sigma[1]);
         // Normalized memberships of input 1 into out[..n1], then expand in place backwards:
@@ -261,6 +248,23 @@ impl FuzzySystem {
             }
         }
         Ok(())
+    }
+
+    /// The checks of [`basis`](Self::basis) (`len` the basis slice's length); the input clamped.
+    fn clamped_input(&self, x: [f64; 2], len: usize) -> Result<[f64; 2], FuzzyError> {
+        if len != self.rules() {
+            return Err(FuzzyError::WrongLength(WrongLength {
+                what: "the basis slice",
+                expected: self.rules(),
+                got: len,
+            }));
+        }
+        if !(x[0].is_finite() && x[1].is_finite()) {
+            return Err(FuzzyError::NonFiniteInput);
+        }
+        // Far beyond every centre the nearest (outermost) set takes all the weight anyway;
+        // clamping keeps 2x − c − c_near finite near f64::MAX.
+        Ok([x[0].clamp(-1e300, 1e300), x[1].clamp(-1e300, 1e300)])
     }
 
     /// [`basis`](Self::basis) into `out` (bit for bit) and its directional derivative along
@@ -283,7 +287,7 @@ impl FuzzySystem {
         out: &mut [f64],
         d_out: &mut [f64],
     ) -> Result<(), FuzzyError> {
-        self.basis(x, out)?;
+        let xc = self.clamped_input(x, out.len())?;
         if d_out.len() != out.len() {
             return Err(FuzzyError::WrongLength(WrongLength {
                 what: "the basis tangent slice",
@@ -297,7 +301,7 @@ impl FuzzySystem {
         for j in 0..2 {
             let n = self.layout.sets[j];
             let centres = &self.centres[j];
-            let xj = x[j].clamp(-1e300, 1e300);
+            let xj = xc[j];
             let norm = InputNorm::new(xj, centres, self.layout.sigma[j]);
             for (wi, &c) in w[j][..n].iter_mut().zip(centres) {
                 *wi = norm.weight(c);
@@ -310,8 +314,10 @@ impl FuzzySystem {
             }
         }
         let n1 = self.layout.sets[1];
-        for (l, d) in d_out.iter_mut().enumerate() {
+        // The same products as `basis`: out[i0 · n1 + i1] = w0(i0) · w1(i1).
+        for (l, (o, d)) in out.iter_mut().zip(d_out.iter_mut()).enumerate() {
             let (i0, i1) = (l / n1, l % n1);
+            *o = w[0][i0] * w[1][i1];
             *d = dw[0][i0] * w[1][i1] + w[0][i0] * dw[1][i1];
         }
         Ok(())
