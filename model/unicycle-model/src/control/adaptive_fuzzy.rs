@@ -17,6 +17,12 @@
 //! Sampled use (FMU): [`AdaptiveLoop::adapt`] holds s, ṡ and s_d over a step of length dt, so the
 //! update `f̂ += dt · 2γ EᵀSb g⁻¹ ξ_f(x)` is the exact integral of the adaptation law over the step.
 //!
+//! Continuous-time use (Model Exchange): f̂ are states the importer integrates;
+//! [`AdaptiveFuzzy::adaptation_rates`] gives df̂/dt (the projection and the saturation gate act as
+//! gates on the rates), [`AdaptiveFuzzy::output_tangent`] and
+//! [`AdaptiveFuzzy::adaptation_rates_tangent`] their exact directional derivatives (the basis'
+//! by [`FuzzySystem::basis_tangent`]).
+//!
 //! Robust modifications, both off by default: projection of every f̂_l onto [−bound, bound], and
 //! no adaptation while the loop's output saturates.
 //!
