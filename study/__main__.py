@@ -13,7 +13,7 @@ import numpy as np
 
 from .configs import CONFIGS
 from .options import Parser, integer, positive_number, run_indices, scheduler_address
-from .spec import GROUPS, VARIABLE, SpecError, StudySpec
+from .spec import GROUPS, PREFIXED, VARIABLE, SpecError, StudySpec, loop_values, prefixed_nominal
 
 REPO = Path(__file__).resolve().parent.parent
 EPILOG = f"""
@@ -21,6 +21,10 @@ distributions (--vary NAME=DIST, NAME one of {', '.join(VARIABLE)}):
   uniform:10%     nominal +-10 %          uniform:LO,HI   between LO and HI
   normal:5%       nominal, sigma 5 %      normal:SIGMA    nominal, sigma SIGMA
   list:A,B,C      one of them             VALUE           fixed
+  stall:VOLTS     (fl.torque_limit only) the run's motors' stall torque at VOLTS, k_m VOLTS / (R_a n_gear)
+Controller parameters under the loop's prefix: {', '.join(PREFIXED[:6])}, af.kp1 .. af.kd2,
+  af.gamma1, af.gamma2, af.v_max. The set-up (beta_0, xi_0, d_amplitude, d_omega, stop) applies
+  to every loop unprefixed, to one controller's loops as fl.NAME / af.NAME (those win).
 --levels 10,20,30 with --perturb robot,motors: run i gets uniform +-levels[i % 3] % on every
   perturbed parameter (groups: {', '.join(f'{k} = {" ".join(v)}' for k, v in GROUPS.items())}).
 --controller: nominal (the controllers keep the FMU's nominal robot: model mismatch), exact (they
@@ -28,12 +32,27 @@ distributions (--vary NAME=DIST, NAME one of {', '.join(VARIABLE)}):
 """
 
 
-def nominal_values(plant_fmu: Path) -> dict[str, float]:
+def start_values(fmu: Path, booleans: bool = True) -> dict[str, float]:
+    """The Real (and Boolean, as 0.0 / 1.0) start values of an FMU."""
     from fmpy import read_model_description
 
-    md = read_model_description(str(plant_fmu))
-    return {v.name: float(v.start) for v in md.modelVariables
-            if v.start is not None and v.type == "Real"}
+    md = read_model_description(str(fmu))
+    kinds = ("Real", "Boolean") if booleans else ("Real",)
+    return {v.name: float(str(v.start).lower() in ("true", "1")) if v.type == "Boolean"
+            else float(v.start) for v in md.modelVariables if v.start is not None and v.type in kinds}
+
+
+def nominal_values(plant_fmu: Path) -> dict[str, float]:
+    """The plant's Real start values, and those of every `fl.NAME` / `af.NAME` (the experiments'
+    values, else the controller FMUs' starts, read from the FMUs beside the plant's)."""
+    plant = start_values(plant_fmu, booleans=False)
+    controllers = {}
+    for model_id in ("FeedbackLinearization", "AdaptiveFuzzy"):
+        path = plant_fmu.with_name(f"{model_id}.fmu")
+        if not path.is_file():
+            raise SpecError(f"{path} is missing (cargo run --release -p fmu-pack)")
+        controllers[model_id] = start_values(path)
+    return plant | prefixed_nominal(plant, controllers)
 
 
 def _levels(text: str) -> list[float]:
@@ -129,7 +148,7 @@ def rerun(out: Path, run: int, fmu_dir: Path) -> int:
         if not (fmu_dir / f"{m}.fmu").is_file():
             raise SpecError(f"{fmu_dir / f'{m}.fmu'} is missing (cargo run --release -p fmu-pack)")
         refs[m] = ref_for(fmu_dir / f"{m}.fmu")
-    plant, ctrl = spec.sample(run)
+    sample = spec.sample(run)
     try:
         table = pd.read_parquet(out / "results.parquet")
     except Exception as e:  # noqa: BLE001 - missing or damaged: one line either way
@@ -137,7 +156,8 @@ def rerun(out: Path, run: int, fmu_dir: Path) -> int:
                         "--collect writes it from the parts") from None
     same = True
     for config in spec.configs:
-        row, _, _ = run_one(config, plant, ctrl, refs, stop=spec.stop, step=spec.step,
+        plant, ctrl, stop = loop_values(config, *sample, spec.stop)
+        row, _, _ = run_one(config, plant, ctrl, refs, stop=stop, step=spec.step,
                             upright_deg=spec.upright_deg)
         mine = rows_frame(spec, [{"run": run, "config": config, **row}]).iloc[0]
         theirs = table[(table["run"] == run) & (table["config"] == config)]

@@ -35,8 +35,11 @@ class _Failed(Exception):
 
 def _set_values(s: fmus.Slave, values: dict[str, float], statuses: list[str]) -> None:
     for name, value in values.items():
-        if s.type_of(name) == "Integer":
+        kind = s.type_of(name)
+        if kind == "Integer":
             st = s.set_integer(s.c, s.refs([name]), 1, (ctypes.c_int * 1)(int(value)))
+        elif kind == "Boolean":  # fmi2Boolean is a C int: 0 or 1
+            st = s.set_boolean(s.c, s.refs([name]), 1, (ctypes.c_int * 1)(int(bool(value))))
         else:
             st = s.set_real(s.c, s.refs([name]), 1, (ctypes.c_double * 1)(float(value)))
         if st:

@@ -80,7 +80,7 @@ class Slave:
         self.c = self.fmu.component
         dll = self.fmu.dll
         self.set_real, self.get_real = dll.fmi2SetReal, dll.fmi2GetReal
-        self.set_integer = dll.fmi2SetInteger
+        self.set_integer, self.set_boolean = dll.fmi2SetInteger, dll.fmi2SetBoolean
         self.do_step = dll.fmi2DoStep
         self.fresh = True
 

@@ -18,8 +18,16 @@ ROBOT = ("M", "m", "m_s", "R", "r", "L", "I_Bz", "I_Bx", "I_wx", "I_wz", "I_Sx",
 MOTORS = ("k_m", "k_b", "B_m", "J_m", "R_a", "n_gear")
 INITIAL = ("beta", "xi", "theta", "psi", "theta_dot", "psi_dot", "beta_dot", "xi_dot")
 DISTURBANCE = ("d_amplitude", "d_omega")
+#: The experiment's set-up per loop: the plant's initial lean parameters, the disturbance, the
+#: horizon. Unprefixed they apply to every loop; `fl.NAME` / `af.NAME` to that controller's loops.
+SETUP = ("beta_0", "xi_0") + DISTURBANCE + ("stop",)
+#: The controllers' parameters a study varies, under the loop's prefix (`fl.kp1`, `af.v_max`).
+CONTROLLER_PARAMS = {"fl": ("kp1", "kd1", "kp2", "kd2", "torque_limit", "use_torque_limit"),
+                     "af": ("kp1", "kd1", "kp2", "kd2", "gamma1", "gamma2", "v_max")}
+BOOLEAN = {"use_torque_limit"}
+PREFIXED = tuple(f"{c}.{n}" for c, names in CONTROLLER_PARAMS.items() for n in names + SETUP)
 GROUPS = {"robot": ROBOT, "motors": MOTORS, "initial": ("beta", "xi"), "disturbance": DISTURBANCE}
-VARIABLE = ROBOT + ("g",) + MOTORS + INITIAL + DISTURBANCE
+VARIABLE = ROBOT + ("g",) + MOTORS + INITIAL + DISTURBANCE + ("beta_0", "xi_0", "stop") + PREFIXED
 CONTROLLER_MODES = ("nominal", "exact", "independent")
 #: Communication steps a run may have: each run holds its trajectory (about 110 bytes a step).
 MAX_STEPS = 10**6
@@ -29,6 +37,62 @@ _POSITIVE = {"M": "a mass", "m": "a mass", "m_s": "a mass", "R": "a length", "r"
              "n_gear": "the gear ratio"}
 _NON_NEGATIVE = {n: "an inertia" for n in ("I_Bz", "I_Bx", "I_wx", "I_wz", "I_Sx", "I_Sz", "J_m")}
 _NON_NEGATIVE |= {"k_b": "the back-EMF constant", "B_m": "the motor friction", "d_omega": "a frequency"}
+_NON_NEGATIVE |= {n: "a gain" for n in ("kp1", "kd1", "kp2", "kd2")}
+_NON_NEGATIVE |= {"gamma1": "an adaptation gain", "gamma2": "an adaptation gain",
+                  "torque_limit": "a torque limit", "v_max": "a voltage limit"}
+
+
+def prefixed_nominal(plant: dict[str, float], controllers: dict[str, dict[str, float]]
+                     ) -> dict[str, float]:
+    """The nominal value of every `fl.NAME` / `af.NAME`: the experiment's value (its gains, lean,
+    set-up and horizon, experiments/paper.json), else the FMU's start value. `controllers`: the
+    start values of each controller FMU by model identifier."""
+    from .configs import CONFIGS
+
+    out = {}
+    for cfg in CONFIGS.values():
+        short = cfg.name.split("-")[0]
+        sets = dict(cfg.plant_sets)
+        for n in CONTROLLER_PARAMS[short]:
+            out[f"{short}.{n}"] = float(dict(cfg.controller_sets).get(n, controllers[cfg.controller][n]))
+        for n in SETUP:
+            lean = {"beta_0": "beta", "xi_0": "xi"}.get(n, n)
+            out[f"{short}.{n}"] = float(cfg.stop if n == "stop" else sets.get(lean, plant[n]))
+    return out
+
+
+def stall_torque(volts: float, motor: dict[str, float]) -> float:
+    """The torque a motor of these parameters gives its wheel at standstill under `volts`:
+    k_m i / n_gear with i = volts / R_a (docs/spec/motors.md: U = (k_m i - B_m omega) / n, omega =
+    0, no back-EMF at standstill). The nominal motors at 50 V: 0.26 * 50 / (1.6 * 0.26) = 31.25 N m."""
+    return motor["k_m"] * (volts / motor["R_a"]) / motor["n_gear"]
+
+
+def base_name(name: str) -> tuple[str | None, str]:
+    """("fl", "kp1") for "fl.kp1"; (None, "M") for "M"."""
+    prefix, dot, base = name.partition(".")
+    return (prefix, base) if dot else (None, name)
+
+
+def loop_values(config: str, plant: dict[str, float], ctrl: dict[str, float],
+                stop: float | None) -> tuple[dict[str, float], dict[str, float], float | None]:
+    """A run's sampled values as loop `config` takes them: (plant values, controller values,
+    horizon). Unprefixed set-up names apply to every loop, `fl.NAME` / `af.NAME` only to that
+    controller's loops (and win over the unprefixed name); controller parameters go to the
+    controller, `stop` is the horizon, everything else to the plant."""
+    short = config.split("-")[0]
+    pv, cv = {}, {n: v for n, v in ctrl.items() if base_name(n)[0] is None and n not in SETUP}
+    for n, v in sorted(plant.items(), key=lambda kv: "." in kv[0]):  # prefixed ones last
+        prefix, base = base_name(n)
+        if prefix is not None and prefix != short:
+            continue
+        if prefix is not None and base in CONTROLLER_PARAMS[prefix]:
+            cv[base] = bool(v) if base in BOOLEAN else v
+        elif base == "stop":
+            stop = v
+        else:
+            pv[base] = v
+    return pv, cv, stop
 
 
 class SpecError(ValueError):
@@ -48,7 +112,7 @@ class Dist:
 
     def draw(self, rng: np.random.Generator) -> float:
         u = rng.random()  # one draw per parameter whatever the kind, so the streams line up
-        if self.kind == "fixed":
+        if self.kind in ("fixed", "stall"):  # stall: resolved by StudySpec.sample
             return self.values[0]
         if self.kind == "uniform":
             lo, hi = self.values
@@ -113,7 +177,14 @@ def parse_dist(name: str, text: str, nominal: float) -> Dist:
         return Dist("normal", (nominal, sigma), text)
     if kind == "list":
         return Dist("list", tuple(_number(name, p) for p in parts), text)
-    raise SpecError(f"{name}: unknown distribution '{kind}' (uniform, normal, list or a number)")
+    if kind == "stall" and base_name(name)[1] == "torque_limit":
+        volts = _number(name, parts[0]) if len(parts) == 1 else -1.0
+        if volts <= 0:
+            raise SpecError(f"{name}: '{text}': stall takes one voltage > 0 (stall:50)")
+        return Dist("stall", (volts,), text)
+    raise SpecError(f"{name}: unknown distribution '{kind}' (uniform, normal, list or a number"
+                    + ("; stall:VOLTS for a torque limit" if base_name(name)[1] == "torque_limit"
+                       else "") + ")")
 
 
 @dataclass
@@ -138,7 +209,7 @@ class StudySpec:
         return sorted(set(self.vary) | set(self.perturb))
 
     def dists(self, level: float | None) -> dict[str, Dist]:
-        out = {n: parse_dist(n, t, self.nominal[n]) for n, t in self.vary.items()}
+        out = {n: parse_dist(n, t, self.nominal.get(n, math.nan)) for n, t in self.vary.items()}
         if level is not None:
             for n in self.perturb:
                 out.setdefault(n, parse_dist(n, f"uniform:{level!r}%", self.nominal[n]))
@@ -153,6 +224,9 @@ class StudySpec:
         names = sorted(dists)
         plant_rng = np.random.default_rng(np.random.SeedSequence(self.seed, spawn_key=(run, 0)))
         plant = {n: dists[n].draw(plant_rng) for n in names}
+        for n in names:
+            if dists[n].kind == "stall":
+                plant[n] = stall_torque(dists[n].values[0], self.nominal | plant)
         if self.controller == "nominal":
             ctrl = {}
         elif self.controller == "exact":
@@ -185,15 +259,19 @@ class StudySpec:
         if twice:
             raise SpecError(f"--configs: {', '.join(twice)} given twice")
         longest = max(CONFIGS[c].stop for c in self.configs) if self.stop is None else self.stop
-        if round(longest / self.step) > MAX_STEPS:
-            raise SpecError(f"--step {self.step:g} / --stop {longest:g}: {round(longest / self.step)} "
-                            f"communication steps a run, at most {MAX_STEPS} (a run keeps its "
-                            "trajectory in memory)")
+        _check_steps("--stop", longest, self.step)
         if self.controller not in CONTROLLER_MODES:
             raise SpecError(f"--controller: {self.controller} (one of {', '.join(CONTROLLER_MODES)})")
         for n in list(self.vary) + list(self.perturb):
             if n not in VARIABLE:
                 raise SpecError(f"{n}: not a parameter the study can vary (known: {', '.join(VARIABLE)})")
+            prefix = base_name(n)[0]
+            if prefix is not None and not any(c.startswith(f"{prefix}-") for c in self.configs):
+                raise SpecError(f"--vary {n}: no {prefix} loop in --configs {','.join(self.configs)}")
+        for n, text in self.vary.items():
+            if math.isnan(self.nominal.get(n, math.nan)) and "%" in text:
+                raise SpecError(f"--vary {n}={text}: {n} has no single nominal value (the loops "
+                                "differ): give LO,HI, a list or a number, or use fl.NAME / af.NAME")
         for p in self.levels:
             if not (0 <= p < 100):
                 raise SpecError(f"--levels: {p}%: a level must be in [0, 100) %")
@@ -202,7 +280,7 @@ class StudySpec:
             dists = self.dists(level)
             for n, d in dists.items():
                 if d.kind != "normal":  # unbounded: checked on the values drawn below
-                    _check_range(n, *d.support(), d.text, self.nominal)
+                    _check_range(n, *d.support(), d.text, self.nominal, self.step)
             if consistent and "normal" not in (dists.get("r", FIXED).kind, dists.get("R", FIXED).kind):
                 r = dists.get("r", Dist("fixed", (self.nominal["r"],)))
                 R = dists.get("R", Dist("fixed", (self.nominal["R"],)))
@@ -213,7 +291,7 @@ class StudySpec:
             for values in self.sample(run):
                 for n, v in values.items():
                     try:
-                        _check_range(n, v, v, "drawn", self.nominal)
+                        _check_range(n, v, v, "drawn", self.nominal, self.step)
                     except SpecError as e:
                         raise SpecError(f"run {run}: {e}") from None
                 full = self.nominal | values
@@ -226,13 +304,28 @@ def _is_int(v) -> bool:
     return isinstance(v, (int, np.integer)) and not isinstance(v, bool)
 
 
-def _check_range(name: str, lo: float, hi: float, text: str, nominal: dict[str, float]) -> None:
+def _check_steps(what: str, stop: float, step: float) -> None:
+    if round(stop / step) > MAX_STEPS:
+        raise SpecError(f"--step {step:g} / {what} {stop:g}: {round(stop / step)} communication "
+                        f"steps a run, at most {MAX_STEPS} (a run keeps its trajectory in memory)")
+
+
+def _check_range(name: str, lo: float, hi: float, text: str, nominal: dict[str, float],
+                 step: float = 1e-3) -> None:
     what = f"{name} = {text}" + (f" (range {lo:g} .. {hi:g})" if lo != hi else f" ({lo:g})")
+    full, name = name, base_name(name)[1]
+    if name in BOOLEAN:
+        if not (lo in (0, 1) and hi in (0, 1)) or text.lower().startswith(("uniform", "normal")):
+            raise SpecError(f"{what}: a Boolean switch takes 0 or 1 (a number or list:0,1)")
+    if name == "stop":
+        if lo < step:
+            raise SpecError(f"{what}: the horizon must be >= the step ({step:g} s)")
+        _check_steps(full, hi, step)
     if name in _POSITIVE and lo <= 0:
         raise SpecError(f"{what}: {_POSITIVE[name]} must be > 0")
     if name in _NON_NEGATIVE and lo < 0:
         raise SpecError(f"{what}: {_NON_NEGATIVE[name]} cannot be negative")
-    if name in ("beta", "xi"):
+    if name in ("beta", "xi", "beta_0", "xi_0"):
         limit = nominal.get("fall_angle", math.pi / 2)
         if max(abs(lo), abs(hi)) >= limit:
             raise SpecError(f"{what}: the initial lean must stay below fall_angle = {limit:g} rad")

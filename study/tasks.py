@@ -14,6 +14,7 @@ import traceback
 
 from .rust_loop import run_one
 from .configs import CONFIGS
+from .spec import loop_values
 
 METRICS = ("outcome", "fell", "success", "end_time", "settling_beta", "settling_xi", "max_abs_beta",
            "max_abs_xi", "final_abs_beta", "final_abs_xi", "rms_beta", "rms_xi",
@@ -31,17 +32,18 @@ def failed_row(outcome: str, message: str) -> dict:
 
 
 def run_pairs(pairs, samples, refs, data, stop, step, upright_deg, trace_runs, run_one=run_one):
-    """pairs: [(run, config)]; samples: {run: (plant values, controller values)}.
+    """pairs: [(run, config)]; samples: {run: (plant values, controller values)}, split per loop
+    by spec.loop_values (controller parameters, set-up, horizon).
     Returns [(row, trace or None)] in the order of `pairs`. `run_one`: the loop (the benchmark
     passes the fmpy oracle's)."""
     crash = os.environ.get(CRASH_ENV)
     out = []
     for run, config in pairs:
-        plant, ctrl = samples[run]
+        plant, ctrl, run_stop = loop_values(config, *samples[run], stop)
         if crash == f"{run}:{config}":
             os.abort()
         try:
-            row, trace, cost = run_one(config, plant, ctrl, refs, data, stop=stop, step=step,
+            row, trace, cost = run_one(config, plant, ctrl, refs, data, stop=run_stop, step=step,
                                        upright_deg=upright_deg, keep_trace=run in trace_runs)
         except Exception as e:  # noqa: BLE001 - recorded as the run's outcome
             row, trace, cost = failed_row("exception", f"{type(e).__name__}: {e} "
