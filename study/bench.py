@@ -7,9 +7,14 @@ side by side on the same FMUs:
    back); the binding's own cost (the PyO3 call around the loop, against one ctypes call into an
    FMU library, of which the fmpy loop makes six per communication step);
 2. loops per second on a LocalCluster with 1 and 2 worker processes, each loop path, and Dask's
-   overhead per loop: wall time x workers minus the time the workers spent in the loops, per loop.
+   overhead per loop: wall time x workers minus the time the workers spent in the loops, per loop,
+   with one run (4 loops) per task and, for the production path, with the runs batched into two
+   tasks per worker (what a study's --batch does);
+3. a worker's resident memory (VmRSS) after 1,000 and after 10,000 loops of the production path
+   (short loops, --rss-stop, so the 10,000 take about a minute; a leak per loop or per step shows
+   as growth between the two).
 
-    PYTHONPATH=. .venv/bin/python -m study.bench [--runs 12] [--out out/bench.json]
+    PYTHONPATH=. .venv/bin/python -m study.bench [--runs 12] [--rss-loops 1000,10000] [--out out/bench.json]
 """
 
 from __future__ import annotations
@@ -109,7 +114,8 @@ def binding_costs(refs, cfg, reps: int) -> dict:
     return {"pyo3_call_per_loop_s": statistics.median(around), "ctypes_call_s": per_call}
 
 
-def dask_throughput(fmu_dir: Path, runs: int, workers: int, path: str = "rust") -> dict:
+def dask_throughput(fmu_dir: Path, runs: int, workers: int, path: str = "rust",
+                    batch: int = 1) -> dict:
     import dask
     from dask.distributed import Client, LocalCluster, wait
 
@@ -123,17 +129,61 @@ def dask_throughput(fmu_dir: Path, runs: int, workers: int, path: str = "rust") 
         wait([client.submit(run_pairs, warm, {0: ({}, {})}, refs, None, 0.01, 1e-3, 1.0, set(),
                             loop, pure=False, workers=[w])
               for w in client.scheduler_info()["workers"]])
-        pairs = [[(r, c) for c in CONFIGS] for r in range(runs)]  # one run (4 loops) per task
+        # `batch` runs (4 loops each) per task
+        pairs = [[(r, c) for r in range(i, min(i + batch, runs)) for c in CONFIGS]
+                 for i in range(0, runs, batch)]
         t0 = time.perf_counter()
-        futures = [client.submit(run_pairs, p, {p[0][0]: ({}, {})}, refs, None, None, 1e-3, 1.0,
-                                 set(), loop, pure=False) for p in pairs]
+        futures = [client.submit(run_pairs, p, {r: ({}, {}) for r, _ in p}, refs, None, None,
+                                 1e-3, 1.0, set(), loop, pure=False) for p in pairs]
         results = client.gather(futures)
         wall = time.perf_counter() - t0
     costs = [row["cost_s"] for batch in results for row, _ in batch]
     n = len(costs)
-    return {"path": path, "workers": workers, "loops": n, "wall_s": wall, "loops_per_s": n / wall,
-            "mean_cost_in_worker_s": sum(costs) / n,
-            "overhead_per_loop_s": (wall * workers - sum(costs)) / n}
+    overhead = (wall * workers - sum(costs)) / n
+    return {"path": path, "workers": workers, "batch_runs": batch, "loops": n, "wall_s": wall,
+            "loops_per_s": n / wall, "mean_cost_in_worker_s": sum(costs) / n,
+            "overhead_per_loop_s": overhead, "overhead_pct": 100 * overhead / (sum(costs) / n)}
+
+
+def _rss_kib() -> int:
+    """This process's resident set (VmRSS of /proc/self/status) in KiB."""
+    for line in Path("/proc/self/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1])
+    return -1
+
+
+def worker_rss(fmu_dir: Path, marks: list[int], stop: float, per_task: int = 100) -> dict:
+    """One worker runs max(marks) loops of the production path (the four loops in turn, tasks of
+    `per_task` loops, results gathered and dropped as a study does); its VmRSS after the warm-up
+    and at each mark."""
+    import dask
+    from dask.distributed import Client, LocalCluster
+
+    refs = {m: ref_for(fmu_dir / f"{m}.fmu") for m in (PLANT, "FeedbackLinearization", "AdaptiveFuzzy")}
+    dask.config.set({"distributed.scheduler.allowed-failures": 1})
+    out = {"stop_s": stop, "rss_kib": {}}
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None,
+                      scheduler_kwargs={"dashboard": False}, silence_logs=logging.ERROR) as cluster, \
+            Client(cluster) as client:
+        runs_per_task = max(1, per_task // len(CONFIGS))
+        done, run = 0, 0
+        t0 = time.perf_counter()
+        for mark in [0] + sorted(marks):
+            futures = []
+            while done < mark:
+                p = [(r, c) for r in range(run, run + runs_per_task) for c in CONFIGS]
+                futures.append(client.submit(run_pairs, p, {r: ({}, {}) for r, _ in p}, refs,
+                                             None, stop, 1e-3, 1.0, set(), pure=False))
+                run += runs_per_task
+                done += len(p)
+            for f in futures:
+                f.result()
+                f.release()
+            rss = client.run(_rss_kib)
+            out["rss_kib"][done] = next(iter(rss.values()))
+        out["wall_s"] = time.perf_counter() - t0
+    return out
 
 
 def main(argv=None) -> int:
@@ -143,6 +193,9 @@ def main(argv=None) -> int:
     p.add_argument("--fmu-dir", type=Path, default=REPO / "target" / "fmu")
     p.add_argument("--master", type=Path, default=REPO / "target" / "release" / "cosim-master")
     p.add_argument("--out", type=Path, default=REPO / "out" / "bench.json")
+    p.add_argument("--rss-loops", default="1000,10000",
+                   help="loop counts at which to read the worker's RSS ['1000,10000'; '' skips]")
+    p.add_argument("--rss-stop", type=float, default=0.2, help="horizon of those loops [0.2 s]")
     a = p.parse_args(argv)
     res = {"load_average_at_start": os.getloadavg()}
     res["per_run_5s_experiment_5_1"] = paths = per_run_paths(a.fmu_dir, a.master, a.reps)
@@ -153,6 +206,10 @@ def main(argv=None) -> int:
     print(f"  fmpy / rust in process = {paths['in_process_fmpy_s'] / paths['in_process_rust_s']:.2f}")
     res["dask"] = runs = [dask_throughput(a.fmu_dir, a.runs, w, path)
                           for path in PATHS for w in (1, 2)]
+    # the production path with its runs batched, two tasks per worker
+    res["dask_batched"] = batched = [dask_throughput(a.fmu_dir, a.runs, w, "rust",
+                                                     batch=max(1, math.ceil(a.runs / (2 * w))))
+                                     for w in (1, 2)]
     res["load_average_at_end"] = os.getloadavg()
     by = {(r["path"], r["workers"]): r for r in runs}
     print(f"Dask, {a.runs} robots x 4 loops (5 s FL, 10 s AF) per measurement:")
@@ -171,6 +228,23 @@ def main(argv=None) -> int:
           f"2 workers / 1: rust {res['speedup_2_over_1_rust']:.2f}x, fmpy "
           f"{res['speedup_2_over_1_fmpy']:.2f}x (load average {res['load_average_at_start'][0]:.2f} "
           f"at the start, {res['load_average_at_end'][0]:.2f} at the end)")
+    print("  Dask overhead per loop, rust: " + "; ".join(
+        f"{r['workers']} worker{'s' if r['workers'] > 1 else ''}, {r['batch_runs']} run(s) a task: "
+        f"{r['overhead_per_loop_s'] * 1e3:.2f} ms = {r['overhead_pct']:.2f} % of a loop "
+        f"({r['loops_per_s']:.2f} loops/s)" for r in runs[:2] + batched))
+    one, two = batched
+    res["speedup_2_over_1_rust_batched"] = two["loops_per_s"] / one["loops_per_s"]
+    print(f"  batched, 2 workers / 1: {res['speedup_2_over_1_rust_batched']:.2f}x")
+    marks = [int(m) for m in a.rss_loops.split(",") if m.strip()]
+    if marks:
+        res["worker_rss"] = rss = worker_rss(a.fmu_dir, marks, a.rss_stop)
+        first, last = rss["rss_kib"][min(marks)], rss["rss_kib"][max(marks)]
+        res["rss_growth_pct"] = 100 * (last - first) / first
+        print(f"Worker RSS over {max(marks)} loops of {a.rss_stop:g} s (rust): " + ", ".join(
+            f"{k} loops {v / 1024:.1f} MiB" for k, v in rss["rss_kib"].items())
+            + f"; {min(marks)} -> {max(marks)}: {res['rss_growth_pct']:+.2f} % "
+            f"({rss['wall_s']:.0f} s)")
+    res["load_average_at_end"] = os.getloadavg()
     a.out.parent.mkdir(parents=True, exist_ok=True)
     a.out.write_text(json.dumps(res, indent=1) + "\n")
     return 0 if all(math.isfinite(r["wall_s"]) for r in runs) else 1
