@@ -17,6 +17,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
@@ -203,6 +204,9 @@ def peaks(df: pd.DataFrame, path: Path) -> None:
     a1.text(NOMINAL_STALL, 0.97, " nominal motors' stall\n torque at 50 V, 31.25 N m",
             transform=a1.get_xaxis_transform(), va="top", fontsize="x-small")
     a1.set_xscale("log")
+    ticks = [t for t in (10, 20, 31.25, 50, 100, 200, 400) if bins[0] <= t <= bins[-1] * 1.2]
+    a1.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+    a1.set_xticks(ticks, [f"{t:g}" for t in ticks])
     a1.set_xlabel("peak |applied wheel torque| over the run [N m]")
     a1.set_ylabel("runs")
     a1.legend(fontsize="small", loc="center right")

@@ -91,6 +91,30 @@ def recount(df: pd.DataFrame, upright_deg: float) -> str:
     return "\n".join(out)
 
 
+def markdown_table(df: pd.DataFrame) -> str:
+    """docs/study.md's table of a study, from summary.summarize (the summary.json numbers)."""
+    from .summary import summarize
+
+    def num(v, f="{:.3g}"):
+        return "–" if v is None or (isinstance(v, float) and math.isnan(v)) else f.format(v)
+
+    rows = ["| level | loop | runs | success | rate [95 % CI] | fell | other failures | both settled "
+            "| median settling β / ξ [s] | median peak \\|T_θ\\| / \\|T_ψ\\| [N m] | median time at "
+            "the voltage limit [s] |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    order = {c: i for i, c in enumerate(("fl-printed", "fl-consistent", "af-printed", "af-consistent"))}
+    for r in sorted(summarize(df), key=lambda r: (order.get(r["config"], 9), r["level_pct"] or 0)):
+        other = {k: v for k, v in r["outcomes"].items() if k not in ("ok", "fell")}
+        rows.append(
+            f"| ±{r['level_pct']:g} % | {r['config']} | {r['runs']} | {r['success']} | "
+            f"{r['success_rate']:.3f} [{r['ci95'][0]:.3f}, {r['ci95'][1]:.3f}] | {r['fell']} | "
+            f"{', '.join(f'{k} {v}' for k, v in other.items()) or '–'} | {r['settled_both']} | "
+            f"{num(r['median_settling_beta_s'])} / {num(r['median_settling_xi_s'])} | "
+            f"{num(r['median_peak_abs_T_theta'])} / {num(r['median_peak_abs_T_psi'])} | "
+            + ("n/a (torque strategy)" if r["controller"] == "FL" else num(r["median_time_saturated_s"]))
+            + " |")
+    return "\n".join(rows)
+
+
 #: The experiments' nominal initial lean [rad] and the plant's nominal parameters, for the 2 %
 #: band and the relative deviations (read from experiments/paper.json and the plant FMU's starts).
 LEAN: dict[str, float] = {}
@@ -111,7 +135,9 @@ def main(argv=None) -> int:
     LEAN.update({e.short: (math.radians(a.lean_deg) if a.lean_deg else e.lean)
                  for e in EXPERIMENTS.values()})
     NOMINAL.update(start_values(a.fmu_dir / "UnicyclePlant.fmu", booleans=False))
-    print(recount(pd.read_parquet(a.table), a.upright_deg))
+    df = pd.read_parquet(a.table)
+    print(recount(df, a.upright_deg))
+    print(markdown_table(df))
     return 0
 
 

@@ -32,8 +32,11 @@ def summarize(df: pd.DataFrame) -> list[dict]:
     for (level, config), g in df.groupby([levels, df["config"]], sort=True):
         n, k = len(g), int(g["success"].sum())
         # settled: inside the 2 % band for at least the run's last second
+        # the medians over the runs where both angles settled (not one angle's runs each)
         sb = g["settling_beta"].where(g["settling_beta"] <= g["end_time"] - 1.0)
         sx = g["settling_xi"].where(g["settling_xi"] <= g["end_time"] - 1.0)
+        both = sb.notna() & sx.notna()
+        sb, sx = sb.where(both), sx.where(both)
         lo, hi = wilson(k, n)
         out.append({
             "level_pct": None if level < 0 else float(level),
@@ -43,7 +46,7 @@ def summarize(df: pd.DataFrame) -> list[dict]:
             "outcomes": {str(o): int(c) for o, c in g["outcome"].value_counts().sort_index().items()},
             "median_settling_beta_s": _med(sb),
             "median_settling_xi_s": _med(sx),
-            "settled_both": int((sb.notna() & sx.notna()).sum()),
+            "settled_both": int(both.sum()),
             "median_peak_abs_T_theta": _med(g["peak_abs_T_theta"]),
             "median_peak_abs_T_psi": _med(g["peak_abs_T_psi"]),
             "median_peak_abs_v": _med(g[["peak_abs_v1", "peak_abs_v2"]].max(axis=1)),
