@@ -91,6 +91,24 @@ def recount(df: pd.DataFrame, upright_deg: float) -> str:
     return "\n".join(out)
 
 
+def paired(df: pd.DataFrame) -> str:
+    """FL against AF on the same sampled robots (a run's four loops share its robot): per model and
+    level, the runs where both succeed, only FL, only AF, neither."""
+    out = []
+    for model in ("printed", "consistent"):
+        fl = df[df["config"] == f"fl-{model}"].set_index("run")
+        af = df[df["config"] == f"af-{model}"].set_index("run")
+        if not len(fl) or not len(af):
+            continue
+        for level in sorted(fl["level"].unique()):
+            a = fl.loc[fl["level"] == level, "success"]
+            b = af.loc[a.index, "success"]
+            out.append(f"{model} ±{level:g} %: both succeed {int((a & b).sum())}, only FL "
+                       f"{int((a & ~b).sum())}, only AF {int((~a & b).sum())}, neither "
+                       f"{int((~a & ~b).sum())} (of {len(a)})")
+    return "\n".join(out)
+
+
 def markdown_table(df: pd.DataFrame) -> str:
     """docs/study.md's table of a study, from summary.summarize (the summary.json numbers)."""
     from .summary import summarize
@@ -137,6 +155,7 @@ def main(argv=None) -> int:
     NOMINAL.update(start_values(a.fmu_dir / "UnicyclePlant.fmu", booleans=False))
     df = pd.read_parquet(a.table)
     print(recount(df, a.upright_deg))
+    print(paired(df))
     print(markdown_table(df))
     return 0
 

@@ -25,6 +25,9 @@ SETUP = ("beta_0", "xi_0") + DISTURBANCE + ("stop",)
 CONTROLLER_PARAMS = {"fl": ("kp1", "kd1", "kp2", "kd2", "torque_limit", "use_torque_limit"),
                      "af": ("kp1", "kd1", "kp2", "kd2", "gamma1", "gamma2", "v_max")}
 BOOLEAN = {"use_torque_limit"}
+#: The robot each controller's internal model has (--controller exact / independent pass these):
+#: FL's model has no motors (torque strategy), AF's has them (its g1, g2 come from them).
+CONTROLLER_MODEL = {"fl": ROBOT + ("g",), "af": ROBOT + ("g",) + MOTORS}
 PREFIXED = tuple(f"{c}.{n}" for c, names in CONTROLLER_PARAMS.items() for n in names + SETUP)
 GROUPS = {"robot": ROBOT, "motors": MOTORS, "initial": ("beta", "xi"), "disturbance": DISTURBANCE}
 VARIABLE = ROBOT + ("g",) + MOTORS + INITIAL + DISTURBANCE + ("beta_0", "xi_0", "stop") + PREFIXED
@@ -81,7 +84,7 @@ def loop_values(config: str, plant: dict[str, float], ctrl: dict[str, float],
     controller's loops (and win over the unprefixed name); controller parameters go to the
     controller, `stop` is the horizon, everything else to the plant."""
     short = config.split("-")[0]
-    pv, cv = {}, {n: v for n, v in ctrl.items() if base_name(n)[0] is None and n not in SETUP}
+    pv, cv = {}, {n: v for n, v in ctrl.items() if n in CONTROLLER_MODEL[short]}
     for n, v in sorted(plant.items(), key=lambda kv: "." in kv[0]):  # prefixed ones last
         prefix, base = base_name(n)
         if prefix is not None and prefix != short:

@@ -84,21 +84,37 @@ def test_the_command_refuses_a_bad_gain_in_one_line_and_writes_nothing(tmp_path)
 def test_values_go_to_the_loops_they_name(nominal):
     s = spec(nominal, {"fl.kp1": "100", "af.kp1": "300", "fl.use_torque_limit": "1",
                        "fl.torque_limit": "stall:50", "beta_0": "0.1", "af.beta_0": "0.05",
-                       "stop": "3", "af.stop": "4", "d_amplitude": "0", "k_m": "0.3"},
+                       "stop": "3", "af.stop": "4", "d_amplitude": "0", "k_m": "0.3", "m_s": "18"},
              controller="exact")
     s.validate()
     plant, ctrl = s.sample(0)
     pv, cv, stop = loop_values("fl-consistent", plant, ctrl, None)
-    assert pv == {"beta_0": 0.1, "d_amplitude": 0.0, "k_m": 0.3}
-    # the controller gets the robot it is told (exact) and its own parameters, nothing of AF's
-    assert cv == {"k_m": 0.3, "kp1": 100.0, "use_torque_limit": True,
+    assert pv == {"beta_0": 0.1, "d_amplitude": 0.0, "k_m": 0.3, "m_s": 18.0}
+    # the controller gets its own parameters, nothing of AF's, and of the exact robot what its
+    # model has: FL's has no motors (k_m would be an unknown name, the run an exception)
+    assert cv == {"m_s": 18.0, "kp1": 100.0, "use_torque_limit": True,
                   "torque_limit": 0.3 * (50 / 1.6) / 0.26}
     assert stop == 3.0
     pv, cv, stop = loop_values("af-consistent", plant, ctrl, None)
-    assert pv == {"beta_0": 0.05, "d_amplitude": 0.0, "k_m": 0.3} and stop == 4.0
-    assert cv == {"k_m": 0.3, "kp1": 300.0}
+    assert pv == {"beta_0": 0.05, "d_amplitude": 0.0, "k_m": 0.3, "m_s": 18.0} and stop == 4.0
+    assert cv == {"k_m": 0.3, "m_s": 18.0, "kp1": 300.0}
     # the nominal motors' stall torque at 50 V, docs/study.md's 31.25 N m
     assert stall_torque(50.0, nominal) == pytest.approx(31.25, rel=1e-15)
+
+
+def test_an_exact_controller_with_perturbed_motors_runs_both_loops(nominal):
+    """--controller exact with the motors perturbed: FL's model has no motor parameters, so they
+    must not reach it (the run was an `exception`: FeedbackLinearization has no variable B_m)."""
+    from study.tasks import run_pairs
+
+    refs = {m: ref_for(FMU_DIR / f"{m}.fmu") for m in MODELS}
+    s = spec(nominal, {}, runs=1, levels=[20], perturb=["k_m", "B_m", "m_s"], controller="exact",
+             stop=0.2)
+    s.validate()
+    rows = run_pairs([(0, c) for c in s.configs], {0: s.sample(0)}, refs, None, s.stop, s.step,
+                     s.upright_deg, set())
+    assert [(r["config"], r["outcome"], r["message"][:60]) for r, _ in rows] == [
+        ("fl-consistent", "ok", ""), ("af-consistent", "ok", "")]
 
 
 def test_both_loop_paths_agree_on_controller_and_set_up_values(nominal):
