@@ -77,7 +77,12 @@ def recount(df: pd.DataFrame, upright_deg: float) -> str:
         rates = ", ".join(f"{x:g} deg: {(np.where(g['outcome'] == 'ok', _deg(g['max_abs_dev_last_1s']), math.inf) <= x).mean():.3f}"
                           for x in LINES_DEG)
         say(f"      rate against the success line: {rates}")
-    params = [c for c in df.columns if c.startswith("p_") and df[c].nunique() > 1]
+    if "p_fl.torque_limit" in df:
+        say("FL's torque limit (the sampled motors' stall torque): " + "; ".join(
+            f"±{lv:g} % {g['p_fl.torque_limit'].min():.2f} .. {g['p_fl.torque_limit'].max():.2f} N m"
+            for lv, g in df.groupby("level")))
+    params = [c for c in df.columns if c.startswith("p_") and df[c].nunique() > 1
+              and c[2:] in NOMINAL]
     for config, g in df.groupby("config"):
         if g["fell"].sum() == 0 or g["fell"].all() or not params:
             continue
