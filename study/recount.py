@@ -114,6 +114,28 @@ def paired(df: pd.DataFrame) -> str:
     return "\n".join(out)
 
 
+def against_exact(df: pd.DataFrame, exact: pd.DataFrame) -> str:
+    """FL with the nominal model (df) against FL given the exact sampled robot (exact, a study run
+    with --controller exact on the same seed and distributions: the same robots), and AF."""
+    out = []
+    for model in ("printed", "consistent"):
+        e = exact[exact["config"] == f"fl-{model}"].set_index("run")
+        n = df[df["config"] == f"fl-{model}"].set_index("run")
+        a = df[df["config"] == f"af-{model}"].set_index("run")
+        if not len(e):
+            continue
+        for level in sorted(e["level"].unique()):
+            i = e.index[e["level"] == level]
+            es, ns = e.loc[i, "success"], n.loc[i, "success"]
+            line = (f"fl-{model} ±{level:g} %: exact model {int(es.sum())}/{len(i)}, nominal "
+                    f"{int(ns.sum())}; only exact {int((es & ~ns).sum())}, only nominal "
+                    f"{int((ns & ~es).sum())}")
+            if len(a):
+                line += f"; AF succeeds where exact FL fails: {int((a.loc[i, 'success'] & ~es).sum())}"
+            out.append(line)
+    return "\n".join(out)
+
+
 def markdown_table(df: pd.DataFrame) -> str:
     """docs/study.md's table of a study, from summary.summarize (the summary.json numbers)."""
     from .summary import summarize
@@ -154,6 +176,8 @@ def main(argv=None) -> int:
     p.add_argument("--upright-deg", type=float, default=1.0)
     p.add_argument("--lean-deg", type=float, help="the initial lean of every loop, when set by --vary")
     p.add_argument("--fmu-dir", type=Path, default=REPO / "target" / "fmu")
+    p.add_argument("--exact", type=Path,
+                   help="the table of the same study with --controller exact, to compare with")
     a = p.parse_args(argv)
     LEAN.update({e.short: (math.radians(a.lean_deg) if a.lean_deg else e.lean)
                  for e in EXPERIMENTS.values()})
@@ -161,6 +185,8 @@ def main(argv=None) -> int:
     df = pd.read_parquet(a.table)
     print(recount(df, a.upright_deg))
     print(paired(df))
+    if a.exact:
+        print(against_exact(df, pd.read_parquet(a.exact)))
     print(markdown_table(df))
     return 0
 
