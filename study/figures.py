@@ -136,6 +136,8 @@ def threshold(df: pd.DataFrame, path: Path, threshold_deg: float) -> None:
         for config in [c for c in _configs(df) if c.endswith(model)]:
             for lv in levels:
                 d = _deviation_deg(df[(df["level"] == lv) & (df["config"] == config)])
+                if not len(d):
+                    continue
                 rate = (d[None, :] <= x[:, None]).mean(axis=1)
                 ax.plot(x, rate, color=COLOR[config[:2].upper()], lw=widths[lv],
                         label=f"{config[:2].upper()} ±{lv:g} %")

@@ -50,7 +50,9 @@ def test_settling_medians_are_over_the_runs_where_both_angles_settled():
 
 
 def test_recount_counts_the_2_percent_band_per_angle_and_the_rate_against_the_line():
-    recount.LEAN.update({"fl": math.radians(22.5), "af": math.radians(11.0)})
+    from experiments import EXPERIMENTS
+
+    recount.LEAN.update({e.short: e.lean for e in EXPERIMENTS.values()})
     text = recount.recount(table(), 1.0)
     # 2 % of 22.5 deg is 0.45 deg = 7.85e-3 rad: run 0 ends inside in both angles, run 1 in xi only
     assert "2 % band (0.450 deg): end in 1 (beta 1, xi 2), stay in 2" in text, text

@@ -20,9 +20,10 @@ from study.__main__ import nominal_values  # noqa: E402
 from study.fmus import ref_for  # noqa: E402
 from study.spec import SpecError, StudySpec, loop_values, stall_torque  # noqa: E402
 from study.tasks import METRICS  # noqa: E402
+from experiments import EXPERIMENTS  # noqa: E402
 
 MODELS = ("UnicyclePlant", "FeedbackLinearization", "AdaptiveFuzzy")
-LEAN_11 = math.radians(11.0)
+LEAN_11 = EXPERIMENTS["5-2"].lean  # AF's lean, which the like-for-like study gives both
 
 
 @pytest.fixture(scope="module")
