@@ -22,7 +22,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from .spec import stall_torque  # noqa: E402
-from .summary import summarize, wilson  # noqa: E402
+from .summary import summarize  # noqa: E402
 
 COLOR = {"FL": "C0", "AF": "C3"}
 LINE = {"printed": "--", "consistent": "-"}
@@ -258,8 +258,6 @@ def main(argv=None) -> int:
     print(f"wrote {a.out}/{', '.join(written)}")
     return 0
 
-
-__all__ = ["main", "wilson"]
 
 if __name__ == "__main__":
     raise SystemExit(main())

@@ -1,0 +1,23 @@
+"""`python -m study.bench`'s scaling figures on a tiny scale: the Dask overhead of batched tasks
+(its share of a loop) and a worker's RSS read at each mark of loops run."""
+
+from __future__ import annotations
+
+import sys
+
+from conftest import FMU_DIR, REPO_ROOT, fmu_path
+
+sys.path.insert(0, str(REPO_ROOT))
+from study import bench  # noqa: E402
+
+
+def test_batched_throughput_and_worker_rss_are_measured():
+    for m in ("UnicyclePlant", "FeedbackLinearization", "AdaptiveFuzzy"):
+        fmu_path(m)
+    r = bench.worker_rss(FMU_DIR, [8, 16], stop=0.01, per_task=8)
+    # the warm-up mark and the two asked for, each a plausible resident set (MiB, not bytes)
+    assert sorted(r["rss_kib"]) == [0, 8, 16], r
+    assert all(10_000 < v < 2_000_000 for v in r["rss_kib"].values()), r
+    t = bench.dask_throughput(FMU_DIR, runs=2, workers=1, batch=2)
+    assert (t["batch_runs"], t["loops"]) == (2, 8)
+    assert t["overhead_pct"] == 100 * t["overhead_per_loop_s"] / t["mean_cost_in_worker_s"]
