@@ -39,9 +39,11 @@ ALONE_TRIES = 2
 def rows_frame(spec: StudySpec, rows: list[dict]) -> pd.DataFrame:
     """Worker rows plus what the study knows of each run: seed, level, the sampled values."""
     names = spec.varied_names()
-    full = []
+    full, samples = [], {}
     for r in rows:
-        plant, ctrl = spec.sample(r["run"])
+        if r["run"] not in samples:  # once per run, not per loop: the client's share of the cores
+            samples[r["run"]] = spec.sample(r["run"])
+        plant, ctrl = samples[r["run"]]
         level = spec.level_of(r["run"])
         extra = {"seed": spec.seed, "level": math.nan if level is None else float(level)}
         extra |= {f"p_{n}": plant[n] for n in names}
