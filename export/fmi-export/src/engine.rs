@@ -1,5 +1,5 @@
-//! One FMU instance: the FMI 2.0 co-simulation state machine around a safe [`CoSimulation`]
-//! model. The shims have checked the state against the table in `legal.rs` before any method
+//! One FMU instance: the FMI 2.0 state machine of its interface around a safe [`CoSimulation`]
+//! model (the Model Exchange half is in `continuous.rs`). The shims have checked the state against the table in `legal.rs` before any method
 //! here runs; every method returns `Err(message)` for a refused argument or value, which the shims
 //! log through the importer's callback and answer with fmi2Error.
 

@@ -1,8 +1,8 @@
-//! The FMI 2.0 co-simulation runtime shared by every FMU of the project; it only exports (the
-//! importer used by the conformance tests is the separate crate `fmu-loader`), so it builds for any
-//! target. A model implements the safe [`CoSimulation`] trait and declares its variables once
-//! (see `model_description`); the [`export_fmi2!`] macro then exports every fmi2 function of the
-//! standard under its plain name.
+//! The FMI 2.0 runtime shared by every FMU of the project, Model Exchange and co-simulation from
+//! one binary; it only exports (the importer used by the conformance tests is the separate crate
+//! `fmu-loader`), so it builds for any target. A model implements the safe [`CoSimulation`] and
+//! [`ModelExchange`] traits and declares its variables once (see `model_description`); the
+//! [`export_fmi2!`] macro then exports every fmi2 function of the standard under its plain name.
 //!
 //! Unsafe code in the project lives in three places: this crate (the C types in [`abi`], the
 //! pointer checks and panic guards of the exported functions in [`shims`], the logger call), the
