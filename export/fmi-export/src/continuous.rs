@@ -179,6 +179,12 @@ impl<M: ModelExchange> Instance<M> {
         {
             return Err(self.refuse_directional(unknowns, knowns, seed));
         }
+        // The tangent is computed from the states and inputs themselves: the values need not be
+        // brought up to date first, except in initialization mode, where the model is initialized
+        // (on a copy) only when a value is computed.
+        if self.core.phase == Phase::InitializationMode && !self.core.outputs_current {
+            self.bring_up_to_date("fmi2GetDirectionalDerivative")?;
+        }
         let variables = &self.description.variables;
         let structure = &self.description.structure;
         // The scratch copy: made once, then only its states and inputs are rewritten (the

@@ -9,8 +9,8 @@ use crate::{
     api_and_vars, enter_initialization, expect, parse_xml, Fmi2Api, Instance, LogSink, Status, Vars,
 };
 
-/// The FMUs with a Model Exchange face.
-pub const ME_FMUS: [&str; 2] = ["UnicyclePlant", "FeedbackLinearization"];
+/// The FMUs with a Model Exchange face: all three.
+pub const ME_FMUS: [&str; 3] = ["UnicyclePlant", "FeedbackLinearization", "AdaptiveFuzzy"];
 
 /// A Model Exchange instance (fmuType 0) with the right GUID and a fresh recording logger.
 pub fn instantiate_me(api: &Arc<Fmi2Api>, name: &str) -> Instance {

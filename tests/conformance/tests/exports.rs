@@ -123,20 +123,11 @@ fn unsupported_functions_answer_error_with_a_message() {
     }
 }
 
-/// Whether the FMU has a Model Exchange face (and with it directional derivatives): the plant and
-/// the feedback linearization do, the adaptive fuzzy controller is co-simulation only.
-fn has_model_exchange(id: &str) -> bool {
-    id != "AdaptiveFuzzy"
-}
-
 fn check_flags(id: &str, origin: &str, xml: &str) {
     let root = parse_xml(xml).unwrap_or_else(|e| panic!("{origin}: {e}"));
     assert_eq!(root.attr("fmiVersion"), Some("2.0"), "{origin}");
-    let dd = if has_model_exchange(id) {
-        "true"
-    } else {
-        "false"
-    };
+    // Every FMU has a Model Exchange face, and with it directional derivatives.
+    let dd = "true";
     let common = [
         ("modelIdentifier", id),
         ("needsExecutionTool", "false"),
@@ -145,20 +136,14 @@ fn check_flags(id: &str, origin: &str, xml: &str) {
         ("canSerializeFMUstate", "true"),
         ("providesDirectionalDerivative", dd),
     ];
-    match root.child("ModelExchange") {
-        Some(me) => {
-            assert!(has_model_exchange(id), "{origin}: a ModelExchange element");
-            for (flag, want) in common
-                .into_iter()
-                .chain([("completedIntegratorStepNotNeeded", "false")])
-            {
-                assert_eq!(me.attr(flag), Some(want), "{origin}: ModelExchange/@{flag}");
-            }
-        }
-        None => assert!(
-            !has_model_exchange(id),
-            "{origin}: no ModelExchange element"
-        ),
+    let me = root
+        .child("ModelExchange")
+        .unwrap_or_else(|| panic!("{origin}: no ModelExchange"));
+    for (flag, want) in common
+        .into_iter()
+        .chain([("completedIntegratorStepNotNeeded", "false")])
+    {
+        assert_eq!(me.attr(flag), Some(want), "{origin}: ModelExchange/@{flag}");
     }
     let cs = root
         .child("CoSimulation")
@@ -174,10 +159,9 @@ fn check_flags(id: &str, origin: &str, xml: &str) {
 }
 
 /// fmi2GetDirectionalDerivative of the first Real output along its first input, in a
-/// co-simulation instance at a communication point: answered where the XML provides it, refused
-/// by name elsewhere; either way the instance steps on.
+/// co-simulation instance at a communication point: answered by every FMU; the instance steps on.
 #[test]
-fn directional_derivative_answers_where_the_xml_provides_it() {
+fn directional_derivative_answers_in_every_fmu() {
     for (id, _) in FMUS {
         let (api, vars) = api_and_vars(id);
         let out = vars.real_outputs()[0];
@@ -192,21 +176,9 @@ fn directional_derivative_answers_where_the_xml_provides_it() {
         let sink = inst.log().unwrap().clone();
         let mut dv = [f64::NAN];
         let s = inst.get_directional_derivative(&[out], &[input], &[1.0], &mut dv);
-        if has_model_exchange(id) {
-            assert_eq!(s, Status::Ok, "{id}: {:?}", sink.records());
-            assert!(dv[0].is_finite(), "{id}: {dv:?}");
-            assert_log_clean(&inst);
-        } else {
-            assert_eq!(s, Status::Error, "{id}");
-            let log = sink.records();
-            assert!(
-                log.iter().any(|r| r.category == "logStatusError"
-                    && r.message.contains("fmi2GetDirectionalDerivative")
-                    && r.message.contains("no directional derivatives")),
-                "{id}: {log:?}"
-            );
-            sink.clear();
-        }
+        assert_eq!(s, Status::Ok, "{id}: {:?}", sink.records());
+        assert!(dv[0].is_finite(), "{id}: {dv:?}");
+        assert_log_clean(&inst);
         assert_eq!(inst.do_step(0.0, 1e-3, true), Status::Ok, "{id}");
         assert_log_clean(&inst);
     }

@@ -1,6 +1,7 @@
 //! Stale, freed and foreign handles under valgrind memcheck (the memory side of the handle and
 //! FMU-state cases of tests/hardening.rs): the release-built FMUs recognise them without reading
-//! or freeing memory that is not theirs, and deserializing into an existing state leaks nothing.
+//! or freeing memory that is not theirs, and deserializing into an existing state leaks nothing;
+//! a Model Exchange instance's states, derivatives, directional derivatives and FMU states neither.
 //! See src/bin/hostile_handles.rs.
 #![forbid(unsafe_code)]
 
@@ -15,6 +16,7 @@ fn hostile_handles_cause_no_invalid_access_and_no_leak() {
         "component_of_another_fmu",
         "freed_component",
         "deserialize_into_a_state",
+        "model_exchange",
     ] {
         assert!(
             report.contains(&format!("hostile_handles: {case} OK")),

@@ -92,8 +92,7 @@ fn instantiate_refuses_bad_arguments_with_a_message() {
                 |a, _| InstantiateArgs { guid: None, ..a },
                 "GUID",
             ),
-            // Model Exchange is refused by AdaptiveFuzzy alone (me_lifecycle.rs); a wrong GUID
-            // by every FMU in either interface.
+            // A wrong GUID is refused by every FMU in either interface.
             (
                 "Model Exchange, wrong GUID",
                 |a, g| InstantiateArgs {
@@ -101,11 +100,7 @@ fn instantiate_refuses_bad_arguments_with_a_message() {
                     guid: Some(g),
                     ..a
                 },
-                if id == "AdaptiveFuzzy" {
-                    "co-simulation only"
-                } else {
-                    "GUID"
-                },
+                "GUID",
             ),
             (
                 "fmuType 7",

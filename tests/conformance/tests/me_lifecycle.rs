@@ -1,8 +1,7 @@
-//! The Model Exchange state machine of the plant and the feedback linearization (FMI 2.0.4,
-//! section 3.2.3): the standard lifecycle, every ME function in every state against the
-//! independent table of `conformance::phase::ME_FUNCTIONS`, functions of one interface refused
-//! in an instance of the other by name, and the co-simulation-only AdaptiveFuzzy refusing
-//! fmuType = fmi2ModelExchange.
+//! The Model Exchange state machine of the three FMUs (FMI 2.0.4, section 3.2.3): the standard
+//! lifecycle, every ME function in every state against the independent table of
+//! `conformance::phase::ME_FUNCTIONS`, functions of one interface refused in an instance of the
+//! other by name, and an fmuType that is neither interface refused by name.
 #![forbid(unsafe_code)]
 
 use conformance::me::*;
@@ -296,18 +295,7 @@ fn a_function_of_one_interface_is_refused_in_an_instance_of_the_other() {
 }
 
 #[test]
-fn the_cosimulation_only_fmu_refuses_a_model_exchange_instance() {
-    let af = api("AdaptiveFuzzy");
-    let sink = LogSink::new();
-    assert!(af.instantiate_model_exchange("me", &sink).is_none());
-    let log = sink.records();
-    assert!(
-        log.iter().any(|r| r.category == "logStatusError"
-            && r.message.contains("fmi2Instantiate")
-            && r.message.contains("AdaptiveFuzzy")
-            && r.message.contains("co-simulation only")),
-        "{log:?}"
-    );
+fn an_fmu_type_of_neither_interface_is_refused() {
     // fmuType neither 0 nor 1 is refused by every FMU, naming the value.
     for (id, _) in FMUS {
         let api = api(id);

@@ -174,13 +174,9 @@ fn check(origin: &str, xml: &str) -> Vec<String> {
             }
         }
     }
-    // The plant and the feedback linearization have a Model Exchange face in the same binary;
-    // the adaptive fuzzy controller is co-simulation only.
-    let me_expected = !origin.contains("AdaptiveFuzzy");
-    match (&md.model_exchange, me_expected) {
-        (Some(_), false) => problems.push("a ModelExchange element (co-simulation only)".into()),
-        (None, true) => problems.push("no ModelExchange element".into()),
-        _ => {}
+    // Every FMU has a Model Exchange face in the same binary.
+    if md.model_exchange.is_none() {
+        problems.push("no ModelExchange element".into());
     }
     if let Some(me) = root.child("ModelExchange") {
         let cs_id = root
@@ -369,7 +365,13 @@ fn check(origin: &str, xml: &str) -> Vec<String> {
             .iter()
             .position(|w| std::ptr::eq(w, v))
             .map_or(0, |i| i as u32 + 1);
-        derivatives.contains(&index)
+        // FMI 2.0.4 section 2.2.8: the outputs and calculated parameters computed in
+        // initialization, and the states and derivatives with initial approx or calculated.
+        let computed = matches!(
+            effective_initial(v),
+            Some(Initial::Calculated | Initial::Approx)
+        );
+        ((derivatives.contains(&index) || states.contains(&index)) && computed)
             || (v.causality == Causality::Output
                 && matches!(
                     effective_initial(v),

@@ -112,14 +112,100 @@ fn deserialize_into_a_state(id: &str) -> Result<(), String> {
     )
 }
 
+/// A Model Exchange instance worked as an integrator and a linearizer work it: states set,
+/// derivatives, event indicators and directional derivatives read 200 times (the derivative's
+/// scratch copy of the model is made once and reused), some refused, an FMU state taken,
+/// serialized, deserialized into and set in continuous-time mode, then freed with the instance.
+fn model_exchange(id: &str) -> Result<(), String> {
+    use conformance::me::{counts, me_instance_in, states_and_derivatives};
+    use conformance::phase::Phase;
+    let (_, inst) = me_instance_in(id, "hostile-me", Phase::ContinuousTimeMode);
+    let (nx, ni) = counts(inst.api());
+    let (states, derivatives) = states_and_derivatives(inst.api());
+    let mut x = vec![0.0; nx];
+    let mut dx = vec![0.0; nx];
+    let mut z = vec![0.0; ni];
+    check(
+        id,
+        "get states",
+        inst.get_continuous_states(&mut x),
+        Status::Ok,
+    )?;
+    let input = api_and_vars(id)
+        .1
+        .list
+        .iter()
+        .find(|v| v.causality == "input")
+        .expect("an input")
+        .vr;
+    for k in 0..200 {
+        if let Some(first) = x.first_mut() {
+            *first += 1e-6;
+        }
+        check(id, "set time", inst.set_time(1e-4 * k as f64), Status::Ok)?;
+        check(id, "set states", inst.set_continuous_states(&x), Status::Ok)?;
+        check(id, "derivatives", inst.get_derivatives(&mut dx), Status::Ok)?;
+        check(
+            id,
+            "indicators",
+            inst.get_event_indicators(&mut z),
+            Status::Ok,
+        )?;
+        let (known, unknown) = (
+            states.first().copied().unwrap_or(input),
+            derivatives.first(),
+        );
+        let unknown = unknown
+            .copied()
+            .unwrap_or_else(|| api_and_vars(id).1.real_outputs()[0]);
+        let mut out = [0.0];
+        check(
+            id,
+            "DD",
+            inst.get_directional_derivative(&[unknown], &[known], &[1.0], &mut out),
+            Status::Ok,
+        )?;
+        check(
+            id,
+            "DD of a parameter",
+            inst.get_directional_derivative(&[unknown], &[0], &[1.0], &mut out),
+            Status::Error,
+        )?;
+    }
+    let mut state = new_state(&inst);
+    let bytes = inst
+        .serialize_fmu_state(&state)
+        .map_err(|s| format!("{id}: serialize: {s:?}"))?;
+    for _ in 0..100 {
+        let s = inst.deserialize_fmu_state_into(&bytes, &mut state);
+        check(id, "deserialize into", s, Status::Ok)?;
+    }
+    check(id, "set state", inst.set_fmu_state(&state), Status::Ok)?;
+    check(
+        id,
+        "derivatives after",
+        inst.get_derivatives(&mut dx),
+        Status::Ok,
+    )?;
+    check(
+        id,
+        "free state",
+        inst.free_fmu_state(&mut Some(state)),
+        Status::Ok,
+    )?;
+    inst.free();
+    Ok(())
+}
+
 type Case = fn(&str) -> Result<(), String>;
 
-const CASES: [(&str, Case); 5] = [
+const CASES: [(&str, Case); 6] = [
     ("state_freed_twice", state_freed_twice),
     ("state_of_another_fmu", state_of_another_fmu),
     ("component_of_another_fmu", component_of_another_fmu),
     ("freed_component", freed_component),
     ("deserialize_into_a_state", deserialize_into_a_state),
+    ("model_exchange", model_exchange),
 ];
 
 fn main() {
