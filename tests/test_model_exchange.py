@@ -6,6 +6,8 @@ CVode and gets what the plant's own integrator gets in co-simulation; the fall i
 - Open loop, constant inputs, both models and both strategies (the voltage one with the built-in
   disturbance): the Model Exchange trajectory under CVode (rtol 1e-11) equals the co-simulation
   one (rtol 1e-12) within 1e-6 rad at every output point.
+- The adaptive controller alone, constant inputs: its consequents integrated by CVode equal the
+  co-simulation's exact integral over each step (within 1e-9 V).
 - The fall: the time the event indicator locates (reported in the FMU's log when it sets
   terminateSimulation) equals the co-simulation fmi2Discard time (lastSuccessfulTime) within 1e-6 s.
 """
@@ -20,8 +22,8 @@ from fmpy import simulate_fmu
 
 from conftest import fmu_path
 
-#: The FMUs that offer Model Exchange.
-ME_FMUS = ("UnicyclePlant", "FeedbackLinearization")
+#: The FMUs that offer Model Exchange: all three.
+ME_FMUS = ("UnicyclePlant", "FeedbackLinearization", "AdaptiveFuzzy")
 
 ANGLES = ("theta", "psi", "beta", "xi")
 
@@ -112,3 +114,18 @@ def test_the_fall_is_an_event_at_the_co_simulation_discard_time(instance, equati
     assert abs(t_event - t_discard) < 1e-6, (t_event, t_discard)
     # fmpy stopped there: nothing recorded after the event.
     assert result["time"][-1] <= t_event + 1e-12
+
+
+def test_adaptive_consequents_under_cvode_match_co_simulation():
+    """With its inputs held, the adaptation law's rate is constant over a step: co-simulation
+    integrates it exactly, so CVode must land on the same consequents and voltages."""
+    values = {"beta": 0.05, "xi": -0.03, "beta_dot": 0.1, "xi_dot": -0.2}
+    kw = dict(output_interval=1e-3, stop_time=1.0, start_values=values)
+    me, messages = simulate("AdaptiveFuzzy", "ModelExchange", solver="CVode", relative_tolerance=1e-10,
+                            record_events=False, output=["F1_hat", "F2_hat", "v1_unsat", "v2_unsat"], **kw)
+    cs, _ = simulate("AdaptiveFuzzy", "CoSimulation", output=["F1_hat", "F2_hat", "v1_unsat", "v2_unsat"], **kw)
+    assert len(me) == len(cs)
+    worst = max(float(np.max(np.abs(me[n] - cs[n]))) for n in ("F1_hat", "F2_hat", "v1_unsat", "v2_unsat"))
+    print(f"largest difference {worst:.3g} V")
+    assert worst < 1e-9, worst
+    assert abs(float(cs["F1_hat"][-1])) > 1.0  # the consequents did adapt
