@@ -273,7 +273,7 @@ impl AfFmu {
             .controller
             .as_mut()
             .ok_or("the controller is not initialized")?;
-        let n = [c.loops[0].rules().min(RULES), c.loops[1].rules().min(RULES)];
+        let n = declared_rules(c);
         if c.loops.iter().any(|l| l.rules() > RULES) {
             // Co-simulation with a larger layout: the declared rates show its first rules.
             let (mut r1, mut r2) = (vec![0.0; c.loops[0].rules()], vec![0.0; c.loops[1].rules()]);
@@ -309,6 +309,11 @@ impl AfFmu {
             blame(&variables::variables(), self, &Self::default(), works),
         )
     }
+}
+
+/// Per loop, how many of its rules the declared consequents hold.
+fn declared_rules(c: &AdaptiveFuzzy) -> [usize; 2] {
+    [c.loops[0].rules().min(RULES), c.loops[1].rules().min(RULES)]
 }
 
 robot_variables::impl_parts!(AfFmu {
@@ -412,7 +417,7 @@ impl ModelExchange for AfFmu {
             .controller
             .as_mut()
             .ok_or("the controller is not initialized")?;
-        let n = [c.loops[0].rules().min(RULES), c.loops[1].rules().min(RULES)];
+        let n = declared_rules(c);
         let d = AfSeed {
             s: [seed.x.beta, seed.x.xi],
             s_dot: [seed.x.beta_dot, seed.x.xi_dot],

@@ -90,16 +90,7 @@ impl Fmi2Api {
         name: &str,
         sink: &Arc<LogSink>,
     ) -> Option<Instance> {
-        let guid = self.guid();
-        self.instantiate(InstantiateArgs {
-            instance_name: Some(name),
-            fmu_type: 1,
-            guid: Some(&guid),
-            resource_location: Some("file:///tmp/unused/resources"),
-            callbacks: Callbacks::Recording(Arc::clone(sink)),
-            visible: false,
-            logging_on: false,
-        })
+        self.instantiate_usual(name, sink, 1)
     }
 
     /// The usual call for Model Exchange (fmuType 0): the right GUID and a recording logger.
@@ -108,10 +99,19 @@ impl Fmi2Api {
         name: &str,
         sink: &Arc<LogSink>,
     ) -> Option<Instance> {
+        self.instantiate_usual(name, sink, 0)
+    }
+
+    fn instantiate_usual(
+        self: &Arc<Self>,
+        name: &str,
+        sink: &Arc<LogSink>,
+        fmu_type: c_int,
+    ) -> Option<Instance> {
         let guid = self.guid();
         self.instantiate(InstantiateArgs {
             instance_name: Some(name),
-            fmu_type: 0,
+            fmu_type,
             guid: Some(&guid),
             resource_location: Some("file:///tmp/unused/resources"),
             callbacks: Callbacks::Recording(Arc::clone(sink)),
