@@ -184,7 +184,7 @@ fn a_panicking_accessor_runs_once_and_the_call_answers_fmi2error_with_a_message(
         assert_eq!(set_x_to(c, 1.0), fmi2Error);
         assert_eq!(
             errors(&sink)[0].message,
-            "fmi2SetReal is not allowed in state Error (allowed in: [Instantiated, InitializationMode, StepComplete])"
+            "fmi2SetReal is not allowed in state Error (allowed in: [Instantiated, InitializationMode, StepComplete, EventMode, ContinuousTimeMode])"
         );
 
         // SAFETY: a live instance.
