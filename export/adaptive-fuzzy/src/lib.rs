@@ -365,6 +365,9 @@ impl CoSimulation for AfFmu {
             .as_mut()
             .ok_or("the controller is not initialized")?;
         if let Err(e) = c.adapt(s, s_dot, s_ref, step) {
+            // The failed step may have left non-finite consequents in the controller: back to
+            // the step's start (the declared ones), so that the culprit can be found by replay.
+            self.adopt_f_hat()?;
             let adapts = |p: &Self| {
                 let (s, s_dot, s_ref) = p.signals();
                 let mut c = p.controller.clone();
