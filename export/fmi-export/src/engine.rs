@@ -26,7 +26,7 @@ pub struct Instance<M: CoSimulation> {
     /// fmi2Instantiate's fmuType: which state machine this instance follows.
     pub(crate) interface: Interface,
     /// By value reference: what it is to fmi2GetDirectionalDerivative.
-    pub(crate) roles: Vec<crate::continuous::Role>,
+    pub(crate) roles: Vec<crate::roles::Role>,
     /// fmi2GetDirectionalDerivative's copy of the model that carries the seed (made at the first
     /// call; not part of the FMU state).
     pub(crate) scratch: Option<Box<M>>,
@@ -93,7 +93,7 @@ impl<M: CoSimulation> Instance<M> {
             states: HashMap::new(),
             tables: Tables::of(description, settable),
             interface,
-            roles: crate::continuous::roles(description),
+            roles: crate::roles::roles(description),
             scratch: None,
             computed: computed_values(description),
         }

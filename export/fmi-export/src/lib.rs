@@ -23,6 +23,7 @@ mod logger;
 mod machine;
 mod me_shims;
 mod registry;
+mod roles;
 pub mod shims;
 mod snapshot;
 mod step_shims;

@@ -10,10 +10,10 @@
 
 use nalgebra::{Matrix4, Vector4};
 
+use crate::coordinates::RollPitch as Trig;
 use crate::coordinates::{MassBias, BETA, PSI, THETA, XI};
 use crate::dual::{F64Ops, Scalar};
 use crate::params::RobotParams;
-use crate::trig::RollPitch as Trig;
 
 /// Derived constants of the consistent model, computed once per parameter set.
 #[derive(Clone, Copy, Debug, PartialEq)]

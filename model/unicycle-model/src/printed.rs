@@ -16,10 +16,10 @@
 
 use nalgebra::{Matrix4, Vector4};
 
+use crate::coordinates::RollPitch;
 use crate::coordinates::{MassBias, BETA, PSI, THETA, XI};
 use crate::dual::{F64Ops, Scalar};
 use crate::params::RobotParams;
-use crate::trig::RollPitch;
 
 /// Sines, cosines and the paper's abbreviations P and N at one configuration.
 /// Over f64 or, for derivatives, dual numbers ([`Scalar`]).

@@ -1,28 +1,5 @@
-//! Sine and cosine of the roll β and the pitch ξ at one configuration: both model variants need
-//! them, each once per evaluation; and the sin_cos they (and the printed model's θ) use.
-
-use nalgebra::Vector4;
-
-use crate::coordinates::{BETA, XI};
-use crate::dual::Scalar;
-
-/// Over f64 or, for derivatives, dual numbers ([`Scalar`]).
-#[derive(Clone, Copy)]
-pub(crate) struct RollPitch<S = f64> {
-    pub sb: S,
-    pub cb: S,
-    pub sx: S,
-    pub cx: S,
-}
-
-impl<S: Scalar> RollPitch<S> {
-    #[inline(always)]
-    pub fn new(q: &Vector4<S>) -> Self {
-        let (sb, cb) = Scalar::sin_cos(q[BETA]);
-        let (sx, cx) = Scalar::sin_cos(q[XI]);
-        Self { sb, cb, sx, cx }
-    }
-}
+//! The sin_cos the model variants use (for β, ξ and the printed model's θ): the model's own, so
+//! that its bits are the same on every platform.
 
 /// π/2 in three parts: the first two have 33 significant bits, so k·PIO2_1 and k·PIO2_2 are
 /// exact for |k| < 2^20 (Cody and Waite's reduction).
