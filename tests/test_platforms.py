@@ -36,9 +36,19 @@ fmi2GetReal fmi2GetInteger fmi2GetBoolean fmi2GetString fmi2SetReal fmi2SetInteg
 fmi2SetString fmi2GetFMUstate fmi2SetFMUstate fmi2FreeFMUstate fmi2SerializedFMUstateSize
 fmi2SerializeFMUstate fmi2DeSerializeFMUstate fmi2GetDirectionalDerivative
 fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives fmi2DoStep fmi2CancelStep fmi2GetStatus
-fmi2GetRealStatus fmi2GetIntegerStatus fmi2GetBooleanStatus fmi2GetStringStatus""".split()
-# What a binary may export besides the fmi2 functions (the runtime's description symbols).
+fmi2GetRealStatus fmi2GetIntegerStatus fmi2GetBooleanStatus fmi2GetStringStatus
+fmi2EnterEventMode fmi2NewDiscreteStates fmi2EnterContinuousTimeMode fmi2CompletedIntegratorStep
+fmi2SetTime fmi2SetContinuousStates fmi2GetDerivatives fmi2GetEventIndicators fmi2GetContinuousStates
+fmi2GetNominalsOfContinuousStates""".split()
+# Every function of fmi3Functions.h (fmpy ships the header): the same library exports both APIs.
+FMI3_FUNCTIONS = sorted(set(re.findall(
+    r"^#define (fmi3\w+)\s+fmi3FullName",
+    (Path(__import__("fmpy").__file__).parent / "c-code" / "fmi3Functions.h").read_text(), flags=re.M)))
+FMI_FUNCTIONS = set(FMI2_FUNCTIONS) | set(FMI3_FUNCTIONS)
+# What a binary may export besides the fmi2 and fmi3 functions (the runtime's description symbols).
 EXTRA_EXPORTS = {"unicycle_fmu_model_description", "unicycle_fmu_documentation"}
+FMI3_FOLDER = {"linux64": "x86_64-linux", "win64": "x86_64-windows", "darwin64": "x86_64-darwin",
+               "aarch64-darwin": "aarch64-darwin", "aarch64-linux": "aarch64-linux"}
 # DLLs every Windows installation has (Rust's std needs these; bcryptprimitives since Windows 10).
 WINDOWS_SYSTEM_DLLS = {"kernel32.dll", "ntdll.dll", "advapi32.dll", "bcryptprimitives.dll", "ws2_32.dll",
                        "userenv.dll", "msvcrt.dll", "bcrypt.dll", "shell32.dll", "ole32.dll"}
@@ -193,9 +203,10 @@ def test_win64_dll_imports_only_system_dlls_and_exports_every_fmi2_function(mani
     print(f"{model_id} win64 imports {sorted(dlls)}")
     assert dlls and dlls <= WINDOWS_SYSTEM_DLLS | {d for d in dlls if d.startswith("api-ms-win-")}, dlls
     exports = pe_exports(data)
-    missing = set(FMI2_FUNCTIONS) - exports
+    assert len(FMI3_FUNCTIONS) > 70
+    missing = FMI_FUNCTIONS - exports
     assert not missing, missing
-    assert exports <= set(FMI2_FUNCTIONS) | EXTRA_EXPORTS, sorted(exports - set(FMI2_FUNCTIONS))[:10]
+    assert exports <= FMI_FUNCTIONS | EXTRA_EXPORTS, sorted(exports - FMI_FUNCTIONS)[:10]
 
 
 def uleb128(data: bytes, at: int) -> tuple[int, int]:
@@ -281,10 +292,24 @@ def test_macos_binary_is_a_dylib_of_its_architectures_exporting_every_fmi2_funct
         exports = macho_dylib_exports(data, cpu)
         fmi2 = sorted(e for e in exports if e.startswith("fmi2"))
         print(f"{model_id} {folder} {cpu:#x}: {len(exports)} exports, {len(fmi2)} of them fmi2 functions")
-        missing = set(FMI2_FUNCTIONS) - exports
+        missing = FMI_FUNCTIONS - exports
         assert not missing, missing
         # Only the FMU's interface: a linker that ignores rustc's export list exports every Rust symbol.
-        assert exports <= set(FMI2_FUNCTIONS) | EXTRA_EXPORTS, sorted(exports - set(FMI2_FUNCTIONS))[:10]
+        assert exports <= FMI_FUNCTIONS | EXTRA_EXPORTS, sorted(exports - FMI_FUNCTIONS)[:10]
+
+
+@pytest.mark.parametrize("folder", FOLDERS)
+@pytest.mark.parametrize("model_id", REQUIRED_FMUS)
+def test_the_fmi3_archive_carries_the_same_library_under_its_platform_tuple(manifest, model_id, folder):
+    """FMI 3.0 names a folder per architecture: the macOS libraries go in thin (darwin64's x86_64
+    slice is the x86_64-darwin library)."""
+    need_platform(manifest, folder)
+    with zipfile.ZipFile(FMU_DIR / "fmi3" / f"{model_id}.fmu") as z:
+        fmi3 = z.read(f"binaries/{FMI3_FOLDER[folder]}/{model_id}.{EXTENSION[folder]}")
+    fmi2 = binary_bytes(model_id, folder)
+    if folder == "darwin64":
+        fmi2 = macho_slices(fmi2)[MACHO_CPU["darwin64"]]
+    assert fmi3 == fmi2
 
 
 def test_the_aarch64_linux_fmi2_variant_validates_and_carries_the_aarch64_binary(manifest):

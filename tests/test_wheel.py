@@ -50,6 +50,8 @@ def test_the_wheel_carries_every_fmu_and_system_with_a_true_record(wheel):
         assert len(record) == len(names)
         for m in REQUIRED_FMUS:
             assert z.read(f"unicycle_fmu/data/fmi2/{m}.fmu") == fmu_path(m).read_bytes(), m
+            fmi3 = REPO_ROOT / "target" / "fmu" / "fmi3" / f"{m}.fmu"
+            assert z.read(f"unicycle_fmu/data/fmi3/{m}.fmu") == fmi3.read_bytes(), m
     assert {f"unicycle_fmu/data/ssp/{s}.ssp" for s in ("5-1-printed", "5-1-consistent", "5-2-printed", "5-2-consistent")} <= names
     # The test command's copy is the same file, byte for byte (fixed timestamps).
     shipped = REPO_ROOT / "target" / "wheels" / wheel.name
@@ -74,7 +76,7 @@ def test_the_installed_wheel_runs_the_readme_example(wheel, tmp_path):
     res = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "test_unicycle.py"],
                          cwd=work, env=env, capture_output=True, text=True, timeout=600)
     assert res.returncode == 0, res.stdout[-3000:]
-    assert "2 passed" in res.stdout
+    assert "3 passed" in res.stdout
 
 
 def test_the_readme_shows_the_example_as_it_is_run():

@@ -1,9 +1,11 @@
 """Every XML file the project ships validates against the official schemas that fmpy carries:
 each modelDescription.xml (in the built .fmu files, also the aarch64-linux-fmi2 ones and inside the
 .ssp archives, and the committed copies) against FMI 2.0's fmi2ModelDescription.xsd, the FMI 3.0
-descriptions generated from the same declarations (export/model-description/fmi3/, not packed
-yet) against fmi3ModelDescription.xsd and fmpy's FMI 3.0 rules, and every .ssd and .ssv of the
-.ssp files against SSP 1.0's SystemStructureDescription.xsd and SystemStructureParameterValues.xsd.
+descriptions generated from the same declarations (the committed copies in
+export/model-description/fmi3/ and the ones in target/fmu/fmi3/*.fmu) against
+fmi3ModelDescription.xsd and fmpy's FMI 3.0 rules, their terminalsAndIcons.xml against
+fmi3TerminalsAndIcons.xsd, and every .ssd and .ssv of the .ssp files against SSP 1.0's
+SystemStructureDescription.xsd and SystemStructureParameterValues.xsd.
 
 fmpy's `validate` also checks the schema, but only of an FMU's own modelDescription.xml; the SSP
 files are checked nowhere else.
@@ -26,6 +28,7 @@ from conftest import FMU_DIR, MODEL_DESCRIPTION_DIR, REPO_ROOT, REQUIRED_FMUS, f
 FMPY = Path(fmpy.__file__).parent
 FMI2_XSD = FMPY / "schema" / "fmi2" / "fmi2ModelDescription.xsd"
 FMI3_XSD = FMPY / "schema" / "fmi3" / "fmi3ModelDescription.xsd"
+TERMINALS_XSD = FMPY / "schema" / "fmi3" / "fmi3TerminalsAndIcons.xsd"
 SSD_XSD = FMPY / "ssp" / "schema" / "SystemStructureDescription.xsd"
 SSV_XSD = FMPY / "ssp" / "schema" / "SystemStructureParameterValues.xsd"
 SSP_DIR = REPO_ROOT / "target" / "ssp"
@@ -83,16 +86,47 @@ def test_the_fmi_3_0_descriptions_validate_against_the_schema_and_fmpys_rules():
     files = sorted((MODEL_DESCRIPTION_DIR / "fmi3").glob("*.xml"))
     assert [p.stem for p in files] == sorted(REQUIRED_FMUS)
     assert [p for f in files for p in problems(xsd, str(f), f.read_bytes())] == []
+    for model_id in REQUIRED_FMUS:
+        archive = FMU_DIR / "fmi3" / f"{model_id}.fmu"
+        assert archive.is_file(), f"{archive} is missing: run `cargo run --release -p fmu-pack`"
+        with zipfile.ZipFile(archive) as z:
+            packed = z.read("modelDescription.xml")
+        assert problems(xsd, str(archive), packed) == []
+        assert packed == (MODEL_DESCRIPTION_DIR / "fmi3" / f"{model_id}.xml").read_bytes(), archive
     for f in files:
         md = read_model_description(str(f), validate=True)
         assert md.fmiVersion == "3.0"
         assert validate_model_description(md, validate_variable_names=True) == [], f
         fmi2 = read_model_description(str(MODEL_DESCRIPTION_DIR / f"{f.stem}.xml"))
-        # The same variables under the same value references, and the one independent time.
-        assert [(v.name, v.valueReference, v.causality) for v in md.modelVariables if v.causality != "independent"] == [
+        # The same variables under the same value references, the one independent time after
+        # them, then the event indicators (FMI 3.0 declares them as variables).
+        n = len(fmi2.modelVariables)
+        assert [(v.name, v.valueReference, v.causality) for v in md.modelVariables[:n]] == [
             (v.name, v.valueReference, v.causality) for v in fmi2.modelVariables]
-        assert [v.name for v in md.modelVariables if v.causality == "independent"] == ["time"]
+        assert [(v.name, v.valueReference) for v in md.modelVariables if v.causality == "independent"] == [("time", n)]
+        indicators = md.modelVariables[n + 1:]
+        assert [v.valueReference for v in indicators] == [n + 1 + k for k in range(len(indicators))]
+        assert len(indicators) == md.numberOfEventIndicators == {"UnicyclePlant": 2, "AdaptiveFuzzy": 2,
+                                                                 "FeedbackLinearization": 0}[f.stem]
         assert md.instantiationToken == fmi2.guid
+
+
+def test_the_terminals_validate_and_group_the_robots_signals():
+    xsd = schema(TERMINALS_XSD)
+    terminals = {}
+    for model_id in REQUIRED_FMUS:
+        with zipfile.ZipFile(FMU_DIR / "fmi3" / f"{model_id}.fmu") as z:
+            data = z.read("terminalsAndIcons/terminalsAndIcons.xml")
+            assert z.read("terminalsAndIcons/icon.png").startswith(b"\x89PNG")
+        assert problems(xsd, f"{model_id}.fmu!terminalsAndIcons.xml", data) == []
+        root = etree.fromstring(data)
+        terminals[model_id] = {t.get("name"): [m.get("memberName") for m in t] for t in root.iter("Terminal")}
+    state = ["theta", "psi", "beta", "xi", "theta_dot", "psi_dot", "beta_dot", "xi_dot"]
+    # The plant's state outputs and each controller's inputs form the same bus; the commands too.
+    assert terminals["UnicyclePlant"] == {"robot_state": state, "torque_commands": ["T_theta", "T_psi"],
+                                          "voltage_commands": ["v1", "v2"]}
+    assert terminals["FeedbackLinearization"] == {"robot_state": state, "torque_commands": ["T_theta", "T_psi"]}
+    assert terminals["AdaptiveFuzzy"] == {"robot_state": state, "voltage_commands": ["v1", "v2"]}
 
 
 def test_every_ssd_and_ssv_validates_against_the_ssp_1_0_schemas():

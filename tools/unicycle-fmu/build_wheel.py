@@ -3,7 +3,7 @@
     .venv/bin/python tools/unicycle-fmu/build_wheel.py [--out target/wheels]
 
 It packs what `cargo run --release -p fmu-pack [-- --all-platforms]` wrote (target/fmu/*.fmu,
-target/fmu/aarch64-linux-fmi2/*.fmu, target/ssp/*.ssp) with the package `unicycle_fmu` beside this
+target/fmu/aarch64-linux-fmi2/*.fmu, target/fmu/fmi3/*.fmu, target/ssp/*.ssp) with the package `unicycle_fmu` beside this
 file into target/wheels/unicycle_fmu-<version>-py3-none-any.whl. A wheel is a zip file with a
 .dist-info folder (PEP 427, PEP 376's RECORD); it is written here directly, so the build needs no
 build backend, and with fixed timestamps, so the same files give the same bytes.
@@ -39,6 +39,7 @@ def contents(target: Path) -> list[tuple[str, Path]]:
     files += [(f"{NAME}/data/fmi2/{m}.fmu", fmu_dir / f"{m}.fmu") for m in REQUIRED]
     files += [(f"{NAME}/data/fmi2/aarch64-linux/{p.name}", p)
               for p in sorted((fmu_dir / "aarch64-linux-fmi2").glob("*.fmu"))]
+    files += [(f"{NAME}/data/fmi3/{m}.fmu", fmu_dir / "fmi3" / f"{m}.fmu") for m in REQUIRED]
     files += [(f"{NAME}/data/ssp/{s}.ssp", ssp_dir / f"{s}.ssp") for s in SYSTEMS]
     for _, path in files:
         if not path.is_file():
@@ -54,8 +55,9 @@ def build(target: Path, out: Path) -> Path:
     v = version()
     info = f"{NAME}-{v}.dist-info"
     entries = [(name, path.read_bytes()) for name, path in contents(target)]
-    readme = ("The electrical single-wheel robot of Fateh and Keighobadi as FMI 2.0 co-simulation FMUs "
-              "(plant, feedback-linearization and adaptive fuzzy controllers) and the paper's "
+    readme = ("The electrical single-wheel robot of Fateh and Keighobadi as FMI 2.0 and FMI 3.0 FMUs "
+              "(Model Exchange and co-simulation; "
+              "plant, feedback-linearization and adaptive fuzzy controllers) and the paper's "
               "experiments as SSP files. `unicycle_fmu.fmu_paths()` and `unicycle_fmu.ssp_paths()` "
               "return their paths.\n")
     entries.append((f"{info}/METADATA", (

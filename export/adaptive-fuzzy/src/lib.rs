@@ -337,7 +337,10 @@ impl CoSimulation for AfFmu {
             DOCUMENTATION,
             variables,
         )
-        .with_model_exchange(2)
+        .with_model_exchange(&[
+            ("saturation_margin_v1", "v_max - |v1 before saturation|: the gate of motor 1 opens or closes where it crosses 0"),
+            ("saturation_margin_v2", "v_max - |v2 before saturation|: the gate of motor 2 opens or closes where it crosses 0"),
+        ])
     }
 
     fn initialize(&mut self, _start_time: f64, log: &Logger) -> Result<(), String> {
@@ -453,7 +456,7 @@ impl ModelExchange for AfFmu {
     }
 }
 
-fmi_export::export_fmi2!(AfFmu);
+fmi_export::export_fmu!(AfFmu);
 
 #[cfg(test)]
 mod tests {

@@ -174,7 +174,7 @@ impl CoSimulation for FlFmu {
     fn description() -> Description<Self> {
         let id = "FeedbackLinearization";
         fmi_export::project_description(id, DESCRIPTION, 5.0, DOCUMENTATION, variables())
-            .with_model_exchange(0)
+            .with_model_exchange(&[])
     }
 
     /// The law at the inputs as they are (after an input was set between steps).
@@ -221,7 +221,7 @@ impl ModelExchange for FlFmu {
     }
 }
 
-fmi_export::export_fmi2!(FlFmu);
+fmi_export::export_fmu!(FlFmu);
 
 #[cfg(test)]
 mod tests {

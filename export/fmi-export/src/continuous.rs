@@ -45,7 +45,8 @@ impl<M: ModelExchange> Instance<M> {
         let start = self.core.start_time;
         if !t.is_finite() || t < start {
             return Err(format!(
-                "fmi2SetTime: time = {} must be finite and >= startTime = {}",
+                "{}: time = {} must be finite and >= startTime = {}",
+                self.fname("fmi2SetTime"),
                 Num(t),
                 Num(start)
             ));
@@ -61,18 +62,24 @@ impl<M: ModelExchange> Instance<M> {
     /// fmi2SetContinuousStates: every value passes its state's rule, or none is written.
     pub(crate) fn set_continuous_states(&mut self, x: &[f64]) -> Result<()> {
         let states = &self.description.structure.states;
-        self.check_count("fmi2SetContinuousStates", "nx", x.len(), states.len())?;
+        self.check_count(
+            self.fname("fmi2SetContinuousStates"),
+            "nx",
+            x.len(),
+            states.len(),
+        )?;
         for (i, (&vr, &v)) in states.iter().zip(x).enumerate() {
             let var = &self.description.variables[vr];
             if !v.is_finite() {
                 return Err(format!(
-                    "fmi2SetContinuousStates: x[{i}] ({}) = {} is not finite",
+                    "{}: x[{i}] ({}) = {} is not finite",
+                    self.fname("fmi2SetContinuousStates"),
                     var.name,
                     Num(v)
                 ));
             }
             var.validate(Value::Real(v))
-                .map_err(|e| format!("fmi2SetContinuousStates: x[{i}]: {e}"))?;
+                .map_err(|e| format!("{}: x[{i}]: {e}", self.fname("fmi2SetContinuousStates")))?;
         }
         for (&vr, &v) in states.iter().zip(x) {
             self.description.variables[vr].write_validated(&mut self.core.model, Value::Real(v));
@@ -92,7 +99,12 @@ impl<M: ModelExchange> Instance<M> {
     /// fmi2GetContinuousStates.
     pub(crate) fn continuous_states(&self, out: &mut [f64]) -> Result<()> {
         let states = &self.description.structure.states;
-        self.check_count("fmi2GetContinuousStates", "nx", out.len(), states.len())?;
+        self.check_count(
+            self.fname("fmi2GetContinuousStates"),
+            "nx",
+            out.len(),
+            states.len(),
+        )?;
         self.read_reals(states.iter().copied(), out);
         Ok(())
     }
@@ -100,7 +112,12 @@ impl<M: ModelExchange> Instance<M> {
     /// fmi2GetNominalsOfContinuousStates: 1 for every state (angles in rad, rates in rad/s).
     pub(crate) fn nominals(&self, out: &mut [f64]) -> Result<()> {
         let n = self.description.structure.states.len();
-        self.check_count("fmi2GetNominalsOfContinuousStates", "nx", out.len(), n)?;
+        self.check_count(
+            self.fname("fmi2GetNominalsOfContinuousStates"),
+            "nx",
+            out.len(),
+            n,
+        )?;
         out.fill(1.0);
         Ok(())
     }
@@ -108,9 +125,9 @@ impl<M: ModelExchange> Instance<M> {
     /// fmi2GetDerivatives at the time, states and inputs set last.
     pub(crate) fn derivatives(&mut self, out: &mut [f64]) -> Result<()> {
         let n = self.description.structure.derivatives.len();
-        self.check_count("fmi2GetDerivatives", "nx", out.len(), n)?;
+        self.check_count(self.fname("fmi2GetDerivatives"), "nx", out.len(), n)?;
         if !self.core.outputs_current {
-            self.bring_up_to_date("fmi2GetDerivatives")?;
+            self.bring_up_to_date(self.fname("fmi2GetDerivatives"))?;
         }
         let d = &self.description.structure.derivatives;
         self.read_reals(d.iter().map(|u| u.vr), out);
@@ -120,9 +137,9 @@ impl<M: ModelExchange> Instance<M> {
     /// fmi2GetEventIndicators, at the values set last (an indicator may be a computed value).
     pub(crate) fn event_indicators(&mut self, out: &mut [f64]) -> Result<()> {
         let n = self.description.event_indicators;
-        self.check_count("fmi2GetEventIndicators", "ni", out.len(), n)?;
+        self.check_count(self.fname("fmi2GetEventIndicators"), "ni", out.len(), n)?;
         if !self.core.outputs_current && n > 0 {
-            self.bring_up_to_date("fmi2GetEventIndicators")?;
+            self.bring_up_to_date(self.fname("fmi2GetEventIndicators"))?;
         }
         self.core.model.event_indicators(self.core.time, out);
         Ok(())
@@ -184,7 +201,7 @@ impl<M: ModelExchange> Instance<M> {
         // brought up to date first, except in initialization mode, where the model is initialized
         // (on a copy) only when a value is computed.
         if self.core.phase == Phase::InitializationMode && !self.core.outputs_current {
-            self.bring_up_to_date("fmi2GetDirectionalDerivative")?;
+            self.bring_up_to_date(self.fname("fmi2GetDirectionalDerivative"))?;
         }
         let variables = &self.description.variables;
         let structure = &self.description.structure;
@@ -212,13 +229,15 @@ impl<M: ModelExchange> Instance<M> {
         self.scratch = Some(direction);
         result.map_err(|e| {
             format!(
-                "fmi2GetDirectionalDerivative at t = {}: {e}",
+                "{} at t = {}: {e}",
+                self.fname("fmi2GetDirectionalDerivative"),
                 Num(self.core.time)
             )
         })?;
         if let Some(i) = out.iter().position(|v| !v.is_finite()) {
             return Err(format!(
-                "fmi2GetDirectionalDerivative: the derivative of {} is not finite",
+                "{}: the derivative of {} is not finite",
+                self.fname("fmi2GetDirectionalDerivative"),
                 variables[unknowns[i] as usize].name
             ));
         }
@@ -230,7 +249,11 @@ impl<M: ModelExchange> Instance<M> {
     #[cold]
     #[inline(never)]
     fn refuse_directional(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> String {
-        const F: &str = "fmi2GetDirectionalDerivative";
+        let f = self.fname("fmi2GetDirectionalDerivative");
+        let (known, dv, unknown) = match self.version {
+            crate::machine::Version::Fmi2 => ("vKnown_ref", "dvKnown", "vUnknown_ref"),
+            crate::machine::Version::Fmi3 => ("knowns", "seed", "unknowns"),
+        };
         let name = |vr: u32| {
             self.description
                 .variable(vr)
@@ -246,11 +269,11 @@ impl<M: ModelExchange> Instance<M> {
                 (_, Interface::CoSimulation) => Some("a Real input (the knowns of co-simulation)"),
             };
             if let Some(what) = what {
-                return format!("{F}: vKnown_ref[{i}] = {vr} ({}) is not {what}", name(vr));
+                return format!("{f}: {known}[{i}] = {vr} ({}) is not {what}", name(vr));
             }
             if !seed[i].is_finite() {
                 return format!(
-                    "{F}: dvKnown[{i}] (seed of {}) = {} is not finite",
+                    "{f}: {dv}[{i}] (seed of {}) = {} is not finite",
                     name(vr),
                     Num(seed[i])
                 );
@@ -259,11 +282,11 @@ impl<M: ModelExchange> Instance<M> {
         for (i, &vr) in unknowns.iter().enumerate() {
             if !matches!(role(vr), Role::Unknown | Role::StateOutput) {
                 return format!(
-                    "{F}: vUnknown_ref[{i}] = {vr} ({}) is neither a Real derivative nor a Real output",
+                    "{f}: {unknown}[{i}] = {vr} ({}) is neither a Real derivative nor a Real output",
                     name(vr)
                 );
             }
         }
-        format!("{F}: refused")
+        format!("{f}: refused")
     }
 }

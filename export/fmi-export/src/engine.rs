@@ -7,7 +7,7 @@ use std::collections::HashMap;
 
 use crate::logger::Logger;
 pub use crate::machine::Phase;
-use crate::machine::{Core, Interface, StateBox};
+use crate::machine::{Core, Interface, StateBox, Version};
 use crate::tables::{Tabled, Tables};
 use crate::{CoSimulation, StepOutcome};
 use model_description::{Description, Num, Value, ValueType};
@@ -25,6 +25,11 @@ pub struct Instance<M: CoSimulation> {
     pub(crate) tables: Tables<M>,
     /// fmi2Instantiate's fmuType: which state machine this instance follows.
     pub(crate) interface: Interface,
+    /// Which version's functions it answers.
+    pub(crate) version: Version,
+    /// FMI 3.0 co-simulation's earlyReturnAllowed: a fall inside a step returns early (fmi3OK,
+    /// earlyReturn) instead of fmi3Discard.
+    pub(crate) early_return: bool,
     /// By value reference: what it is to fmi2GetDirectionalDerivative.
     pub(crate) roles: Vec<crate::roles::Role>,
     /// fmi2GetDirectionalDerivative's copy of the model that carries the seed (made at the first
@@ -85,6 +90,7 @@ impl<M: CoSimulation> Instance<M> {
         description: &'static Description<M>,
         log: Logger,
         interface: Interface,
+        version: Version,
     ) -> Self {
         Self {
             description,
@@ -93,9 +99,19 @@ impl<M: CoSimulation> Instance<M> {
             states: HashMap::new(),
             tables: Tables::of(description, settable),
             interface,
+            version,
+            early_return: false,
             roles: crate::roles::roles(description),
             scratch: None,
             computed: computed_values(description),
+        }
+    }
+
+    /// The name of the function this instance's version calls for `fmi2`, for messages.
+    pub(crate) fn fname(&self, fmi2: &'static str) -> &'static str {
+        match self.version {
+            Version::Fmi2 => fmi2,
+            Version::Fmi3 => crate::legal::fmi3_name(fmi2),
         }
     }
 
@@ -107,14 +123,16 @@ impl<M: CoSimulation> Instance<M> {
     ) -> Result<()> {
         if !start.is_finite() {
             return Err(format!(
-                "fmi2SetupExperiment: startTime = {} is not finite",
+                "{}: startTime = {} is not finite",
+                self.fname("fmi2SetupExperiment"),
                 Num(start)
             ));
         }
         if let Some(tol) = tolerance {
             if !(tol.is_finite() && tol > 0.0) {
                 return Err(format!(
-                    "fmi2SetupExperiment: tolerance = {} must be finite and > 0",
+                    "{}: tolerance = {} must be finite and > 0",
+                    self.fname("fmi2SetupExperiment"),
                     Num(tol)
                 ));
             }
@@ -122,7 +140,8 @@ impl<M: CoSimulation> Instance<M> {
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
                 return Err(format!(
-                    "fmi2SetupExperiment: stopTime = {} must be finite and >= startTime = {}",
+                    "{}: stopTime = {} must be finite and >= startTime = {}",
+                    self.fname("fmi2SetupExperiment"),
                     Num(stop),
                     Num(start)
                 ));
@@ -305,8 +324,9 @@ impl<M: CoSimulation> Instance<M> {
         }
     }
 
-    /// fmi2DoStep. `Ok(true)` when completed, `Ok(false)` when discarded. A refused argument
-    /// leaves the instance as it was.
+    /// fmi2DoStep and fmi3DoStep. `Ok(true)` when completed, `Ok(false)` when discarded (FMI
+    /// 3.0 with earlyReturnAllowed: returned early; logged as an event then, not a discard). A
+    /// refused argument leaves the instance as it was.
     pub(crate) fn do_step(&mut self, t: f64, h: f64) -> Result<bool> {
         self.check_step(t, h)?;
         match self.core.model.do_step(t, h, &self.log) {
@@ -322,17 +342,30 @@ impl<M: CoSimulation> Instance<M> {
                 self.core.terminated = true;
                 self.core.time = reached;
                 self.core.last_successful_time = reached;
-                self.log.discard(&format!(
-                    "fmi2DoStep({}, {}) discarded at t = {}: {reason}",
-                    Num(t),
-                    Num(h),
-                    Num(reached)
-                ));
+                let log = match self.early_return {
+                    true => Logger::event,
+                    false => Logger::discard,
+                };
+                log(
+                    &self.log,
+                    &format!(
+                        "{}({}, {}) discarded at t = {}: {reason}",
+                        self.fname("fmi2DoStep"),
+                        Num(t),
+                        Num(h),
+                        Num(reached)
+                    ),
+                );
                 Ok(false)
             }
             Err(e) => {
                 self.core.phase = Error;
-                Err(format!("fmi2DoStep({}, {}) failed: {e}", Num(t), Num(h)))
+                Err(format!(
+                    "{}({}, {}) failed: {e}",
+                    self.fname("fmi2DoStep"),
+                    Num(t),
+                    Num(h)
+                ))
             }
         }
     }
@@ -342,7 +375,8 @@ impl<M: CoSimulation> Instance<M> {
         // Only on a refusal: formatting it every step cost ~2,300 instructions per fmi2DoStep.
         let call = || {
             format!(
-                "fmi2DoStep(currentCommunicationPoint = {}, communicationStepSize = {})",
+                "{}(currentCommunicationPoint = {}, communicationStepSize = {})",
+                self.fname("fmi2DoStep"),
                 Num(t),
                 Num(h)
             )

@@ -1,16 +1,19 @@
-//! `export_fmi2!(ModelType)`: every fmi2 function of both interfaces under its plain name,
-//! each a one-line forward to [`crate::shims`]; plus two symbols that return the library's own
+//! `export_fmu!(ModelType)`: every fmi2 function of both interfaces under its plain name, each a
+//! one-line forward to [`crate::shims`], and every fmi3 function (`export3.rs`) in the same
+//! library; plus two symbols that return the library's own
 //! modelDescription.xml and documentation page, `unicycle_fmu_model_description` and
 //! `unicycle_fmu_documentation`. `fmu-loader` loads only libraries that export the first (the mark
 //! of this project's runtime) and gives the conformance tests the XML the library reports about
 //! itself. The packer does not read them: it runs the crate's `*-describe` program.
 
-/// Exports the FMI 2.0 API, Model Exchange and co-simulation, of `$model` (a type implementing
-/// [`crate::ModelExchange`] and so [`crate::CoSimulation`]).
+/// Exports the FMI 2.0 and FMI 3.0 APIs, Model Exchange and co-simulation, of `$model` (a type
+/// implementing [`crate::ModelExchange`] and so [`crate::CoSimulation`]).
 /// Use it once, at the root of a cdylib crate.
 #[macro_export]
-macro_rules! export_fmi2 {
+macro_rules! export_fmu {
     ($model:ty) => {
+        $crate::__export_fmi3!($model);
+
         static __FMU_DESCRIPTION: ::std::sync::OnceLock<$crate::Description<$model>> =
             ::std::sync::OnceLock::new();
         static __FMU_XML: ::std::sync::OnceLock<::std::ffi::CString> = ::std::sync::OnceLock::new();
@@ -74,7 +77,7 @@ macro_rules! export_fmi2 {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                s::free_instance::<M>(c)
+                s::free_instance::<M>(&$crate::legal::fmi2FreeInstance, c)
             }
             $crate::__fmi2_forward! {
                 fmi2SetupExperiment(
@@ -179,8 +182,9 @@ macro_rules! export_fmi2 {
     };
 }
 
-/// Exported functions of [`export_fmi2!`] that return fmi2Status and pass all their arguments on
-/// to the shim of the same name (`s::$shim::<M>`), in one place.
+/// Exported functions of [`export_fmi2!`] and [`export_fmi3!`] that return the status and pass
+/// their row of the state table (`legal::$name`) and all their arguments on to the shim
+/// `s::$shim::<M>`, in one place.
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __fmi2_forward {
@@ -188,7 +192,7 @@ macro_rules! __fmi2_forward {
         $(
             #[no_mangle]
             pub unsafe extern "C" fn $name($($arg: $ty),*) -> fmi2Status {
-                s::$shim::<M>($($arg),*)
+                s::$shim::<M>(&$crate::legal::$name, $($arg),*)
             }
         )*
     };
@@ -201,11 +205,23 @@ macro_rules! __fmi2_forward {
 macro_rules! __fmi2_values {
     ($($get:ident, $set:ident: $c:ty => $get_shim:ident, $set_shim:ident;)*) => {
         $(
-            $crate::__fmi2_forward! {
-                $get(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut $c)
-                    => $get_shim;
-                $set(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const $c)
-                    => $set_shim;
+            #[no_mangle]
+            pub unsafe extern "C" fn $get(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut $c,
+            ) -> fmi2Status {
+                s::$get_shim::<M>(c, vr, n, v)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn $set(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const $c,
+            ) -> fmi2Status {
+                s::$set_shim::<M>(c, vr, n, v)
             }
         )*
     };

@@ -1,22 +1,27 @@
-//! The FMI 2.0 runtime shared by every FMU of the project, Model Exchange and co-simulation from
-//! one binary; it only exports (the importer used by the conformance tests is the separate crate
+//! The FMI 2.0 and FMI 3.0 runtime shared by every FMU of the project, Model Exchange and
+//! co-simulation of both versions from one binary; it only exports (the importer used by the conformance tests is the separate crate
 //! `fmu-loader`), so it builds for any target. A model implements the safe [`CoSimulation`] and
 //! [`ModelExchange`] traits and declares its variables once (see `model_description`); the
-//! [`export_fmi2!`] macro then exports every fmi2 function of the standard under its plain name.
+//! [`export_fmu!`] macro then exports every fmi2 and fmi3 function of the standards under its
+//! plain name.
 //!
 //! Unsafe code in the project lives in three places: this crate (the C types in [`abi`], the
 //! pointer checks and panic guards of the exported functions in [`shims`], the logger call), the
 //! importer crate `fmu-loader` (dlopen, calls into an FMU, its C logger shim) and the Rust master's
 //! `import/cosim-master/src/fmu/` (calls through the `fmi` crate), plus the counting allocators of the tests
 //! `export/unicycle-plant/tests/no_allocation.rs` and `import/cosim-master/tests/no_allocation.rs`. The FMU crates write none
-//! themselves (their exported functions come from [`export_fmi2!`]); the model, declaration and
+//! themselves (their exported functions come from [`export_fmu!`]); the model, declaration and
 //! packer crates forbid it.
 #![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod abi;
+pub mod abi3;
 mod continuous;
 mod engine;
 mod export;
+mod export3;
+#[doc(hidden)]
+pub mod fmi3_shims;
 #[doc(hidden)]
 pub mod legal;
 mod logger;
@@ -32,7 +37,7 @@ mod value_shims;
 
 pub use engine::Phase;
 pub use logger::{Category, Logger};
-pub use machine::Interface;
+pub use machine::{Interface, Version};
 pub use model_description::{documentation_html, Description, ModelInfo, Num};
 
 use serde::{de::DeserializeOwned, Serialize};

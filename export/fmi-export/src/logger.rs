@@ -1,9 +1,27 @@
-//! Messages to the importer's logger callback: its componentEnvironment, the instance name, a
-//! declared non-null category and the text as the argument of a "%s" format.
+//! Messages to the importer's logger callback: FMI 2.0's with its componentEnvironment, the
+//! instance name, a declared non-null category and the text as the argument of a "%s" format;
+//! FMI 3.0's logMessage with its instanceEnvironment, the status, the category and the text.
 
 use std::ffi::{c_int, c_void, CString};
 
 use crate::abi::{fmi2CallbackLogger, fmi2Status};
+use crate::abi3::fmi3LogMessageCallback;
+
+/// The importer's callback, of either version.
+#[derive(Clone, Copy)]
+pub(crate) enum Callback {
+    Fmi2(fmi2CallbackLogger),
+    Fmi3(fmi3LogMessageCallback),
+}
+
+impl Callback {
+    fn is_some(self) -> bool {
+        match self {
+            Callback::Fmi2(f) => f.is_some(),
+            Callback::Fmi3(f) => f.is_some(),
+        }
+    }
+}
 
 /// The declared log categories (see [`crate::LOG_CATEGORIES`], same order).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -36,7 +54,7 @@ impl Category {
 }
 
 pub struct Logger {
-    callback: fmi2CallbackLogger,
+    callback: Callback,
     environment: *mut c_void,
     instance_name: CString,
     enabled: [bool; 4],
@@ -44,7 +62,7 @@ pub struct Logger {
 
 impl Logger {
     pub(crate) fn new(
-        callback: fmi2CallbackLogger,
+        callback: Callback,
         environment: *mut c_void,
         instance_name: &str,
         logging_on: bool,
@@ -61,7 +79,7 @@ impl Logger {
 
     /// A logger that drops every message (for running models outside an importer).
     pub fn silent() -> Self {
-        Self::new(None, std::ptr::null_mut(), "", false)
+        Self::new(Callback::Fmi2(None), std::ptr::null_mut(), "", false)
     }
 
     /// loggingOn at instantiation enables everything but the per-call trace, which would drown
@@ -77,26 +95,41 @@ impl Logger {
     }
 
     pub fn log(&self, category: Category, message: &str) {
-        let Some(callback) = self.callback else {
-            return;
-        };
         if !self.enabled(category) {
             return;
         }
-        // FMIL expands "#r<vr>#" in messages: a literal '#' must be written "##".
-        let text = c_string(&message.replace('#', "##"));
         let cat = c_string(category.name());
-        // SAFETY: the importer gave this callback for this purpose; every pointer passed is a
-        // valid NUL-terminated string that outlives the call, and "%s" consumes exactly one.
-        unsafe {
-            callback(
-                self.environment,
-                self.instance_name.as_ptr(),
-                category.status() as c_int,
-                cat.as_ptr(),
-                c"%s".as_ptr(),
-                text.as_ptr(),
-            );
+        match self.callback {
+            Callback::Fmi2(Some(callback)) => {
+                // FMIL expands "#r<vr>#" in messages: a literal '#' must be written "##".
+                let text = c_string(&message.replace('#', "##"));
+                // SAFETY: the importer gave this callback for this purpose; every pointer
+                // passed is a valid NUL-terminated string that outlives the call, and "%s"
+                // consumes exactly one.
+                unsafe {
+                    callback(
+                        self.environment,
+                        self.instance_name.as_ptr(),
+                        category.status() as c_int,
+                        cat.as_ptr(),
+                        c"%s".as_ptr(),
+                        text.as_ptr(),
+                    );
+                }
+            }
+            Callback::Fmi3(Some(callback)) => {
+                let text = c_string(message);
+                // SAFETY: as above; FMI 3.0's logMessage takes the text as it is.
+                unsafe {
+                    callback(
+                        self.environment,
+                        category.status() as c_int,
+                        cat.as_ptr(),
+                        text.as_ptr(),
+                    );
+                }
+            }
+            _ => {}
         }
     }
 

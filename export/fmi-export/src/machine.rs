@@ -59,6 +59,42 @@ impl Interface {
     }
 }
 
+/// The version of the standard an instance was instantiated through (fmi2Instantiate or one of
+/// the fmi3Instantiate functions): it calls that version's functions only.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Version {
+    Fmi2,
+    Fmi3,
+}
+
+impl Version {
+    /// The standard's name of `phase` in this version (FMI 3.0 calls co-simulation's
+    /// StepComplete "Step Mode"; StepFailed is Step Mode after fmi3Discard or an early return at
+    /// the fall).
+    pub fn phase_name(self, phase: Phase) -> &'static str {
+        match (self, phase) {
+            (Version::Fmi3, StepComplete) => "StepMode",
+            (Version::Fmi3, StepFailed) => "StepDiscarded",
+            (_, p) => p.name(),
+        }
+    }
+}
+
+impl Phase {
+    fn name(self) -> &'static str {
+        match self {
+            Instantiated => "Instantiated",
+            InitializationMode => "InitializationMode",
+            StepComplete => "StepComplete",
+            StepFailed => "StepFailed",
+            Terminated => "Terminated",
+            Error => "Error",
+            EventMode => "EventMode",
+            ContinuousTimeMode => "ContinuousTimeMode",
+        }
+    }
+}
+
 /// What an FMU state captures: everything that determines future outputs.
 #[derive(Clone, Serialize, Deserialize)]
 pub(crate) struct Core<M> {

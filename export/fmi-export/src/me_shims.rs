@@ -5,7 +5,8 @@
 use model_description::Num;
 
 use crate::abi::*;
-use crate::legal;
+use crate::engine::Result;
+use crate::legal::Function;
 use crate::shims::{guarded, slice, slice_mut};
 use crate::ModelExchange;
 
@@ -13,10 +14,14 @@ use fmi2Status::*;
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn set_time<M: ModelExchange>(c: fmi2Component, t: fmi2Real) -> fmi2Status {
+pub unsafe fn set_time<M: ModelExchange>(
+    f: &'static Function,
+    c: fmi2Component,
+    t: fmi2Real,
+) -> fmi2Status {
     guarded::<M>(
         c,
-        &legal::fmi2SetTime,
+        f,
         |_| format!("time = {}", Num(t)),
         |inst| inst.set_time(t).map(|_| fmi2OK),
     )
@@ -25,15 +30,16 @@ pub unsafe fn set_time<M: ModelExchange>(c: fmi2Component, t: fmi2Real) -> fmi2S
 /// # Safety
 /// FMI 2.0 pointer rules: `x` valid for `nx` values.
 pub unsafe fn set_continuous_states<M: ModelExchange>(
+    f: &'static Function,
     c: fmi2Component,
     x: *const fmi2Real,
     nx: usize,
 ) -> fmi2Status {
     // SAFETY: FMI 2.0: NULL or `nx` values.
-    let x = unsafe { slice(x, nx, "fmi2SetContinuousStates: x") };
+    let x = unsafe { slice(x, nx, "x") }.map_err(|e| format!("{}: {e}", f.name));
     guarded::<M>(
         c,
-        &legal::fmi2SetContinuousStates,
+        f,
         |_| format!("x = {:?}", x.as_deref().unwrap_or(&[])),
         |inst| inst.set_continuous_states(x.clone()?).map(|_| fmi2OK),
     )
@@ -41,21 +47,23 @@ pub unsafe fn set_continuous_states<M: ModelExchange>(
 
 /// The getters of one array of the model (states, nominals, derivatives, event indicators).
 macro_rules! array_getter {
-    ($($(#[$doc:meta])* $name:ident => $function:ident, $method:ident, $what:literal;)*) => {
+    ($($(#[$doc:meta])* $name:ident => $method:ident, $what:literal;)*) => {
         $(
             $(#[$doc])*
             /// # Safety
             /// FMI 2.0 pointer rules: `out` valid for writing `n` values.
             pub unsafe fn $name<M: ModelExchange>(
+                f: &'static Function,
                 c: fmi2Component,
                 out: *mut fmi2Real,
                 n: usize,
             ) -> fmi2Status {
                 // SAFETY: FMI 2.0: NULL or `n` values.
-                let out = unsafe { slice_mut(out, n, concat!(stringify!($function), ": ", $what)) };
+                let out = unsafe { slice_mut(out, n, $what) }
+                    .map_err(|e| format!("{}: {e}", f.name));
                 guarded::<M>(
                     c,
-                    &legal::$function,
+                    f,
                     |_| format!("{} = {n}", $what),
                     |inst| inst.$method(out?).map(|_| fmi2OK),
                 )
@@ -65,18 +73,21 @@ macro_rules! array_getter {
 }
 
 array_getter! {
-    get_continuous_states => fmi2GetContinuousStates, continuous_states, "nx";
-    get_nominals_of_continuous_states => fmi2GetNominalsOfContinuousStates, nominals, "nx";
-    get_derivatives => fmi2GetDerivatives, derivatives, "nx";
-    get_event_indicators => fmi2GetEventIndicators, event_indicators, "ni";
+    get_continuous_states => continuous_states, "nx";
+    get_nominals_of_continuous_states => nominals, "nx";
+    get_derivatives => derivatives, "nx";
+    get_event_indicators => event_indicators, "ni";
 }
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn enter_event_mode<M: ModelExchange>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn enter_event_mode<M: ModelExchange>(
+    f: &'static Function,
+    c: fmi2Component,
+) -> fmi2Status {
     guarded::<M>(
         c,
-        &legal::fmi2EnterEventMode,
+        f,
         |_| String::new(),
         |inst| {
             inst.enter_event_mode();
@@ -87,10 +98,13 @@ pub unsafe fn enter_event_mode<M: ModelExchange>(c: fmi2Component) -> fmi2Status
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn enter_continuous_time_mode<M: ModelExchange>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn enter_continuous_time_mode<M: ModelExchange>(
+    f: &'static Function,
+    c: fmi2Component,
+) -> fmi2Status {
     guarded::<M>(
         c,
-        &legal::fmi2EnterContinuousTimeMode,
+        f,
         |_| String::new(),
         |inst| {
             inst.enter_continuous_time_mode();
@@ -104,18 +118,19 @@ pub unsafe fn enter_continuous_time_mode<M: ModelExchange>(c: fmi2Component) -> 
 /// # Safety
 /// FMI 2.0 pointer rules: `info` valid for writing one fmi2EventInfo.
 pub unsafe fn new_discrete_states<M: ModelExchange>(
+    f: &'static Function,
     c: fmi2Component,
     info: *mut fmi2EventInfo,
 ) -> fmi2Status {
     guarded::<M>(
         c,
-        &legal::fmi2NewDiscreteStates,
-        |_| format!("fmi2EventInfo* = {info:p}"),
+        f,
+        |_| format!("eventInfo* = {info:p}"),
         |inst| {
             if info.is_null() {
-                return Err("fmi2NewDiscreteStates: fmi2EventInfo is NULL".into());
+                return Err(format!("{}: fmi2EventInfo is NULL", f.name));
             }
-            let stop = inst.check_stop("fmi2NewDiscreteStates");
+            let stop = inst.check_stop(f.name);
             let answer = fmi2EventInfo {
                 terminateSimulation: stop.terminate.into(),
                 ..Default::default()
@@ -130,6 +145,7 @@ pub unsafe fn new_discrete_states<M: ModelExchange>(
 /// # Safety
 /// FMI 2.0 pointer rules: both flags valid for writing.
 pub unsafe fn completed_integrator_step<M: ModelExchange>(
+    f: &'static Function,
     c: fmi2Component,
     no_set_prior: fmi2Boolean,
     enter_event_mode: *mut fmi2Boolean,
@@ -137,16 +153,16 @@ pub unsafe fn completed_integrator_step<M: ModelExchange>(
 ) -> fmi2Status {
     guarded::<M>(
         c,
-        &legal::fmi2CompletedIntegratorStep,
+        f,
         |_| format!("noSetFMUStatePriorToCurrentPoint = {}", no_set_prior != 0),
         |inst| {
             if enter_event_mode.is_null() || terminate_simulation.is_null() {
-                return Err(
-                    "fmi2CompletedIntegratorStep: enterEventMode or terminateSimulation is NULL"
-                        .into(),
-                );
+                return Err(format!(
+                    "{}: enterEventMode or terminateSimulation is NULL",
+                    f.name
+                ));
             }
-            let stop = inst.check_stop("fmi2CompletedIntegratorStep");
+            let stop = inst.check_stop(f.name);
             // SAFETY: both non-NULL; FMI 2.0: they point to the importer's flags.
             unsafe {
                 enter_event_mode.write(fmi2False);
@@ -161,6 +177,7 @@ pub unsafe fn completed_integrator_step<M: ModelExchange>(
 /// FMI 2.0 pointer rules: the reference arrays and `dv_known` valid for their counts,
 /// `dv_unknown` for writing `n_unknown` values.
 pub unsafe fn get_directional_derivative<M: ModelExchange>(
+    f: &'static Function,
     c: fmi2Component,
     v_unknown: *const fmi2ValueReference,
     n_unknown: usize,
@@ -186,12 +203,24 @@ pub unsafe fn get_directional_derivative<M: ModelExchange>(
             ),
         )
     };
+    directional::<M>(f, c, unknowns, knowns, seed, out)
+}
+
+/// The checked arrays of a directional derivative, to the engine (fmi2 and fmi3 alike).
+pub(crate) fn directional<M: ModelExchange>(
+    f: &'static Function,
+    c: fmi2Component,
+    unknowns: Result<&[u32]>,
+    knowns: Result<&[u32]>,
+    seed: Result<&[f64]>,
+    out: Result<&mut [f64]>,
+) -> fmi2Status {
     guarded::<M>(
         c,
-        &legal::fmi2GetDirectionalDerivative,
+        f,
         |_| {
             format!(
-                "vUnknown_ref = {:?}, vKnown_ref = {:?}, dvKnown = {:?}",
+                "unknowns = {:?}, knowns = {:?}, seed = {:?}",
                 unknowns.as_deref().unwrap_or(&[]),
                 knowns.as_deref().unwrap_or(&[]),
                 seed.as_deref().unwrap_or(&[])

@@ -13,9 +13,9 @@ use model_description::{Description, Num};
 
 use crate::abi::*;
 use crate::engine::{Instance, Phase, Result};
-use crate::legal::{self, Function};
-use crate::logger::{Category, Logger};
-use crate::machine::Interface;
+use crate::legal::Function;
+use crate::logger::{Callback, Category, Logger};
+use crate::machine::{Interface, Version};
 use crate::registry;
 use crate::CoSimulation;
 
@@ -74,6 +74,9 @@ pub(crate) fn guarded<M: CoSimulation>(
                 Category::Calls,
                 &format!("{}({})", function.name, args(inst)),
             );
+        }
+        if function.version != inst.version {
+            return Err(function.refusal_for(inst.version, inst.core.phase));
         }
         if !function.belongs_to(inst.interface) {
             return Err(function.wrong_interface(inst.interface));
@@ -135,7 +138,7 @@ pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result
 
 /// # Safety
 /// `p` is NULL or a NUL-terminated string.
-unsafe fn text(p: fmi2String) -> Option<String> {
+pub(crate) unsafe fn text(p: fmi2String) -> Option<String> {
     // SAFETY: non-NULL, NUL-terminated by the caller's guarantee.
     (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
 }
@@ -193,7 +196,7 @@ pub unsafe fn instantiate<M: CoSimulation>(
         // SAFETY: NULL or a NUL-terminated string (FMI 2.0).
         let name = unsafe { text(instance_name) };
         let log = Logger::new(
-            f.logger,
+            Callback::Fmi2(f.logger),
             f.componentEnvironment,
             name.as_deref().unwrap_or(""),
             logging_on != 0,
@@ -233,22 +236,28 @@ pub unsafe fn instantiate<M: CoSimulation>(
             }
         }
         // fmuResourceLocation is not read: these FMUs ship no resources.
-        log.event(&format!(
-            "instantiated {} for {interface:?} (GUID {})",
-            d.info.model_identifier, d.guid
-        ));
-        let c = Box::into_raw(Box::new(Instance::new(d, log, interface)));
-        registry::insert(c as usize);
-        c as fmi2Component
+        admit(Instance::new(d, log, interface, Version::Fmi2))
     }));
     result.unwrap_or(std::ptr::null_mut())
+}
+
+/// A new instance, checked, into the registry: the pointer the importer gets.
+pub(crate) fn admit<M: CoSimulation>(inst: Instance<M>) -> fmi2Component {
+    let d = inst.description;
+    inst.log.event(&format!(
+        "instantiated {} for {:?} (GUID {})",
+        d.info.model_identifier, inst.interface, d.guid
+    ));
+    let c = Box::into_raw(Box::new(inst));
+    registry::insert(c as usize);
+    c as fmi2Component
 }
 
 /// A NULL, freed or foreign component is ignored (there is no valid logger to report it to).
 ///
 /// # Safety
 /// FMI 2.0 pointer rules; no other call on `c` runs at the same time.
-pub unsafe fn free_instance<M: CoSimulation>(c: fmi2Component) {
+pub unsafe fn free_instance<M: CoSimulation>(f: &'static Function, c: fmi2Component) {
     if c.is_null() || !registry::remove(c as usize) {
         return;
     }
@@ -256,10 +265,7 @@ pub unsafe fn free_instance<M: CoSimulation>(c: fmi2Component) {
     // and removing it there makes this the only reclaim.
     let boxed = unsafe { Box::from_raw(c as *mut Instance<M>) };
     let _ = catch_unwind(AssertUnwindSafe(move || {
-        boxed.log.log(
-            Category::Calls,
-            &format!("{}()", legal::fmi2FreeInstance.name),
-        );
+        boxed.log.log(Category::Calls, &format!("{}()", f.name));
         drop(boxed)
     }));
 }
@@ -267,6 +273,7 @@ pub unsafe fn free_instance<M: CoSimulation>(c: fmi2Component) {
 /// # Safety
 /// FMI 2.0 pointer rules.
 pub unsafe fn set_debug_logging<M: CoSimulation>(
+    f: &'static Function,
     c: fmi2Component,
     on: fmi2Boolean,
     n: usize,
@@ -281,17 +288,17 @@ pub unsafe fn set_debug_logging<M: CoSimulation>(
     }
     guarded::<M>(
         c,
-        &legal::fmi2SetDebugLogging,
+        f,
         |_| format!("loggingOn = {}, categories = {names:?}", on != 0),
         |inst| {
             cats?;
             let names = names
                 .iter()
-                .map(|n| n.clone().ok_or("fmi2SetDebugLogging: a category is NULL"))
+                .map(|n| n.clone().ok_or(format!("{}: a category is NULL", f.name)))
                 .collect::<std::result::Result<Vec<_>, _>>()?;
             inst.log
                 .set_debug_logging(on != 0, &names)
-                .map_err(|e| format!("fmi2SetDebugLogging: {e}"))?;
+                .map_err(|e| format!("{}: {e}", f.name))?;
             Ok(fmi2OK)
         },
     )
@@ -300,6 +307,7 @@ pub unsafe fn set_debug_logging<M: CoSimulation>(
 /// # Safety
 /// FMI 2.0 pointer rules.
 pub unsafe fn setup_experiment<M: CoSimulation>(
+    f: &'static Function,
     c: fmi2Component,
     tolerance_defined: fmi2Boolean,
     tolerance: f64,
@@ -312,7 +320,7 @@ pub unsafe fn setup_experiment<M: CoSimulation>(
     let maybe = |x: Option<f64>| x.map_or("undefined".to_string(), |x| Num(x).to_string());
     guarded::<M>(
         c,
-        &legal::fmi2SetupExperiment,
+        f,
         |_| {
             format!(
                 "tolerance = {}, startTime = {}, stopTime = {}",
@@ -330,10 +338,13 @@ pub unsafe fn setup_experiment<M: CoSimulation>(
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn enter_initialization_mode<M: CoSimulation>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn enter_initialization_mode<M: CoSimulation>(
+    f: &'static Function,
+    c: fmi2Component,
+) -> fmi2Status {
     guarded::<M>(
         c,
-        &legal::fmi2EnterInitializationMode,
+        f,
         |_| String::new(),
         |inst| {
             inst.enter_initialization_mode();
@@ -344,10 +355,13 @@ pub unsafe fn enter_initialization_mode<M: CoSimulation>(c: fmi2Component) -> fm
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn exit_initialization_mode<M: crate::ModelExchange>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn exit_initialization_mode<M: crate::ModelExchange>(
+    f: &'static Function,
+    c: fmi2Component,
+) -> fmi2Status {
     guarded::<M>(
         c,
-        &legal::fmi2ExitInitializationMode,
+        f,
         |_| String::new(),
         |inst| inst.exit_initialization().map(|_| fmi2OK),
     )
@@ -355,10 +369,10 @@ pub unsafe fn exit_initialization_mode<M: crate::ModelExchange>(c: fmi2Component
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn terminate<M: CoSimulation>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn terminate<M: CoSimulation>(f: &'static Function, c: fmi2Component) -> fmi2Status {
     guarded::<M>(
         c,
-        &legal::fmi2Terminate,
+        f,
         |_| String::new(),
         |inst| {
             inst.terminate();
@@ -369,10 +383,10 @@ pub unsafe fn terminate<M: CoSimulation>(c: fmi2Component) -> fmi2Status {
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn reset<M: CoSimulation>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn reset<M: CoSimulation>(f: &'static Function, c: fmi2Component) -> fmi2Status {
     guarded::<M>(
         c,
-        &legal::fmi2Reset,
+        f,
         |_| String::new(),
         |inst| {
             inst.reset();

@@ -39,8 +39,12 @@ impl<M: CoSimulation> Instance<M> {
     }
 
     pub(crate) fn serialize(&self, state: &StateBox<M>) -> Result<Vec<u8>> {
-        let payload = bincode::serialize(&state.core)
-            .map_err(|e| format!("fmi2SerializeFMUstate: the state cannot be encoded: {e}"))?;
+        let payload = bincode::serialize(&state.core).map_err(|e| {
+            format!(
+                "{}: the state cannot be encoded: {e}",
+                self.fname("fmi2SerializeFMUstate")
+            )
+        })?;
         let guid = self.description.guid.as_bytes();
         let mut out = Vec::with_capacity(32 + guid.len() + payload.len());
         out.extend_from_slice(FILE_MAGIC);
@@ -55,7 +59,7 @@ impl<M: CoSimulation> Instance<M> {
     }
 
     pub(crate) fn deserialize(&self, bytes: &[u8]) -> Result<StateBox<M>> {
-        let bad = |why: &str| Err(format!("fmi2DeSerializeFMUstate: {why}"));
+        let bad = |why: &str| Err(format!("{}: {why}", self.fname("fmi2DeSerializeFMUstate")));
         if bytes.len() < FILE_MAGIC.len() + 24 || &bytes[..8] != FILE_MAGIC {
             return bad("not a serialized FMU state of this project");
         }
@@ -66,7 +70,10 @@ impl<M: CoSimulation> Instance<M> {
         let mut rest = &body[8..];
         let mut take = |n: usize| -> Result<&[u8]> {
             if rest.len() < n {
-                return Err("fmi2DeSerializeFMUstate: buffer too short".to_string());
+                return Err(format!(
+                    "{}: buffer too short",
+                    self.fname("fmi2DeSerializeFMUstate")
+                ));
             }
             let (head, tail) = rest.split_at(n);
             rest = tail;
@@ -94,12 +101,16 @@ impl<M: CoSimulation> Instance<M> {
         }
         let core: Core<M> = bincode::deserialize(payload).map_err(|_| {
             format!(
-                "fmi2DeSerializeFMUstate: the payload does not decode as a state of {} (its checksum is right, so it was written so on purpose or by another build)",
+                "{}: the payload does not decode as a state of {} (its checksum is right, so it was written so on purpose or by another build)", self.fname("fmi2DeSerializeFMUstate"),
                 self.description.info.model_identifier
             )
         })?;
-        self.validate(&core)
-            .map_err(|e| format!("fmi2DeSerializeFMUstate: the state is refused: {e}"))?;
+        self.validate(&core).map_err(|e| {
+            format!(
+                "{}: the state is refused: {e}",
+                self.fname("fmi2DeSerializeFMUstate")
+            )
+        })?;
         Ok(StateBox { core })
     }
 

@@ -76,17 +76,17 @@ unsafe fn store<M: CoSimulation>(
 /// # Safety
 /// FMI 2.0 pointer rules.
 pub unsafe fn get_fmu_state<M: CoSimulation>(
+    f: &'static Function,
     c: fmi2Component,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    let f = &legal::fmi2GetFMUstate;
     guarded::<M>(
         c,
         f,
         |_| format!("FMUstate* = {state:p}"),
         |inst| {
             if state.is_null() {
-                return Err("fmi2GetFMUstate: FMUstate is NULL".into());
+                return Err(format!("{}: FMUstate is NULL", f.name));
             }
             let fresh = inst.snapshot();
             // SAFETY: non-NULL; FMI 2.0: points to the importer's FMUstate variable.
@@ -98,8 +98,11 @@ pub unsafe fn get_fmu_state<M: CoSimulation>(
 
 /// # Safety
 /// FMI 2.0 pointer rules.
-pub unsafe fn set_fmu_state<M: CoSimulation>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    let f = &legal::fmi2SetFMUstate;
+pub unsafe fn set_fmu_state<M: CoSimulation>(
+    f: &'static Function,
+    c: fmi2Component,
+    state: fmi2FMUstate,
+) -> fmi2Status {
     guarded::<M>(
         c,
         f,
@@ -115,17 +118,17 @@ pub unsafe fn set_fmu_state<M: CoSimulation>(c: fmi2Component, state: fmi2FMUsta
 /// # Safety
 /// FMI 2.0 pointer rules.
 pub unsafe fn free_fmu_state<M: CoSimulation>(
+    f: &'static Function,
     c: fmi2Component,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    let f = &legal::fmi2FreeFMUstate;
     guarded::<M>(
         c,
         f,
         |_| format!("FMUstate* = {state:p}"),
         |inst| {
             if state.is_null() {
-                return Err("fmi2FreeFMUstate: FMUstate is NULL".into());
+                return Err(format!("{}: FMUstate is NULL", f.name));
             }
             // SAFETY: non-NULL; FMI 2.0: points to the importer's FMUstate variable.
             let current = unsafe { *state };
@@ -145,11 +148,11 @@ pub unsafe fn free_fmu_state<M: CoSimulation>(
 /// # Safety
 /// FMI 2.0 pointer rules.
 pub unsafe fn serialized_fmu_state_size<M: CoSimulation>(
+    f: &'static Function,
     c: fmi2Component,
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    let f = &legal::fmi2SerializedFMUstateSize;
     guarded::<M>(
         c,
         f,
@@ -157,7 +160,7 @@ pub unsafe fn serialized_fmu_state_size<M: CoSimulation>(
         |inst| {
             let bytes = inst.serialize(own_state(inst, f, state)?)?;
             if size.is_null() {
-                return Err("fmi2SerializedFMUstateSize: size is NULL".into());
+                return Err(format!("{}: size is NULL", f.name));
             }
             // SAFETY: non-NULL; FMI 2.0: points to the importer's size_t.
             unsafe { *size = bytes.len() };
@@ -169,12 +172,12 @@ pub unsafe fn serialized_fmu_state_size<M: CoSimulation>(
 /// # Safety
 /// FMI 2.0 pointer rules: `serialized` holds `size` bytes.
 pub unsafe fn serialize_fmu_state<M: CoSimulation>(
+    f: &'static Function,
     c: fmi2Component,
     state: fmi2FMUstate,
     serialized: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    let f = &legal::fmi2SerializeFMUstate;
     guarded::<M>(
         c,
         f,
@@ -183,7 +186,8 @@ pub unsafe fn serialize_fmu_state<M: CoSimulation>(
             let bytes = inst.serialize(own_state(inst, f, state)?)?;
             if size < bytes.len() {
                 return Err(format!(
-                    "fmi2SerializeFMUstate: buffer of {size} bytes, the state needs {}",
+                    "{}: buffer of {size} bytes, the state needs {}",
+                    f.name,
                     bytes.len()
                 ));
             }
@@ -198,19 +202,19 @@ pub unsafe fn serialize_fmu_state<M: CoSimulation>(
 /// # Safety
 /// FMI 2.0 pointer rules: `serialized` holds `size` bytes.
 pub unsafe fn deserialize_fmu_state<M: CoSimulation>(
+    f: &'static Function,
     c: fmi2Component,
     serialized: *const fmi2Byte,
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    let f = &legal::fmi2DeSerializeFMUstate;
     guarded::<M>(
         c,
         f,
         |_| format!("size = {size}, FMUstate* = {state:p}"),
         |inst| {
             if state.is_null() {
-                return Err("fmi2DeSerializeFMUstate: FMUstate is NULL".into());
+                return Err(format!("{}: FMUstate is NULL", f.name));
             }
             // SAFETY: FMI 2.0: NULL or `size` bytes.
             let bytes = unsafe { slice(serialized as *const u8, size, "serializedState") }?;
@@ -240,6 +244,7 @@ pub unsafe fn unsupported<M: CoSimulation>(
 /// # Safety
 /// FMI 2.0 pointer rules.
 pub unsafe fn do_step<M: CoSimulation>(
+    f: &'static Function,
     c: fmi2Component,
     t: f64,
     h: f64,
@@ -247,7 +252,7 @@ pub unsafe fn do_step<M: CoSimulation>(
 ) -> fmi2Status {
     guarded::<M>(
         c,
-        &legal::fmi2DoStep,
+        f,
         |_| {
             format!(
                     "currentCommunicationPoint = {}, communicationStepSize = {}, noSetFMUStatePriorToCurrentPoint = {}",
@@ -307,13 +312,14 @@ unsafe fn status<M: CoSimulation, T>(
 /// # Safety
 /// FMI 2.0 pointer rules.
 pub unsafe fn get_real_status<M: CoSimulation>(
+    f: &'static Function,
     c: fmi2Component,
     kind: c_int,
     value: *mut f64,
 ) -> fmi2Status {
     // SAFETY: forwarded.
     unsafe {
-        status::<M, _>(c, &legal::fmi2GetRealStatus, kind, value, |inst| {
+        status::<M, _>(c, f, kind, value, |inst| {
             (kind == fmi2LastSuccessfulTime).then(|| inst.last_successful_time())
         })
     }
@@ -322,13 +328,14 @@ pub unsafe fn get_real_status<M: CoSimulation>(
 /// # Safety
 /// FMI 2.0 pointer rules.
 pub unsafe fn get_boolean_status<M: CoSimulation>(
+    f: &'static Function,
     c: fmi2Component,
     kind: c_int,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     // SAFETY: forwarded.
     unsafe {
-        status::<M, _>(c, &legal::fmi2GetBooleanStatus, kind, value, |inst| {
+        status::<M, _>(c, f, kind, value, |inst| {
             (kind == fmi2Terminated).then(|| {
                 if inst.terminated() {
                     fmi2True

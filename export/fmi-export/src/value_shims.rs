@@ -80,6 +80,51 @@ impl Fmi for Boolean {
     }
 }
 
+// FMI 3.0's types of the same variables.
+pub(crate) struct Float64;
+pub(crate) struct Int32;
+pub(crate) struct Boolean3;
+
+impl Fmi for Float64 {
+    type C = f64;
+    type T = f64;
+    const GET: &'static Function = &legal::fmi3GetFloat64;
+    const SET: &'static Function = &legal::fmi3SetFloat64;
+    fn to_c(x: f64) -> f64 {
+        x
+    }
+    fn to_model(x: f64) -> f64 {
+        x
+    }
+}
+
+impl Fmi for Int32 {
+    type C = i32;
+    type T = i32;
+    const GET: &'static Function = &legal::fmi3GetInt32;
+    const SET: &'static Function = &legal::fmi3SetInt32;
+    fn to_c(x: i32) -> i32 {
+        x
+    }
+    fn to_model(x: i32) -> i32 {
+        x
+    }
+}
+
+impl Fmi for Boolean3 {
+    type C = crate::abi3::fmi3Boolean;
+    type T = bool;
+    const GET: &'static Function = &legal::fmi3GetBoolean;
+    const SET: &'static Function = &legal::fmi3SetBoolean;
+    fn to_c(x: bool) -> crate::abi3::fmi3Boolean {
+        x.into()
+    }
+    /// C's bool read as its byte: any value other than 0 is true.
+    fn to_model(x: crate::abi3::fmi3Boolean) -> bool {
+        x != 0
+    }
+}
+
 fn show(value: Value) -> String {
     match value {
         Value::Real(x) => Num(x).to_string(),
@@ -152,7 +197,7 @@ unsafe fn outputs<'a, T>(
 /// # Safety
 /// FMI 2.0 pointer rules: `vr` and `value` are NULL or hold `nvr` elements.
 #[inline(always)]
-unsafe fn get<M: CoSimulation, F: Fmi>(
+pub(crate) unsafe fn get<M: CoSimulation, F: Fmi>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -168,7 +213,7 @@ unsafe fn get<M: CoSimulation, F: Fmi>(
             // SAFETY: forwarded.
             unsafe { log_get_call(inst, function, vr, nvr) };
         }
-        if !function.allows(inst.core.phase) {
+        if !function.admits(inst.version, inst.core.phase) {
             return Err(Refused::Phase);
         }
         // SAFETY: forwarded.
@@ -196,7 +241,7 @@ unsafe fn get<M: CoSimulation, F: Fmi>(
 /// # Safety
 /// FMI 2.0 pointer rules: `vr` and `value` are NULL or hold `nvr` elements.
 #[inline(always)]
-unsafe fn set<M: CoSimulation, F: Fmi>(
+pub(crate) unsafe fn set<M: CoSimulation, F: Fmi>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -212,7 +257,7 @@ unsafe fn set<M: CoSimulation, F: Fmi>(
             // SAFETY: forwarded.
             unsafe { log_set_call::<M, F>(inst, vr, nvr, value) };
         }
-        if !function.allows(inst.core.phase) {
+        if !function.admits(inst.version, inst.core.phase) {
             return Err(Refused::Phase);
         }
         // SAFETY: forwarded.
@@ -242,7 +287,7 @@ unsafe fn refuse_get<M: CoSimulation, F: Fmi>(
 ) -> fmi2Status {
     let function = F::GET;
     let message = match why {
-        Refused::Phase => function.refusal(inst.core.phase),
+        Refused::Phase => function.refusal_for(inst.version, inst.core.phase),
         // SAFETY: forwarded.
         Refused::Null => unsafe { null_array(vr, nvr, value.is_null()) },
         // SAFETY: forwarded.
@@ -268,7 +313,7 @@ unsafe fn refuse_set<M: CoSimulation, F: Fmi>(
 ) -> fmi2Status {
     let function = F::SET;
     let message = match why {
-        Refused::Phase => function.refusal(inst.core.phase),
+        Refused::Phase => function.refusal_for(inst.version, inst.core.phase),
         // SAFETY: forwarded.
         Refused::Null => unsafe { null_array(vr, nvr, value.is_null()) },
         Refused::At(i) => {

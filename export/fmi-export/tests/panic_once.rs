@@ -9,6 +9,7 @@ use std::sync::OnceLock;
 
 use fmi_export::abi::fmi2Status::{self, *};
 use fmi_export::abi::*;
+use fmi_export::legal;
 use fmi_export::{shims, CoSimulation, Description, Logger, ModelExchange, ModelInfo, StepOutcome};
 use fmu_loader::{LogRecord, LogSink};
 use model_description::{Access, Var};
@@ -106,16 +107,28 @@ fn initialized(sink: &LogSink, log_calls: bool) -> fmi2Component {
         if log_calls {
             let on = [calls.as_ptr()];
             assert_eq!(
-                shims::set_debug_logging::<Probe>(c, 1, 1, on.as_ptr()),
+                shims::set_debug_logging::<Probe>(
+                    &legal::fmi2SetDebugLogging,
+                    c,
+                    1,
+                    1,
+                    on.as_ptr()
+                ),
                 fmi2OK
             );
         }
         assert_eq!(
-            shims::setup_experiment::<Probe>(c, 0, 0.0, 0.0, 0, 0.0),
+            shims::setup_experiment::<Probe>(&legal::fmi2SetupExperiment, c, 0, 0.0, 0.0, 0, 0.0),
             fmi2OK
         );
-        assert_eq!(shims::enter_initialization_mode::<Probe>(c), fmi2OK);
-        assert_eq!(shims::exit_initialization_mode::<Probe>(c), fmi2OK);
+        assert_eq!(
+            shims::enter_initialization_mode::<Probe>(&legal::fmi2EnterInitializationMode, c),
+            fmi2OK
+        );
+        assert_eq!(
+            shims::exit_initialization_mode::<Probe>(&legal::fmi2ExitInitializationMode, c),
+            fmi2OK
+        );
         c
     }
 }
@@ -188,11 +201,20 @@ fn a_panicking_accessor_runs_once_and_the_call_answers_fmi2error_with_a_message(
         );
 
         // SAFETY: a live instance.
-        assert_eq!(unsafe { shims::reset::<Probe>(c) }, fmi2OK);
+        assert_eq!(
+            unsafe { shims::reset::<Probe>(&legal::fmi2Reset, c) },
+            fmi2OK
+        );
         // SAFETY: as above.
         unsafe {
-            assert_eq!(shims::enter_initialization_mode::<Probe>(c), fmi2OK);
-            assert_eq!(shims::exit_initialization_mode::<Probe>(c), fmi2OK);
+            assert_eq!(
+                shims::enter_initialization_mode::<Probe>(&legal::fmi2EnterInitializationMode, c),
+                fmi2OK
+            );
+            assert_eq!(
+                shims::exit_initialization_mode::<Probe>(&legal::fmi2ExitInitializationMode, c),
+                fmi2OK
+            );
         }
         assert_eq!(set_x_to(c, 7.0), fmi2OK);
         sink.clear();
@@ -205,6 +227,6 @@ fn a_panicking_accessor_runs_once_and_the_call_answers_fmi2error_with_a_message(
             "fmi2GetReal: internal error: the getter of y after x = 7",
         );
         // SAFETY: a live instance, freed once.
-        unsafe { shims::free_instance::<Probe>(c) };
+        unsafe { shims::free_instance::<Probe>(&legal::fmi2FreeInstance, c) };
     }
 }

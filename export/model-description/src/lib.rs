@@ -17,6 +17,7 @@ pub mod metadata;
 mod number;
 pub mod ssp;
 mod structure;
+mod terminals;
 mod units;
 mod variable;
 mod xml;
@@ -31,6 +32,7 @@ pub use html::documentation_html;
 pub use kinds::{Causality, Initial, Value, ValueType, Variability};
 pub use number::Num;
 pub use structure::{Known, Structure, Unknown};
+pub use terminals::terminals_and_icons;
 pub use units::{unit_definition, UnitDefinition};
 pub use variable::Var;
 
@@ -92,6 +94,9 @@ pub struct Description<S> {
     pub model_exchange: bool,
     /// How many event indicators the model computes (Model Exchange).
     pub event_indicators: usize,
+    /// Their names and descriptions, in order: FMI 3.0 declares each as a variable (after
+    /// `time`, `causality="local"`) and lists it as an `<EventIndicator>`.
+    pub event_indicator_names: &'static [(&'static str, &'static str)],
 }
 
 impl<S> Description<S> {
@@ -117,16 +122,21 @@ impl<S> Description<S> {
             structure,
             model_exchange: false,
             event_indicators: 0,
+            event_indicator_names: &[],
         };
         d.guid = guid_of(&xml::render(&d, guid::PLACEHOLDER));
         Ok(d)
     }
 
-    /// The same description offering Model Exchange and directional derivatives, with
-    /// `event_indicators` event indicators (its GUID recomputed).
-    pub fn with_model_exchange(mut self, event_indicators: usize) -> Self {
+    /// The same description offering Model Exchange and directional derivatives, with the event
+    /// indicators `indicators` (name, description; its GUID recomputed).
+    pub fn with_model_exchange(
+        mut self,
+        indicators: &'static [(&'static str, &'static str)],
+    ) -> Self {
         self.model_exchange = true;
-        self.event_indicators = event_indicators;
+        self.event_indicators = indicators.len();
+        self.event_indicator_names = indicators;
         self.guid = guid_of(&xml::render(&self, guid::PLACEHOLDER));
         self
     }

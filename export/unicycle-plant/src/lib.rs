@@ -270,7 +270,16 @@ impl CoSimulation for PlantFmu {
         let variables = variables::variables();
         // Two event indicators: the fall in roll and in pitch.
         fmi_export::project_description("UnicyclePlant", DESCRIPTION, 0.3, DOCUMENTATION, variables)
-            .with_model_exchange(2)
+            .with_model_exchange(&[
+                (
+                    "fall_margin_beta",
+                    "fall_angle - |beta|: the robot falls sideways where it crosses 0",
+                ),
+                (
+                    "fall_margin_xi",
+                    "fall_angle - |xi|: the robot falls forwards or backwards where it crosses 0",
+                ),
+            ])
     }
 
     fn initialize(&mut self, start_time: f64, log: &Logger) -> Result<(), String> {
@@ -532,7 +541,7 @@ robot_variables::impl_parts!(PlantFmu {
     initial_state: initial
 });
 
-fmi_export::export_fmi2!(PlantFmu);
+fmi_export::export_fmu!(PlantFmu);
 
 #[cfg(test)]
 mod tests {

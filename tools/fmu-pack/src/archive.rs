@@ -1,5 +1,5 @@
-//! Writing one .fmu: modelDescription.xml, the icon model.png, documentation/index.html and one
-//! library per platform.
+//! Writing one .fmu: modelDescription.xml, the icon (FMI 2.0: model.png; FMI 3.0:
+//! terminalsAndIcons/icon.png and terminalsAndIcons.xml, the terminals), documentation/index.html and one library per platform.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -12,8 +12,16 @@ pub struct Binary {
     pub file: PathBuf,
 }
 
+/// Which standard's archive: its modelDescription.xml and where its icon goes.
+#[derive(Clone, Copy)]
+pub enum Version {
+    Fmi2,
+    Fmi3,
+}
+
 pub fn write_fmu(
     path: &Path,
+    version: Version,
     texts: &Texts,
     icon_file: &Path,
     binaries: &[Binary],
@@ -28,8 +36,23 @@ pub fn write_fmu(
         zip.start_file(name, options).map_err(|e| e.to_string())?;
         zip.write_all(bytes).map_err(|e| e.to_string())
     };
-    add("modelDescription.xml", texts.xml.as_bytes(), text)?;
-    add("model.png", &icon, text)?;
+    match version {
+        Version::Fmi2 => {
+            add("modelDescription.xml", texts.xml.as_bytes(), text)?;
+            add("model.png", &icon, text)?;
+        }
+        Version::Fmi3 => {
+            add("modelDescription.xml", texts.xml3.as_bytes(), text)?;
+            add("terminalsAndIcons/icon.png", &icon, text)?;
+            if let Some(terminals) = &texts.terminals {
+                add(
+                    "terminalsAndIcons/terminalsAndIcons.xml",
+                    terminals.as_bytes(),
+                    text,
+                )?;
+            }
+        }
+    }
     add("documentation/index.html", texts.html.as_bytes(), text)?;
     for b in binaries {
         let bytes = std::fs::read(&b.file).map_err(|e| format!("{}: {e}", b.file.display()))?;

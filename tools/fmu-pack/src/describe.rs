@@ -13,6 +13,10 @@ use crate::workspace::FmuCrate;
 pub struct Texts {
     pub model_identifier: String,
     pub xml: String,
+    /// The FMI 3.0 modelDescription.xml of the same declarations.
+    pub xml3: String,
+    /// FMI 3.0's terminalsAndIcons.xml, if the FMU has terminals.
+    pub terminals: Option<String>,
     pub html: String,
     pub interface: Interface,
 }
@@ -42,6 +46,8 @@ pub fn texts(host_dir: &Path, c: &FmuCrate) -> Result<Texts, String> {
     Ok(Texts {
         model_identifier: ask(&program, "model-identifier")?,
         xml: ask(&program, "model-description")?,
+        xml3: ask(&program, "model-description-fmi3")?,
+        terminals: Some(ask(&program, "terminals-and-icons")?).filter(|t| !t.is_empty()),
         html: ask(&program, "documentation")?,
         // Leaked: the interface's names borrow from the text, for the packer's whole run.
         interface: Interface::from_json(ask(&program, "interface")?.leak())

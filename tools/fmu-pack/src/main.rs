@@ -1,6 +1,7 @@
 //! `cargo run --release -p fmu-pack [-- --all-platforms]`: builds every FMU crate of the
 //! workspace (each cdylib that depends on the `fmi-export` runtime) and writes
-//! target/fmu/<modelIdentifier>.fmu with modelDescription.xml and documentation/index.html (printed
+//! target/fmu/<modelIdentifier>.fmu (FMI 2.0) and target/fmu/fmi3/<modelIdentifier>.fmu (FMI 3.0,
+//! the same libraries) with modelDescription.xml and documentation/index.html (printed
 //! by the crate's own `*-describe` program from its declarations) and one stripped library per
 //! platform. By default only the host platform (fast); `--all-platforms` cross-builds linux64
 //! (glibc 2.17), win64, darwin64, aarch64-darwin and aarch64-linux (see platforms.rs), and writes
@@ -20,7 +21,7 @@ mod workspace;
 
 use std::path::{Path, PathBuf};
 
-use archive::Binary;
+use archive::{Binary, Version};
 use model_description::ssp::Interface;
 use platforms::Platform;
 use workspace::Workspace;
@@ -109,6 +110,20 @@ fn binaries(
     Ok(out)
 }
 
+/// The libraries of an FMI 3.0 archive: one per platform under its <arch>-<sys> folder, the
+/// macOS ones thin (FMI 3.0 has a folder for each architecture).
+fn binaries_fmi3(built: &[Built], c: &workspace::FmuCrate, id: &str) -> Vec<Binary> {
+    built
+        .iter()
+        .filter_map(|b| {
+            Some(Binary {
+                entry: b.platform.entry_fmi3(id),
+                file: cargo_build::library(b.result.as_ref().ok()?, &b.platform, c),
+            })
+        })
+        .collect()
+}
+
 /// binaries/darwin64 holds x86_64 and arm64 in one file (target/universal/<id>.dylib), so FMI
 /// 2.0 importers on Apple silicon, which look only there, load it natively.
 fn universal_dylib(
@@ -176,19 +191,35 @@ fn report(built: &[Built]) {
 fn pack(ws: &Workspace, host_dir: &Path, built: &[Built]) -> Result<Vec<Interface>, String> {
     let out_dir = ws.target.join("fmu");
     let variant_dir = out_dir.join("aarch64-linux-fmi2");
-    std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
+    let fmi3_dir = out_dir.join("fmi3");
+    std::fs::create_dir_all(&fmi3_dir).map_err(|e| e.to_string())?;
     let mut interfaces = Vec::new();
     for c in &ws.crates {
         let texts = describe::texts(host_dir, c)?;
         let id = texts.model_identifier.clone();
         let path = out_dir.join(format!("{id}.fmu"));
         let icon = c.dir.join("doc").join("model.png");
-        archive::write_fmu(&path, &texts, &icon, &binaries(ws, built, c, &id)?)?;
+        archive::write_fmu(
+            &path,
+            Version::Fmi2,
+            &texts,
+            &icon,
+            &binaries(ws, built, c, &id)?,
+        )?;
         println!("fmu-pack: {} -> {}", c.package, path.display());
+        let path3 = fmi3_dir.join(format!("{id}.fmu"));
+        archive::write_fmu(
+            &path3,
+            Version::Fmi3,
+            &texts,
+            &icon,
+            &binaries_fmi3(built, c, &id),
+        )?;
+        println!("fmu-pack: {} (FMI 3.0) -> {}", c.package, path3.display());
         if let Some(bins) = aarch64_linux_fmi2(built, c, &id) {
             std::fs::create_dir_all(&variant_dir).map_err(|e| e.to_string())?;
             let path = variant_dir.join(format!("{id}.fmu"));
-            archive::write_fmu(&path, &texts, &icon, &bins)?;
+            archive::write_fmu(&path, Version::Fmi2, &texts, &icon, &bins)?;
             println!(
                 "fmu-pack: {} (aarch64 Linux, FMI 2.0 importers) -> {}",
                 c.package,

@@ -19,6 +19,8 @@ pub struct Platform {
     /// standard points to for platforms it does not name).
     pub folder: &'static str,
     pub target: &'static str,
+    /// Folder under binaries/ in an FMI 3.0 archive (FMI 3.0 section 2.5.1.4: <arch>-<sys>).
+    pub fmi3_folder: &'static str,
     /// Appended to the target for zigbuild: the glibc version to link against.
     pub glibc: Option<&'static str>,
     pub builder: Builder,
@@ -32,6 +34,7 @@ const GLIBC: Option<&str> = Some("2.17");
 pub const ALL: [Platform; 5] = [
     Platform {
         folder: "linux64",
+        fmi3_folder: "x86_64-linux",
         target: "x86_64-unknown-linux-gnu",
         glibc: GLIBC,
         builder: Builder::Zig,
@@ -40,6 +43,7 @@ pub const ALL: [Platform; 5] = [
     },
     Platform {
         folder: "win64",
+        fmi3_folder: "x86_64-windows",
         target: "x86_64-pc-windows-gnu",
         glibc: None,
         builder: Builder::Cargo,
@@ -48,6 +52,7 @@ pub const ALL: [Platform; 5] = [
     },
     Platform {
         folder: "darwin64",
+        fmi3_folder: "x86_64-darwin",
         target: "x86_64-apple-darwin",
         glibc: None,
         builder: Builder::Lld,
@@ -56,6 +61,7 @@ pub const ALL: [Platform; 5] = [
     },
     Platform {
         folder: "aarch64-darwin",
+        fmi3_folder: "aarch64-darwin",
         target: "aarch64-apple-darwin",
         glibc: None,
         builder: Builder::Lld,
@@ -64,6 +70,7 @@ pub const ALL: [Platform; 5] = [
     },
     Platform {
         folder: "aarch64-linux",
+        fmi3_folder: "aarch64-linux",
         target: "aarch64-unknown-linux-gnu",
         glibc: GLIBC,
         builder: Builder::Zig,
@@ -91,6 +98,14 @@ impl Platform {
         format!(
             "binaries/{}/{model_identifier}.{}",
             self.folder, self.extension
+        )
+    }
+
+    /// binaries/<arch>-<sys>/<modelIdentifier>.<ext> inside an FMI 3.0 .fmu.
+    pub fn entry_fmi3(&self, model_identifier: &str) -> String {
+        format!(
+            "binaries/{}/{model_identifier}.{}",
+            self.fmi3_folder, self.extension
         )
     }
 }

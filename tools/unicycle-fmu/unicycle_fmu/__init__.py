@@ -2,10 +2,9 @@
 
     pip install unicycle_fmu-*.whl
     >>> import unicycle_fmu
-    >>> unicycle_fmu.fmu_paths()["UnicyclePlant"]     # FMI 2.0 co-simulation, every platform
+    >>> unicycle_fmu.fmu_paths()["UnicyclePlant"]     # FMI 2.0, every platform
+    >>> unicycle_fmu.fmu_paths(version=3)["UnicyclePlant"]   # FMI 3.0, the same libraries
     >>> unicycle_fmu.ssp_paths()["5-1-printed"]       # experiment 5-1 as an SSP 1.0 system
-
-Only FMI 2.0 archives are carried so far.
 """
 
 from __future__ import annotations
@@ -25,9 +24,17 @@ def _files(folder: Path, suffix: str) -> dict[str, Path]:
     return found
 
 
-def fmu_paths(platform: str | None = None) -> dict[str, Path]:
-    """modelIdentifier -> path of its FMI 2.0 .fmu. `platform="aarch64-linux"` gives the variant
-    whose binaries/linux64 holds the aarch64 library, for FMI 2.0 importers on aarch64 Linux."""
+def fmu_paths(platform: str | None = None, version: int = 2) -> dict[str, Path]:
+    """modelIdentifier -> path of its FMI 2.0 .fmu (`version=3`: its FMI 3.0 .fmu, whose
+    binaries/<arch>-<os> folders name every platform). `platform="aarch64-linux"` gives the FMI 2.0
+    variant whose binaries/linux64 holds the aarch64 library, for FMI 2.0 importers on aarch64
+    Linux."""
+    if version not in (2, 3):
+        raise ValueError(f"version={version!r}: the archives are FMI 2.0 (2) or FMI 3.0 (3)")
+    if version == 3:
+        if platform is not None:
+            raise ValueError(f"platform={platform!r}: the FMI 3.0 archives need no variant")
+        return _files(DATA / "fmi3", ".fmu")
     if platform is None:
         return _files(DATA / "fmi2", ".fmu")
     if platform == "aarch64-linux":
