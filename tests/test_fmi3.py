@@ -349,14 +349,21 @@ def test_every_fmi3_function_is_exported():
                                   flags=re.M)))
     assert len(names) > 70, names
     nm = shutil.which("nm")
+    checked = 0
     for model_id in REQUIRED_FMUS:
-        lib = extract(str(fmi3_path(model_id)))
-        so = Path(lib) / "binaries" / "x86_64-linux" / f"{model_id}.so"
-        out = subprocess.run([nm, "-D", "--defined-only", str(so)], capture_output=True,
-                             text=True, check=True).stdout
-        exported = {line.split()[-1] for line in out.splitlines()}
-        missing = [n for n in names if n not in exported]
-        assert missing == [], (model_id, missing)
+        unzipped = Path(extract(str(fmi3_path(model_id))))
+        # Every ELF library the archive carries (x86_64-linux; aarch64-linux when fmu-pack built
+        # it); the PE and Mach-O ones are read in tests/test_platforms.py.
+        elves = sorted(unzipped.glob("binaries/*/*.so"))
+        assert unzipped / "binaries" / "x86_64-linux" / f"{model_id}.so" in elves
+        for so in elves:
+            out = subprocess.run([nm, "-D", "--defined-only", str(so)], capture_output=True,
+                                 text=True, check=True).stdout
+            exported = {line.split()[-1] for line in out.splitlines()}
+            missing = [n for n in names if n not in exported]
+            assert missing == [], (model_id, so, missing)
+            checked += 1
+    print(f"{checked} ELF libraries export all {len(names)} fmi3 functions")
 
 
 def test_fmu_state_reset_and_bad_values_through_fmi3(tmp_path):

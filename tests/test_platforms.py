@@ -1,7 +1,8 @@
 """Every platform an .fmu carries (fmu-pack --all-platforms): binary sizes, the glibc baseline of
 the Linux binaries, the DLLs the Windows binary imports, the Mach-O headers and exports of the
-macOS binaries, and closed loops of the Windows binaries under Wine and of the aarch64 Linux
-binaries under qemu-user, compared with the native linux64 run. One C driver
+macOS binaries (every fmi2 and fmi3 function), the FMI 3.0 archives' copies of the same libraries,
+and closed loops of the Windows binaries under Wine and of the aarch64 Linux binaries under
+qemu-user, through the fmi2 and through the fmi3 functions, compared with the native linux64 run. One C driver
 (tests/platform-driver/driver.c) runs the loop on every platform. A platform fmu-pack did not build
 (target/fmu/platforms.json says why), or a tool that is missing here, makes the tests that need it
 report themselves skipped with the reason."""
@@ -88,14 +89,19 @@ def need_tool(name: str, *alternatives: str) -> str:
     pytest.skip(f"{name} not found here (scripts/setup.sh installs it)")
 
 
-def binary_bytes(model_id: str, folder: str) -> bytes:
+def binary_bytes(model_id: str, folder: str, version: int = 2) -> bytes:
+    """The library of `folder`'s platform in the FMI 2.0 archive (`version=3`: in the FMI 3.0
+    archive, under the platform's <arch>-<os> folder)."""
+    if version == 3:
+        with zipfile.ZipFile(FMU_DIR / "fmi3" / f"{model_id}.fmu") as z:
+            return z.read(f"binaries/{FMI3_FOLDER[folder]}/{model_id}.{EXTENSION[folder]}")
     with zipfile.ZipFile(FMU_DIR / f"{model_id}.fmu") as z:
         return z.read(f"binaries/{folder}/{model_id}.{EXTENSION[folder]}")
 
 
-def extract(model_id: str, folder: str, directory: Path, name: str) -> Path:
+def extract(model_id: str, folder: str, directory: Path, name: str, version: int = 2) -> Path:
     path = directory / name
-    path.write_bytes(binary_bytes(model_id, folder))
+    path.write_bytes(binary_bytes(model_id, folder, version))
     return path
 
 
@@ -347,9 +353,11 @@ def guid(model_id: str) -> str:
     return read_model_description(str(FMU_DIR / f"{model_id}.fmu")).guid
 
 
-def driver_args(controller: str, plant_lib: str, ctrl_lib: str) -> list[str]:
-    return [plant_lib, guid("UnicyclePlant"), ctrl_lib, guid(controller),
-            str(round(LOOP_SECONDS / H)), repr(H), *driver_items(controller)]
+def driver_args(controller: str, plant_lib: str, ctrl_lib: str, version: int = 2) -> list[str]:
+    """The driver's command line; `version=3` runs the loop through the fmi3 functions (the
+    instantiationToken is the FMI 2.0 GUID, the value references are the same)."""
+    return [*(["--fmi3"] if version == 3 else []), plant_lib, guid("UnicyclePlant"), ctrl_lib,
+            guid(controller), str(round(LOOP_SECONDS / H)), repr(H), *driver_items(controller)]
 
 
 def parse(stdout: str) -> np.ndarray:
@@ -396,20 +404,21 @@ def compare(native: np.ndarray, other: np.ndarray, label: str) -> None:
     assert d <= 1e-9
 
 
+@pytest.mark.parametrize("version", [2, 3])
 @pytest.mark.parametrize("controller", LOOPS)
-def test_aarch64_linux_binaries_under_qemu_equal_native(manifest, native_loops, controller, tmp_path):
+def test_aarch64_linux_binaries_under_qemu_equal_native(manifest, native_loops, controller, version, tmp_path):
     need_platform(manifest, "aarch64-linux")
     qemu = need_tool("qemu-aarch64", "qemu-aarch64-static")
     sysroot = Path("/usr/aarch64-linux-gnu")
     if not (sysroot / "lib").is_dir():
         pytest.skip(f"{sysroot} missing (Debian: gcc-aarch64-linux-gnu brings the aarch64 C library)")
     driver = compile_driver(need_tool("aarch64-linux-gnu-gcc"), tmp_path / "driver", "-ldl")
-    plant = extract("UnicyclePlant", "aarch64-linux", tmp_path, "plant.so")
-    ctrl = extract(controller, "aarch64-linux", tmp_path, f"{controller}.so")
-    res = subprocess.run([qemu, "-L", str(sysroot), str(driver), *driver_args(controller, str(plant), str(ctrl))],
-                         capture_output=True, text=True, timeout=600)
+    plant = extract("UnicyclePlant", "aarch64-linux", tmp_path, "plant.so", version)
+    ctrl = extract(controller, "aarch64-linux", tmp_path, f"{controller}.so", version)
+    args = driver_args(controller, str(plant), str(ctrl), version)
+    res = subprocess.run([qemu, "-L", str(sysroot), str(driver), *args], capture_output=True, text=True, timeout=600)
     assert res.returncode == 0, res.stderr
-    compare(native_loops[controller], parse(res.stdout), f"aarch64-linux under qemu, {controller}")
+    compare(native_loops[controller], parse(res.stdout), f"aarch64-linux under qemu, FMI {version}, {controller}")
 
 
 @pytest.fixture(scope="module")
@@ -427,12 +436,14 @@ def wine(manifest, tmp_path_factory) -> tuple[list[str], Path, dict]:
     return [wine], d, env
 
 
+@pytest.mark.parametrize("version", [2, 3])
 @pytest.mark.parametrize("controller", LOOPS)
-def test_win64_binaries_under_wine_equal_native(wine, native_loops, controller):
+def test_win64_binaries_under_wine_equal_native(wine, native_loops, controller, version):
     command, d, env = wine
-    for model_id, name in (("UnicyclePlant", "plant.dll"), (controller, f"{controller}.dll")):
-        extract(model_id, "win64", d, name)
-    res = subprocess.run([*command, "driver.exe", *driver_args(controller, "plant.dll", f"{controller}.dll")],
+    plant, ctrl = f"plant{version}.dll", f"{controller}{version}.dll"
+    for model_id, name in (("UnicyclePlant", plant), (controller, ctrl)):
+        extract(model_id, "win64", d, name, version)
+    res = subprocess.run([*command, "driver.exe", *driver_args(controller, plant, ctrl, version)],
                          cwd=d, env=env, capture_output=True, text=True, timeout=600)
     assert res.returncode == 0, res.stderr[-3000:]
-    compare(native_loops[controller], parse(res.stdout.replace("\r", "")), f"win64 under Wine, {controller}")
+    compare(native_loops[controller], parse(res.stdout.replace("\r", "")), f"win64 under Wine, FMI {version}, {controller}")
