@@ -39,12 +39,13 @@ pub fn outcome(args: &Args, grid: Grid, outcome: &Outcome) -> i32 {
             t,
             h,
             steps,
+            fmi_version: v,
             last_successful_time,
             terminated,
         } => {
             eprintln!(
-                "{instance}: fmi2DoStep(t = {t}, h = {h}) returned fmi2Discard; last successful \
-                 time = {}; terminated = {}",
+                "{instance}: fmi{v}DoStep(t = {t}, h = {h}) returned fmi{v}Discard; last \
+                 successful time = {}; terminated = {}",
                 or_not_available(*last_successful_time),
                 or_not_available(*terminated),
             );

@@ -1,4 +1,4 @@
-//! fmi2Status as the master sees it.
+//! fmi2Status and fmi3Status as the master sees them (the same codes; FMI 3.0 has no Pending).
 //!
 //! The master keeps its own type rather than the `fmi` crate's `Fmi2Status`, whose conversion
 //! panics on a value outside the enumeration: an FMU under test may return one, and the master
@@ -35,8 +35,43 @@ impl Status {
         }
     }
 
+    /// An fmi3Status: the same codes without fmi2Pending (5 is outside FMI 3.0's enumeration).
+    pub fn from_raw3(s: u32) -> Status {
+        match Status::from_raw(s) {
+            Status::Pending => Status::Invalid(s),
+            st => st,
+        }
+    }
+
     pub fn is_success(self) -> bool {
         matches!(self, Status::Ok | Status::Warning)
+    }
+}
+
+/// The name of an FMI function in FMI `version` (2 or 3), from its FMI 2.0 name: the calls the
+/// master makes are written once, as FMI 2.0 names ("fmi2GetReal(x)"), and reported under the
+/// name the FMU's version gives them ("fmi3GetFloat64(x)").
+pub fn call_name(version: u8, call: &str) -> String {
+    let Some(rest) = call.strip_prefix("fmi2").filter(|_| version == 3) else {
+        return call.to_owned();
+    };
+    let rest = rest
+        .replacen("SetupExperiment", "EnterInitializationMode", 1)
+        .replacen("Real", "Float64", 1)
+        .replacen("Integer", "Int32", 1);
+    format!("fmi3{rest}")
+}
+
+/// A status as FMI `version` spells it (fmi2Discard, fmi3Discard).
+pub struct Spelled(pub Status, pub u8);
+
+impl fmt::Display for Spelled {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match (self.0, self.1) {
+            (Status::Invalid(x), 3) => write!(f, "invalid fmi3Status {x}"),
+            (s, 3) => f.write_str(&s.to_string().replacen("fmi2", "fmi3", 1)),
+            (s, _) => s.fmt(f),
+        }
     }
 }
 

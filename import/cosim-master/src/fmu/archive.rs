@@ -15,6 +15,9 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
 use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi3::import::Fmi3Import;
+use fmi::schema::minimal::MinModelDescription;
+use fmi::schema::traits::FmiModelDescription;
 use fmi::traits::FmiImport;
 
 use super::cache::{self, Trouble};
@@ -23,18 +26,71 @@ use crate::limits::{Budget, InflateError};
 
 pub(crate) type Archive = zip::ZipArchive<BufReader<File>>;
 
+/// An opened archive, by the fmiVersion of its modelDescription.xml.
+#[derive(Debug)]
+pub enum Import {
+    V2(Fmi2Import),
+    V3(Fmi3Import),
+}
+
+impl Import {
+    /// The directory the archive is extracted to.
+    pub fn archive_path(&self) -> &Path {
+        match self {
+            Import::V2(i) => i.archive_path(),
+            Import::V3(i) => i.archive_path(),
+        }
+    }
+
+    /// The co-simulation modelIdentifier, if the FMU declares co-simulation.
+    fn cs_model_identifier(&self) -> Option<&str> {
+        match self {
+            Import::V2(i) => i
+                .model_description()
+                .co_simulation
+                .as_ref()
+                .map(|c| c.model_identifier.as_str()),
+            Import::V3(i) => i
+                .model_description()
+                .co_simulation
+                .as_ref()
+                .map(|c| c.model_identifier.as_str()),
+        }
+    }
+
+    /// The library's path in the archive: `binaries/linux64/<id>.so` (FMI 2.0) or
+    /// `binaries/x86_64-linux/<id>.so` (FMI 3.0), the `fmi` crate's rule of each version.
+    fn shared_lib_path(&self, mid: &str) -> Result<PathBuf> {
+        Ok(match self {
+            Import::V2(i) => i.shared_lib_path(mid)?,
+            Import::V3(i) => i.shared_lib_path(mid)?,
+        })
+    }
+}
+
+/// The major FMI version of a modelDescription.xml: 2 or 3, anything else refused.
+pub fn fmi_major(xml: &str) -> Result<u8> {
+    let md = MinModelDescription::deserialize(xml)
+        .context("cannot parse modelDescription.xml (no fmiVersion or modelName)")?;
+    let v = md.fmi_version.trim();
+    match v.split('.').next() {
+        Some("2") if v.starts_with("2.") => Ok(2),
+        Some("3") if v.starts_with("3.") => Ok(3),
+        _ => bail!(
+            "fmiVersion is '{}', this master handles FMI 2.0 and FMI 3.0",
+            md.fmi_version.escape_debug()
+        ),
+    }
+}
+
 /// Read the archive, parse its modelDescription.xml with the `fmi` crate and extract the shared
 /// library the crate will load (its own platform-folder rule, through the binary cache when
 /// there is one) and the resources, inflating at most `unpack_limit` bytes in all.
-pub fn open(path: &Path, unpack_limit: u64) -> Result<Fmi2Import> {
+pub fn open(path: &Path, unpack_limit: u64) -> Result<Import> {
     open_with_cache(path, cache::default_dir().as_deref(), unpack_limit)
 }
 
-pub fn open_with_cache(
-    path: &Path,
-    cache_dir: Option<&Path>,
-    unpack_limit: u64,
-) -> Result<Fmi2Import> {
+pub fn open_with_cache(path: &Path, cache_dir: Option<&Path>, unpack_limit: u64) -> Result<Import> {
     let file = File::open(path).with_context(|| format!("cannot open {}", path.display()))?;
     let mut zip = zip::ZipArchive::new(BufReader::new(file)).context("not a zip archive")?;
     if let Some(name) = zip.file_names().find(|n| names::leads_out(n)) {
@@ -49,9 +105,11 @@ pub fn open_with_cache(
         .prefix("cosim-master")
         .tempdir_in(&temp)
         .with_context(|| format!("cannot create a temporary directory in {}", temp.display()))?;
-    let import = Fmi2Import::new(dir, &xml).context("cannot parse modelDescription.xml")?;
-    if let Some(cs) = &import.model_description().co_simulation {
-        let mid = &cs.model_identifier;
+    let import = match fmi_major(&xml)? {
+        2 => Import::V2(Fmi2Import::new(dir, &xml).context("cannot parse modelDescription.xml")?),
+        _ => Import::V3(Fmi3Import::new(dir, &xml).context("cannot parse modelDescription.xml")?),
+    };
+    if let Some(mid) = import.cs_model_identifier() {
         names::check_model_identifier(mid)?;
         let library = import.shared_lib_path(mid)?;
         let name = zip_name(&library);
@@ -385,7 +443,7 @@ mod tests {
             "cache-1",
             &[("modelDescription.xml", XML), (&name, "build 1")],
         );
-        let read = |import: &Fmi2Import| {
+        let read = |import: &Import| {
             let p = import.archive_path().join(&library);
             (
                 std::fs::read_to_string(&p).unwrap(),

@@ -1,5 +1,6 @@
-//! The fmi2CallbackLogger the master passes to every FMU, and the componentEnvironment that
-//! lets it name the instance and detect an FMU that passes back a foreign pointer.
+//! The loggers the master passes to every FMU (fmi2CallbackLogger, fmi3LogMessageCallback),
+//! and the componentEnvironment (instanceEnvironment) that lets them name the instance and
+//! detect an FMU that passes back a foreign pointer.
 
 use std::collections::HashSet;
 use std::ffi::{c_char, c_void, CStr};
@@ -8,7 +9,7 @@ use std::sync::Mutex;
 
 use fmi::fmi2::binding;
 
-use crate::status::Status;
+use crate::status::{Spelled, Status};
 
 unsafe extern "C" {
     /// Defined in csrc/logger.c: expands the printf-style message and calls
@@ -46,6 +47,10 @@ impl LogEnv {
             g.get_or_insert_with(HashSet::new).insert(env.address());
         }
         env
+    }
+
+    pub fn instance(&self) -> &str {
+        &self.instance
     }
 
     pub fn as_ptr(&self) -> *mut c_void {
@@ -117,7 +122,7 @@ unsafe fn opt_str<'a>(p: *const c_char) -> Option<std::borrow::Cow<'a, str>> {
     }
 }
 
-/// Called by csrc/logger.c for every message of every FMU.
+/// Called by csrc/logger.c for every message of every FMI 2.0 FMU.
 #[unsafe(no_mangle)]
 extern "C" fn cosim_master_log_sink(
     component_environment: *mut c_void,
@@ -132,43 +137,92 @@ extern "C" fn cosim_master_log_sink(
         // valid during the call (logger.c passes its own buffer for the message).
         let (instance, category, message) =
             unsafe { (opt_str(instance_name), opt_str(category), opt_str(message)) };
-        let env_instance = registered_instance(component_environment);
         let mut notes = Vec::new();
-        if env_instance.is_none() {
-            notes.push(format!(
-                "componentEnvironment {component_environment:p} is not the one passed to fmi2Instantiate"
-            ));
-        }
         if instance.is_none() {
             notes.push("instanceName is NULL".to_owned());
         }
-        if category.is_none() {
-            notes.push("category is NULL".to_owned());
-        }
-        let who = instance
-            .map(|s| s.into_owned())
-            .or(env_instance)
-            .unwrap_or_else(|| "?".to_owned());
-        if CAPTURE.load(Ordering::Relaxed) {
-            if let Ok(mut g) = CAPTURED.lock() {
-                g.push(LogMessage {
-                    instance: who,
-                    status: Status::from_raw(status),
-                    category: category.as_deref().unwrap_or("<NULL>").to_owned(),
-                    message: message.as_deref().unwrap_or("<NULL message>").to_owned(),
-                });
-            }
-            return;
-        }
-        let mut line = format!(
-            "[{who}] {} [{}]: {}",
-            Status::from_raw(status),
-            category.as_deref().unwrap_or("<NULL>"),
-            message.as_deref().unwrap_or("<NULL message>")
+        let status = Status::from_raw(status);
+        let instance = instance.map(|s| s.into_owned());
+        deliver(
+            component_environment,
+            instance,
+            (status, 2),
+            category,
+            message,
+            notes,
         );
-        if !notes.is_empty() {
-            line.push_str(&format!("  (master: {})", notes.join("; ")));
-        }
-        eprintln!("{line}");
     });
+}
+
+/// The fmi3LogMessageCallback the master passes to every FMI 3.0 FMU (not variadic: the
+/// message is already formatted; the instance is named by the instanceEnvironment).
+pub fn callback3() -> fmi::fmi3::binding::fmi3LogMessageCallback {
+    Some(log_message3)
+}
+
+unsafe extern "C" fn log_message3(
+    instance_environment: *mut c_void,
+    status: u32,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    // Never unwind into the FMU.
+    let _ = std::panic::catch_unwind(|| {
+        // SAFETY: the FMI logger contract: each string argument is NULL or NUL-terminated and
+        // valid during the call.
+        let (category, message) = unsafe { (opt_str(category), opt_str(message)) };
+        let status = Status::from_raw3(status);
+        deliver(
+            instance_environment,
+            None,
+            (status, 3),
+            category,
+            message,
+            Vec::new(),
+        );
+    });
+}
+
+/// Print (or keep, see [`capture_messages`]) one message; `instance` is the name the FMU gave,
+/// if any, else the one registered for `env`; the status is spelled as FMI `version` does.
+fn deliver(
+    env: *mut c_void,
+    instance: Option<String>,
+    (status, version): (Status, u8),
+    category: Option<std::borrow::Cow<'_, str>>,
+    message: Option<std::borrow::Cow<'_, str>>,
+    mut notes: Vec<String>,
+) {
+    let env_instance = registered_instance(env);
+    if env_instance.is_none() {
+        notes.insert(
+            0,
+            format!("componentEnvironment {env:p} is not the one passed at instantiation"),
+        );
+    }
+    if category.is_none() {
+        notes.push("category is NULL".to_owned());
+    }
+    let who = instance.or(env_instance).unwrap_or_else(|| "?".to_owned());
+    if CAPTURE.load(Ordering::Relaxed) {
+        if let Ok(mut g) = CAPTURED.lock() {
+            g.push(LogMessage {
+                instance: who,
+                status,
+                category: category.as_deref().unwrap_or("<NULL>").to_owned(),
+                message: message.as_deref().unwrap_or("<NULL message>").to_owned(),
+            });
+        }
+        return;
+    }
+    let mut line = format!(
+        "[{who}] {} [{}]: {}",
+        Spelled(status, version),
+        category.as_deref().unwrap_or("<NULL>"),
+        message.as_deref().unwrap_or("<NULL message>")
+    );
+    if !notes.is_empty() {
+        line.push_str(&format!("  (master: {})", notes.join("; ")));
+    }
+    eprintln!("{line}");
 }

@@ -12,6 +12,7 @@ pub use self::slave::{Slave, Status};
 use crate::cli::{Algorithm, ConnectionsStart, Grid};
 use crate::connect::Connection;
 use crate::sets::StartValue;
+use crate::status::{call_name, Spelled};
 use crate::variables::{Causality, FmuInfo, Value, VarType};
 use exchange::{CallError, Exchange};
 
@@ -27,10 +28,14 @@ pub struct CallFailure {
 
 impl fmt::Display for CallFailure {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        // The status as the call's FMI version spells it.
+        let version = if self.call.starts_with("fmi3") { 3 } else { 2 };
         write!(
             f,
             "{}: {} returned {}",
-            self.instance, self.call, self.status
+            self.instance,
+            self.call,
+            Spelled(self.status, version)
         )?;
         if let Some(t) = self.time {
             write!(f, " at t = {t}")?;
@@ -51,6 +56,8 @@ pub enum Outcome {
         t: f64,
         h: f64,
         steps: u64,
+        /// The FMU's major FMI version (2 or 3).
+        fmi_version: u8,
         last_successful_time: Option<f64>,
         terminated: Option<bool>,
     },
@@ -134,7 +141,7 @@ impl<S: Slave> Runner<'_, '_, S> {
     fn fail(&self, f: usize, call: &str, status: Status, time: Option<f64>) -> CallFailure {
         CallFailure {
             instance: self.plan.fmus[f].instance.clone(),
-            call: call.to_owned(),
+            call: call_name(self.slaves[f].fmi_version(), call),
             status,
             time,
         }
@@ -275,6 +282,7 @@ impl<S: Slave> Runner<'_, '_, S> {
             t,
             h,
             steps,
+            fmi_version: self.slaves[fmu].fmi_version(),
             last_successful_time: self.slaves[fmu].last_successful_time(),
             terminated: self.slaves[fmu].terminated(),
         }
@@ -367,7 +375,7 @@ pub fn terminate_all<S: Slave>(fmus: &[FmuInfo], slaves: &mut [S]) -> Vec<CallFa
         if !st.is_success() {
             failures.push(CallFailure {
                 instance: fmus[f].instance.clone(),
-                call: "fmi2Terminate".into(),
+                call: call_name(s.fmi_version(), "fmi2Terminate"),
                 status: st,
                 time: None,
             });

@@ -1,4 +1,5 @@
-//! The FMI 2.0 co-simulation calls the master makes, as a trait: the master loop is tested with
+//! The co-simulation calls the master makes (named as in FMI 2.0; an FMI 3.0 slave maps each to
+//! its FMI 3.0 function), as a trait: the master loop is tested with
 //! mock slaves and run with real FMUs ([`crate::fmu::FmuSlave`]).
 
 pub use crate::status::Status;
@@ -19,4 +20,8 @@ pub trait Slave {
     /// fmi2GetBooleanStatus(fmi2Terminated); None if the call does not succeed.
     fn terminated(&mut self) -> Option<bool>;
     fn terminate(&mut self) -> Status;
+    /// The FMU's major FMI version (2 or 3): it names the calls in the master's messages.
+    fn fmi_version(&self) -> u8 {
+        2
+    }
 }

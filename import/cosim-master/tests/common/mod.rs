@@ -159,6 +159,42 @@ const GAIN_XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 </fmiModelDescription>
 "#;
 
+/// PLANT_XML as FMI 3.0 (the same names and value references, plus the independent `time`).
+const PLANT3_XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="fixture plant" instantiationToken="{fixture-Plant}" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="Plant" canHandleVariableCommunicationStepSize="true" mightReturnEarlyFromDoStep="true"/>
+  <ModelVariables>
+    <Float64 name="x" valueReference="0" causality="output" variability="continuous" initial="exact" start="1"/>
+    <Float64 name="u" valueReference="1" causality="input" variability="continuous" start="0"/>
+    <Float64 name="a" valueReference="2" causality="parameter" variability="fixed" initial="exact" start="1"/>
+    <Float64 name="limit" valueReference="3" causality="parameter" variability="fixed" start="1e9"/>
+    <Int32 name="substeps" valueReference="10" causality="parameter" variability="fixed" start="10"/>
+    <Boolean name="negative" valueReference="20" causality="output" variability="discrete"/>
+    <Float64 name="time" valueReference="30" causality="independent" variability="continuous"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="0"/><Output valueReference="20"/>
+  </ModelStructure>
+</fmiModelDescription>
+"#;
+
+/// GAIN_XML as FMI 3.0.
+const GAIN3_XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="fixture gain" instantiationToken="{fixture-Gain}" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="Gain" canHandleVariableCommunicationStepSize="true"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="30" causality="independent" variability="continuous"/>
+    <Float64 name="x" valueReference="0" causality="input" variability="continuous" start="0"/>
+    <Float64 name="u" valueReference="1" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="g" valueReference="2" causality="parameter" variability="fixed" start="1"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="1"/>
+    <InitialUnknown valueReference="1"/>
+  </ModelStructure>
+</fmiModelDescription>
+"#;
+
 /// The names of [`odd_names_xml`]'s variables x, u, negative and a, in that order.
 pub const ODD_NAMES: [&str; 4] = ["A[1,2]", "say \"hi\"", "two\nlines", "a,b"];
 
@@ -172,8 +208,9 @@ fn odd_names_xml() -> String {
 }
 
 /// Build the fixture FMU `Plant`, `OddNames` (Plant's, see [`ODD_NAMES`]), `Gain` or
-/// `GainWithoutDoStep` (Gain's library without fmi2DoStep) from tests/fixture/fixture.c with the
-/// system C compiler (`cc`), once per test process; a test fails if it cannot be built
+/// `GainWithoutDoStep` (Gain's library without fmi2DoStep) from tests/fixture/fixture.c, or
+/// `Plant3` and `Gain3` (the same as FMI 3.0 FMUs, modelIdentifiers Plant and Gain) from
+/// tests/fixture/fixture3.c, with the system C compiler (`cc`), once per test process; a test fails if it cannot be built
 /// (scripts/setup.sh installs gcc).
 pub fn fixture_fmu(name: &str) -> PathBuf {
     use std::collections::HashMap;
@@ -188,8 +225,11 @@ pub fn fixture_fmu(name: &str) -> PathBuf {
 }
 
 fn build_fixture(name: &str) -> PathBuf {
+    let fmi3 = name.ends_with('3');
     // (defines, modelDescription.xml, model identifier)
     let (defines, xml, id): (&[&str], _, _) = match name {
+        "Plant3" => (&["FIXTURE_PLANT"], PLANT3_XML.to_owned(), "Plant"),
+        "Gain3" => (&["FIXTURE_GAIN"], GAIN3_XML.to_owned(), "Gain"),
         "Plant" => (&["FIXTURE_PLANT"], PLANT_XML.to_owned(), "Plant"),
         // Plant's library under names a CSV must quote.
         "OddNames" => (&["FIXTURE_PLANT"], odd_names_xml(), "Plant"),
@@ -206,7 +246,10 @@ fn build_fixture(name: &str) -> PathBuf {
     // Unique temporary names, renamed into place: safe if two test processes build at once.
     let pid = std::process::id();
     let so = dir.join(format!("{name}.{pid}.so"));
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixture/fixture.c");
+    let source = if fmi3 { "fixture3.c" } else { "fixture.c" };
+    let src = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixture")
+        .join(source);
     let status = Command::new("cc")
         .args(["-shared", "-fPIC", "-O2", "-fvisibility=hidden"])
         .args(defines.iter().map(|d| format!("-D{d}")))
@@ -232,7 +275,9 @@ fn build_fixture(name: &str) -> PathBuf {
         zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Stored);
     zip.start_file("modelDescription.xml", opts).unwrap();
     zip.write_all(xml.as_bytes()).unwrap();
-    zip.start_file(format!("binaries/linux64/{id}.so"), opts)
+    // FMI 2.0's platform folder, or FMI 3.0's platform tuple.
+    let platform = if fmi3 { "x86_64-linux" } else { "linux64" };
+    zip.start_file(format!("binaries/{platform}/{id}.so"), opts)
         .unwrap();
     zip.write_all(&std::fs::read(&so).unwrap()).unwrap();
     zip.finish().unwrap();
