@@ -64,8 +64,10 @@ pub fn write<S: Slave, W: Write>(
         let var = &fmus[f].vars[v];
         let value = read(&mut slaves[f], var.vr, var.ty).map_err(|call| {
             io::Error::other(format!(
-                "{}: {call}({}) failed after initialization",
-                fmus[f].instance, var.name
+                "{}: {}({}) failed after initialization",
+                fmus[f].instance,
+                crate::status::call_name(slaves[f].fmi_version(), call),
+                var.name
             ))
         })?;
         line.clear();

@@ -1,4 +1,4 @@
-//! cosim-master: a small FMI 2.0 co-simulation master built on the `fmi` crate.
+//! cosim-master: a small FMI 2.0 and FMI 3.0 co-simulation master built on the `fmi` crate.
 //!
 //! * [`cli`]: command line and communication grid, [`paths`]: outputs that would overwrite an
 //!   input,
@@ -6,8 +6,8 @@
 //! * [`connect`]: the connect-by-name rule, [`sets`]: `--set` resolution,
 //! * [`ssp`]: `--ssp FILE`, a system file's components, connections, bindings and grid,
 //! * [`sim`]: the Gauss-Seidel / Jacobi master loop over the [`sim::Slave`] trait,
-//! * [`fmu`]: FMUs loaded with the `fmi` crate, implementing [`sim::Slave`] (all of the
-//!   crate's `unsafe` code),
+//! * [`fmu`]: FMUs of either version loaded with the `fmi` crate, implementing [`sim::Slave`]
+//!   (all of the crate's `unsafe` code),
 //! * [`limits`]: how much one archive may unpack (`--unpack-limit`),
 //! * [`csv`]: the result file, [`report`]: what the run prints and its exit code.
 #![deny(unsafe_op_in_unsafe_fn)]

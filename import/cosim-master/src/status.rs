@@ -88,3 +88,33 @@ impl fmt::Display for Status {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn calls_and_statuses_are_named_by_the_fmus_version() {
+        for (two, three) in [
+            ("fmi2DoStep", "fmi3DoStep"),
+            ("fmi2GetReal", "fmi3GetFloat64"),
+            ("fmi2SetReal(x)", "fmi3SetFloat64(x)"),
+            ("fmi2SetInteger(n)", "fmi3SetInt32(n)"),
+            ("fmi2GetBoolean", "fmi3GetBoolean"),
+            ("fmi2SetupExperiment", "fmi3EnterInitializationMode"),
+            ("fmi2Terminate", "fmi3Terminate"),
+        ] {
+            assert_eq!(call_name(3, two), three);
+            assert_eq!(call_name(2, two), two);
+        }
+        assert_eq!(Spelled(Status::Discard, 3).to_string(), "fmi3Discard");
+        assert_eq!(Spelled(Status::Discard, 2).to_string(), "fmi2Discard");
+        assert_eq!(Status::from_raw3(5), Status::Invalid(5));
+        assert_eq!(
+            Spelled(Status::from_raw3(5), 3).to_string(),
+            "invalid fmi3Status 5"
+        );
+        assert_eq!(Status::from_raw(5), Status::Pending);
+        assert_eq!(Status::from_raw3(2), Status::Discard);
+    }
+}

@@ -74,8 +74,18 @@ fn refused_untouched(root: &Path, tmp: &Path, cache: &Path, fmu: &Path, message:
 
 #[test]
 fn a_model_identifier_with_a_path_is_refused_and_nothing_outside_is_touched() {
-    let plant = fixture_fmu("Plant");
-    let (root, tmp, cache) = tree("names-identifier");
+    crafted_identifiers("Plant", "names-identifier");
+}
+
+/// The same refusals of an FMI 3.0 archive (its library under binaries/x86_64-linux/).
+#[test]
+fn fmi3_a_model_identifier_with_a_path_is_refused_and_nothing_outside_is_touched() {
+    crafted_identifiers("Plant3", "names-identifier-fmi3");
+}
+
+fn crafted_identifiers(fixture: &str, scratch: &str) {
+    let plant = fixture_fmu(fixture);
+    let (root, tmp, cache) = tree(scratch);
     let entries = read_entries(&plant);
     let absolute = root.join("victim/authorized_keys");
     let absolute = absolute.to_str().unwrap();
@@ -124,8 +134,19 @@ fn a_model_identifier_with_a_path_is_refused_and_nothing_outside_is_touched() {
 
 #[test]
 fn resources_leading_out_or_linking_are_refused_and_nothing_outside_is_touched() {
-    let plant = fixture_fmu("Plant");
-    let (root, tmp, cache) = tree("names-resources");
+    crafted_resources("Plant", "linux64", "names-resources");
+}
+
+/// The same refusals of an FMI 3.0 archive.
+#[test]
+fn fmi3_resources_leading_out_or_linking_are_refused_and_nothing_outside_is_touched() {
+    crafted_resources("Plant3", "x86_64-linux", "names-resources-fmi3");
+}
+
+/// `fixture`'s archive (its library in binaries/`platform`/) with crafted entries.
+fn crafted_resources(fixture: &str, platform: &str, scratch: &str) {
+    let plant = fixture_fmu(fixture);
+    let (root, tmp, cache) = tree(scratch);
     let entries = read_entries(&plant);
     let cases: [(Entry, &str); 5] = [
         (
@@ -163,14 +184,15 @@ fn resources_leading_out_or_linking_are_refused_and_nothing_outside_is_touched()
         .filter(|e| !e.name.ends_with(".so"))
         .cloned()
         .collect();
+    let library = format!("binaries/{platform}/Plant.so");
     crafted.push(Entry::symlink(
-        "binaries/linux64/Plant.so",
+        &library,
         root.join("victim/authorized_keys.so").to_str().unwrap(),
     ));
     let fmu = root.join("fmus/binary-link.fmu");
     write_zip(&fmu, &crafted);
-    let message = "archive entry 'binaries/linux64/Plant.so' is a symbolic link";
-    refused_untouched(&root, &tmp, &cache, &fmu, message);
+    let message = format!("archive entry '{library}' is a symbolic link");
+    refused_untouched(&root, &tmp, &cache, &fmu, &message);
 
     // The same archive without the bad entry runs.
     let mut fine = entries;

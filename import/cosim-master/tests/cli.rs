@@ -247,6 +247,10 @@ fn binary_help_and_usage_errors() {
     let (code, stdout, _) = common::run(&["--help"]);
     assert_eq!(code, 0);
     assert!(stdout.contains("--algorithm") && stdout.contains("EXIT CODES"));
+    assert!(
+        stdout.contains("FMI 2.0 and FMI 3.0 co-simulation master"),
+        "{stdout}"
+    );
     let (code, _, stderr) = common::run(&["--step", "0.1"]);
     assert_eq!(code, 2);
     assert!(stderr.starts_with("error: "), "{stderr}");

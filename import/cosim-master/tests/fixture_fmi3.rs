@@ -155,6 +155,6 @@ fn fmi3_discard_is_reported_with_the_same_last_successful_time() {
     assert_eq!(seen[0], seen[1], "FMI 2.0 vs FMI 3.0");
     let (last, rows, t) = &seen[0];
     let last: f64 = last.parse().unwrap();
-    assert!(last >= 0.13 && last < 0.14, "{last}");
+    assert!((0.13..0.14).contains(&last), "{last}");
     assert_eq!((*rows, *t), (14, 0.13));
 }

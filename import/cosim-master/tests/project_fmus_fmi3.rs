@@ -262,7 +262,7 @@ fn a_fall_of_the_fmi3_plant_is_the_same_discard_at_the_same_time() {
     let upto = |l: &str| l.split("; terminated").next().unwrap().to_owned();
     assert_eq!(upto(&line2), upto(&line3));
     let last: f64 = upto(&line2).rsplit("= ").next().unwrap().parse().unwrap();
-    assert!(last > 0.2 && last < 1.0, "{last}");
+    assert!((0.2..1.0).contains(&last), "{last}");
     let (_, differing) = compare(&csv2, &csv3, "open-loop fall, FMI 3.0 vs FMI 2.0");
     assert_eq!(differing, 0);
 }

@@ -1,7 +1,8 @@
 //! The text of `--help`: every option, the environment and the exit codes.
 
 pub const USAGE: &str = "\
-cosim-master: FMI 2.0 co-simulation master (Gauss-Seidel or Jacobi, fixed communication step)
+cosim-master: FMI 2.0 and FMI 3.0 co-simulation master (Gauss-Seidel or Jacobi, fixed
+communication step); one system may mix FMUs of both versions
 
 USAGE:
     cosim-master --fmu PATH [--fmu PATH ...] --step H --stop T [--start T0]
@@ -13,7 +14,8 @@ USAGE:
                  [other options as above] --out CSV
 
 OPTIONS:
-    --fmu PATH        FMI 2.0 co-simulation FMU (.fmu archive). Repeatable; the order is the
+    --fmu PATH        FMI 2.0 or FMI 3.0 co-simulation FMU (.fmu archive; the version is its
+                      modelDescription.xml's fmiVersion). Repeatable; the order is the
                       Gauss-Seidel stepping order. The instance name is the FMU's modelIdentifier.
     --ssp FILE        run the system of an SSP file instead of --fmu: components under their
                       .ssd names (one FMU may appear twice), the .ssd's connections, its
@@ -34,8 +36,9 @@ OPTIONS:
                       in initialization and every FMU's first fmi2DoStep sees 0 (0.0, false)
                       on each connected input (as fmpy.ssp does)
     --set I.V=VALUE   start value for variable V of instance I, set before
-                      fmi2EnterInitializationMode; parsed as the declared type (Real, Integer,
-                      Boolean: true/false/1/0). Repeatable; several I.V=VALUE may follow one --set.
+                      fmi2EnterInitializationMode (fmi3EnterInitializationMode); parsed as the
+                      declared type (Real, Integer, Boolean: true/false/1/0; FMI 3.0's Float64,
+                      Int32, Boolean). Repeatable; several I.V=VALUE may follow one --set.
     --out CSV         result file: time and every output and input of every FMU (I.V columns),
                       one row at T0 after initialization and one per communication step
                       (see RESULT FILES)
@@ -60,7 +63,9 @@ OPTIONS:
 
 CONNECTIONS (--fmu; --ssp takes the .ssd's):
     Every input of an FMU is connected to the output of the same name of another FMU (Real,
-    Integer and Boolean; types must agree). Unmatched inputs keep their start values.
+    Integer and Boolean, i.e. FMI 3.0's Float64, Int32 and Boolean; types must agree; the
+    versions may differ). Unmatched inputs keep their start values. FMI 3.0's independent
+    variable (time) is neither connected, nor settable, nor a column.
 
 ALGORITHMS:
     gauss-seidel  for each FMU in --fmu order: set its inputs from the latest outputs of the
@@ -83,7 +88,8 @@ RESULT FILES:
     a formula, so import the files as data.
 
 ARCHIVES:
-    A modelIdentifier must be one safe file name (1 to 128 of A-Z a-z 0-9 _ - ., starting with
+    The same rules for FMI 2.0 and FMI 3.0 archives (library binaries/linux64/ID.so, or
+    binaries/x86_64-linux/ID.so for FMI 3.0). A modelIdentifier must be one safe file name (1 to 128 of A-Z a-z 0-9 _ - ., starting with
     a letter, digit or _); resources/ entries must be relative paths without '.', '..' or empty
     components, and not symbolic links. An archive breaking a rule is refused (exit code 1)
     before any file is written. Files are extracted into a fresh directory under TMPDIR
@@ -102,6 +108,7 @@ ENVIRONMENT:
 EXIT CODES:
     0 success   1 error (files, model description, instantiation, initialization)
     2 usage error (options, the time grid, an output file that is an input)
-    3 an FMU returned fmi2Discard from fmi2DoStep (result written up to the last completed
-    communication point)   4 an FMU returned fmi2Error/fmi2Fatal while stepping
+    3 an FMU returned fmi2Discard from fmi2DoStep (fmi3Discard from fmi3DoStep; result written
+    up to the last completed communication point)   4 an FMU returned fmi2Error/fmi2Fatal
+    (fmi3Error/fmi3Fatal) while stepping
 ";

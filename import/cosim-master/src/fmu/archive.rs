@@ -376,6 +376,79 @@ mod tests {
         std::fs::remove_file(path).unwrap();
     }
 
+    const XML3: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="m" instantiationToken="{g}">
+  <CoSimulation modelIdentifier="M"/>
+  <ModelVariables>
+    <Float64 name="x" valueReference="0" causality="output" variability="continuous" initial="exact" start="1"/>
+  </ModelVariables>
+  <ModelStructure><Output valueReference="0"/></ModelStructure>
+</fmiModelDescription>
+"#;
+
+    #[test]
+    fn fmi3_takes_its_binary_from_the_platform_tuple_folder() {
+        let path = archive(
+            "selective3",
+            &[
+                ("modelDescription.xml", XML3),
+                ("binaries/x86_64-linux/M.so", "this platform"),
+                ("binaries/linux64/M.so", "FMI 2.0's folder"),
+                ("binaries/aarch64-linux/M.so", "other"),
+                ("documentation/index.html", "docs"),
+                ("resources/table.txt", "1 2 3"),
+            ],
+        );
+        let import = open_with_cache(&path, None, DEFAULT_UNPACK_LIMIT).unwrap();
+        assert!(matches!(import, Import::V3(_)), "{import:?}");
+        assert_eq!(
+            files_under(import.archive_path()),
+            ["binaries/x86_64-linux/M.so", "resources/table.txt"]
+        );
+        let text =
+            std::fs::read_to_string(import.archive_path().join("binaries/x86_64-linux/M.so"));
+        assert_eq!(text.unwrap(), "this platform");
+        std::fs::remove_file(path).unwrap();
+        // Without it: refused by name, not taken from FMI 2.0's folder.
+        let path = archive(
+            "missing3",
+            &[
+                ("modelDescription.xml", XML3),
+                ("binaries/linux64/M.so", "2.0"),
+            ],
+        );
+        let err = format!(
+            "{:#}",
+            open_with_cache(&path, None, DEFAULT_UNPACK_LIMIT).unwrap_err()
+        );
+        assert!(
+            err.contains("the archive has no binaries/x86_64-linux/M.so"),
+            "{err}"
+        );
+        std::fs::remove_file(path).unwrap();
+    }
+
+    #[test]
+    fn only_fmi_2_and_3_are_opened() {
+        assert_eq!(fmi_major(XML).unwrap(), 2);
+        assert_eq!(fmi_major(XML3).unwrap(), 3);
+        for v in ["1.0", "4.0", "3", "30.0", ""] {
+            let xml = XML3.replace("fmiVersion=\"3.0\"", &format!("fmiVersion=\"{v}\""));
+            let e = fmi_major(&xml).unwrap_err().to_string();
+            assert_eq!(
+                e,
+                format!("fmiVersion is '{v}', this master handles FMI 2.0 and FMI 3.0")
+            );
+            let path = archive("version", &[("modelDescription.xml", &xml)]);
+            let e = format!(
+                "{:#}",
+                open_with_cache(&path, None, DEFAULT_UNPACK_LIMIT).unwrap_err()
+            );
+            assert!(e.contains("this master handles FMI 2.0 and FMI 3.0"), "{e}");
+            std::fs::remove_file(path).unwrap();
+        }
+    }
+
     #[test]
     fn an_entry_leaving_the_directory_is_refused() {
         let cases = [
@@ -392,13 +465,15 @@ mod tests {
             ),
         ];
         for (tag, entry, message) in cases {
-            let path = archive(tag, &[("modelDescription.xml", XML), (entry, "x")]);
-            let err = format!(
-                "{:#}",
-                open_with_cache(&path, None, DEFAULT_UNPACK_LIMIT).unwrap_err()
-            );
-            assert!(err.contains(message), "{err}");
-            std::fs::remove_file(path).unwrap();
+            for xml in [XML, XML3] {
+                let path = archive(tag, &[("modelDescription.xml", xml), (entry, "x")]);
+                let err = format!(
+                    "{:#}",
+                    open_with_cache(&path, None, DEFAULT_UNPACK_LIMIT).unwrap_err()
+                );
+                assert!(err.contains(message), "{err}");
+                std::fs::remove_file(path).unwrap();
+            }
         }
     }
 

@@ -100,3 +100,61 @@ fn variable3(v: &md3::Variable, a: &dyn AbstractVariableTrait) -> VarInfo {
         start,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi::schema::traits::FmiModelDescription;
+
+    #[test]
+    fn fmi3_float64_int32_boolean_are_real_integer_boolean_and_the_rest_other() {
+        let xml = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="m" instantiationToken="{g}">
+  <CoSimulation modelIdentifier="M"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="9" causality="independent" variability="continuous"/>
+    <Float64 name="x" valueReference="0" causality="output" variability="continuous" initial="exact" start="1.5"/>
+    <Int32 name="n" valueReference="1" causality="parameter" variability="fixed" start="-3"/>
+    <Boolean name="b" valueReference="2" causality="input" variability="discrete" start="true"/>
+    <Float32 name="f" valueReference="3" causality="input" variability="continuous" start="1"/>
+    <Float64 name="v" valueReference="4" causality="parameter" variability="fixed" start="1 2"><Dimension start="2"/></Float64>
+    <Float64 name="c" valueReference="5" causality="calculatedParameter" variability="fixed"/>
+  </ModelVariables>
+  <ModelStructure><Output valueReference="0"/></ModelStructure>
+</fmiModelDescription>
+"#;
+        let md = md3::Fmi3ModelDescription::deserialize(xml).unwrap();
+        let info = fmu_info3("inst", &md);
+        assert_eq!(info.instance, "inst");
+        let got: Vec<_> = info
+            .vars
+            .iter()
+            .map(|v| (v.name.as_str(), v.vr, v.ty, v.causality, v.start))
+            .collect();
+        use Causality as C;
+        assert_eq!(
+            got,
+            [
+                ("time", 9, VarType::Real, C::Independent, None),
+                ("x", 0, VarType::Real, C::Output, Some(Value::Real(1.5))),
+                (
+                    "n",
+                    1,
+                    VarType::Integer,
+                    C::Parameter,
+                    Some(Value::Integer(-3))
+                ),
+                (
+                    "b",
+                    2,
+                    VarType::Boolean,
+                    C::Input,
+                    Some(Value::Boolean(true))
+                ),
+                ("f", 3, VarType::Other, C::Input, None),
+                ("v", 4, VarType::Other, C::Parameter, None),
+                ("c", 5, VarType::Real, C::CalculatedParameter, None),
+            ]
+        );
+    }
+}

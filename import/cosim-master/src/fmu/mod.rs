@@ -70,9 +70,10 @@ pub struct FmuSlave {
     inner: Inner,
 }
 
+/// Boxed: the bindings are large tables of function pointers (one indirection per call).
 enum Inner {
-    V2(Fmi2Slave),
-    V3(Fmi3Slave),
+    V2(Box<Fmi2Slave>),
+    V3(Box<Fmi3Slave>),
 }
 
 impl FmuSlave {
@@ -102,11 +103,11 @@ impl FmuSlave {
         let (inner, d, fmi_version) = match import {
             Import::V2(i) => {
                 let (s, d) = Fmi2Slave::new(path, i, instance)?;
-                (Inner::V2(s), d, 2)
+                (Inner::V2(Box::new(s)), d, 2)
             }
             Import::V3(i) => {
                 let (s, d) = Fmi3Slave::new(path, i, instance)?;
-                (Inner::V3(s), d, 3)
+                (Inner::V3(Box::new(s)), d, 3)
             }
         };
         Ok(FmuSlave {

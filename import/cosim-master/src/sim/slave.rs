@@ -15,9 +15,11 @@ pub trait Slave {
     fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Status;
     fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Status;
     fn do_step(&mut self, t: f64, h: f64) -> Status;
-    /// fmi2GetRealStatus(fmi2LastSuccessfulTime); None if the call does not succeed.
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime); None if the call does not succeed. FMI 3.0:
+    /// the lastSuccessfulTime of the last fmi3DoStep (None before one).
     fn last_successful_time(&mut self) -> Option<f64>;
-    /// fmi2GetBooleanStatus(fmi2Terminated); None if the call does not succeed.
+    /// fmi2GetBooleanStatus(fmi2Terminated); None if the call does not succeed. FMI 3.0: the
+    /// terminateSimulation of the last fmi3DoStep (None before one).
     fn terminated(&mut self) -> Option<bool>;
     fn terminate(&mut self) -> Status;
     /// The FMU's major FMI version (2 or 3): it names the calls in the master's messages.

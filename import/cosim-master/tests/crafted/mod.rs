@@ -78,7 +78,8 @@ pub fn read_entries(fmu: &Path) -> Vec<Entry> {
 }
 
 /// `entries` with the modelIdentifier in modelDescription.xml replaced by `id` and the binary
-/// `binaries/linux64/<old>.so` renamed `binaries/linux64/<id>.so`.
+/// `binaries/linux64/<old>.so` (or FMI 3.0's `binaries/x86_64-linux/<old>.so`) renamed
+/// `<id>.so` in the same folder.
 pub fn with_model_identifier(entries: &[Entry], old: &str, id: &str) -> Vec<Entry> {
     let xml_id = id
         .replace('&', "&amp;")
@@ -94,8 +95,13 @@ pub fn with_model_identifier(entries: &[Entry], old: &str, id: &str) -> Vec<Entr
                     &format!("modelIdentifier=\"{xml_id}\""),
                 );
                 e.data = xml.into_bytes();
-            } else if e.name == format!("binaries/linux64/{old}.so") {
-                e.name = format!("binaries/linux64/{id}.so");
+            } else {
+                // FMI 2.0's platform folder or FMI 3.0's platform tuple.
+                for platform in ["linux64", "x86_64-linux"] {
+                    if e.name == format!("binaries/{platform}/{old}.so") {
+                        e.name = format!("binaries/{platform}/{id}.so");
+                    }
+                }
             }
             e
         })
