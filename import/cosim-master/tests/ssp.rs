@@ -104,8 +104,14 @@ fn g2() -> String {
 
 /// An .ssp in scratch directory `dir` with `ssd`, the two fixture FMUs and `files`.
 fn archive(dir: &str, ssd: &str, files: &[(&str, String)]) -> PathBuf {
-    let gain = std::fs::read(fixture_fmu("Gain")).unwrap();
-    let plant = std::fs::read(fixture_fmu("Plant")).unwrap();
+    archive_of(dir, ssd, files, ("Gain", "Plant"))
+}
+
+/// [`archive`] with the fixtures `(gain, plant)` as resources/Gain.fmu and resources/Plant.fmu
+/// (`Gain3`, `Plant3`: the FMI 3.0 ones).
+fn archive_of(dir: &str, ssd: &str, files: &[(&str, String)], fmus: (&str, &str)) -> PathBuf {
+    let gain = std::fs::read(fixture_fmu(fmus.0)).unwrap();
+    let plant = std::fs::read(fixture_fmu(fmus.1)).unwrap();
     let path = scratch(dir).join("system.ssp");
     let mut zip = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
     let opts = zip::write::SimpleFileOptions::default();
@@ -153,6 +159,30 @@ fn expected(x0: f64, a: f64, g: f64, n: i32, h: f64, steps: usize) -> Vec<f64> {
         out.push(x);
     }
     out
+}
+
+#[test]
+fn a_system_of_fmi3_or_mixed_fmus_gives_the_same_rows_bit_for_bit() {
+    let files = [("parameters/g1.ssv", g1()), ("parameters/g2.ssv", g2())];
+    let mut results = Vec::new();
+    for fmus in [
+        ("Gain", "Plant"),
+        ("Gain3", "Plant3"),
+        ("Gain", "Plant3"),
+        ("Gain3", "Plant"),
+    ] {
+        let dir = format!("ssp-fmi3-{}-{}", fmus.0, fmus.1);
+        let path = archive_of(&dir, &ssd(), &files, fmus);
+        let (code, stdout, stderr, out) = run_ssp(&path, &[]);
+        assert_eq!(code, 0, "{fmus:?}:\n{stdout}\n{stderr}");
+        assert!(stdout.contains("  G1.u -> P.u (Real)"), "{stdout}");
+        results.push((fmus, std::fs::read_to_string(out).unwrap()));
+    }
+    let (_, fmi2) = &results[0];
+    assert!(fmi2.lines().count() > 10, "{fmi2}");
+    for (fmus, csv) in &results[1..] {
+        assert_eq!(csv, fmi2, "{fmus:?} against FMI 2.0");
+    }
 }
 
 #[test]
