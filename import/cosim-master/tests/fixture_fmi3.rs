@@ -158,3 +158,36 @@ fn fmi3_discard_is_reported_with_the_same_last_successful_time() {
     assert!((0.13..0.14).contains(&last), "{last}");
     assert_eq!((*rows, *t), (14, 0.13));
 }
+
+#[test]
+fn fmi3_initial_values_are_the_fmi2_ones() {
+    let mut files = Vec::new();
+    for (gain, plant) in [("Gain", "Plant"), ("Gain3", "Plant3")] {
+        let dir = scratch(&format!("fmi3-initial-{plant}"));
+        let iv = dir.join("initial.csv");
+        let (g, p) = (path(gain), path(plant));
+        let mut args = vec!["--fmu", &g, "--fmu", &p, "--step", "0.1", "--stop", "0.2"];
+        args.extend(SETS);
+        let (out, iv_s) = (dir.join("out.csv"), iv.to_str().unwrap().to_owned());
+        args.extend(["--out", out.to_str().unwrap(), "--initial-values", &iv_s]);
+        let (code, stdout, stderr) = run(&args);
+        assert_eq!(code, 0, "{stdout}\n{stderr}");
+        files.push(std::fs::read_to_string(&iv).unwrap());
+    }
+    // Every parameter and --set variable, with the value the FMU reports.
+    for line in [
+        "Plant.a,parameter,0.5,0.5",
+        "Plant.substeps,parameter,4,4",
+        "Plant.x,output,-0.25,-0.25",
+        "Gain.g,parameter,2.0,2.0",
+        "Plant.limit,parameter,,1000000000.0",
+    ] {
+        assert!(
+            files[0].lines().any(|l| l == line),
+            "no {line} in:\n{}",
+            files[0]
+        );
+    }
+    assert_eq!(files[0], files[1]);
+    assert!(!files[1].contains(".time,"), "{}", files[1]);
+}

@@ -1,6 +1,7 @@
 //! "A communication step allocates nothing": the master loop over real FMUs (the C fixtures,
 //! loaded through the `fmi` crate) writing a CSV row every step, counted by a global allocator.
-//! The allocations of a 1000-step run must equal those of a 10-step run.
+//! The allocations of a 1000-step run must equal those of a 10-step run, for FMI 2.0, FMI 3.0
+//! and mixed systems.
 
 mod common;
 
@@ -41,9 +42,10 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static ALLOCATOR: Counting = Counting;
 
-/// Allocations made inside `sim::run` for a run of `steps` steps of Gain + Plant.
-fn allocations(steps: u32, algorithm: Algorithm, output_every: u64) -> u64 {
-    let (gain, plant) = (common::fixture_fmu("Gain"), common::fixture_fmu("Plant"));
+/// Allocations made inside `sim::run` for a run of `steps` steps of the fixtures `fmus` (Gain +
+/// Plant, in FMI 2.0 or FMI 3.0).
+fn allocations(fmus: (&str, &str), steps: u32, algorithm: Algorithm, output_every: u64) -> u64 {
+    let (gain, plant) = (common::fixture_fmu(fmus.0), common::fixture_fmu(fmus.1));
     let mut slaves = vec![
         FmuSlave::load(&gain).unwrap(),
         FmuSlave::load(&plant).unwrap(),
@@ -70,14 +72,20 @@ fn allocations(steps: u32, algorithm: Algorithm, output_every: u64) -> u64 {
 
 #[test]
 fn the_stepping_loop_allocates_nothing() {
-    for (algorithm, every) in [
-        (Algorithm::GaussSeidel, 1),
-        (Algorithm::Jacobi, 1),
-        (Algorithm::GaussSeidel, 7),
-    ] {
-        let short = allocations(10, algorithm, every);
-        let long = allocations(1000, algorithm, every);
-        println!("{algorithm:?}, a row every {every} steps: {short} allocations for 10 steps, {long} for 1000");
-        assert_eq!(short, long, "{algorithm:?}: the stepping loop allocates");
+    let systems = [("Gain", "Plant"), ("Gain3", "Plant3"), ("Gain", "Plant3")];
+    for fmus in systems {
+        for (algorithm, every) in [
+            (Algorithm::GaussSeidel, 1),
+            (Algorithm::Jacobi, 1),
+            (Algorithm::GaussSeidel, 7),
+        ] {
+            let short = allocations(fmus, 10, algorithm, every);
+            let long = allocations(fmus, 1000, algorithm, every);
+            println!("{fmus:?} {algorithm:?}, a row every {every} steps: {short} allocations for 10 steps, {long} for 1000");
+            assert_eq!(
+                short, long,
+                "{fmus:?} {algorithm:?}: the stepping loop allocates"
+            );
+        }
     }
 }
