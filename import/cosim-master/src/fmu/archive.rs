@@ -15,12 +15,12 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
 use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi3::import::Fmi3Import;
 use fmi::schema::minimal::MinModelDescription;
 use fmi::schema::traits::FmiModelDescription;
 use fmi::traits::FmiImport;
 
 use super::cache::{self, Trouble};
+use super::md3::{self, Md3};
 use super::names;
 use crate::limits::{Budget, InflateError};
 
@@ -30,7 +30,30 @@ pub(crate) type Archive = zip::ZipArchive<BufReader<File>>;
 #[derive(Debug)]
 pub enum Import {
     V2(Fmi2Import),
-    V3(Fmi3Import),
+    V3(Fmi3Archive),
+}
+
+/// An extracted FMI 3.0 archive: its directory and the master's reading of its model
+/// description ([`md3`]; the `fmi` crate is used for the binding only).
+#[derive(Debug)]
+pub struct Fmi3Archive {
+    dir: tempfile::TempDir,
+    pub md: Md3,
+}
+
+impl Fmi3Archive {
+    pub fn archive_path(&self) -> &Path {
+        self.dir.path()
+    }
+
+    /// `binaries/<arch>-<os>/<id>.so`: FMI 3.0's platform tuple (the `fmi` crate's table).
+    pub fn shared_lib_path(&self, mid: &str) -> Result<PathBuf> {
+        use std::env::consts::{ARCH, DLL_SUFFIX, OS};
+        let folder = fmi::fmi3::platform_folder(OS, ARCH)?;
+        Ok(PathBuf::from("binaries")
+            .join(folder)
+            .join(format!("{mid}{DLL_SUFFIX}")))
+    }
 }
 
 impl Import {
@@ -50,11 +73,11 @@ impl Import {
                 .co_simulation
                 .as_ref()
                 .map(|c| c.model_identifier.as_str()),
-            Import::V3(i) => i
-                .model_description()
-                .co_simulation
-                .as_ref()
-                .map(|c| c.model_identifier.as_str()),
+            Import::V3(i) => {
+                i.md.co_simulation
+                    .as_ref()
+                    .map(|c| c.model_identifier.as_str())
+            }
         }
     }
 
@@ -107,7 +130,10 @@ pub fn open_with_cache(path: &Path, cache_dir: Option<&Path>, unpack_limit: u64)
         .with_context(|| format!("cannot create a temporary directory in {}", temp.display()))?;
     let import = match fmi_major(&xml)? {
         2 => Import::V2(Fmi2Import::new(dir, &xml).context("cannot parse modelDescription.xml")?),
-        _ => Import::V3(Fmi3Import::new(dir, &xml).context("cannot parse modelDescription.xml")?),
+        _ => Import::V3(Fmi3Archive {
+            md: md3::parse(&xml).context("cannot parse modelDescription.xml")?,
+            dir,
+        }),
     };
     if let Some(mid) = import.cs_model_identifier() {
         names::check_model_identifier(mid)?;

@@ -13,12 +13,12 @@ use std::path::Path;
 
 use anyhow::{bail, Context, Result};
 use fmi::fmi3::binding;
-use fmi::fmi3::import::Fmi3Import;
-use fmi::traits::FmiImport;
 
+use super::archive::Fmi3Archive;
 use super::logger::{self, LogEnv};
-use super::{info, Described};
+use super::Described;
 use crate::sim::{Slave, Status};
+use crate::variables::FmuInfo;
 
 /// One instantiated FMI 3.0 FMU. Field order matters for dropping: the instance is freed in
 /// `Drop`, then the library is unloaded, then the extracted files are deleted.
@@ -34,7 +34,7 @@ pub struct Fmi3Slave {
     stop: Option<f64>,
     /// The out-parameters of the last fmi3DoStep (None before the first step).
     last_step: Option<StepOut>,
-    _import: Fmi3Import,
+    _import: Fmi3Archive,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -48,10 +48,10 @@ impl Fmi3Slave {
     /// instance name `instance` (None: the modelIdentifier).
     pub(super) fn new(
         path: &Path,
-        import: Fmi3Import,
+        import: Fmi3Archive,
         instance: Option<&str>,
     ) -> Result<(Fmi3Slave, Described)> {
-        let md = import.model_description();
+        let md = &import.md;
         let cs = md.co_simulation.as_ref().with_context(|| {
             format!(
                 "{}: the FMU does not support co-simulation (no <CoSimulation> element)",
@@ -61,13 +61,18 @@ impl Fmi3Slave {
         let mid = cs.model_identifier.clone();
         let name = instance.unwrap_or(&mid);
         let described = Described {
-            info: info::fmu_info3(name, md),
+            info: FmuInfo {
+                instance: name.to_owned(),
+                vars: md.vars.clone(),
+            },
             model_name: md.model_name.clone(),
-            can_handle_variable_step: cs
-                .can_handle_variable_communication_step_size
-                .unwrap_or(false),
+            can_handle_variable_step: cs.can_handle_variable_communication_step_size,
         };
-        let binding = import.binding(&mid).with_context(|| {
+        let library = import.archive_path().join(import.shared_lib_path(&mid)?);
+        // SAFETY: loading a library runs its initializers; the FMU's library is trusted code
+        // by the nature of co-simulation (as with FMI 2.0, where the crate does the same). The
+        // binding resolves each fmi3 symbol with the type of the FMI 3.0 headers.
+        let binding = unsafe { binding::Fmi3Binding::new(&library) }.with_context(|| {
             format!(
                 "{}: cannot load the shared library of {mid}",
                 path.display()
@@ -77,7 +82,12 @@ impl Fmi3Slave {
             StepCalls::of(&binding, &mid).with_context(|| path.display().to_string())?;
         let env = LogEnv::register(name);
         // FMI 3.0: the absolute path of resources/ with a trailing separator.
-        let mut resources = import.canonical_resource_path_string();
+        let resources = std::path::absolute(import.archive_path().join("resources"))
+            .context("cannot make the resource path absolute")?;
+        let mut resources = resources
+            .to_str()
+            .context("the resource path is not UTF-8")?
+            .to_owned();
         if !resources.ends_with(std::path::MAIN_SEPARATOR) {
             resources.push(std::path::MAIN_SEPARATOR);
         }

@@ -18,6 +18,7 @@ mod fmi2;
 mod fmi3;
 mod info;
 mod logger;
+mod md3;
 mod names;
 
 pub use crate::limits::{parse_size, DEFAULT_UNPACK_LIMIT, MAX_FILES};

@@ -17,7 +17,7 @@
 //! temporary directory that lives as long as the run.
 
 mod ssd;
-mod xml;
+pub(crate) mod xml;
 
 use std::fs::File;
 use std::io::BufReader;
