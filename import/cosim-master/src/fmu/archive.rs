@@ -29,7 +29,7 @@ pub(crate) type Archive = zip::ZipArchive<BufReader<File>>;
 /// An opened archive, by the fmiVersion of its modelDescription.xml.
 #[derive(Debug)]
 pub enum Import {
-    V2(Fmi2Import),
+    V2(Box<Fmi2Import>),
     V3(Fmi3Archive),
 }
 
@@ -129,7 +129,9 @@ pub fn open_with_cache(path: &Path, cache_dir: Option<&Path>, unpack_limit: u64)
         .tempdir_in(&temp)
         .with_context(|| format!("cannot create a temporary directory in {}", temp.display()))?;
     let import = match fmi_major(&xml)? {
-        2 => Import::V2(Fmi2Import::new(dir, &xml).context("cannot parse modelDescription.xml")?),
+        2 => Import::V2(Box::new(
+            Fmi2Import::new(dir, &xml).context("cannot parse modelDescription.xml")?,
+        )),
         _ => Import::V3(Fmi3Archive {
             md: md3::parse(&xml).context("cannot parse modelDescription.xml")?,
             dir,

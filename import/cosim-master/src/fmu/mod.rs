@@ -103,7 +103,7 @@ impl FmuSlave {
             .with_context(|| format!("{}: cannot import FMU", path.display()))?;
         let (inner, d, fmi_version) = match import {
             Import::V2(i) => {
-                let (s, d) = Fmi2Slave::new(path, i, instance)?;
+                let (s, d) = Fmi2Slave::new(path, *i, instance)?;
                 (Inner::V2(Box::new(s)), d, 2)
             }
             Import::V3(i) => {
