@@ -15,26 +15,105 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
 use fmi::fmi2::import::Fmi2Import;
+use fmi::schema::minimal::MinModelDescription;
+use fmi::schema::traits::FmiModelDescription;
 use fmi::traits::FmiImport;
 
 use super::cache::{self, Trouble};
+use super::md3::{self, Md3};
 use super::names;
 use crate::limits::{Budget, InflateError};
 
 pub(crate) type Archive = zip::ZipArchive<BufReader<File>>;
 
+/// An opened archive, by the fmiVersion of its modelDescription.xml.
+#[derive(Debug)]
+pub enum Import {
+    V2(Box<Fmi2Import>),
+    V3(Fmi3Archive),
+}
+
+/// An extracted FMI 3.0 archive: its directory and the master's reading of its model
+/// description ([`md3`]; the `fmi` crate is used for the binding only).
+#[derive(Debug)]
+pub struct Fmi3Archive {
+    dir: tempfile::TempDir,
+    pub md: Md3,
+}
+
+impl Fmi3Archive {
+    pub fn archive_path(&self) -> &Path {
+        self.dir.path()
+    }
+
+    /// `binaries/<arch>-<os>/<id>.so`: FMI 3.0's platform tuple (the `fmi` crate's table).
+    pub fn shared_lib_path(&self, mid: &str) -> Result<PathBuf> {
+        use std::env::consts::{ARCH, DLL_SUFFIX, OS};
+        let folder = fmi::fmi3::platform_folder(OS, ARCH)?;
+        Ok(PathBuf::from("binaries")
+            .join(folder)
+            .join(format!("{mid}{DLL_SUFFIX}")))
+    }
+}
+
+impl Import {
+    /// The directory the archive is extracted to.
+    pub fn archive_path(&self) -> &Path {
+        match self {
+            Import::V2(i) => i.archive_path(),
+            Import::V3(i) => i.archive_path(),
+        }
+    }
+
+    /// The co-simulation modelIdentifier, if the FMU declares co-simulation.
+    fn cs_model_identifier(&self) -> Option<&str> {
+        match self {
+            Import::V2(i) => i
+                .model_description()
+                .co_simulation
+                .as_ref()
+                .map(|c| c.model_identifier.as_str()),
+            Import::V3(i) => {
+                i.md.co_simulation
+                    .as_ref()
+                    .map(|c| c.model_identifier.as_str())
+            }
+        }
+    }
+
+    /// The library's path in the archive: `binaries/linux64/<id>.so` (FMI 2.0) or
+    /// `binaries/x86_64-linux/<id>.so` (FMI 3.0), the `fmi` crate's rule of each version.
+    fn shared_lib_path(&self, mid: &str) -> Result<PathBuf> {
+        Ok(match self {
+            Import::V2(i) => i.shared_lib_path(mid)?,
+            Import::V3(i) => i.shared_lib_path(mid)?,
+        })
+    }
+}
+
+/// The major FMI version of a modelDescription.xml: 2 or 3, anything else refused.
+pub fn fmi_major(xml: &str) -> Result<u8> {
+    let md = MinModelDescription::deserialize(xml)
+        .context("cannot parse modelDescription.xml (no fmiVersion or modelName)")?;
+    let v = md.fmi_version.trim();
+    match v.split('.').next() {
+        Some("2") if v.starts_with("2.") => Ok(2),
+        Some("3") if v.starts_with("3.") => Ok(3),
+        _ => bail!(
+            "fmiVersion is '{}', this master handles FMI 2.0 and FMI 3.0",
+            md.fmi_version.escape_debug()
+        ),
+    }
+}
+
 /// Read the archive, parse its modelDescription.xml with the `fmi` crate and extract the shared
 /// library the crate will load (its own platform-folder rule, through the binary cache when
 /// there is one) and the resources, inflating at most `unpack_limit` bytes in all.
-pub fn open(path: &Path, unpack_limit: u64) -> Result<Fmi2Import> {
+pub fn open(path: &Path, unpack_limit: u64) -> Result<Import> {
     open_with_cache(path, cache::default_dir().as_deref(), unpack_limit)
 }
 
-pub fn open_with_cache(
-    path: &Path,
-    cache_dir: Option<&Path>,
-    unpack_limit: u64,
-) -> Result<Fmi2Import> {
+pub fn open_with_cache(path: &Path, cache_dir: Option<&Path>, unpack_limit: u64) -> Result<Import> {
     let file = File::open(path).with_context(|| format!("cannot open {}", path.display()))?;
     let mut zip = zip::ZipArchive::new(BufReader::new(file)).context("not a zip archive")?;
     if let Some(name) = zip.file_names().find(|n| names::leads_out(n)) {
@@ -49,9 +128,16 @@ pub fn open_with_cache(
         .prefix("cosim-master")
         .tempdir_in(&temp)
         .with_context(|| format!("cannot create a temporary directory in {}", temp.display()))?;
-    let import = Fmi2Import::new(dir, &xml).context("cannot parse modelDescription.xml")?;
-    if let Some(cs) = &import.model_description().co_simulation {
-        let mid = &cs.model_identifier;
+    let import = match fmi_major(&xml)? {
+        2 => Import::V2(Box::new(
+            Fmi2Import::new(dir, &xml).context("cannot parse modelDescription.xml")?,
+        )),
+        _ => Import::V3(Fmi3Archive {
+            md: md3::parse(&xml).context("cannot parse modelDescription.xml")?,
+            dir,
+        }),
+    };
+    if let Some(mid) = import.cs_model_identifier() {
         names::check_model_identifier(mid)?;
         let library = import.shared_lib_path(mid)?;
         let name = zip_name(&library);
@@ -318,6 +404,79 @@ mod tests {
         std::fs::remove_file(path).unwrap();
     }
 
+    const XML3: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="m" instantiationToken="{g}">
+  <CoSimulation modelIdentifier="M"/>
+  <ModelVariables>
+    <Float64 name="x" valueReference="0" causality="output" variability="continuous" initial="exact" start="1"/>
+  </ModelVariables>
+  <ModelStructure><Output valueReference="0"/></ModelStructure>
+</fmiModelDescription>
+"#;
+
+    #[test]
+    fn fmi3_takes_its_binary_from_the_platform_tuple_folder() {
+        let path = archive(
+            "selective3",
+            &[
+                ("modelDescription.xml", XML3),
+                ("binaries/x86_64-linux/M.so", "this platform"),
+                ("binaries/linux64/M.so", "FMI 2.0's folder"),
+                ("binaries/aarch64-linux/M.so", "other"),
+                ("documentation/index.html", "docs"),
+                ("resources/table.txt", "1 2 3"),
+            ],
+        );
+        let import = open_with_cache(&path, None, DEFAULT_UNPACK_LIMIT).unwrap();
+        assert!(matches!(import, Import::V3(_)), "{import:?}");
+        assert_eq!(
+            files_under(import.archive_path()),
+            ["binaries/x86_64-linux/M.so", "resources/table.txt"]
+        );
+        let text =
+            std::fs::read_to_string(import.archive_path().join("binaries/x86_64-linux/M.so"));
+        assert_eq!(text.unwrap(), "this platform");
+        std::fs::remove_file(path).unwrap();
+        // Without it: refused by name, not taken from FMI 2.0's folder.
+        let path = archive(
+            "missing3",
+            &[
+                ("modelDescription.xml", XML3),
+                ("binaries/linux64/M.so", "2.0"),
+            ],
+        );
+        let err = format!(
+            "{:#}",
+            open_with_cache(&path, None, DEFAULT_UNPACK_LIMIT).unwrap_err()
+        );
+        assert!(
+            err.contains("the archive has no binaries/x86_64-linux/M.so"),
+            "{err}"
+        );
+        std::fs::remove_file(path).unwrap();
+    }
+
+    #[test]
+    fn only_fmi_2_and_3_are_opened() {
+        assert_eq!(fmi_major(XML).unwrap(), 2);
+        assert_eq!(fmi_major(XML3).unwrap(), 3);
+        for v in ["1.0", "4.0", "3", "30.0", ""] {
+            let xml = XML3.replace("fmiVersion=\"3.0\"", &format!("fmiVersion=\"{v}\""));
+            let e = fmi_major(&xml).unwrap_err().to_string();
+            assert_eq!(
+                e,
+                format!("fmiVersion is '{v}', this master handles FMI 2.0 and FMI 3.0")
+            );
+            let path = archive("version", &[("modelDescription.xml", &xml)]);
+            let e = format!(
+                "{:#}",
+                open_with_cache(&path, None, DEFAULT_UNPACK_LIMIT).unwrap_err()
+            );
+            assert!(e.contains("this master handles FMI 2.0 and FMI 3.0"), "{e}");
+            std::fs::remove_file(path).unwrap();
+        }
+    }
+
     #[test]
     fn an_entry_leaving_the_directory_is_refused() {
         let cases = [
@@ -334,13 +493,15 @@ mod tests {
             ),
         ];
         for (tag, entry, message) in cases {
-            let path = archive(tag, &[("modelDescription.xml", XML), (entry, "x")]);
-            let err = format!(
-                "{:#}",
-                open_with_cache(&path, None, DEFAULT_UNPACK_LIMIT).unwrap_err()
-            );
-            assert!(err.contains(message), "{err}");
-            std::fs::remove_file(path).unwrap();
+            for xml in [XML, XML3] {
+                let path = archive(tag, &[("modelDescription.xml", xml), (entry, "x")]);
+                let err = format!(
+                    "{:#}",
+                    open_with_cache(&path, None, DEFAULT_UNPACK_LIMIT).unwrap_err()
+                );
+                assert!(err.contains(message), "{err}");
+                std::fs::remove_file(path).unwrap();
+            }
         }
     }
 
@@ -385,7 +546,7 @@ mod tests {
             "cache-1",
             &[("modelDescription.xml", XML), (&name, "build 1")],
         );
-        let read = |import: &Fmi2Import| {
+        let read = |import: &Import| {
             let p = import.archive_path().join(&library);
             (
                 std::fs::read_to_string(&p).unwrap(),

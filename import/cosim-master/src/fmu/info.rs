@@ -1,4 +1,5 @@
-//! The `fmi` crate's parsed model description, reduced to what the master uses.
+//! The `fmi` crate's parsed FMI 2.0 model description, reduced to what the master uses (FMI
+//! 3.0: [`super::md3`]).
 
 use fmi::fmi2::schema as md;
 
