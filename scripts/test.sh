@@ -18,7 +18,7 @@ cargo test --workspace
 # Again optimised, as the FMUs ship: what the optimiser changes (a dropped check, a miscompile such
 # as rust-lang/rust#155241, which broke a release-only test) shows only here.
 cargo test --workspace --release
-for f in target/fmu/*.fmu target/fmu/aarch64-linux-fmi2/*.fmu; do
+for f in target/fmu/*.fmu target/fmu/aarch64-linux-fmi2/*.fmu target/fmu/fmi3/*.fmu; do
   [ -e "$f" ] || continue
   echo "fmpy validate $f"
   .venv/bin/python -m fmpy validate "$f"

@@ -202,7 +202,7 @@ def pe_exports(data: bytes) -> set[str]:
 
 
 @pytest.mark.parametrize("model_id", REQUIRED_FMUS)
-def test_win64_dll_imports_only_system_dlls_and_exports_every_fmi2_function(manifest, model_id):
+def test_win64_dll_imports_only_system_dlls_and_exports_every_fmi2_and_fmi3_function(manifest, model_id):
     need_platform(manifest, "win64")
     data = binary_bytes(model_id, "win64")
     dlls = pe_imported_dlls(data)
@@ -282,7 +282,7 @@ def macho_slices(data: bytes) -> dict[int, bytes]:
 
 @pytest.mark.parametrize("folder", ("darwin64", "aarch64-darwin"))
 @pytest.mark.parametrize("model_id", REQUIRED_FMUS)
-def test_macos_binary_is_a_dylib_of_its_architectures_exporting_every_fmi2_function(manifest, model_id, folder):
+def test_macos_binary_is_a_dylib_of_its_architectures_exporting_every_fmi2_and_fmi3_function(manifest, model_id, folder):
     """macOS binaries are built but cannot run here: their headers and exports are checked.
     binaries/darwin64 is universal (x86_64 and arm64, the only macOS folder FMI 2.0 importers
     read); its arm64 slice is the aarch64-darwin library byte for byte."""

@@ -291,13 +291,13 @@ macro_rules! __export_fmi3 {
                 fmi3EnterConfigurationMode(): "there is no structural parameter (no configuration mode)";
                 fmi3ExitConfigurationMode(): "there is no structural parameter (no configuration mode)";
                 fmi3GetIntervalDecimal(_vr: *const fmi3ValueReference, _n: usize, _i: *mut f64, _q: *mut fmi3IntervalQualifier): "there are no clocks";
-                fmi3GetIntervalFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *mut u64, _r: *mut u64, _q: *mut fmi3IntervalQualifier): "there are no clocks";
+                fmi3GetIntervalFraction(_vr: *const fmi3ValueReference, _n: usize, _counters: *mut u64, _r: *mut u64, _q: *mut fmi3IntervalQualifier): "there are no clocks";
                 fmi3GetShiftDecimal(_vr: *const fmi3ValueReference, _n: usize, _s: *mut f64): "there are no clocks";
-                fmi3GetShiftFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *mut u64, _r: *mut u64): "there are no clocks";
+                fmi3GetShiftFraction(_vr: *const fmi3ValueReference, _n: usize, _counters: *mut u64, _r: *mut u64): "there are no clocks";
                 fmi3SetIntervalDecimal(_vr: *const fmi3ValueReference, _n: usize, _i: *const f64): "there are no clocks";
-                fmi3SetIntervalFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *const u64, _r: *const u64): "there are no clocks";
+                fmi3SetIntervalFraction(_vr: *const fmi3ValueReference, _n: usize, _counters: *const u64, _r: *const u64): "there are no clocks";
                 fmi3SetShiftDecimal(_vr: *const fmi3ValueReference, _n: usize, _s: *const f64): "there are no clocks";
-                fmi3SetShiftFraction(_vr: *const fmi3ValueReference, _n: usize, _c: *const u64, _r: *const u64): "there are no clocks";
+                fmi3SetShiftFraction(_vr: *const fmi3ValueReference, _n: usize, _counters: *const u64, _r: *const u64): "there are no clocks";
                 fmi3EvaluateDiscreteStates(): "there are no discrete states (and no event mode in co-simulation)";
                 fmi3EnterStepMode(): "hasEventMode is false: co-simulation is in Step Mode after fmi3ExitInitializationMode";
                 fmi3GetOutputDerivatives(_vr: *const fmi3ValueReference, _n: usize, _orders: *const i32, _v: *mut f64, _nv: usize): "maxOutputDerivativeOrder is 0";

@@ -7,7 +7,7 @@
 //! in an instance of the other, a function of one version in an instance of the other.
 #![allow(non_upper_case_globals)]
 
-use crate::engine::Phase::{self, *};
+use crate::machine::Phase::{self, *};
 use crate::machine::{Interface, Version};
 
 /// An fmi2 or fmi3 function, the states it is legal in and, for the functions of one interface

@@ -20,6 +20,7 @@ mod continuous;
 mod engine;
 mod export;
 mod export3;
+mod fmi3_me_shims;
 #[doc(hidden)]
 pub mod fmi3_shims;
 #[doc(hidden)]

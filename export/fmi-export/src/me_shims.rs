@@ -176,6 +176,7 @@ pub unsafe fn completed_integrator_step<M: ModelExchange>(
 /// # Safety
 /// FMI 2.0 pointer rules: the reference arrays and `dv_known` valid for their counts,
 /// `dv_unknown` for writing `n_unknown` values.
+#[allow(clippy::too_many_arguments)]
 pub unsafe fn get_directional_derivative<M: ModelExchange>(
     f: &'static Function,
     c: fmi2Component,
