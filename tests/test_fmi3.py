@@ -11,7 +11,10 @@ through their fmi3 functions. Checked against the FMI 2.0 face of the same FMUs:
 - the directional derivatives equal FMI 2.0's and the adjoint derivative is their transposed
   product;
 - the functions of capabilities the FMUs lack answer fmi3Error with a message, an FMI 3.0
-  instance refuses fmi2 calls, and every function of fmi3Functions.h is exported.
+  instance refuses fmi2 calls, and every function of fmi3Functions.h is exported;
+- freed, forged and foreign instance and FMU-state pointers and NULL arrays through the fmi3
+  functions, under valgrind (tests/platform-driver/fmi3_handles.c): refused, no invalid access,
+  no leak.
 """
 
 from __future__ import annotations
@@ -408,3 +411,25 @@ def test_fmu_state_reset_and_bad_values_through_fmi3(tmp_path):
     assert all(math.isfinite(x) for x in first) and first[0] != 0.2
     fmu.terminate()
     fmu.freeInstance()
+
+
+def test_the_fmi3_handles_under_valgrind(tmp_path):
+    """Instances and FMU states through the fmi3 functions, used right and then freed, forged,
+    foreign and NULL (tests/platform-driver/fmi3_handles.c), under valgrind: every refusal is
+    fmi3Error without an invalid read or write, and nothing leaks."""
+    valgrind, cc = shutil.which("valgrind"), shutil.which("gcc") or shutil.which("cc")
+    assert valgrind and cc, "valgrind and gcc are installed by scripts/setup.sh"
+    program = tmp_path / "fmi3_handles"
+    source = Path(__file__).parent / "platform-driver" / "fmi3_handles.c"
+    subprocess.run([cc, "-O1", "-g", "-o", str(program), str(source), "-ldl"], check=True)
+    md = read_model_description(str(fmi3_path(PLANT)))
+    lib = Path(extract(str(fmi3_path(PLANT)))) / "binaries" / "x86_64-linux" / f"{PLANT}.so"
+    beta = next(v.valueReference for v in md.modelVariables if v.name == "beta")
+    res = subprocess.run([valgrind, "--error-exitcode=9", "--leak-check=full",
+                          "--errors-for-leak-kinds=definite", "--show-leak-kinds=definite",
+                          str(program), str(lib), md.instantiationToken, str(beta)],
+                         capture_output=True, text=True, timeout=600)
+    print(res.stdout.strip())
+    assert res.returncode == 0, res.stderr[-4000:]
+    assert "all fmi3 calls answered as expected" in res.stdout
+    assert "ERROR SUMMARY: 0 errors" in res.stderr, res.stderr[-2000:]
