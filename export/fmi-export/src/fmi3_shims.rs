@@ -166,24 +166,7 @@ pub unsafe fn enter_initialization_mode<M: CoSimulation>(
 ) -> fmi2Status {
     let tolerance = (tolerance_defined != 0).then_some(tolerance);
     let stop = (stop_defined != 0).then_some(stop);
-    let maybe = |x: Option<f64>| x.map_or("undefined".to_string(), |x| Num(x).to_string());
-    guarded::<M>(
-        c,
-        f,
-        |_| {
-            format!(
-                "tolerance = {}, startTime = {}, stopTime = {}",
-                maybe(tolerance),
-                Num(start),
-                maybe(stop)
-            )
-        },
-        |inst| {
-            inst.setup_experiment(tolerance, start, stop)?;
-            inst.enter_initialization_mode();
-            Ok(fmi2OK)
-        },
-    )
+    crate::shims::experiment::<M>(f, c, tolerance, start, stop, true)
 }
 
 /// # Safety

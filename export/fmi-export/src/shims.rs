@@ -317,6 +317,19 @@ pub unsafe fn setup_experiment<M: CoSimulation>(
 ) -> fmi2Status {
     let tolerance = (tolerance_defined != 0).then_some(tolerance);
     let stop = (stop_defined != 0).then_some(stop);
+    experiment::<M>(f, c, tolerance, start, stop, false)
+}
+
+/// The experiment of fmi2SetupExperiment, or of fmi3EnterInitializationMode (`enter`: then
+/// initialization mode), checked by the engine.
+pub(crate) fn experiment<M: CoSimulation>(
+    f: &'static Function,
+    c: fmi2Component,
+    tolerance: Option<f64>,
+    start: f64,
+    stop: Option<f64>,
+    enter: bool,
+) -> fmi2Status {
     let maybe = |x: Option<f64>| x.map_or("undefined".to_string(), |x| Num(x).to_string());
     guarded::<M>(
         c,
@@ -330,8 +343,11 @@ pub unsafe fn setup_experiment<M: CoSimulation>(
             )
         },
         |inst| {
-            inst.setup_experiment(tolerance, start, stop)
-                .map(|_| fmi2OK)
+            inst.setup_experiment(tolerance, start, stop)?;
+            if enter {
+                inst.enter_initialization_mode();
+            }
+            Ok(fmi2OK)
         },
     )
 }
