@@ -424,3 +424,79 @@ fn error_inputs_evaluate_the_fuzzy_system_at_the_tracking_error() {
     assert!((at_error - a.evaluate(s, s_dot, s_ref).unwrap().f_hat).abs() > 1e-3);
     assert_eq!(e.fuzzy_input(s, s_dot, s_ref), [s_ref - s, -s_dot]);
 }
+
+/// Each loop keeps the basis of the last fuzzy input it evaluated (the law, the adaptation and
+/// the rates of one co-simulation step read it at the same inputs). Kept or computed afresh, the
+/// outputs, the rates and f̂ are the same bits, over an interleaving of calls at repeated, new
+/// and signed-zero inputs, with the projection and the saturation gate on.
+#[test]
+fn the_kept_basis_gives_the_bits_of_a_basis_computed_afresh() {
+    let plant = Plant::default();
+    let paper = AdaptiveFuzzy::paper(&plant.robot, &plant.motors);
+    let mut configs = [*paper.loops[0].config(), *paper.loops[1].config()];
+    configs[0].freeze_when_saturated = true;
+    configs[1].projection_bound = Some(0.05);
+    let mut kept = AdaptiveFuzzy::new(configs, 20.0).unwrap();
+    // A twin with nothing kept: the same configuration and f̂, built anew before each call.
+    let fresh = |af: &AdaptiveFuzzy| {
+        let mut twin = AdaptiveFuzzy::new(configs, 20.0).unwrap();
+        for (t, l) in twin.loops.iter_mut().zip(&af.loops) {
+            t.set_f_hat(l.f_hat()).unwrap();
+        }
+        twin
+    };
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    let mut seed = 0x2026_u64;
+    let mut next = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let mut inputs: Vec<([f64; 2], [f64; 2])> = vec![
+        ([0.0, 0.0], [0.0, 0.0]),
+        ([-0.0, 0.0], [0.0, -0.0]),
+        ([-0.0, 0.0], [0.0, -0.0]),
+    ];
+    for _ in 0..40 {
+        let x = ([0.6 * next(), 0.6 * next()], [6.0 * next(), 6.0 * next()]);
+        inputs.extend([x, x]); // a step's inputs, then the same inputs again
+    }
+    let (mut r, mut q) = (vec![0.0; 25], vec![0.0; 25]);
+    let (mut r_twin, mut q_twin) = (r.clone(), q.clone());
+    for (k, &(s, s_dot)) in inputs.iter().enumerate() {
+        let refs = [0.0, 0.01];
+        let mut twin = fresh(&kept);
+        match k % 3 {
+            0 => {
+                let (a, b) = (kept.output(s, s_dot, refs), twin.output(s, s_dot, refs));
+                let (a, b) = (a.unwrap(), b.unwrap());
+                assert_eq!(
+                    bits(&a.v_unsat),
+                    bits(&b.v_unsat),
+                    "output at {s:?} {s_dot:?}"
+                );
+                assert_eq!(bits(&a.f_hat), bits(&b.f_hat), "F̂ at {s:?} {s_dot:?}");
+                assert_eq!(a.saturated, b.saturated);
+            }
+            1 => {
+                kept.adapt(s, s_dot, refs, 1e-3).unwrap();
+                twin.adapt(s, s_dot, refs, 1e-3).unwrap();
+            }
+            _ => {
+                kept.adaptation_rates(s, s_dot, refs, [&mut r, &mut q])
+                    .unwrap();
+                twin.adaptation_rates(s, s_dot, refs, [&mut r_twin, &mut q_twin])
+                    .unwrap();
+                assert_eq!((bits(&r), bits(&q)), (bits(&r_twin), bits(&q_twin)));
+            }
+        }
+        for (a, b) in kept.loops.iter().zip(&twin.loops) {
+            assert_eq!(bits(a.f_hat()), bits(b.f_hat()), "f̂ after call {k}");
+        }
+    }
+    assert!(kept
+        .loops
+        .iter()
+        .all(|l| l.f_hat().iter().any(|v| *v != 0.0)));
+}

@@ -225,6 +225,10 @@ pub struct AdaptiveLoop {
     scratch: Vec<f64>,
     /// The basis tangent's scratch (one entry per rule), for the tangents.
     d_scratch: Vec<f64>,
+    /// The bits of the fuzzy input whose basis `scratch` holds (None: unknown). The law, the
+    /// adaptation and the rates of one co-simulation step all read the basis at the step's
+    /// inputs: computed once, not three times.
+    basis_at: Option<[u64; 2]>,
 }
 
 impl PartialEq for AdaptiveLoop {
@@ -265,6 +269,7 @@ impl AdaptiveLoop {
             f_hat: vec![config.f_hat_init; n],
             scratch: vec![0.0; n],
             d_scratch: vec![0.0; n],
+            basis_at: None,
         })
     }
 
@@ -358,12 +363,28 @@ impl AdaptiveLoop {
         Ok(self.output_from_basis(s, s_dot, s_ref, basis))
     }
 
-    /// [`control`](Self::control) with the loop's own scratch.
+    /// [`control`](Self::control) with the loop's own scratch (bit for bit).
     pub fn evaluate(&mut self, s: f64, s_dot: f64, s_ref: f64) -> Result<LoopOutput, AfError> {
-        let mut basis = std::mem::take(&mut self.scratch);
-        let r = self.control(s, s_dot, s_ref, &mut basis);
-        self.scratch = basis;
-        r
+        Self::check(s, s_dot, s_ref)?;
+        self.load_basis(self.fuzzy_input(s, s_dot, s_ref))?;
+        Ok(self.output_from_basis(s, s_dot, s_ref, &self.scratch))
+    }
+
+    /// ξ_f(x) into the scratch, unless it holds the basis at these very bits of x already (the
+    /// basis is a pure function of x and of the layout, which never changes after `new`).
+    fn load_basis(&mut self, x: [f64; 2]) -> Result<(), AfError> {
+        let key = [x[0].to_bits(), x[1].to_bits()];
+        if self.basis_at != Some(key) {
+            self.basis_at = None; // a failed basis leaves the scratch unknown
+            self.fuzzy.basis(x, &mut self.scratch)?;
+            self.basis_at = Some(key);
+        }
+        Ok(())
+    }
+
+    /// The scratch is about to be overwritten by something other than [`load_basis`](Self::load_basis).
+    fn forget_basis(&mut self) {
+        self.basis_at = None;
     }
 
     /// The scalar factor 2γ Eᵀ S b / g of the adaptation law, df̂/dt = factor · ξ_f(x).
@@ -402,8 +423,7 @@ impl AdaptiveLoop {
         if k == 0.0 {
             return Ok(());
         }
-        let x = self.fuzzy_input(s, s_dot, s_ref);
-        self.fuzzy.basis(x, &mut self.scratch)?;
+        self.load_basis(self.fuzzy_input(s, s_dot, s_ref))?;
         let bound = self.config.projection_bound;
         for (f, &xi) in self.f_hat.iter_mut().zip(&self.scratch) {
             let mut v = *f + k * xi;

@@ -153,13 +153,12 @@ pub struct FuzzySystem {
     centres: [Vec<f64>; 2],
 }
 
-/// Per-input normalizer: the index of the nearest centre and the sum of the relative
-/// memberships exp(−½ (z_i² − z_near²)).
+/// Per-input normalized memberships: w_i = r_i / Σ_k r_k with the relative memberships
+/// r_i = exp(−½ (z_i² − z_near²)) against the nearest centre, each exponential computed once.
 struct InputNorm {
-    x: f64,
-    near: f64,
     inv_sigma: f64,
-    inv_sum: f64,
+    n: usize,
+    w: [f64; MAX_SETS],
 }
 
 impl InputNorm {
@@ -181,33 +180,36 @@ impl InputNorm {
             }
             near
         };
-        let mut n = Self {
-            x,
-            near,
-            inv_sigma,
-            inv_sum: 1.0,
-        };
-        let sum: f64 = centres.iter().map(|&c| n.relative(c)).sum();
-        n.inv_sum = 1.0 / sum; // sum >= 1 (the nearest centre contributes exactly 1)
-        n
-    }
-
-    /// exp(−½ (z_c² − z_near²)) with z = (x − c)/σ, written as a product of a difference and a
-    /// sum so that it neither overflows nor loses the leading term far from the centres.
-    fn relative(&self, c: f64) -> f64 {
-        let d = (self.near - c) * self.inv_sigma; // z_c − z_near
-        let s = (2.0 * self.x - c - self.near) * self.inv_sigma; // z_c + z_near
-        let a = -0.5 * d * s;
-        if a == 0.0 || a.is_nan() {
-            // a == 0: the nearest set (or a tie); NaN only from 0 · inf, which is the nearest set.
-            1.0
-        } else {
-            a.exp()
+        let n = centres.len();
+        let mut w = [0.0; MAX_SETS];
+        for (r, &c) in w.iter_mut().zip(centres) {
+            *r = relative(x, near, c, inv_sigma);
         }
+        let sum: f64 = w[..n].iter().sum(); // >= 1 (the nearest centre contributes exactly 1)
+        let inv_sum = 1.0 / sum;
+        for r in &mut w[..n] {
+            *r *= inv_sum;
+        }
+        Self { inv_sigma, n, w }
     }
 
-    fn weight(&self, c: f64) -> f64 {
-        self.relative(c) * self.inv_sum
+    /// The normalized memberships, one per centre.
+    fn weights(&self) -> &[f64] {
+        &self.w[..self.n]
+    }
+}
+
+/// exp(−½ (z_c² − z_near²)) with z = (x − c)/σ, written as a product of a difference and a sum
+/// so that it neither overflows nor loses the leading term far from the centres.
+fn relative(x: f64, near: f64, c: f64, inv_sigma: f64) -> f64 {
+    let d = (near - c) * inv_sigma; // z_c − z_near
+    let s = (2.0 * x - c - near) * inv_sigma; // z_c + z_near
+    let a = -0.5 * d * s;
+    if a == 0.0 || a.is_nan() {
+        // a == 0: the nearest set (or a tie); NaN only from 0 · inf, which is the nearest set.
+        1.0
+    } else {
+        a.exp()
     }
 }
 
@@ -238,11 +240,9 @@ impl FuzzySystem {
         // Normalized memberships of input 1 into out[..n1], then expand in place backwards:
         // out[i0 · n1 + i1] = w0(i0) · w1(i1); rows i0 ≥ 1 never overwrite out[..n1], and row 0
         // overwrites entry i1 only after reading it.
-        for (o, &c) in out[..n1].iter_mut().zip(&self.centres[1]) {
-            *o = w1.weight(c);
-        }
+        out[..n1].copy_from_slice(w1.weights());
         for i0 in (0..n0).rev() {
-            let a = w0.weight(self.centres[0][i0]);
+            let a = w0.weights()[i0];
             for i1 in (0..n1).rev() {
                 out[i0 * n1 + i1] = a * out[i1];
             }
@@ -303,9 +303,7 @@ impl FuzzySystem {
             let centres = &self.centres[j];
             let xj = xc[j];
             let norm = InputNorm::new(xj, centres, self.layout.sigma[j]);
-            for (wi, &c) in w[j][..n].iter_mut().zip(centres) {
-                *wi = norm.weight(c);
-            }
+            w[j][..n].copy_from_slice(norm.weights());
             let dxj = if xj == x[j] { dx[j] } else { 0.0 };
             let mean: f64 = w[j][..n].iter().zip(centres).map(|(a, c)| a * c).sum();
             let k = dxj * norm.inv_sigma * norm.inv_sigma;

@@ -70,6 +70,7 @@ impl AdaptiveLoop {
         Self::check(s, s_dot, s_ref)?;
         let x = self.fuzzy_input(s, s_dot, s_ref);
         let dx = self.fuzzy_input_tangent(d);
+        self.forget_basis();
         self.fuzzy
             .basis_tangent(x, dx, &mut self.scratch, &mut self.d_scratch)?;
         Ok(())
@@ -101,8 +102,7 @@ impl AdaptiveLoop {
         rates: &mut [f64],
     ) -> Result<(), AfError> {
         Self::check(s, s_dot, s_ref)?;
-        let x = self.fuzzy_input(s, s_dot, s_ref);
-        self.fuzzy.basis(x, &mut self.scratch)?;
+        self.load_basis(self.fuzzy_input(s, s_dot, s_ref))?;
         if self.frozen((s, s_dot, s_ref), v_max) {
             rates.fill(0.0);
             return Ok(());
