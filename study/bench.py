@@ -6,15 +6,17 @@ side by side on the same FMUs:
    (closed_loop.py), and through the cosim-master command (process start, CSV written and read
    back); the binding's own cost (the PyO3 call around the loop, against one ctypes call into an
    FMU library, of which the fmpy loop makes six per communication step);
-2. loops per second on a LocalCluster with 1 and 2 worker processes, each loop path, and Dask's
-   overhead per loop: wall time x workers minus the time the workers spent in the loops, per loop,
-   with one run (4 loops) per task and, for the production path, with the runs batched into two
-   tasks per worker (what a study's --batch does);
-3. a worker's resident memory (VmRSS) after 1,000 and after 10,000 loops of the production path
+2. each of the study's four loops in process through both paths, and the four together;
+3. loops per second on a LocalCluster with 1 and 2 worker processes, each loop path, the tasks
+   cut as a study cuts them (engine.plan_batches), and of the workers' time outside the loops
+   (wall time x workers minus the loops' costs) the Dask overhead (up to each worker's last
+   task's end) and the idle tail (after it); the production path also with one run a task and
+   on a study of --study-runs robots;
+4. a worker's resident memory (VmRSS) after 1,000 and after 10,000 loops of the production path
    (short loops, --rss-stop, so the 10,000 take about a minute; a leak per loop or per step shows
    as growth between the two).
 
-    PYTHONPATH=. .venv/bin/python -m study.bench [--runs 12] [--rss-loops 1000,10000] [--out out/bench.json]
+    PYTHONPATH=. .venv/bin/python -m study.bench [--runs 48] [--repeat 3] [--study-runs 240] [--rss-loops 1000,10000] [--out out/bench.json]
 """
 
 from __future__ import annotations
@@ -37,6 +39,8 @@ from . import closed_loop, rust_loop
 from .configs import CONFIGS, PLANT
 from .fmus import ref_for
 from .metrics import metrics
+from .options import integer
+from .engine import plan_batches
 from .tasks import run_pairs
 
 #: The two loops: the production path first.
@@ -89,6 +93,19 @@ def per_run_paths(fmu_dir: Path, master: Path, reps: int) -> dict:
     return out
 
 
+def per_loop_paths(fmu_dir: Path, reps: int) -> dict:
+    """Each of the study's four loops (nominal robot, its configuration's horizon) in this
+    process through both paths: median seconds a loop, after one unmeasured run of each."""
+    refs = {m: ref_for(fmu_dir / f"{m}.fmu") for m in (PLANT, "FeedbackLinearization", "AdaptiveFuzzy")}
+    out = {}
+    for c in CONFIGS:
+        out[c] = {}
+        for name, run_one in PATHS.items():
+            run_one(c, {}, {}, refs)
+            out[c][name] = statistics.median(run_one(c, {}, {}, refs)[2] for _ in range(reps))
+    return out
+
+
 def binding_costs(refs, cfg, reps: int) -> dict:
     """The PyO3 call's own cost per loop (time in Python around ClosedLoop.run minus the time
     inside it, parameters in and arrays out included) and one ctypes call into an FMU library
@@ -114,35 +131,84 @@ def binding_costs(refs, cfg, reps: int) -> dict:
     return {"pyo3_call_per_loop_s": statistics.median(around), "ctypes_call_s": per_call}
 
 
-def dask_throughput(fmu_dir: Path, runs: int, workers: int, path: str = "rust",
-                    batch: int = 1) -> dict:
-    import dask
-    from dask.distributed import Client, LocalCluster, wait
+def _timed_pairs(*args, **kwargs):
+    """run_pairs in a worker, with the wall-clock times (time.time) the task started and ended."""
+    t_start = time.time()
+    results = run_pairs(*args, **kwargs)
+    return t_start, time.time(), os.getpid(), results
 
-    refs = {m: ref_for(fmu_dir / f"{m}.fmu") for m in (PLANT, "FeedbackLinearization", "AdaptiveFuzzy")}
+
+def _cluster(workers: int):
+    import dask
+    from dask.distributed import Client, LocalCluster
+
     dask.config.set({"distributed.scheduler.allowed-failures": 1})
-    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                      dashboard_address=None, scheduler_kwargs={"dashboard": False}, silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
-        # warm-up: every worker extracts and instantiates the FMUs before the clock starts
-        warm = [(0, c) for c in CONFIGS]
-        loop = PATHS[path]
-        wait([client.submit(run_pairs, warm, {0: ({}, {})}, refs, None, 0.01, 1e-3, 1.0, set(),
-                            loop, pure=False, workers=[w])
-              for w in client.scheduler_info()["workers"]])
-        # `batch` runs (4 loops each) per task
-        pairs = [[(r, c) for r in range(i, min(i + batch, runs)) for c in CONFIGS]
-                 for i in range(0, runs, batch)]
-        t0 = time.perf_counter()
-        futures = [client.submit(run_pairs, p, {r: ({}, {}) for r, _ in p}, refs, None, None,
-                                 1e-3, 1.0, set(), loop, pure=False) for p in pairs]
-        results = client.gather(futures)
-        wall = time.perf_counter() - t0
-    costs = [row["cost_s"] for batch in results for row, _ in batch]
+    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                           dashboard_address=None, scheduler_kwargs={"dashboard": False},
+                           silence_logs=logging.ERROR)
+    return cluster, Client(cluster)
+
+
+def dask_throughput(fmu_dir: Path, runs: int, workers: int, path: str = "rust",
+                    batch: int | None = None, client=None) -> dict:
+    """Loops per second of `runs` robots x the four loops on `client`'s cluster (default: a new
+    LocalCluster of `workers` processes), the tasks cut as a study cuts them
+    (engine.plan_batches; `batch` runs a task when given). Of the workers' time not spent inside
+    a loop (wall x workers - the loops' costs): the Dask overhead, up to each worker's last
+    task's end (scheduling, transfers, start-up latency, Python between the loops), and the idle
+    tail after it (one worker waiting for another's last task)."""
+    from dask.distributed import wait
+
+    if client is None:
+        cluster, client = _cluster(workers)
+        with cluster, client:
+            return dask_throughput(fmu_dir, runs, workers, path, batch, client)
+    refs = {m: ref_for(fmu_dir / f"{m}.fmu") for m in (PLANT, "FeedbackLinearization", "AdaptiveFuzzy")}
+    # warm-up: every worker extracts and instantiates the FMUs before the clock starts
+    warm = [(0, c) for c in CONFIGS]
+    loop = PATHS[path]
+    wait([client.submit(run_pairs, warm, {0: ({}, {})}, refs, None, 0.01, 1e-3, 1.0, set(),
+                        loop, pure=False, workers=[w])
+          for w in client.scheduler_info()["workers"]])
+    tasks = plan_batches([(r, c) for r in range(runs) for c in CONFIGS], len(CONFIGS), workers,
+                         batch)
+    t0 = time.time()
+    futures = [client.submit(_timed_pairs, p, {r: ({}, {}) for r, _ in p}, refs, None, None,
+                             1e-3, 1.0, set(), loop, pure=False) for p in tasks]
+    results = client.gather(futures)
+    wall = time.time() - t0
+    costs = [row["cost_s"] for *_, batch_rows in results for row, _ in batch_rows]
     n = len(costs)
-    overhead = (wall * workers - sum(costs)) / n
-    return {"path": path, "workers": workers, "batch_runs": batch, "loops": n, "wall_s": wall,
-            "loops_per_s": n / wall, "mean_cost_in_worker_s": sum(costs) / n,
-            "overhead_per_loop_s": overhead, "overhead_pct": 100 * overhead / (sum(costs) / n)}
+    last_end = {}
+    for _, end, pid, _rows in results:
+        last_end[pid] = max(end, last_end.get(pid, end))
+    busy = sum(end - t0 for end in last_end.values())  # a worker without a task: all tail
+    mean = sum(costs) / n
+    overhead = (busy - sum(costs)) / n
+    tail = (wall * workers - busy) / n
+    return {"path": path, "workers": workers, "tasks": len(tasks),
+            "runs_per_task": sorted({len(p) // len(CONFIGS) for p in tasks}, reverse=True),
+            "loops": n, "wall_s": wall, "loops_per_s": n / wall, "mean_cost_in_worker_s": mean,
+            "overhead_per_loop_s": overhead, "overhead_pct": 100 * overhead / mean,
+            "tail_per_loop_s": tail, "tail_pct": 100 * tail / mean,
+            "not_in_a_loop_pct": 100 * (overhead + tail) / mean}
+
+
+def alternated(fmu_dir: Path, runs: int, workers: int, repeat: int, study_runs: int) -> dict:
+    """On one cluster of `workers` processes: `repeat` rounds of each loop path in turn (rust,
+    fmpy, rust, ...), so that a slower spell of a shared machine falls on both paths; then the
+    production path with one run a task, and on `study_runs` robots (the tasks of a study of
+    that size). Every measurement, and per path the round with the median loops per second."""
+    cluster, client = _cluster(workers)
+    with cluster, client:
+        rounds = [[dask_throughput(fmu_dir, runs, workers, p, client=client) for p in PATHS]
+                  for _ in range(repeat)]
+        single = dask_throughput(fmu_dir, runs, workers, "rust", batch=1, client=client)
+        scale = dask_throughput(fmu_dir, study_runs, workers, "rust", client=client)
+    by_path = {p: sorted((r[i] for r in rounds), key=lambda m: m["loops_per_s"])
+               for i, p in enumerate(PATHS)}
+    return {"rounds": rounds, "one_run_a_task": single, "study_scale": scale,
+            "median": {p: ms[len(ms) // 2] for p, ms in by_path.items()}}
 
 
 def _rss_kib() -> int:
@@ -188,8 +254,12 @@ def worker_rss(fmu_dir: Path, marks: list[int], stop: float, per_task: int = 100
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--runs", type=int, default=12, help="robots per measurement (x 4 loops)")
-    p.add_argument("--reps", type=int, default=5)
+    p.add_argument("--runs", type=integer(1), default=48, help="robots per measurement (x 4 loops) [48]")
+    p.add_argument("--reps", type=integer(1), default=5, help="runs of each in-process median [5]")
+    p.add_argument("--repeat", type=integer(1), default=3,
+                   help="rounds of both paths on each cluster, in turn [3]")
+    p.add_argument("--study-runs", type=integer(1), default=240,
+                   help="robots of the production path's study-sized measurement [240]")
     p.add_argument("--fmu-dir", type=Path, default=REPO / "target" / "fmu")
     p.add_argument("--master", type=Path, default=REPO / "target" / "release" / "cosim-master")
     p.add_argument("--out", type=Path, default=REPO / "out" / "bench.json")
@@ -204,37 +274,57 @@ def main(argv=None) -> int:
         unit, scale = ("us", 1e6) if k in ("pyo3_call_per_loop_s", "ctypes_call_s") else ("ms", 1e3)
         print(f"  {k:24s} {v * scale:8.1f} {unit}")
     print(f"  fmpy / rust in process = {paths['in_process_fmpy_s'] / paths['in_process_rust_s']:.2f}")
-    res["dask"] = runs = [dask_throughput(a.fmu_dir, a.runs, w, path)
-                          for path in PATHS for w in (1, 2)]
-    # the production path with its runs batched, two tasks per worker
-    res["dask_batched"] = batched = [dask_throughput(a.fmu_dir, a.runs, w, "rust",
-                                                     batch=max(1, math.ceil(a.runs / (2 * w))))
-                                     for w in (1, 2)]
-    res["load_average_at_end"] = os.getloadavg()
-    by = {(r["path"], r["workers"]): r for r in runs}
-    print(f"Dask, {a.runs} robots x 4 loops (5 s FL, 10 s AF) per measurement:")
-    print(f"  {'':28s} {'rust, 1 worker':>15s} {'rust, 2':>10s} {'fmpy, 1 worker':>15s} {'fmpy, 2':>10s}")
-    rows = [("loops per second", "loops_per_s", 1, "{:.2f}"),
+    res["per_loop_in_process"] = mix = per_loop_paths(a.fmu_dir, a.reps)
+    print(f"Each loop of the study in process, median of {a.reps} runs [ms]:")
+    for c, row in mix.items():
+        print(f"  {c:14s} rust {row['rust'] * 1e3:7.1f}   fmpy {row['fmpy'] * 1e3:7.1f}   "
+              f"fmpy / rust {row['fmpy'] / row['rust']:5.2f}")
+    res["rust_over_fmpy_in_process_mix"] = (sum(r["fmpy"] for r in mix.values())
+                                            / sum(r["rust"] for r in mix.values()))
+    print(f"  the four loops together: fmpy / rust {res['rust_over_fmpy_in_process_mix']:.2f}")
+
+    res["dask"] = dask = {w: alternated(a.fmu_dir, a.runs, w, a.repeat, a.study_runs)
+                          for w in (1, 2)}
+    by = {(p, w): dask[w]["median"][p] for w in (1, 2) for p in PATHS}
+    print(f"Dask, {a.runs} robots x 4 loops (5 s FL, 10 s AF) per measurement, tasks cut as a "
+          f"study cuts them; {a.repeat} rounds of both paths in turn, the median round:")
+    print(f"  {'':34s} {'rust, 1 worker':>15s} {'rust, 2':>10s} {'fmpy, 1 worker':>15s} {'fmpy, 2':>10s}")
+    rows = [("tasks", "tasks", 1, "{:d}"),
+            ("loops per second", "loops_per_s", 1, "{:.2f}"),
             ("mean cost of a loop [ms]", "mean_cost_in_worker_s", 1e3, "{:.1f}"),
-            ("Dask overhead per loop [ms]", "overhead_per_loop_s", 1e3, "{:.2f}")]
+            ("Dask overhead [% of a loop]", "overhead_pct", 1, "{:.2f}"),
+            ("idle tail [% of a loop]", "tail_pct", 1, "{:.2f}")]
     for label, key, scale, f in rows:
         cells = [f.format(by[(p, w)][key] * scale) for p in PATHS for w in (1, 2)]
-        print(f"  {label:28s} {cells[0]:>15s} {cells[1]:>10s} {cells[2]:>15s} {cells[3]:>10s}")
+        print(f"  {label:34s} {cells[0]:>15s} {cells[1]:>10s} {cells[2]:>15s} {cells[3]:>10s}")
+    print("  loops per second of every round: " + "; ".join(
+        f"{w} worker{'s' if w > 1 else ''} " + ", ".join(
+            f"{m['path']} {m['loops_per_s']:.2f}" for r in dask[w]["rounds"] for m in r)
+        for w in (1, 2)))
     for p in PATHS:
-        one, two = by[(p, 1)], by[(p, 2)]
-        res[f"speedup_2_over_1_{p}"] = two["loops_per_s"] / one["loops_per_s"]
-    res["rust_over_fmpy_per_worker"] = by[("rust", 1)]["loops_per_s"] / by[("fmpy", 1)]["loops_per_s"]
-    print(f"  per worker, rust / fmpy: {res['rust_over_fmpy_per_worker']:.2f}x loops per second; "
-          f"2 workers / 1: rust {res['speedup_2_over_1_rust']:.2f}x, fmpy "
-          f"{res['speedup_2_over_1_fmpy']:.2f}x (load average {res['load_average_at_start'][0]:.2f} "
-          f"at the start, {res['load_average_at_end'][0]:.2f} at the end)")
-    print("  Dask overhead per loop, rust: " + "; ".join(
-        f"{r['workers']} worker{'s' if r['workers'] > 1 else ''}, {r['batch_runs']} run(s) a task: "
-        f"{r['overhead_per_loop_s'] * 1e3:.2f} ms = {r['overhead_pct']:.2f} % of a loop "
-        f"({r['loops_per_s']:.2f} loops/s)" for r in runs[:2] + batched))
-    one, two = batched
-    res["speedup_2_over_1_rust_batched"] = two["loops_per_s"] / one["loops_per_s"]
-    print(f"  batched, 2 workers / 1: {res['speedup_2_over_1_rust_batched']:.2f}x")
+        res[f"speedup_2_over_1_{p}"] = by[(p, 2)]["loops_per_s"] / by[(p, 1)]["loops_per_s"]
+    for w in (1, 2):
+        res[f"rust_over_fmpy_{w}_worker{'s' if w > 1 else ''}"] = (
+            by[("rust", w)]["loops_per_s"] / by[("fmpy", w)]["loops_per_s"])
+    res["rust_over_fmpy_per_worker"] = res["rust_over_fmpy_1_worker"]
+    res["load_average_at_end"] = os.getloadavg()
+    print(f"  rust / fmpy, loops per second: 1 worker {res['rust_over_fmpy_1_worker']:.2f}x, "
+          f"2 workers {res['rust_over_fmpy_2_workers']:.2f}x; 2 workers / 1: rust "
+          f"{res['speedup_2_over_1_rust']:.2f}x, fmpy {res['speedup_2_over_1_fmpy']:.2f}x (load "
+          f"average {res['load_average_at_start'][0]:.2f} at the start, "
+          f"{res['load_average_at_end'][0]:.2f} at the end)")
+    print("  one run a task (rust): " + "; ".join(
+        f"{w} worker{'s' if w > 1 else ''}: Dask overhead "
+        f"{r['overhead_per_loop_s'] * 1e3:.2f} ms = {r['overhead_pct']:.2f} % of a loop, idle tail "
+        f"{r['tail_pct']:.2f} % ({r['loops_per_s']:.2f} loops/s)"
+        for w, r in ((w, dask[w]["one_run_a_task"]) for w in (1, 2))))
+    one, two = (dask[w]["study_scale"] for w in (1, 2))
+    res["speedup_2_over_1_rust_study_scale"] = two["loops_per_s"] / one["loops_per_s"]
+    print(f"  a study of {a.study_runs} robots (rust, {one['loops']} loops): " + "; ".join(
+        f"{r['workers']} worker{'s' if r['workers'] > 1 else ''}: {r['tasks']} tasks, "
+        f"{r['loops_per_s']:.2f} loops/s, Dask overhead {r['overhead_pct']:.2f} % of a loop, idle "
+        f"tail {r['tail_pct']:.2f} %" for r in (one, two))
+        + f"; 2 workers / 1: {res['speedup_2_over_1_rust_study_scale']:.2f}x")
     marks = [int(m) for m in a.rss_loops.split(",") if m.strip()]
     if marks:
         res["worker_rss"] = rss = worker_rss(a.fmu_dir, marks, a.rss_stop)
@@ -247,7 +337,8 @@ def main(argv=None) -> int:
     res["load_average_at_end"] = os.getloadavg()
     a.out.parent.mkdir(parents=True, exist_ok=True)
     a.out.write_text(json.dumps(res, indent=1) + "\n")
-    return 0 if all(math.isfinite(r["wall_s"]) for r in runs) else 1
+    measured = [m for d in dask.values() for r in d["rounds"] for m in r]
+    return 0 if all(math.isfinite(m["wall_s"]) for m in measured) else 1
 
 
 if __name__ == "__main__":

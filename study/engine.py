@@ -255,6 +255,27 @@ def _make_dir(out: Path) -> list[Path]:
     return created
 
 
+#: A default task holds at most this many runs (a loop of a study is 10 to 60 ms: 0.6 to 4 s).
+MAX_BATCH_RUNS = 16
+
+
+def plan_batches(todo: list, pairs_per_run: int, workers: int, batch: int | None = None) -> list:
+    """`todo` (the pairs still to run, in order) cut into tasks. With `batch`: that many runs'
+    pairs each. Without (the default): each task takes about 1/(4 x workers) of what is left, 1 to
+    MAX_BATCH_RUNS runs, so a task's Dask overhead is shared by many loops while the tasks shrink
+    towards the end, where one worker would otherwise wait for another's long last task."""
+    out, i = [], 0
+    while i < len(todo):
+        if batch is None:
+            left = (len(todo) - i) / pairs_per_run
+            runs = max(1, min(MAX_BATCH_RUNS, math.ceil(left / (4 * max(workers, 1)))))
+        else:
+            runs = batch
+        out.append(todo[i:i + runs * pairs_per_run])
+        i += runs * pairs_per_run
+    return out
+
+
 def run_study(spec: StudySpec, out: Path, fmu_dir: Path, workers: int = 2,
               scheduler: str | None = None, resume: bool = False, batch: int | None = None,
               upload: bool | None = None, trace_runs: tuple[int, ...] = (),
@@ -295,11 +316,7 @@ def _run_locked(spec, out, refs, meta, text, workers, scheduler, resume, batch, 
     todo = [(r, c) for r in range(spec.runs) for c in spec.configs if (r, c) not in done]
     if not todo:
         return assemble(spec, out)
-    pairs_per_run = len(spec.configs)
-    if batch is None:  # about 8 tasks per worker, at most 16 runs each
-        batch = max(1, min(16, math.ceil(len(todo) / pairs_per_run / (8 * max(workers, 1)))))
-    size = batch * pairs_per_run
-    batches = [todo[i:i + size] for i in range(0, len(todo), size)]
+    batches = plan_batches(todo, len(spec.configs), workers, batch)
 
     client, cluster = _client(workers, scheduler, scheduler_timeout)
     upload = bool(scheduler) if upload is None else upload

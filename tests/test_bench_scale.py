@@ -19,5 +19,12 @@ def test_batched_throughput_and_worker_rss_are_measured():
     assert sorted(r["rss_kib"]) == [0, 8, 16], r
     assert all(10_000 < v < 2_000_000 for v in r["rss_kib"].values()), r
     t = bench.dask_throughput(FMU_DIR, runs=2, workers=1, batch=2)
-    assert (t["batch_runs"], t["loops"]) == (2, 8)
+    assert (t["tasks"], t["runs_per_task"], t["loops"]) == (1, [2], 8), t
     assert t["overhead_pct"] == 100 * t["overhead_per_loop_s"] / t["mean_cost_in_worker_s"]
+    # the workers' time outside the loops is the overhead and the idle tail, nothing else
+    outside = t["wall_s"] * t["workers"] / t["loops"] - t["mean_cost_in_worker_s"]
+    assert abs(t["overhead_per_loop_s"] + t["tail_per_loop_s"] - outside) < 1e-9, t
+    assert t["overhead_per_loop_s"] > 0 and t["tail_per_loop_s"] >= 0, t
+    # a study's own cut: 3 robots on 2 workers, one run a task
+    t = bench.dask_throughput(FMU_DIR, runs=3, workers=2)
+    assert (t["tasks"], t["runs_per_task"], t["loops"]) == (3, [1], 12), t

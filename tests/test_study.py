@@ -172,3 +172,21 @@ def test_r_ge_R_is_only_refused_when_the_consistent_model_runs():
     with pytest.raises(SpecError, match="r < R"):
         spec.validate()
     assert set(CONFIGS) == {"fl-printed", "fl-consistent", "af-printed", "af-consistent"}
+
+
+def test_a_study_s_tasks_shrink_towards_the_end_and_hold_every_pair_once():
+    from study.engine import MAX_BATCH_RUNS, plan_batches
+
+    for runs, workers in ((3000, 2), (48, 1), (48, 2), (7, 3), (1, 1)):
+        todo = [(r, c) for r in range(runs) for c in "abcd"]
+        tasks = plan_batches(todo, 4, workers)
+        assert [p for t in tasks for p in t] == todo, (runs, workers)
+        sizes = [len(t) // 4 for t in tasks]
+        assert all(len(t) % 4 == 0 for t in tasks)
+        assert sizes == sorted(sizes, reverse=True), sizes
+        assert max(sizes) <= MAX_BATCH_RUNS and sizes[-1] == 1, sizes
+    # 3000 robots on two workers: the long tasks of 16 runs first, about 200 tasks in all
+    sizes = [len(t) // 4 for t in plan_batches([(r, c) for r in range(3000) for c in "abcd"], 4, 2)]
+    assert sizes[:150] == [16] * 150 and len(sizes) < 220, (sizes[:5], len(sizes))
+    # --batch N: N runs a task, the last what is left
+    assert [len(t) for t in plan_batches(list(range(10)), 2, 2, batch=2)] == [4, 4, 2]
