@@ -99,7 +99,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--upright-deg", type=positive_number("degrees"), default=1.0,
                    help="success: no fall and |beta|, |xi| within this over the last second [1]")
     p.add_argument("--batch", type=integer(1),
-                   help="runs per Dask task [about 8 tasks per worker, <= 16]")
+                   help="runs per Dask task [each task 1/(4 x workers) of what is left, 1 to 16]")
     p.add_argument("--upload-fmus", dest="upload", action="store_true", default=None,
                    help="ship the FMUs and this package to the workers (default with --scheduler)")
     p.add_argument("--shared-fmus", dest="upload", action="store_false",

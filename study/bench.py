@@ -267,7 +267,8 @@ def main(argv=None) -> int:
                    help="loop counts at which to read the worker's RSS ['1000,10000'; '' skips]")
     p.add_argument("--rss-stop", type=float, default=0.2, help="horizon of those loops [0.2 s]")
     a = p.parse_args(argv)
-    res = {"load_average_at_start": os.getloadavg()}
+    res = {"started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+           "load_average_at_start": os.getloadavg()}
     res["per_run_5s_experiment_5_1"] = paths = per_run_paths(a.fmu_dir, a.master, a.reps)
     print("5 s experiment 5-1, median of", a.reps, "runs:")
     for k, v in paths.items():
@@ -335,6 +336,7 @@ def main(argv=None) -> int:
             + f"; {min(marks)} -> {max(marks)}: {res['rss_growth_pct']:+.2f} % "
             f"({rss['wall_s']:.0f} s)")
     res["load_average_at_end"] = os.getloadavg()
+    res["ended_utc"] = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())
     a.out.parent.mkdir(parents=True, exist_ok=True)
     a.out.write_text(json.dumps(res, indent=1) + "\n")
     measured = [m for d in dask.values() for r in d["rounds"] for m in r]
