@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import signal
 import sys
@@ -109,6 +108,10 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--fmu-dir", type=Path, default=REPO / "target" / "fmu")
     p.add_argument("--rerun", type=integer(0), metavar="RUN",
                    help="re-run one run of the study in --out alone (no Dask) and compare its rows")
+    p.add_argument("--against-fmpy", type=integer(1), metavar="N",
+                   help="run the first N loops of the study in --out again here through both loop "
+                        "paths (cosim_master and the fmpy oracle), timed side by side; every result "
+                        "must equal the table's")
     p.add_argument("--collect", action="store_true",
                    help="write the table and summary of what the study in --out has finished so far")
     p.add_argument("--no-progress", action="store_true")
@@ -132,28 +135,18 @@ def spec_from_args(a, nominal) -> StudySpec:
 
 
 def rerun(out: Path, run: int, fmu_dir: Path) -> int:
-    import pandas as pd
-
-    from .rust_loop import run_one
+    from .compare import differences, read_table, study_refs
     from .engine import load_meta, rows_frame
-    from .fmus import ref_for
+    from .rust_loop import run_one
     from .tasks import METRICS
 
     meta = load_meta(out)
     spec = StudySpec(**meta["spec"])
     if run >= spec.runs:
         raise SpecError(f"--rerun {run}: the study in {out} has runs 0 .. {spec.runs - 1}")
-    refs = {}
-    for m in meta["fmus"]:
-        if not (fmu_dir / f"{m}.fmu").is_file():
-            raise SpecError(f"{fmu_dir / f'{m}.fmu'} is missing (cargo run --release -p fmu-pack)")
-        refs[m] = ref_for(fmu_dir / f"{m}.fmu")
+    refs, _ = study_refs(meta, fmu_dir)
     sample = spec.sample(run)
-    try:
-        table = pd.read_parquet(out / "results.parquet")
-    except Exception as e:  # noqa: BLE001 - missing or damaged: one line either way
-        raise SpecError(f"{out / 'results.parquet'} is unreadable ({type(e).__name__}); "
-                        "--collect writes it from the parts") from None
+    table = read_table(out)
     same = True
     for config in spec.configs:
         plant, ctrl, stop = loop_values(config, *sample, spec.stop)
@@ -161,10 +154,7 @@ def rerun(out: Path, run: int, fmu_dir: Path) -> int:
                             upright_deg=spec.upright_deg)
         mine = rows_frame(spec, [{"run": run, "config": config, **row}]).iloc[0]
         theirs = table[(table["run"] == run) & (table["config"] == config)]
-        equal = len(theirs) == 1 and all(
-            (mine[k] == theirs.iloc[0][k]) or (isinstance(mine[k], float) and math.isnan(mine[k])
-                                               and math.isnan(theirs.iloc[0][k]))
-            for k in METRICS)
+        equal = len(theirs) == 1 and not differences(mine, theirs.iloc[0], METRICS)
         same &= equal
         print(f"run {run} {config}: outcome {row['outcome']}, success {row['success']}, "
               f"max |beta| {np.degrees(row['max_abs_beta']):.3f} deg; "
@@ -206,6 +196,10 @@ def main(argv=None) -> int:
     try:
         if a.rerun is not None:
             return rerun(a.out, a.rerun, a.fmu_dir)
+        if a.against_fmpy is not None:
+            from .compare import against_fmpy
+
+            return against_fmpy(a.out, a.against_fmpy, a.fmu_dir)
         if a.collect:
             return collect(a.out)
         plant_fmu = a.fmu_dir / "UnicyclePlant.fmu"

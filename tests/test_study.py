@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -97,6 +98,32 @@ def test_each_row_equals_a_single_run_outside_the_study(reference):
     res = cli("--out", str(reference[2]), "--rerun", "11")
     assert res.returncode == 0, res.stdout + res.stderr
     assert res.stdout.count("equal to the row") == 4
+
+
+def test_the_study_s_loops_run_again_through_both_paths_equal_its_rows(reference, tmp_path):
+    res = cli("--out", str(reference[2]), "--against-fmpy", "12")
+    assert res.returncode == 0, res.stdout + res.stderr
+    assert "12 loops of" in res.stdout and "(runs 0 .. 2)" in res.stdout, res.stdout
+    assert f"equal to the table's rows ({len(METRICS)} columns each)" in res.stdout, res.stdout
+    rates = {p: float(x) for p, x in re.findall(r"(rust|fmpy) +[\d.]+ s, +([\d.]+) loops per second",
+                                              res.stdout)}
+    ratio = float(re.search(r"rust / fmpy: ([\d.]+)x", res.stdout).group(1))
+    assert rates["rust"] > rates["fmpy"] > 0 and abs(ratio - rates["rust"] / rates["fmpy"]) < 0.01
+    assert "loops per second per worker" in res.stdout, res.stdout
+    # one value of the table changed: both paths name it, exit code 1
+    d = tmp_path / "altered"
+    d.mkdir()
+    for f in ("study.json", "cost.csv"):
+        (d / f).write_bytes((reference[2] / f).read_bytes())
+    df = pd.read_parquet(reference[2] / "results.parquet")
+    df.loc[1, "max_abs_beta"] = df.loc[1, "max_abs_beta"] + 1e-15
+    df.to_parquet(d / "results.parquet", index=False)
+    res = cli("--out", str(d), "--against-fmpy", "3")
+    assert res.returncode == 1, res.stdout + res.stderr
+    run, config = df.loc[1, "run"], df.loc[1, "config"]
+    for path in ("rust", "fmpy"):
+        assert f"run {run} {config} ({path}): max_abs_beta" in res.stdout, res.stdout
+    assert "2 results differ" in res.stdout, res.stdout
 
 
 def _wait_for_parts(d: Path, n: int, proc, timeout=120.0):

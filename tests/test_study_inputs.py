@@ -85,6 +85,8 @@ REFUSED = {
     "scheduler-timeout": (["--scheduler-timeout", "nan"],
                           "argument --scheduler-timeout: 'nan': must be a finite number > 0"),
     "rerun-neg": (["--rerun", "-1"], "argument --rerun: '-1': must be an integer >= 0"),
+    "against-0": (["--against-fmpy", "0"], "argument --against-fmpy: '0': must be an integer >= 1"),
+    "against-x": (["--against-fmpy", "x"], "argument --against-fmpy: 'x' is not an integer >= 1"),
 }
 
 
@@ -140,6 +142,8 @@ def refused(tmp_path_factory, silent_server):
     cases["collect-nothing"] = (["--collect", "--out", str(root / "none")],
                                 f"{root / 'none' / 'study.json'} is missing: {root / 'none'} holds no study")
     cases["rerun-nothing"] = (["--rerun", "0", "--out", str(root / "none")], "study.json is missing")
+    cases["against-nothing"] = (["--against-fmpy", "4", "--out", str(root / "none")],
+                                "study.json is missing")
     # an unreachable scheduler, into a new and into an existing empty --out
     for port, name in ((_closed_port(), "closed"), (silent_server, "silent")):
         address = f"tcp://127.0.0.1:{port}"
@@ -171,7 +175,7 @@ SCHEDULER = [f"scheduler-{n}-{o}" for n in ("closed", "silent") for o in ("new",
 
 
 @pytest.mark.parametrize("case", list(REFUSED) + ["out-file", "out-under-file", "collect-nothing",
-                                                  "rerun-nothing"] + SCHEDULER)
+                                                  "rerun-nothing", "against-nothing"] + SCHEDULER)
 def test_bad_value_is_refused_in_one_line_before_anything_starts(refused, case):
     root, afile, done = refused
     res, needle, took = done[case]

@@ -131,3 +131,16 @@ def test_a_study_without_the_module_is_refused_in_one_line(tmp_path):
                           "not built) (scripts/setup.sh builds it into .venv; elsewhere: pip "
                           "install import/cosim-master-py)\n"), res.stderr
     assert not out.exists()
+
+
+def test_the_committed_docs_table_comes_out_of_today_s_fmus_through_both_paths(refs):
+    # the first two runs (eight loops) of docs/study/results.parquet, with the docs study's
+    # study.json; --against-fmpy only reads the directory
+    d = REPO_ROOT / "docs" / "study"
+    before = {f: f.stat().st_mtime_ns for f in d.iterdir()}
+    res = subprocess.run([sys.executable, "-m", "study", "--out", str(d), "--against-fmpy", "8",
+                          "--fmu-dir", str(FMU_DIR)], cwd=REPO_ROOT, capture_output=True, text=True,
+                         env=dict(os.environ, PYTHONPATH=str(REPO_ROOT)))
+    assert res.returncode == 0, res.stdout + res.stderr
+    assert "8 loops of" in res.stdout and "equal to the table's rows" in res.stdout, res.stdout
+    assert {f: f.stat().st_mtime_ns for f in d.iterdir()} == before
