@@ -201,4 +201,24 @@ fn bad_input_is_refused_by_name() {
     assert_eq!(err, AfError::NonFinite("s_ref"));
     af.adaptation_rates([0.0; 2], [0.0; 2], [0.0; 2], [&mut a, &mut b])
         .unwrap();
+    // A finite angle far out whose adaptation factor 2γ EᵀSb / g overflows: refused, with and
+    // without the projection; one just below gives finite rates.
+    for bound in [None, Some(1.0)] {
+        let mut af = AdaptiveFuzzy::new(
+            [LoopConfig {
+                projection_bound: bound,
+                ..LoopConfig::paper(1000.0, 2.0)
+            }; 2],
+            50.0,
+        )
+        .unwrap();
+        let (mut a, mut b) = (vec![0.0; 25], vec![0.0; 25]);
+        let err = af
+            .adaptation_rates([1e307, 0.0], [0.0; 2], [0.0; 2], [&mut a, &mut b])
+            .unwrap_err();
+        assert_eq!(err, AfError::NonFinite("the adaptation rate"), "{bound:?}");
+        af.adaptation_rates([1e300, 0.0], [0.0; 2], [0.0; 2], [&mut a, &mut b])
+            .unwrap();
+        assert!(a.iter().all(|r| r.is_finite()) && a.iter().any(|r| *r != 0.0));
+    }
 }

@@ -108,12 +108,19 @@ impl AdaptiveLoop {
             return Ok(());
         }
         let k = self.adaptation_factor(s, s_dot, s_ref);
+        // The basis is finite (in [0, 1]), so every rate is finite exactly when k is.
+        if !k.is_finite() {
+            return Err(AfError::NonFinite("the adaptation rate"));
+        }
+        if self.config.projection_bound.is_none() {
+            for (r, &xi) in rates.iter_mut().zip(&self.scratch) {
+                *r = k * xi;
+            }
+            return Ok(());
+        }
         for ((r, &xi), &f) in rates.iter_mut().zip(&self.scratch).zip(&self.f_hat) {
             let v = k * xi;
             *r = if self.projected(f, v) { 0.0 } else { v };
-        }
-        if rates.iter().any(|v| !v.is_finite()) {
-            return Err(AfError::NonFinite("the adaptation rate"));
         }
         Ok(())
     }
