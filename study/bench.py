@@ -7,11 +7,12 @@ side by side on the same FMUs:
    back); the binding's own cost (the PyO3 call around the loop, against one ctypes call into an
    FMU library, of which the fmpy loop makes six per communication step);
 2. each of the study's four loops in process through both paths, and the four together;
-3. loops per second on a LocalCluster with 1 and 2 worker processes, each loop path, the tasks
-   cut as a study cuts them (engine.plan_batches), and of the workers' time outside the loops
-   (wall time x workers minus the loops' costs) the Dask overhead (up to each worker's last
-   task's end) and the idle tail (after it); the production path also with one run a task and
-   on a study of --study-runs robots;
+3. loops per second on LocalClusters of 1 and 2 worker processes (both up at once, the four
+   cells measured in turn, --repeat rounds), each loop path, the tasks cut as a study cuts them
+   (engine.plan_batches), and of the workers' time outside the loops (wall time x workers minus
+   the loops' costs) the Dask overhead (up to each worker's last task's end) and the idle tail
+   (after it); the production path also on a study of --study-runs robots (--repeat rounds, 1
+   and 2 workers in turn) and with one run a task;
 4. a worker's resident memory (VmRSS) after 1,000 and after 10,000 loops of the production path
    (short loops, --rss-stop, so the 10,000 take about a minute; a leak per loop or per step shows
    as growth between the two).
@@ -22,6 +23,7 @@ side by side on the same FMUs:
 from __future__ import annotations
 
 import argparse
+import contextlib
 import csv
 import json
 import logging
@@ -144,7 +146,7 @@ def _cluster(workers: int):
 
     dask.config.set({"distributed.scheduler.allowed-failures": 1})
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                           dashboard_address=None, scheduler_kwargs={"dashboard": False},
+                           dashboard_address=":0", scheduler_kwargs={"dashboard": False},
                            silence_logs=logging.ERROR)
     return cluster, Client(cluster)
 
@@ -194,21 +196,38 @@ def dask_throughput(fmu_dir: Path, runs: int, workers: int, path: str = "rust",
             "not_in_a_loop_pct": 100 * (overhead + tail) / mean}
 
 
-def alternated(fmu_dir: Path, runs: int, workers: int, repeat: int, study_runs: int) -> dict:
-    """On one cluster of `workers` processes: `repeat` rounds of each loop path in turn (rust,
-    fmpy, rust, ...), so that a slower spell of a shared machine falls on both paths; then the
-    production path with one run a task, and on `study_runs` robots (the tasks of a study of
-    that size). Every measurement, and per path the round with the median loops per second."""
-    cluster, client = _cluster(workers)
-    with cluster, client:
-        rounds = [[dask_throughput(fmu_dir, runs, workers, p, client=client) for p in PATHS]
-                  for _ in range(repeat)]
-        single = dask_throughput(fmu_dir, runs, workers, "rust", batch=1, client=client)
-        scale = dask_throughput(fmu_dir, study_runs, workers, "rust", client=client)
-    by_path = {p: sorted((r[i] for r in rounds), key=lambda m: m["loops_per_s"])
-               for i, p in enumerate(PATHS)}
-    return {"rounds": rounds, "one_run_a_task": single, "study_scale": scale,
-            "median": {p: ms[len(ms) // 2] for p, ms in by_path.items()}}
+def _median(measurements: list[dict]) -> dict:
+    """The measurement with the median loops per second."""
+    return sorted(measurements, key=lambda m: m["loops_per_s"])[len(measurements) // 2]
+
+
+def alternated(fmu_dir: Path, runs: int, repeat: int, study_runs: int,
+               worker_counts=(1, 2)) -> dict:
+    """A LocalCluster of each size, all up at once (the idle ones sleep): `repeat` rounds in
+    which every cell (worker count x loop path, `runs` robots) is measured in turn, so that a
+    slower spell of a shared machine falls on every cell alike; then `repeat` rounds of the
+    production path on `study_runs` robots (the tasks of a study of that size), each worker
+    count in turn, and the production path once with one run a task. Every measurement, and
+    per cell the one with the median loops per second."""
+    with contextlib.ExitStack() as stack:
+        clients = {}
+        for w in worker_counts:
+            cluster, client = _cluster(w)
+            stack.enter_context(cluster)
+            stack.enter_context(client)
+            clients[w] = client
+        rounds = [[dask_throughput(fmu_dir, runs, w, p, client=clients[w])
+                   for w in worker_counts for p in PATHS] for _ in range(repeat)]
+        scale = [[dask_throughput(fmu_dir, study_runs, w, "rust", client=clients[w])
+                  for w in worker_counts] for _ in range(repeat)]
+        single = [dask_throughput(fmu_dir, runs, w, "rust", batch=1, client=clients[w])
+                  for w in worker_counts]
+    cell = lambda ms, w, p: [m for m in ms if (m["workers"], m["path"]) == (w, p)]  # noqa: E731
+    every = [m for r in rounds for m in r]
+    return {"rounds": rounds, "study_scale_rounds": scale, "one_run_a_task": single,
+            "median": [_median(cell(every, w, p)) for w in worker_counts for p in PATHS],
+            "study_scale": [_median(cell([m for r in scale for m in r], w, "rust"))
+                            for w in worker_counts]}
 
 
 def _rss_kib() -> int:
@@ -257,7 +276,7 @@ def main(argv=None) -> int:
     p.add_argument("--runs", type=integer(1), default=48, help="robots per measurement (x 4 loops) [48]")
     p.add_argument("--reps", type=integer(1), default=5, help="runs of each in-process median [5]")
     p.add_argument("--repeat", type=integer(1), default=3,
-                   help="rounds of both paths on each cluster, in turn [3]")
+                   help="rounds of the measurements, in turn [3]")
     p.add_argument("--study-runs", type=integer(1), default=240,
                    help="robots of the production path's study-sized measurement [240]")
     p.add_argument("--fmu-dir", type=Path, default=REPO / "target" / "fmu")
@@ -284,11 +303,10 @@ def main(argv=None) -> int:
                                             / sum(r["rust"] for r in mix.values()))
     print(f"  the four loops together: fmpy / rust {res['rust_over_fmpy_in_process_mix']:.2f}")
 
-    res["dask"] = dask = {w: alternated(a.fmu_dir, a.runs, w, a.repeat, a.study_runs)
-                          for w in (1, 2)}
-    by = {(p, w): dask[w]["median"][p] for w in (1, 2) for p in PATHS}
+    res["dask"] = dask = alternated(a.fmu_dir, a.runs, a.repeat, a.study_runs)
+    by = {(m["path"], m["workers"]): m for m in dask["median"]}
     print(f"Dask, {a.runs} robots x 4 loops (5 s FL, 10 s AF) per measurement, tasks cut as a "
-          f"study cuts them; {a.repeat} rounds of both paths in turn, the median round:")
+          f"study cuts them; {a.repeat} rounds of the four cells in turn, the median round:")
     print(f"  {'':34s} {'rust, 1 worker':>15s} {'rust, 2':>10s} {'fmpy, 1 worker':>15s} {'fmpy, 2':>10s}")
     rows = [("tasks", "tasks", 1, "{:d}"),
             ("loops per second", "loops_per_s", 1, "{:.2f}"),
@@ -299,9 +317,8 @@ def main(argv=None) -> int:
         cells = [f.format(by[(p, w)][key] * scale) for p in PATHS for w in (1, 2)]
         print(f"  {label:34s} {cells[0]:>15s} {cells[1]:>10s} {cells[2]:>15s} {cells[3]:>10s}")
     print("  loops per second of every round: " + "; ".join(
-        f"{w} worker{'s' if w > 1 else ''} " + ", ".join(
-            f"{m['path']} {m['loops_per_s']:.2f}" for r in dask[w]["rounds"] for m in r)
-        for w in (1, 2)))
+        ", ".join(f"{m['path']} {m['workers']}w {m['loops_per_s']:.2f}" for m in r)
+        for r in dask["rounds"]))
     for p in PATHS:
         res[f"speedup_2_over_1_{p}"] = by[(p, 2)]["loops_per_s"] / by[(p, 1)]["loops_per_s"]
     for w in (1, 2):
@@ -315,17 +332,19 @@ def main(argv=None) -> int:
           f"average {res['load_average_at_start'][0]:.2f} at the start, "
           f"{res['load_average_at_end'][0]:.2f} at the end)")
     print("  one run a task (rust): " + "; ".join(
-        f"{w} worker{'s' if w > 1 else ''}: Dask overhead "
+        f"{r['workers']} worker{'s' if r['workers'] > 1 else ''}: Dask overhead "
         f"{r['overhead_per_loop_s'] * 1e3:.2f} ms = {r['overhead_pct']:.2f} % of a loop, idle tail "
-        f"{r['tail_pct']:.2f} % ({r['loops_per_s']:.2f} loops/s)"
-        for w, r in ((w, dask[w]["one_run_a_task"]) for w in (1, 2))))
-    one, two = (dask[w]["study_scale"] for w in (1, 2))
+        f"{r['tail_pct']:.2f} % ({r['loops_per_s']:.2f} loops/s)" for r in dask["one_run_a_task"]))
+    one, two = dask["study_scale"]
     res["speedup_2_over_1_rust_study_scale"] = two["loops_per_s"] / one["loops_per_s"]
-    print(f"  a study of {a.study_runs} robots (rust, {one['loops']} loops): " + "; ".join(
-        f"{r['workers']} worker{'s' if r['workers'] > 1 else ''}: {r['tasks']} tasks, "
-        f"{r['loops_per_s']:.2f} loops/s, Dask overhead {r['overhead_pct']:.2f} % of a loop, idle "
-        f"tail {r['tail_pct']:.2f} %" for r in (one, two))
-        + f"; 2 workers / 1: {res['speedup_2_over_1_rust_study_scale']:.2f}x")
+    print(f"  a study of {a.study_runs} robots (rust, {one['loops']} loops), the median of "
+          f"{a.repeat} rounds: " + "; ".join(
+              f"{r['workers']} worker{'s' if r['workers'] > 1 else ''}: {r['tasks']} tasks, "
+              f"{r['loops_per_s']:.2f} loops/s, Dask overhead {r['overhead_pct']:.2f} % of a "
+              f"loop, idle tail {r['tail_pct']:.2f} %" for r in (one, two))
+          + f"; 2 workers / 1: {res['speedup_2_over_1_rust_study_scale']:.2f}x (rounds: "
+          + ", ".join(f"{r[1]['loops_per_s'] / r[0]['loops_per_s']:.2f}x"
+                      for r in dask["study_scale_rounds"]) + ")")
     marks = [int(m) for m in a.rss_loops.split(",") if m.strip()]
     if marks:
         res["worker_rss"] = rss = worker_rss(a.fmu_dir, marks, a.rss_stop)
@@ -339,7 +358,7 @@ def main(argv=None) -> int:
     res["ended_utc"] = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())
     a.out.parent.mkdir(parents=True, exist_ok=True)
     a.out.write_text(json.dumps(res, indent=1) + "\n")
-    measured = [m for d in dask.values() for r in d["rounds"] for m in r]
+    measured = [m for r in dask["rounds"] + dask["study_scale_rounds"] for m in r]
     return 0 if all(math.isfinite(m["wall_s"]) for m in measured) else 1
 
 

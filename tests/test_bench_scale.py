@@ -28,3 +28,16 @@ def test_batched_throughput_and_worker_rss_are_measured():
     # a study's own cut: 3 robots on 2 workers, one run a task
     t = bench.dask_throughput(FMU_DIR, runs=3, workers=2)
     assert (t["tasks"], t["runs_per_task"], t["loops"]) == (3, [1], 12), t
+
+
+def test_the_cells_are_measured_in_turn_on_clusters_of_both_sizes():
+    d = bench.alternated(FMU_DIR, runs=1, repeat=2, study_runs=1)
+    # two rounds of the four cells, each cell in both, in the same order
+    order = [[(m["workers"], m["path"]) for m in r] for r in d["rounds"]]
+    assert order == [[(1, "rust"), (1, "fmpy"), (2, "rust"), (2, "fmpy")]] * 2, order
+    for m in d["median"]:
+        both = sorted(r["loops_per_s"] for r in (x for rr in d["rounds"] for x in rr)
+                      if (r["workers"], r["path"]) == (m["workers"], m["path"]))
+        assert m["loops_per_s"] == both[1], (m, both)  # the upper of two: index len // 2
+    assert [m["workers"] for m in d["study_scale"]] == [1, 2]
+    assert [m["runs_per_task"] for m in d["one_run_a_task"]] == [[1], [1]]
