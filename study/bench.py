@@ -59,14 +59,12 @@ def load_csv(path: Path) -> tuple[list[str], np.ndarray]:
 REPO = Path(__file__).resolve().parent.parent
 
 
-def per_run_paths(fmu_dir: Path, master: Path, reps: int) -> dict:
+def per_run_paths(fmu_dir: Path, master: Path, reps: int, in_process: dict) -> dict:
+    """The 5 s experiment 5-1 (fl-printed): `in_process` (per_loop_paths' row), the binding's
+    own costs and the cosim-master command."""
     refs = {m: ref_for(fmu_dir / f"{m}.fmu") for m in (PLANT, "FeedbackLinearization")}
     cfg = CONFIGS["fl-printed"]
-    out = {}
-    for name, run_one in PATHS.items():
-        run_one(cfg.name, {}, {}, refs)  # instantiate once, as a worker does
-        out[f"in_process_{name}_s"] = statistics.median(
-            run_one(cfg.name, {}, {}, refs)[2] for _ in range(reps))
+    out = {f"in_process_{name}_s": in_process[name] for name in PATHS}
     out |= binding_costs(refs, cfg, reps)
     if master.is_file():
         times, times_only = [], []
@@ -97,14 +95,18 @@ def per_run_paths(fmu_dir: Path, master: Path, reps: int) -> dict:
 
 def per_loop_paths(fmu_dir: Path, reps: int) -> dict:
     """Each of the study's four loops (nominal robot, its configuration's horizon) in this
-    process through both paths: median seconds a loop, after one unmeasured run of each."""
+    process through both paths, in turn: median seconds a loop, after one unmeasured run of
+    each."""
     refs = {m: ref_for(fmu_dir / f"{m}.fmu") for m in (PLANT, "FeedbackLinearization", "AdaptiveFuzzy")}
     out = {}
     for c in CONFIGS:
-        out[c] = {}
-        for name, run_one in PATHS.items():
+        for run_one in PATHS.values():
             run_one(c, {}, {}, refs)
-            out[c][name] = statistics.median(run_one(c, {}, {}, refs)[2] for _ in range(reps))
+        times = {name: [] for name in PATHS}
+        for _ in range(reps):  # the paths in turn, so that a slow spell falls on both
+            for name, run_one in PATHS.items():
+                times[name].append(run_one(c, {}, {}, refs)[2])
+        out[c] = {name: statistics.median(t) for name, t in times.items()}
     return out
 
 
@@ -288,13 +290,14 @@ def main(argv=None) -> int:
     a = p.parse_args(argv)
     res = {"started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
            "load_average_at_start": os.getloadavg()}
-    res["per_run_5s_experiment_5_1"] = paths = per_run_paths(a.fmu_dir, a.master, a.reps)
+    res["per_loop_in_process"] = mix = per_loop_paths(a.fmu_dir, a.reps)
+    res["per_run_5s_experiment_5_1"] = paths = per_run_paths(a.fmu_dir, a.master, a.reps,
+                                                             mix["fl-printed"])
     print("5 s experiment 5-1, median of", a.reps, "runs:")
     for k, v in paths.items():
         unit, scale = ("us", 1e6) if k in ("pyo3_call_per_loop_s", "ctypes_call_s") else ("ms", 1e3)
         print(f"  {k:24s} {v * scale:8.1f} {unit}")
     print(f"  fmpy / rust in process = {paths['in_process_fmpy_s'] / paths['in_process_rust_s']:.2f}")
-    res["per_loop_in_process"] = mix = per_loop_paths(a.fmu_dir, a.reps)
     print(f"Each loop of the study in process, median of {a.reps} runs [ms]:")
     for c, row in mix.items():
         print(f"  {c:14s} rust {row['rust'] * 1e3:7.1f}   fmpy {row['fmpy'] * 1e3:7.1f}   "
